@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.22)
+project(slender VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Models, plans and controls extra-slender tendon-driven continuum robots")
+
+# Tests and benchmarks are ON only when slender is the top-level project.
+set(_slender_top OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(_slender_top ON)
+endif()
+option(SLENDER_BUILD_TESTS "Build the GoogleTest suite" ${_slender_top})
+option(SLENDER_BUILD_BENCHMARKS "Build the Google Benchmark suite" ${_slender_top})
+option(SLENDER_BUILD_APPS "Build the slender command-line tool" ON)
+option(SLENDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(SlenderHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(fmt REQUIRED)
+
+# Library modules, in dependency order: a module may link only those before it.
+slender_add_module(core       DEPS Eigen3::Eigen fmt::fmt)
+slender_add_module(model      DEPS slender::core)
+slender_add_module(kinematics DEPS slender::model)
+slender_add_module(statics    DEPS slender::kinematics)
+slender_add_module(calibration DEPS slender::kinematics)
+slender_add_module(io         DEPS slender::statics slender::calibration nlohmann_json::nlohmann_json PRIVATE_DEPS yaml-cpp)
+
+# Where a build from this tree finds robots/, scenes/ and data/ before it is installed.
+target_compile_definitions(slender_io PRIVATE SLENDER_SOURCE_DIR_FALLBACK="${PROJECT_SOURCE_DIR}")
+
+add_library(slender_all INTERFACE)
+add_library(slender::slender ALIAS slender_all)
+set_target_properties(slender_all PROPERTIES EXPORT_NAME slender)
+target_link_libraries(slender_all INTERFACE ${SLENDER_MODULE_TARGETS})
+
+if(SLENDER_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+  add_subdirectory(apps/slender)
+endif()
+
+if(SLENDER_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(SLENDER_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+include(SlenderInstall)

@@ -1,0 +1,11 @@
+find_package(nlohmann_json REQUIRED)
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(slender_cli_lib STATIC ${cli_sources})
+target_include_directories(slender_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slender_cli_lib PUBLIC slender::slender CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
+                      PRIVATE slender_build_options)
+add_executable(slender_cli main.cpp)
+set_target_properties(slender_cli PROPERTIES OUTPUT_NAME slender)
+target_link_libraries(slender_cli PRIVATE slender_cli_lib slender_build_options)
+install(TARGETS slender_cli RUNTIME DESTINATION bin)

@@ -1,0 +1,73 @@
+#pragma once
+// The slender command line: shared options, input resolution and exit-code discipline.
+// Exit codes: 0 done; 1 the computation ran and the answer is no; 2 the request is malformed.
+#include <functional>
+#include <iosfwd>
+#include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "slender/core/types.hpp"
+#include "slender/model/robot_model.hpp"
+#include "slender/statics/statics_types.hpp"
+
+namespace slender::cli {
+
+inline constexpr int kExitDone = 0;
+inline constexpr int kExitAnswerNo = 1;
+inline constexpr int kExitBadRequest = 2;
+
+/// Runs the command line; returns the exit code. Output goes to `out`, messages to `err`.
+int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
+
+/// What a subcommand's callback returns: its exit code (kExitDone or kExitAnswerNo).
+using Action = std::function<int(std::ostream& out, std::ostream& err)>;
+
+/// Options every subcommand that works on a robot takes.
+struct RobotOptions {
+  std::string robot_path;  ///< empty: the default robot
+  bool json = false;
+};
+void add_robot_options(CLI::App& app, RobotOptions& options);
+model::RobotModel load_model(const RobotOptions& options);
+
+/// A configuration as the user gives it.
+struct ConfigurationOptions {
+  std::string sections_deg;
+  std::string joints_deg;
+  std::string config_file;
+  std::string shape;        ///< straight | cc
+  double cc_radius_mm = 564.14;
+};
+void add_configuration_options(CLI::App& app, ConfigurationOptions& options);
+/// Resolves the given options to joint coordinates q [rad]; straight when none is given.
+/// @throws InvalidArgument / ParseError for a malformed or out-of-range configuration.
+VectorX resolve_configuration(const model::RobotModel& model, const ConfigurationOptions& options);
+
+/// Loads and friction, as the static solves take them.
+struct LoadOptions {
+  double payload_g = 0.0;
+  std::string tool_force_n;    ///< "FX,FY,FZ" in W
+  std::string tool_moment_nm;  ///< "MX,MY,MZ" in W
+  std::string friction = "pull";
+};
+void add_load_options(CLI::App& app, LoadOptions& options);
+/// @throws InvalidArgument for a malformed vector or friction list.
+statics::Load resolve_load(const LoadOptions& options);
+std::vector<statics::FrictionDirection> resolve_friction(const model::RobotModel& model, const LoadOptions& options);
+
+/// Writes JSON with a trailing newline.
+void write_json(std::ostream& out, const nlohmann::json& j);
+
+/// Registers every subcommand. Each sets `action` when it is chosen.
+void register_robot_command(CLI::App& app, Action& action);
+void register_check_command(CLI::App& app, Action& action);
+void register_fk_command(CLI::App& app, Action& action);
+void register_cables_command(CLI::App& app, Action& action);
+void register_statics_command(CLI::App& app, Action& action);
+void register_stiffness_command(CLI::App& app, Action& action);
+void register_experiment_command(CLI::App& app, Action& action);
+
+}  // namespace slender::cli

@@ -1,0 +1,110 @@
+// slender statics inverse | forward: the static model's three solves (model-notes §3).
+#include <fmt/format.h>
+
+#include "cli.hpp"
+#include "slender/core/units.hpp"
+#include "slender/io/configuration_input.hpp"
+#include "slender/io/statics_input.hpp"
+#include "slender/io/statics_output.hpp"
+#include "slender/kinematics/configuration.hpp"
+#include "slender/statics/solvers.hpp"
+
+namespace slender::cli {
+
+namespace {
+
+struct StaticsOptions {
+  RobotOptions robot;
+  ConfigurationOptions configuration;
+  LoadOptions load;
+  std::string tensions_n;
+  std::string displacements_mm;
+  int max_iterations = 200;
+};
+
+statics::Options solver_options(const StaticsOptions& o, std::ostream& err) {
+  statics::Options options;
+  options.max_iterations = o.max_iterations;
+  options.progress = [&err](int iteration, double residual) {
+    if (iteration % 10 == 0) err << fmt::format("slender: iteration {}, residual {:.3e} N·m\n", iteration, residual);
+  };
+  return options;
+}
+
+int report(const model::RobotModel& model, const statics::StaticsResult& r,
+           const std::vector<statics::FrictionDirection>& directions, bool json, std::ostream& out, std::ostream& err) {
+  if (json)
+    write_json(out, io::statics_to_json(model, r, directions));
+  else
+    out << io::statics_to_text(model, r, directions);
+  if (r.status == statics::Status::Converged) return kExitDone;
+  // The answer is no: say so on stderr too, so a script sees it.
+  err << "slender: " << (r.is_converged() ? "" : "NOT A RESULT: ") << r.brief_report() << "\n";
+  return kExitAnswerNo;
+}
+
+int statics_inverse(const StaticsOptions& o, std::ostream& out, std::ostream& err) {
+  const auto model = load_model(o.robot);
+  const VectorX q = resolve_configuration(model, o.configuration);
+  const auto configuration = kinematics::sections_from_joints(model, q);
+  const auto directions = resolve_friction(model, o.load);
+  const auto r = statics::solve_inverse(model, configuration, resolve_load(o.load), directions, solver_options(o, err));
+  return report(model, r, directions, o.robot.json, out, err);
+}
+
+int statics_forward(const StaticsOptions& o, std::ostream& out, std::ostream& err) {
+  const auto model = load_model(o.robot);
+  if (o.tensions_n.empty() == o.displacements_mm.empty())
+    throw InvalidArgument("statics forward: give exactly one of --tensions-n or --displacements-mm");
+  const VectorX q_start = resolve_configuration(model, o.configuration);
+  const auto directions = resolve_friction(model, o.load);
+  const auto load = resolve_load(o.load);
+  statics::StaticsResult r;
+  if (!o.tensions_n.empty()) {
+    const VectorX T = io::parse_cable_values(model, o.tensions_n, 1.0, "--tensions-n");
+    r = statics::solve_forward_tension(model, T, load, directions, q_start, solver_options(o, err));
+    if (!o.robot.json && r.is_converged())
+      out << "Tension control: the equilibrium reached by continuation from the start configuration\n";
+  } else {
+    const VectorX u = io::parse_cable_values(model, o.displacements_mm, 1e-3, "--displacements-mm");
+    r = statics::solve_forward_displacement(model, u, load, directions, q_start, solver_options(o, err));
+  }
+  return report(model, r, directions, o.robot.json, out, err);
+}
+
+void add_common(CLI::App& cmd, StaticsOptions& o) {
+  add_robot_options(cmd, o.robot);
+  add_load_options(cmd, o.load);
+  cmd.add_option("--max-iterations", o.max_iterations, "Newton iteration limit")->check(CLI::PositiveNumber);
+}
+
+}  // namespace
+
+void register_statics_command(CLI::App& app, Action& action) {
+  auto* statics = app.add_subcommand("statics", "Static model: friction, gravity, payload, interlocks, elastic cables");
+  statics->require_subcommand(1);
+  auto inv = std::make_shared<StaticsOptions>();
+  auto* inverse = statics->add_subcommand(
+      "inverse", "Section configuration + load → every input tension, motor displacement and joint angle. Spare "
+                 "cables stay at their pretension; exit 1 when no admissible tension set holds the shape or the "
+                 "solve does not converge");
+  add_common(*inverse, *inv);
+  add_configuration_options(*inverse, inv->configuration);
+  inverse->callback([&action, inv] {
+    action = [inv](std::ostream& out, std::ostream& err) { return statics_inverse(*inv, out, err); };
+  });
+  auto fwd = std::make_shared<StaticsOptions>();
+  auto* forward = statics->add_subcommand(
+      "forward", "Tensions or motor displacements + load → joint angles, tool pose (and tensions under displacement "
+                 "control). The configuration flags give the start of the continuation (default straight)");
+  add_common(*forward, *fwd);
+  add_configuration_options(*forward, fwd->configuration);
+  forward->add_option("--tensions-n", fwd->tensions_n, "Input tension of every cable [N], in the robot file's order");
+  forward->add_option("--displacements-mm", fwd->displacements_mm,
+                      "Motor displacement of every cable [mm], + pulling in, in the robot file's order");
+  forward->callback([&action, fwd] {
+    action = [fwd](std::ostream& out, std::ostream& err) { return statics_forward(*fwd, out, err); };
+  });
+}
+
+}  // namespace slender::cli

@@ -1,0 +1,22 @@
+#pragma once
+/// Command-line and file forms of the static solves' inputs.
+#include <string>
+#include <vector>
+
+#include "slender/model/robot_model.hpp"
+#include "slender/statics/statics_types.hpp"
+
+namespace slender::io {
+
+/// Parses --friction: "pull", "release" or "none" for every cable, or a list such as
+/// "release,s1+=pull,s11c0=none" where a bare word sets the default (pull when absent) and
+/// name=direction entries set single cables. @throws InvalidArgument naming the bad entry.
+std::vector<statics::FrictionDirection> parse_friction_directions(const model::RobotModel& model, const std::string& text);
+
+/// "FX,FY,FZ" → vector. @throws InvalidArgument naming `what`.
+Vector3 parse_vector3(const std::string& text, const std::string& what);
+
+/// One value per cable, in the robot file's cable order, scaled by `scale` (e.g. 1e-3 for mm).
+VectorX parse_cable_values(const model::RobotModel& model, const std::string& text, double scale, const std::string& what);
+
+}  // namespace slender::io

@@ -1,0 +1,23 @@
+#pragma once
+/// Tables and JSON of a static solve's result.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "slender/model/robot_model.hpp"
+#include "slender/statics/statics_types.hpp"
+
+namespace slender::io {
+
+/// {"status", "converged", "message", "iterations", "residual_nm", "stability": {...},
+///  "cables": [{"name","section","tension_n","displacement_m","length_change_m","stretch_m","friction"}],
+///  "sections": [{"section","theta_rad","phi_rad","joint_min_rad","joint_max_rad","joints_at_interlock"}],
+///  "joint_angles_rad": [...], "contact_moments_nm": [...], "X_WT": {...}, "slack_cables": [...]}
+nlohmann::json statics_to_json(const model::RobotModel& model, const statics::StaticsResult& result,
+                               const std::vector<statics::FrictionDirection>& directions);
+
+/// A human summary: status line, per-cable table, per-section table, tool pose.
+std::string statics_to_text(const model::RobotModel& model, const statics::StaticsResult& result,
+                            const std::vector<statics::FrictionDirection>& directions);
+
+}  // namespace slender::io

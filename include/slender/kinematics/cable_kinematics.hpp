@@ -1,0 +1,38 @@
+#pragma once
+/// Configuration–cable kinematics (paper eq. 3–5, model-notes §2).
+///
+/// A cable's length change is the sum over every gap it crosses, from the base to its anchor.
+/// On a bevelled or twin-pivot joint, a hole at signed lever d (positive on the side the joint
+/// bends towards) with face slope θ_s changes its gap by
+///   Δl = 2|d|·[sin(θ_s − sgn(d)·θ/2) − sin θ_s] / cos θ_s,
+/// which closes the rest gap 2|d|·tan θ_s exactly at the interlock θ = 2θ_s.
+/// On a continuous joint the piece is the chord between the hole points of the two disks:
+/// Δl = |P + R·h − h| − Δℓ, with h the hole point in the disk frame.
+#include "slender/core/types.hpp"
+#include "slender/model/robot_model.hpp"
+
+namespace slender::kinematics {
+
+/// Length change of one piece and its derivative with respect to the joint's coordinates.
+struct PieceLength {
+  double delta = 0.0;                              ///< Δl [m]
+  Eigen::Vector2d d_dq = Eigen::Vector2d::Zero();  ///< ∂Δl/∂q for the joint's 1 or 2 coordinates [m/rad]
+};
+
+/// Gap-length change of a hole at lever d, face slope θ_s, joint angle θ (eq. 3–5, general form).
+double bevel_gap_change(double lever, double face_slope, double theta);
+/// Its derivative with respect to θ.
+double bevel_gap_change_derivative(double lever, double face_slope, double theta);
+
+/// Length change of one cable piece across joint piece.joint at coordinates q.
+PieceLength piece_length(const model::RobotModel& model, const model::CablePiece& piece, const VectorX& q);
+
+/// ΔL_k for every cable (m), positive when the cable's path through the arm gets longer.
+void cable_length_changes(const model::RobotModel& model, const VectorX& q, VectorX& delta_L);
+VectorX cable_length_changes(const model::RobotModel& model, const VectorX& q);
+
+/// J_L_q (cables × coordinates): ∂ΔL_k/∂q.
+void cable_jacobian(const model::RobotModel& model, const VectorX& q, MatrixX& J_L_q);
+MatrixX cable_jacobian(const model::RobotModel& model, const VectorX& q);
+
+}  // namespace slender::kinematics

@@ -1,0 +1,56 @@
+#pragma once
+/// Section configuration ↔ joint coordinates (model-notes §1).
+///
+/// A 1-DoF section's configuration is θ, the sum of its joint angles. A 2-DoF section's is
+/// (θ, φ), θ ≥ 0 and φ ∈ [0, 2π) from +x towards +y: its y-bending coordinates sum to θ·cos φ
+/// and its x-bending coordinates to θ·sin φ. The kinematic default splits these evenly over
+/// the section's joints; statics computes the real split.
+#include <string>
+#include <vector>
+
+#include "slender/core/types.hpp"
+#include "slender/model/robot_model.hpp"
+
+namespace slender::kinematics {
+
+/// One section's configuration. `phi` is used by 2-DoF sections only.
+struct SectionBend {
+  double theta = 0.0;  ///< [rad]
+  double phi = 0.0;    ///< [rad]
+};
+
+using SectionConfiguration = std::vector<SectionBend>;
+
+/// Per-section sums of the bending coordinates towards +x and towards +y [rad].
+struct SectionSums {
+  double towards_x = 0.0;
+  double towards_y = 0.0;
+};
+
+/// The straight configuration.
+SectionConfiguration straight_configuration(const model::RobotModel& model);
+
+/// The C-c configuration of model-notes §5: section 1 at +90° (or its interlock), every
+/// other section along a C of radius `radius` [m], bent towards −y.
+SectionConfiguration cc_configuration(const model::RobotModel& model, double radius);
+
+/// Splits each section's configuration evenly over its joints.
+/// @throws InvalidArgument naming section and joint when a joint would pass its interlock,
+///         unless `clamp` is true, in which case each coordinate is clamped to its limits.
+VectorX joints_from_sections(const model::RobotModel& model, const SectionConfiguration& configuration,
+                             bool clamp = false);
+
+/// Sums the joints of each section back into its configuration (θ, φ); φ is 0 when θ = 0.
+SectionConfiguration sections_from_joints(const model::RobotModel& model, const VectorX& q);
+
+/// The bending-coordinate sums of section `section` at joint coordinates q.
+SectionSums section_sums(const model::RobotModel& model, const VectorX& q, int section);
+
+/// Checks every coordinate against its joint's limits.
+/// @throws InvalidArgument naming the section and joint of the first one outside.
+void check_joint_limits(const model::RobotModel& model, const VectorX& q);
+
+/// "section 3, joint 5" (1-based, as the paper counts).
+std::string joint_label(const model::RobotModel& model, int joint);
+
+}  // namespace slender::kinematics

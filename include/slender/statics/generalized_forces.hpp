@@ -1,0 +1,68 @@
+#pragma once
+/// Generalized forces of the static model (paper eq. 13–21 as virtual work; model-notes §3):
+///
+///   Q_c(q, T) = Q_c^cable + Q_c^gravity + Q_c^external − K_c·q_c  (+ Q_c^contact at a limit)
+///
+/// for every joint coordinate c of joint j = j(c), where
+///   Q_c^cable    = −Σ_k T_k·Π_{i≤j} x_i^{δ_k} · ∂L_{k,j}/∂q_c      (friction ratios x, friction.hpp)
+///   Q_c^gravity  + Q_c^external = Σ_{points distal of j} f·∂p/∂q_c + M·ω_c,
+///                  the points being every disk (f = m·g) and the tool (f = (m_tool + payload)·g + F)
+///   K_c          = E·I/Δℓ (eq. 19).
+/// This file evaluates Q and its exact Jacobians ∂Q/∂q and ∂Q/∂T, which the solvers use.
+#include <array>
+
+#include "slender/core/types.hpp"
+#include "slender/kinematics/forward_kinematics.hpp"
+#include "slender/model/robot_model.hpp"
+#include "slender/statics/statics_types.hpp"
+
+namespace slender::statics {
+
+/// Everything that depends on the joint coordinates alone, with derivatives when asked.
+struct ConfigurationTerms {
+  kinematics::KinematicsResult kinematics;
+  kinematics::JointTwists twists;
+  VectorX delta_L;         ///< geometric length change of every cable [m]
+  MatrixX J_L;             ///< ∂L_{k,j(c)}/∂q_c (cables × coordinates) [m/rad]
+  MatrixX piece_lengths;   ///< current length of every piece, disk centre to disk centre (cables × joints) [m]
+  VectorX Q_passive;       ///< gravity + external + elastic [N·m]
+  bool has_derivatives = false;
+  MatrixX dQ_passive;      ///< ∂Q_passive/∂q (coordinates × coordinates)
+  MatrixX H_L_diagonal;    ///< ∂²L_{k,j(c)}/∂q_c² (cables × coordinates)
+  MatrixX H_L_cross;       ///< ∂²L/∂q_c∂q_{c+1} at the first coordinate c of a 2-DoF joint, else 0
+  /// Per friction direction (index = FrictionDirection): the cumulative tension factor of the
+  /// piece across joint j, Π_{i≤j} x_i, and ∂ln x_{j(d)}/∂q_d, ∂ln x_{j(d)+1}/∂q_d per coordinate d.
+  std::array<VectorX, 3> factor;
+  std::array<VectorX, 3> dlog_own;
+  std::array<VectorX, 3> dlog_next;
+};
+
+/// Which friction directions the cables use (to skip work for the others).
+using DirectionMask = std::array<bool, 3>;
+DirectionMask direction_mask(const std::vector<FrictionDirection>& directions);
+
+/// Evaluates the configuration terms at q.
+void evaluate_terms(const model::RobotModel& model, const VectorX& q, const Load& load, const DirectionMask& used,
+                    bool with_derivatives, ConfigurationTerms& terms);
+
+/// Adds Q^cable(q, T) to Q.
+void add_cable_forces(const model::RobotModel& model, const ConfigurationTerms& terms, const VectorX& tensions,
+                      const std::vector<FrictionDirection>& directions, VectorX& Q);
+
+/// Adds ∂Q^cable/∂q at fixed input tensions to dQ (coordinates × coordinates).
+void add_cable_force_jacobian(const model::RobotModel& model, const ConfigurationTerms& terms, const VectorX& tensions,
+                              const std::vector<FrictionDirection>& directions, MatrixX& dQ);
+
+/// ∂Q/∂T_k: column k (coordinates × cables).
+void cable_force_tension_jacobian(const model::RobotModel& model, const ConfigurationTerms& terms,
+                                  const std::vector<FrictionDirection>& directions, MatrixX& dQ_dT);
+
+/// Elastic stretch per unit input tension of cable k, inside and outside the arm [m/N]:
+/// c_k = (Σ_g Π_{i≤g}x_i·L_{k,g} + L_outside)/EA.
+double stretch_compliance(const model::RobotModel& model, const ConfigurationTerms& terms, int cable,
+                          FrictionDirection direction);
+/// ∂c_k/∂q (coordinates).
+void stretch_compliance_gradient(const model::RobotModel& model, const ConfigurationTerms& terms, int cable,
+                                 FrictionDirection direction, Eigen::Ref<VectorX> gradient);
+
+}  // namespace slender::statics

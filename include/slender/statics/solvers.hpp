@@ -1,0 +1,49 @@
+#pragma once
+/// The three static solves of the paper's flowchart (Fig. 5; model-notes §3). Each finds joint
+/// coordinates q where Q_c(q, T) = 0 for every joint not resting on an interlock, and a contact
+/// force of the right sign at every joint that is (unilateral, complementarity), by Newton's
+/// method on the exact Jacobians of generalized_forces.hpp with an active set of joints at a limit.
+///
+/// - solve_inverse: a section configuration (θ per 1-DoF section, (θ, φ) per 2-DoF section) plus
+///   the load → every input tension, every motor displacement, all joint angles. The section sums
+///   are constraints; each section's spare cables (cables anchored there minus its DoF) sit at
+///   their pretension, and the others take what equilibrium needs: the least tension set that
+///   keeps every cable at or above its pretension (docs/statics.md). A section held wholly on its
+///   interlocks gets the least tension at which every one of its joints still presses on its
+///   interlock (one of them with zero contact force).
+/// - solve_forward_tension: input tensions plus the load → q. Under tension control the
+///   equilibrium need not be unique; this returns the one reached by Newton continuation from
+///   the start it is given, and says whether it is stable.
+/// - solve_forward_displacement: motor displacements plus the load → q and the tensions, the
+///   cables acting as springs: T_k = (u_k + ΔL_k(q))/c_k(q), c_k the cable's compliance (inside
+///   and outside the arm); a cable that would need negative tension goes slack (T_k = 0).
+#include <vector>
+
+#include "slender/kinematics/configuration.hpp"
+#include "slender/model/robot_model.hpp"
+#include "slender/statics/statics_types.hpp"
+
+namespace slender::statics {
+
+/// The same direction for every cable.
+std::vector<FrictionDirection> uniform_directions(const model::RobotModel& model, FrictionDirection direction);
+
+/// @param warm_start a previous result (e.g. of a configuration 1° away) to start from; nullptr: from the
+///        even split of the configuration at pretension.
+/// @throws InvalidArgument for a configuration beyond an interlock, a bad load or option.
+StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,
+                            const Load& load, const std::vector<FrictionDirection>& directions,
+                            const Options& options = {}, const StaticsResult* warm_start = nullptr);
+
+/// @param q_start where the continuation starts (e.g. straight, or a previous solution).
+/// @throws InvalidArgument for a negative or non-finite tension, a bad load, a start beyond a limit.
+StaticsResult solve_forward_tension(const model::RobotModel& model, const VectorX& tensions, const Load& load,
+                                    const std::vector<FrictionDirection>& directions, const VectorX& q_start,
+                                    const Options& options = {});
+
+/// @throws InvalidArgument for a non-finite displacement, a bad load, a start beyond a limit.
+StaticsResult solve_forward_displacement(const model::RobotModel& model, const VectorX& displacements,
+                                         const Load& load, const std::vector<FrictionDirection>& directions,
+                                         const VectorX& q_start, const Options& options = {});
+
+}  // namespace slender::statics

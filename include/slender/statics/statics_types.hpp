@@ -1,0 +1,81 @@
+#pragma once
+/// Inputs and outputs shared by the static solves (model-notes §3).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "slender/core/types.hpp"
+#include "slender/kinematics/configuration.hpp"
+
+namespace slender::statics {
+
+/// Which way a cable slides through its holes, and so which way friction acts on it.
+enum class FrictionDirection {
+  Pulling,    ///< being pulled in (tightening): tension drops from the motor to the anchor
+  Releasing,  ///< being paid out: tension rises from the motor to the anchor
+  None,       ///< frictionless
+};
+
+const char* to_string(FrictionDirection direction);
+
+/// Loads beyond the robot's own weight.
+struct Load {
+  double payload_mass = 0.0;                    ///< [kg] at the tool frame origin (adds to the tool's own mass)
+  Vector3 tool_force_W = Vector3::Zero();       ///< external force at the tool origin, in W [N]
+  Vector3 tool_moment_W = Vector3::Zero();      ///< external moment on the tool, in W [N·m]
+};
+
+/// How much to say about stability.
+enum class StabilityCheck {
+  None,          ///< skip (fastest; control loops)
+  Definiteness,  ///< Cholesky of the stiffness: stable or not
+  Eigenvalue,    ///< also the smallest eigenvalue [N·m/rad]
+};
+
+struct Options {
+  double residual_tolerance = 1e-11;  ///< max |Q_j| at convergence [N·m]
+  double constraint_tolerance = 1e-12;  ///< section-sum error at convergence [rad] (inverse)
+  int max_iterations = 200;           ///< Newton steps, all active-set changes included
+  double max_step = 0.2;              ///< largest change of one joint coordinate per step [rad]
+  StabilityCheck stability = StabilityCheck::Eigenvalue;
+  /// Progress: called after every Newton step with (iteration, residual [N·m]).
+  std::function<void(int, double)> progress;
+  /// @throws InvalidArgument for a non-positive tolerance or iteration count.
+  void validate() const;
+};
+
+enum class Status {
+  Converged,
+  MaxIterations,       ///< did not converge within Options::max_iterations
+  Singular,            ///< the Newton system became singular
+  Infeasible,          ///< (inverse) no admissible tension set holds the shape
+  RatedLoadExceeded,   ///< converged, but a cable's tension exceeds its rated load
+};
+
+const char* to_string(Status status);
+
+struct StaticsResult {
+  Status status = Status::MaxIterations;
+  std::string message;          ///< what happened, naming the section or cable when it failed
+  int iterations = 0;
+  double residual = 0.0;        ///< max |Q_j| over the free joints at the end [N·m]
+  VectorX joint_angles;         ///< q [rad]
+  VectorX tensions;             ///< input tension of every cable at its motor [N]
+  VectorX displacements;        ///< motor displacement of every cable [m], + pulling in
+  VectorX length_changes;       ///< geometric ΔL of every cable [m]
+  VectorX stretches;            ///< elastic stretch of every cable, inside and outside the arm [m]
+  VectorX contact_moments;      ///< generalized contact force of every coordinate at a limit [N·m], else 0
+  std::vector<bool> at_limit;   ///< per coordinate: resting on an interlock
+  std::vector<std::string> slack_cables;  ///< (displacement control) cables that went slack
+  Isometry3 X_WT = Isometry3::Identity();  ///< tool pose in W
+  bool stability_checked = false;
+  bool stable = false;
+  double min_stiffness_eigenvalue = 0.0;  ///< when StabilityCheck::Eigenvalue [N·m/rad]
+  std::string control_mode;     ///< "tension" or "displacement": the mode the stability refers to
+
+  bool is_converged() const { return status == Status::Converged || status == Status::RatedLoadExceeded; }
+  /// One line: status, iterations, residual, stability.
+  std::string brief_report() const;
+};
+
+}  // namespace slender::statics

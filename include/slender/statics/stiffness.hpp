@@ -1,0 +1,39 @@
+#pragma once
+/// Tool deflection under payload (the paper's test iv in model form, Sec. IV.C).
+///
+/// The shape is first set without payload by the inverse solve; then each payload is hung on the
+/// tool while the motors hold either their displacements (position control: the cables act as
+/// springs) or their tensions (tension control), and the forward solve of that mode, started
+/// from the unloaded shape, gives the loaded shape. Deflection = |p_WT(payload) − p_WT(0)|.
+#include <vector>
+
+#include "slender/kinematics/configuration.hpp"
+#include "slender/model/robot_model.hpp"
+#include "slender/statics/statics_types.hpp"
+
+namespace slender::statics {
+
+enum class Hold { Displacement, Tension };
+const char* to_string(Hold hold);
+
+struct DeflectionPoint {
+  double payload_mass = 0;     ///< [kg]
+  double deflection = 0;       ///< |Δp_WT| [m]
+  Vector3 displacement_W = Vector3::Zero();  ///< p_WT(payload) − p_WT(0), in W [m]
+  double max_tension = 0;      ///< [N]
+  StaticsResult result;        ///< the loaded solve
+};
+
+struct StiffnessSweep {
+  StaticsResult unloaded;      ///< the inverse solve that set the shape
+  std::vector<DeflectionPoint> points;
+  bool ok = false;             ///< every solve converged within the rated loads
+  std::string message;         ///< which solve failed, when one did
+};
+
+/// @throws InvalidArgument for a negative payload or a configuration beyond an interlock.
+StiffnessSweep stiffness_sweep(const model::RobotModel& model, const kinematics::SectionConfiguration& shape,
+                               const std::vector<double>& payload_masses, Hold hold,
+                               const std::vector<FrictionDirection>& directions, const Options& options = {});
+
+}  // namespace slender::statics

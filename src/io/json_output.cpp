@@ -1,0 +1,112 @@
+#include "slender/io/json_output.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "slender/kinematics/configuration.hpp"
+
+namespace slender::io {
+
+namespace {
+nlohmann::json vec3(const Vector3& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json limit(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+const char* axis_name(model::JointAxis a) {
+  switch (a) {
+    case model::JointAxis::X: return "x";
+    case model::JointAxis::Y: return "y";
+    case model::JointAxis::XY: return "xy";
+  }
+  return "?";
+}
+}  // namespace
+
+Vector3 rotation_to_xyz(const Matrix3& R) {
+  // R = Rx(a)Ry(b)Rz(c): R(0,2) = sin b, R(1,2) = −sin a cos b, R(2,2) = cos a cos b,
+  // R(0,1) = −cos b sin c, R(0,0) = cos b cos c.
+  const double b = std::asin(std::clamp(R(0, 2), -1.0, 1.0));
+  double a, c;
+  if (std::abs(R(0, 2)) < 1.0 - 1e-12) {
+    a = std::atan2(-R(1, 2), R(2, 2));
+    c = std::atan2(-R(0, 1), R(0, 0));
+  } else {  // gimbal lock: put all of the remaining rotation in a
+    a = std::atan2(R(2, 1), R(1, 1));
+    c = 0.0;
+  }
+  return {a, b, c};
+}
+
+nlohmann::json transform_to_json(const Isometry3& X) {
+  nlohmann::json rot = nlohmann::json::array();
+  for (int r = 0; r < 3; ++r) rot.push_back({X.linear()(r, 0), X.linear()(r, 1), X.linear()(r, 2)});
+  return {{"position_m", vec3(X.translation())}, {"rotation", rot}, {"rpy_xyz_rad", vec3(rotation_to_xyz(X.linear()))}};
+}
+
+nlohmann::json vector_to_json(const VectorX& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+nlohmann::json configuration_to_json(const model::RobotModel& model, const VectorX& q) {
+  const auto c = kinematics::sections_from_joints(model, q);
+  nlohmann::json a = nlohmann::json::array();
+  for (int s = 0; s < model.section_count(); ++s) {
+    nlohmann::json e = {{"section", s + 1}, {"dof", model.sections()[s].dof}, {"theta_rad", c[s].theta}};
+    if (model.sections()[s].dof == 2) e["phi_rad"] = c[s].phi;
+    a.push_back(e);
+  }
+  return a;
+}
+
+nlohmann::json robot_to_json(const model::RobotModel& model) {
+  const auto& d = model.description();
+  nlohmann::json j;
+  j["schema"] = "slender.robot/1";
+  j["name"] = d.name;
+  j["units"] = "SI (m, rad, kg, N, N·m)";
+  j["total_length_m"] = model.total_length();
+  j["coordinate_count"] = model.coordinate_count();
+  j["dof"] = model.dof();
+  j["gravity_W_m_s2"] = vec3(d.gravity_W);
+  j["X_WB"] = transform_to_json(model.X_WB());
+  j["X_LT"] = transform_to_json(model.X_LT());
+  j["tool_mass_kg"] = d.tool_mass;
+  j["friction"] = {{"law", "mu = c0 + c1*psi + c2*psi^2, psi [rad]"},
+                   {"coefficients", {d.friction.coefficients[0], d.friction.coefficients[1], d.friction.coefficients[2]}}};
+  nlohmann::json sections = nlohmann::json::array();
+  for (const auto& s : model.sections())
+    sections.push_back({{"section", std::stoi(s.name)}, {"stage", s.stage}, {"joint_kind", model::to_string(s.kind)},
+                        {"first_joint", s.first_joint}, {"joint_count", s.joint_count}, {"dof", s.dof},
+                        {"length_m", s.length}, {"disk", {{"outer_diameter_m", s.disk.outer_diameter},
+                                                          {"inner_diameter_m", s.disk.inner_diameter},
+                                                          {"thickness_m", s.disk.thickness},
+                                                          {"mass_kg", s.disk.mass}}}});
+  j["sections"] = sections;
+  nlohmann::json joints = nlohmann::json::array();
+  for (int i = 0; i < model.joint_count(); ++i) {
+    const auto& jt = model.joints()[i];
+    joints.push_back({{"joint", i}, {"section", jt.section + 1}, {"index_in_section", jt.index_in_section + 1},
+                      {"axis", axis_name(jt.axis)}, {"coordinate", jt.coordinate}, {"dof", jt.dof},
+                      {"segment_length_m", jt.segment_length}, {"stiffness_nm_per_rad", jt.stiffness},
+                      {"lower_rad", limit(jt.lower)}, {"upper_rad", limit(jt.upper)},
+                      {"face_slope_positive_rad", jt.face_slope_positive},
+                      {"face_slope_negative_rad", jt.face_slope_negative}, {"disk_mass_kg", jt.disk_mass}});
+  }
+  j["joints"] = joints;
+  nlohmann::json cables = nlohmann::json::array();
+  for (const auto& c : model.cables()) {
+    nlohmann::json pieces = nlohmann::json::array();
+    for (const auto& p : c.pieces)
+      pieces.push_back({{"joint", p.joint}, {"hole_xy_m", {p.hole_xy.x(), p.hole_xy.y()}}, {"lever_m", p.lever},
+                        {"face_slope_rad", p.face_slope}, {"rest_gap_m", p.rest_gap}, {"rest_length_m", p.rest_length}});
+    cables.push_back({{"name", c.name}, {"section", c.section + 1}, {"anchor_joint", c.anchor_joint},
+                      {"diameter_m", c.diameter}, {"hole_diameter_m", c.hole_diameter},
+                      {"axial_stiffness_n", c.axial_stiffness}, {"breaking_load_n", c.breaking_load},
+                      {"rated_load_n", c.rated_load}, {"pretension_n", c.pretension},
+                      {"outside_length_m", c.outside_length}, {"pieces", pieces}});
+  }
+  j["cables"] = cables;
+  return j;
+}
+
+}  // namespace slender::io

@@ -1,0 +1,61 @@
+#include "slender/io/statics_input.hpp"
+
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "slender/core/error.hpp"
+#include "slender/io/configuration_input.hpp"
+
+namespace slender::io {
+
+namespace {
+statics::FrictionDirection direction_from(const std::string& word, const std::string& where) {
+  if (word == "pull") return statics::FrictionDirection::Pulling;
+  if (word == "release") return statics::FrictionDirection::Releasing;
+  if (word == "none") return statics::FrictionDirection::None;
+  throw InvalidArgument(fmt::format("--friction: '{}' in '{}' is not pull, release or none", word, where));
+}
+}  // namespace
+
+std::vector<statics::FrictionDirection> parse_friction_directions(const model::RobotModel& model, const std::string& text) {
+  auto fallback = statics::FrictionDirection::Pulling;
+  std::vector<std::pair<int, statics::FrictionDirection>> single;
+  std::stringstream ss(text);
+  std::string item;
+  bool any = false;
+  while (std::getline(ss, item, ',')) {
+    any = true;
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) {
+      fallback = direction_from(item, item);
+      continue;
+    }
+    const std::string name = item.substr(0, eq);
+    const int k = model.find_cable(name);
+    if (k < 0) throw InvalidArgument(fmt::format("--friction: the robot has no cable '{}'", name));
+    single.emplace_back(k, direction_from(item.substr(eq + 1), item));
+  }
+  if (!any) throw InvalidArgument("--friction: expected pull, release, none or a list of cable=direction");
+  std::vector<statics::FrictionDirection> out(model.cable_count(), fallback);
+  for (const auto& [k, d] : single) out[k] = d;
+  return out;
+}
+
+Vector3 parse_vector3(const std::string& text, const std::string& what) {
+  const auto v = parse_number_list(text, what);
+  if (v.size() != 3) throw InvalidArgument(fmt::format("{}: expected 3 numbers X,Y,Z, got {}", what, v.size()));
+  return {v[0], v[1], v[2]};
+}
+
+VectorX parse_cable_values(const model::RobotModel& model, const std::string& text, double scale, const std::string& what) {
+  const auto v = parse_number_list(text, what);
+  if (static_cast<int>(v.size()) != model.cable_count())
+    throw InvalidArgument(fmt::format("{}: expected {} values (one per cable, in the robot file's order), got {}", what,
+                                      model.cable_count(), v.size()));
+  VectorX out(v.size());
+  for (size_t i = 0; i < v.size(); ++i) out[static_cast<int>(i)] = v[i] * scale;
+  return out;
+}
+
+}  // namespace slender::io

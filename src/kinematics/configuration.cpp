@@ -1,0 +1,145 @@
+#include "slender/kinematics/configuration.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "slender/core/units.hpp"
+
+namespace slender::kinematics {
+
+namespace {
+// A commanded angle within this of a limit is taken to be exactly on it (rounding of deg→rad).
+constexpr double kLimitTolerance = 1e-9;
+
+double wrap_phase(double phi) {
+  double w = std::fmod(phi, 2 * units::kPi);
+  if (w < 0) w += 2 * units::kPi;
+  return w;
+}
+}  // namespace
+
+std::string joint_label(const model::RobotModel& model, int joint) {
+  const model::Joint& j = model.joints()[joint];
+  return fmt::format("section {}, joint {}", j.section + 1, j.index_in_section + 1);
+}
+
+SectionConfiguration straight_configuration(const model::RobotModel& model) {
+  return SectionConfiguration(model.section_count());
+}
+
+SectionConfiguration cc_configuration(const model::RobotModel& model, double radius) {
+  if (!(radius > 0) || !std::isfinite(radius))
+    throw InvalidArgument(fmt::format("C-c radius must be positive and finite, got {} m", radius));
+  SectionConfiguration c(model.section_count());
+  for (int s = 0; s < model.section_count(); ++s) {
+    const model::Section& sec = model.sections()[s];
+    if (s == 0) {
+      const double interlock = sec.joint_count * model.joints()[sec.first_joint].upper;
+      c[s].theta = std::min(units::deg_to_rad(90.0), interlock);
+      c[s].phi = units::deg_to_rad(90.0);
+    } else if (sec.dof == 1) {
+      c[s].theta = -sec.length / radius;
+    } else {
+      c[s].theta = sec.length / radius;
+      c[s].phi = units::deg_to_rad(270.0);
+    }
+  }
+  return c;
+}
+
+void check_joint_limits(const model::RobotModel& model, const VectorX& q) {
+  for (int i = 0; i < model.joint_count(); ++i) {
+    const model::Joint& j = model.joints()[i];
+    for (int k = 0; k < j.dof; ++k) {
+      const double v = q[j.coordinate + k];
+      if (!std::isfinite(v)) throw InvalidArgument(fmt::format("{}: joint angle is not a finite number", joint_label(model, i)));
+      if (v > j.upper + kLimitTolerance || v < j.lower - kLimitTolerance)
+        throw InvalidArgument(fmt::format("{}: angle {:.4f}° is beyond its interlock [{:.4f}°, {:.4f}°]",
+                                          joint_label(model, i), units::rad_to_deg(v), units::rad_to_deg(j.lower),
+                                          units::rad_to_deg(j.upper)));
+    }
+  }
+}
+
+VectorX joints_from_sections(const model::RobotModel& model, const SectionConfiguration& configuration, bool clamp) {
+  if (static_cast<int>(configuration.size()) != model.section_count())
+    throw InvalidArgument(fmt::format("configuration has {} sections, the robot has {}", configuration.size(),
+                                      model.section_count()));
+  VectorX q = VectorX::Zero(model.coordinate_count());
+  for (int s = 0; s < model.section_count(); ++s) {
+    const model::Section& sec = model.sections()[s];
+    const SectionBend& b = configuration[s];
+    if (!std::isfinite(b.theta) || !std::isfinite(b.phi))
+      throw InvalidArgument(fmt::format("section {}: bend angle is not a finite number", s + 1));
+    if (sec.dof == 2 && b.theta < 0)
+      throw InvalidArgument(fmt::format("section {}: the bend θ of a 2-DoF section must be ≥ 0 (use the direction φ), got {:.4f}°",
+                                        s + 1, units::rad_to_deg(b.theta)));
+    const double phi = wrap_phase(b.phi);
+    const double towards_x = b.theta * std::cos(phi), towards_y = b.theta * std::sin(phi);
+    int count_x_joints = 0, count_y_joints = 0;  // joints that bend towards x (Y axis) / towards y (X axis)
+    for (int k = 0; k < sec.joint_count; ++k) {
+      const model::Joint& j = model.joints()[sec.first_joint + k];
+      if (j.axis == model::JointAxis::Y) ++count_x_joints;
+      if (j.axis == model::JointAxis::X) ++count_y_joints;
+    }
+    for (int k = 0; k < sec.joint_count; ++k) {
+      const model::Joint& j = model.joints()[sec.first_joint + k];
+      switch (j.axis) {
+        case model::JointAxis::X:
+          q[j.coordinate] = (sec.dof == 1 ? b.theta : towards_y) / count_y_joints;
+          break;
+        case model::JointAxis::Y: q[j.coordinate] = towards_x / count_x_joints; break;
+        case model::JointAxis::XY:
+          q[j.coordinate] = towards_x / sec.joint_count;
+          q[j.coordinate + 1] = towards_y / sec.joint_count;
+          break;
+      }
+    }
+  }
+  for (const model::Joint& j : model.joints()) {
+    for (int k = 0; k < j.dof; ++k) {
+      double& v = q[j.coordinate + k];
+      if (std::abs(v - j.upper) <= kLimitTolerance) v = j.upper;
+      if (std::abs(v - j.lower) <= kLimitTolerance) v = j.lower;
+      if (clamp) v = std::clamp(v, j.lower, j.upper);
+    }
+  }
+  check_joint_limits(model, q);
+  return q;
+}
+
+SectionSums section_sums(const model::RobotModel& model, const VectorX& q, int section) {
+  const model::Section& sec = model.sections()[section];
+  SectionSums sums;
+  for (int k = 0; k < sec.joint_count; ++k) {
+    const model::Joint& j = model.joints()[sec.first_joint + k];
+    switch (j.axis) {
+      case model::JointAxis::X: sums.towards_y += q[j.coordinate]; break;
+      case model::JointAxis::Y: sums.towards_x += q[j.coordinate]; break;
+      case model::JointAxis::XY:
+        sums.towards_x += q[j.coordinate];
+        sums.towards_y += q[j.coordinate + 1];
+        break;
+    }
+  }
+  return sums;
+}
+
+SectionConfiguration sections_from_joints(const model::RobotModel& model, const VectorX& q) {
+  SLENDER_DEMAND(q.size() == model.coordinate_count(), "joint vector has the wrong size");
+  SectionConfiguration c(model.section_count());
+  for (int s = 0; s < model.section_count(); ++s) {
+    const SectionSums sums = section_sums(model, q, s);
+    if (model.sections()[s].dof == 1) {
+      c[s].theta = sums.towards_y;
+    } else {
+      c[s].theta = std::hypot(sums.towards_x, sums.towards_y);
+      c[s].phi = c[s].theta > 0 ? wrap_phase(std::atan2(sums.towards_y, sums.towards_x)) : 0.0;
+    }
+  }
+  return c;
+}
+
+}  // namespace slender::kinematics

@@ -1,0 +1,320 @@
+#include "slender/statics/generalized_forces.hpp"
+
+#include <cmath>
+
+#include "slender/kinematics/cable_kinematics.hpp"
+#include "slender/statics/friction.hpp"
+
+namespace slender::statics {
+
+namespace {
+
+using kinematics::bend_direction;
+using kinematics::bend_vector;
+using kinematics::JointStep;
+
+Matrix3 skew(const Vector3& v) {
+  Matrix3 S;
+  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return S;
+}
+
+int index_of(FrictionDirection d) { return static_cast<int>(d); }
+
+// Step size for the central differences of one joint's analytic first derivatives, which give
+// its own second derivatives (truncation and round-off both about 1e-12 of the step's size).
+constexpr double kSecondDerivativeStep = 1e-6;
+// Step for the derivatives of a hole's tension ratio with respect to its two neighbouring joints.
+constexpr double kRatioStep = 1e-7;
+
+// Second derivatives of one joint's step, for coordinate pair (a, b) of that joint, in the
+// proximal disk frame: ∂²P/∂q_a∂q_b and ∂Ω_a/∂q_b.
+void step_second_derivatives(const model::Joint& joint, const VectorX& q, int a, int b, Vector3& P_ab, Vector3& Omega_ab) {
+  const Eigen::Vector2d beta = bend_vector(joint, q);
+  const Eigen::Vector2d ea = bend_direction(joint, a), eb = bend_direction(joint, b);
+  JointStep plus, minus;
+  kinematics::joint_step(joint.segment_length, beta + kSecondDerivativeStep * eb, plus);
+  kinematics::joint_step(joint.segment_length, beta - kSecondDerivativeStep * eb, minus);
+  P_ab = (plus.dP_dbeta - minus.dP_dbeta) * ea / (2 * kSecondDerivativeStep);
+  Omega_ab = (plus.omega_dbeta - minus.omega_dbeta) * ea / (2 * kSecondDerivativeStep);
+}
+
+// Bend vector of the joint before disk i (zero at the base disk).
+Eigen::Vector2d beta_in_at(const model::RobotModel& model, const VectorX& q, int disk) {
+  return disk == 0 ? Eigen::Vector2d::Zero() : bend_vector(model.joints()[disk - 1], q);
+}
+
+void evaluate_friction(const model::RobotModel& model, const VectorX& q, const DirectionMask& used,
+                       bool with_derivatives, ConfigurationTerms& t) {
+  const int n = model.joint_count(), nq = model.coordinate_count();
+  const auto& friction = model.friction();
+  for (int dir = 0; dir < 3; ++dir) {
+    t.factor[dir].setOnes(n);
+    t.dlog_own[dir].setZero(nq);
+    t.dlog_next[dir].setZero(nq);
+    if (!used[dir] || dir == index_of(FrictionDirection::None)) continue;
+    const auto direction = static_cast<FrictionDirection>(dir);
+    double cumulative = 1.0;
+    for (int i = 0; i < n; ++i) {
+      const model::Joint& jo = model.joints()[i];
+      const Eigen::Vector2d b_in = beta_in_at(model, q, i), b_out = bend_vector(jo, q);
+      const double x = tension_ratio(friction, b_in, b_out, direction);
+      cumulative *= x;
+      t.factor[dir][i] = cumulative;
+      if (!with_derivatives) continue;
+      // ∂ln x_i with respect to the outgoing joint i ...
+      for (int k = 0; k < jo.dof; ++k) {
+        const Eigen::Vector2d e = bend_direction(jo, k) * kRatioStep;
+        const double xp = tension_ratio(friction, b_in, b_out + e, direction);
+        const double xm = tension_ratio(friction, b_in, b_out - e, direction);
+        t.dlog_own[dir][jo.coordinate + k] = (std::log(xp) - std::log(xm)) / (2 * kRatioStep);
+      }
+      // ... and the incoming joint i − 1.
+      if (i > 0) {
+        const model::Joint& ji = model.joints()[i - 1];
+        for (int k = 0; k < ji.dof; ++k) {
+          const Eigen::Vector2d e = bend_direction(ji, k) * kRatioStep;
+          const double xp = tension_ratio(friction, b_in + e, b_out, direction);
+          const double xm = tension_ratio(friction, b_in - e, b_out, direction);
+          t.dlog_next[dir][ji.coordinate + k] = (std::log(xp) - std::log(xm)) / (2 * kRatioStep);
+        }
+      }
+    }
+  }
+}
+
+void evaluate_cables(const model::RobotModel& model, const VectorX& q, bool with_derivatives, ConfigurationTerms& t) {
+  const int m = model.cable_count(), nq = model.coordinate_count();
+  t.delta_L.setZero(m);
+  t.J_L.setZero(m, nq);
+  t.piece_lengths.setZero(m, model.joint_count());
+  if (with_derivatives) {
+    t.H_L_diagonal.setZero(m, nq);
+    t.H_L_cross.setZero(m, nq);
+  }
+  for (int k = 0; k < m; ++k) {
+    for (const auto& piece : model.cables()[k].pieces) {
+      const model::Joint& j = model.joints()[piece.joint];
+      const auto pl = kinematics::piece_length(model, piece, q);
+      t.delta_L[k] += pl.delta;
+      t.piece_lengths(k, piece.joint) = piece.rest_length + pl.delta;
+      for (int c = 0; c < j.dof; ++c) t.J_L(k, j.coordinate + c) = pl.d_dq[c];
+      if (!with_derivatives) continue;
+      if (j.dof == 1) {
+        // ∂²Δl/∂θ² of the gap formula: −|d|·sin(θ_s − sgn(d)·θ/2)/(2 cos θ_s).
+        const double theta = q[j.coordinate];
+        const double s = piece.lever > 0 ? 1.0 : -1.0;
+        t.H_L_diagonal(k, j.coordinate) =
+            piece.lever == 0 ? 0.0
+                             : -std::abs(piece.lever) * std::sin(piece.face_slope - s * theta / 2) /
+                                   (2 * std::cos(piece.face_slope));
+      } else {
+        // Chords: central differences of the analytic first derivative.
+        for (int b = 0; b < 2; ++b) {
+          VectorX qp = q, qm = q;  // small: only this joint's coordinates differ
+          qp[j.coordinate + b] += kSecondDerivativeStep;
+          qm[j.coordinate + b] -= kSecondDerivativeStep;
+          const auto lp = kinematics::piece_length(model, piece, qp), lm = kinematics::piece_length(model, piece, qm);
+          const Eigen::Vector2d d2 = (lp.d_dq - lm.d_dq) / (2 * kSecondDerivativeStep);
+          if (b == 0) t.H_L_diagonal(k, j.coordinate) = d2[0];
+          if (b == 1) {
+            t.H_L_diagonal(k, j.coordinate + 1) = d2[1];
+            t.H_L_cross(k, j.coordinate) = d2[0];
+          }
+        }
+      }
+    }
+  }
+}
+
+void evaluate_passive(const model::RobotModel& model, const VectorX& q, const Load& load, bool with_derivatives,
+                      ConfigurationTerms& t) {
+  const int n = model.joint_count(), nq = model.coordinate_count();
+  const auto& X_WD = t.kinematics.X_WD;
+  const Vector3& g = model.gravity_W();
+  const Vector3& M = load.tool_moment_W;
+  // Suffix sums over the points distal of each joint: force F, Σ p×f, Σ p·fᵀ.
+  std::vector<Vector3> F(n), N(n);
+  std::vector<Matrix3> S(n);
+  Vector3 F_sum = (model.tool_mass() + load.payload_mass) * g + load.tool_force_W;
+  const Vector3 p_T = t.kinematics.X_WT.translation();
+  Vector3 N_sum = p_T.cross(F_sum);
+  Matrix3 S_sum = p_T * F_sum.transpose();
+  for (int j = n - 1; j >= 0; --j) {
+    const Vector3 f = model.joints()[j].disk_mass * g;
+    const Vector3& p = X_WD[j + 1].translation();
+    F_sum += f;
+    N_sum += p.cross(f);
+    S_sum += p * f.transpose();
+    F[j] = F_sum;
+    N[j] = N_sum;
+    S[j] = S_sum;
+  }
+  const auto& w = t.twists.w_W;
+  const auto& v = t.twists.v_W;
+  t.Q_passive.resize(nq);
+  std::vector<Matrix3> S_rho(with_derivatives ? n : 0);
+  Eigen::Matrix<double, 3, Eigen::Dynamic> U(3, with_derivatives ? nq : 0);
+  for (const model::Joint& j : model.joints()) {
+    const int ji = static_cast<int>(&j - model.joints().data());
+    const Vector3& o = X_WD[ji + 1].translation();
+    if (with_derivatives) S_rho[ji] = S[ji] - o * F[ji].transpose();
+    for (int k = 0; k < j.dof; ++k) {
+      const int c = j.coordinate + k;
+      t.Q_passive[c] = F[ji].dot(v.col(c)) + w.col(c).dot(N[ji] - o.cross(F[ji])) + M.dot(w.col(c)) - j.stiffness * q[c];
+      if (with_derivatives) {
+        // U_c = Σ (∂p/∂q_c) × f over the distal points.
+        U.col(c) = v.col(c).cross(F[ji]) + S_rho[ji] * w.col(c) - S_rho[ji].trace() * w.col(c);
+      }
+    }
+  }
+  if (!with_derivatives) return;
+  t.dQ_passive.resize(nq, nq);
+  std::vector<int> joint_of(nq);
+  for (const model::Joint& j : model.joints())
+    for (int k = 0; k < j.dof; ++k) joint_of[j.coordinate + k] = static_cast<int>(&j - model.joints().data());
+  for (int c = 0; c < nq; ++c) {
+    for (int d = 0; d < nq; ++d) {
+      const int jc = joint_of[c], jd = joint_of[d];
+      double h;
+      if (jc < jd) {
+        h = w.col(c).dot(U.col(d));
+      } else if (jc > jd) {
+        h = w.col(d).dot(U.col(c)) + M.dot(w.col(d).cross(w.col(c)));
+      } else {
+        const model::Joint& j = model.joints()[jc];
+        Vector3 P_ab, Omega_ab;
+        step_second_derivatives(j, q, c - j.coordinate, d - j.coordinate, P_ab, Omega_ab);
+        const Matrix3& R_WP = X_WD[jc].linear();
+        const Vector3 v_ab = R_WP * P_ab, w_ab = R_WP * Omega_ab;
+        h = F[jc].dot(v_ab) + ((skew(w_ab) + skew(w.col(c)) * skew(w.col(d))) * S_rho[jc]).trace() + M.dot(w_ab);
+        if (c == d) h -= j.stiffness;
+      }
+      t.dQ_passive(c, d) = h;
+    }
+  }
+}
+
+}  // namespace
+
+DirectionMask direction_mask(const std::vector<FrictionDirection>& directions) {
+  DirectionMask mask{false, false, false};
+  for (auto d : directions) mask[index_of(d)] = true;
+  return mask;
+}
+
+void evaluate_terms(const model::RobotModel& model, const VectorX& q, const Load& load, const DirectionMask& used,
+                    bool with_derivatives, ConfigurationTerms& terms) {
+  kinematics::forward(model, q, terms.kinematics);
+  kinematics::joint_twists(model, q, terms.kinematics, terms.twists);
+  evaluate_cables(model, q, with_derivatives, terms);
+  evaluate_friction(model, q, used, with_derivatives, terms);
+  evaluate_passive(model, q, load, with_derivatives, terms);
+  terms.has_derivatives = with_derivatives;
+}
+
+void add_cable_forces(const model::RobotModel& model, const ConfigurationTerms& terms, const VectorX& tensions,
+                      const std::vector<FrictionDirection>& directions, VectorX& Q) {
+  for (int k = 0; k < model.cable_count(); ++k) {
+    const VectorX& factor = terms.factor[index_of(directions[k])];
+    for (const auto& piece : model.cables()[k].pieces) {
+      const model::Joint& j = model.joints()[piece.joint];
+      for (int c = j.coordinate; c < j.coordinate + j.dof; ++c)
+        Q[c] -= tensions[k] * factor[piece.joint] * terms.J_L(k, c);
+    }
+  }
+}
+
+void cable_force_tension_jacobian(const model::RobotModel& model, const ConfigurationTerms& terms,
+                                  const std::vector<FrictionDirection>& directions, MatrixX& dQ_dT) {
+  dQ_dT.setZero(model.coordinate_count(), model.cable_count());
+  for (int k = 0; k < model.cable_count(); ++k) {
+    const VectorX& factor = terms.factor[index_of(directions[k])];
+    for (const auto& piece : model.cables()[k].pieces) {
+      const model::Joint& j = model.joints()[piece.joint];
+      for (int c = j.coordinate; c < j.coordinate + j.dof; ++c) dQ_dT(c, k) = -factor[piece.joint] * terms.J_L(k, c);
+    }
+  }
+}
+
+void add_cable_force_jacobian(const model::RobotModel& model, const ConfigurationTerms& terms, const VectorX& tensions,
+                              const std::vector<FrictionDirection>& directions, MatrixX& dQ) {
+  const int nq = model.coordinate_count();
+  std::vector<int> joint_of(nq);
+  for (const model::Joint& j : model.joints())
+    for (int k = 0; k < j.dof; ++k) joint_of[j.coordinate + k] = static_cast<int>(&j - model.joints().data());
+  // Φ^δ_c = Σ_{k in δ} T_k·∂L_{k,j(c)}/∂q_c: the cable forces before the friction factors.
+  for (int dir = 0; dir < 3; ++dir) {
+    VectorX phi = VectorX::Zero(nq);
+    bool any = false;
+    for (int k = 0; k < model.cable_count(); ++k) {
+      if (index_of(directions[k]) != dir) continue;
+      any = true;
+      phi += tensions[k] * terms.J_L.row(k).transpose();
+    }
+    if (!any) continue;
+    const VectorX& factor = terms.factor[dir];
+    const bool frictionless = dir == index_of(FrictionDirection::None);
+    for (int c = 0; c < nq; ++c) {
+      const int jc = joint_of[c];
+      const double base = factor[jc] * phi[c];
+      if (base != 0.0 && !frictionless) {
+        // ∂ln Π_{i≤jc} x_i/∂q_d: x_{j(d)} and x_{j(d)+1} depend on q_d.
+        for (int d = 0; d < nq; ++d) {
+          const int jd = joint_of[d];
+          if (jd > jc) break;
+          const double dlog = terms.dlog_own[dir][d] + (jd < jc ? terms.dlog_next[dir][d] : 0.0);
+          dQ(c, d) -= base * dlog;
+        }
+      }
+    }
+    // Second derivatives of each piece's length with respect to its own joint.
+    for (int k = 0; k < model.cable_count(); ++k) {
+      if (index_of(directions[k]) != dir) continue;
+      for (const auto& piece : model.cables()[k].pieces) {
+        const model::Joint& j = model.joints()[piece.joint];
+        const double s = tensions[k] * factor[piece.joint];
+        const int c = j.coordinate;
+        dQ(c, c) -= s * terms.H_L_diagonal(k, c);
+        if (j.dof == 2) {
+          dQ(c + 1, c + 1) -= s * terms.H_L_diagonal(k, c + 1);
+          dQ(c, c + 1) -= s * terms.H_L_cross(k, c);
+          dQ(c + 1, c) -= s * terms.H_L_cross(k, c);
+        }
+      }
+    }
+  }
+}
+
+double stretch_compliance(const model::RobotModel& model, const ConfigurationTerms& terms, int cable,
+                          FrictionDirection direction) {
+  const model::Cable& c = model.cables()[cable];
+  const VectorX& factor = terms.factor[index_of(direction)];
+  double sum = c.outside_length;
+  for (const auto& piece : c.pieces) sum += factor[piece.joint] * terms.piece_lengths(cable, piece.joint);
+  return sum / c.axial_stiffness;
+}
+
+void stretch_compliance_gradient(const model::RobotModel& model, const ConfigurationTerms& terms, int cable,
+                                 FrictionDirection direction, Eigen::Ref<VectorX> gradient) {
+  const model::Cable& c = model.cables()[cable];
+  const int dir = index_of(direction);
+  const VectorX& factor = terms.factor[dir];
+  gradient.setZero();
+  // suffix[g] = Σ_{g' ≥ g} Π_{i≤g'} x_i·L_{k,g'}
+  const int a = c.anchor_joint;
+  std::vector<double> suffix(a + 2, 0.0);
+  for (int g = a; g >= 0; --g) suffix[g] = suffix[g + 1] + factor[g] * terms.piece_lengths(cable, g);
+  for (int g = 0; g <= a; ++g) {
+    const model::Joint& j = model.joints()[g];
+    for (int k = 0; k < j.dof; ++k) {
+      const int d = j.coordinate + k;
+      double value = factor[g] * terms.J_L(cable, d);
+      if (dir != index_of(FrictionDirection::None))
+        value += terms.dlog_own[dir][d] * suffix[g] + terms.dlog_next[dir][d] * suffix[g + 1];
+      gradient[d] = value / c.axial_stiffness;
+    }
+  }
+}
+
+}  // namespace slender::statics

@@ -1,0 +1,674 @@
+#include "slender/statics/solvers.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <fmt/format.h>
+
+#include "slender/core/units.hpp"
+#include "slender/kinematics/configuration.hpp"
+#include "slender/statics/generalized_forces.hpp"
+
+namespace slender::statics {
+
+namespace {
+
+enum class Mode { Inverse, Tension, Displacement };
+
+// Where a coordinate is: free, or resting on its lower or upper limit.
+enum class Limit : int { Lower = -1, Free = 0, Upper = 1 };
+
+// One section-sum constraint of the inverse: Σ_{c in coordinates} q_c = target. When all its
+// coordinates rest on limits, the one pressing least stays free: with the constraint it is held on
+// its limit and its equation Q_c = 0 sets the least tension that keeps the others pressing.
+struct ConstraintRow {
+  int section = 0;
+  std::vector<int> coordinates;
+  double target = 0.0;
+};
+
+struct Problem {
+  Mode mode;
+  const model::RobotModel& model;
+  Load load;
+  std::vector<FrictionDirection> directions;
+  DirectionMask mask;
+  VectorX given;  // tensions (Tension) or displacements (Displacement)
+  std::vector<ConstraintRow> rows;            // Inverse
+  std::vector<std::vector<int>> section_cables;  // Inverse: cables anchored at each section
+};
+
+struct State {
+  VectorX q;
+  VectorX tensions;
+  std::vector<Limit> limit;
+  std::vector<bool> driver;  // Inverse: cables whose tension is solved for
+};
+
+void validate_load(const Load& load) {
+  if (!std::isfinite(load.payload_mass) || load.payload_mass < 0)
+    throw InvalidArgument(fmt::format("payload must be zero or positive, got {} kg", load.payload_mass));
+  if (!load.tool_force_W.allFinite()) throw InvalidArgument("tool force must be finite");
+  if (!load.tool_moment_W.allFinite()) throw InvalidArgument("tool moment must be finite");
+}
+
+void validate_directions(const model::RobotModel& model, const std::vector<FrictionDirection>& directions) {
+  if (static_cast<int>(directions.size()) != model.cable_count())
+    throw InvalidArgument(fmt::format("expected a friction direction for each of the {} cables, got {}",
+                                      model.cable_count(), directions.size()));
+}
+
+std::vector<int> joint_of_coordinate(const model::RobotModel& model) {
+  std::vector<int> joint_of(model.coordinate_count());
+  for (int j = 0; j < model.joint_count(); ++j)
+    for (int k = 0; k < model.joints()[j].dof; ++k) joint_of[model.joints()[j].coordinate + k] = j;
+  return joint_of;
+}
+
+double lower_of(const model::RobotModel& model, const std::vector<int>& joint_of, int c) {
+  return model.joints()[joint_of[c]].lower;
+}
+double upper_of(const model::RobotModel& model, const std::vector<int>& joint_of, int c) {
+  return model.joints()[joint_of[c]].upper;
+}
+
+// Everything one Newton iteration needs at the current state.
+struct Evaluation {
+  ConfigurationTerms terms;
+  VectorX tensions;   // input tensions in force at this state
+  VectorX Q;          // all generalized forces except contact
+  MatrixX dQ_dq;      // total derivative along the mode's dependence of T on q
+  MatrixX dQ_dT;      // coordinates × cables
+  MatrixX dT_dq;      // Displacement: cables × coordinates
+  VectorX compliance; // c_k [m/N]
+  std::vector<bool> slack;
+};
+
+void evaluate(const Problem& p, const State& s, Evaluation& e) {
+  const auto& model = p.model;
+  const int m = model.cable_count(), nq = model.coordinate_count();
+  evaluate_terms(model, s.q, p.load, p.mask, true, e.terms);
+  e.compliance.resize(m);
+  for (int k = 0; k < m; ++k) e.compliance[k] = stretch_compliance(model, e.terms, k, p.directions[k]);
+  e.slack.assign(m, false);
+  if (p.mode == Mode::Displacement) {
+    e.tensions.resize(m);
+    e.dT_dq.setZero(m, nq);
+    VectorX gradient(nq);
+    for (int k = 0; k < m; ++k) {
+      const double raw = (p.given[k] + e.terms.delta_L[k]) / e.compliance[k];
+      if (raw <= 0) {
+        e.tensions[k] = 0;
+        e.slack[k] = true;
+        continue;
+      }
+      e.tensions[k] = raw;
+      stretch_compliance_gradient(model, e.terms, k, p.directions[k], gradient);
+      e.dT_dq.row(k) = (e.terms.J_L.row(k) - raw * gradient.transpose()) / e.compliance[k];
+    }
+  } else if (p.mode == Mode::Tension) {
+    e.tensions = p.given;
+  } else {
+    e.tensions = s.tensions;
+  }
+  e.Q = e.terms.Q_passive;
+  add_cable_forces(model, e.terms, e.tensions, p.directions, e.Q);
+  e.dQ_dq = e.terms.dQ_passive;
+  add_cable_force_jacobian(model, e.terms, e.tensions, p.directions, e.dQ_dq);
+  cable_force_tension_jacobian(model, e.terms, p.directions, e.dQ_dT);
+  if (p.mode == Mode::Displacement) e.dQ_dq.noalias() += e.dQ_dT * e.dT_dq;
+}
+
+// The semismooth Newton system on the current active set (primal-dual active set for the
+// unilateral contacts): every coordinate is an unknown; a free coordinate's row is Q_c = 0, a
+// locked one's is q_c = its limit; in the inverse, the drivers' tensions are unknowns too and each
+// section sum adds a row.
+struct System {
+  std::vector<int> unknown_cables;
+  std::vector<int> free_coordinates;
+  VectorX F;   // rows: coordinates (Q_c, or κ·(q_c − limit)), then constraints (Σq − target)
+  MatrixX J;
+};
+
+// Scale between generalized forces and angles in the contact test and the merit [N·m/rad].
+constexpr double kContactScale = 1.0;
+
+void build_system(const Problem& p, const State& s, const Evaluation& e, const std::vector<int>& joint_of, System& sys) {
+  const auto& model = p.model;
+  const int nq = model.coordinate_count();
+  sys.unknown_cables.clear();
+  sys.free_coordinates.clear();
+  if (p.mode == Mode::Inverse)
+    for (int k = 0; k < model.cable_count(); ++k)
+      if (s.driver[k]) sys.unknown_cables.push_back(k);
+  const int nu = nq + static_cast<int>(sys.unknown_cables.size());
+  const int ne = nq + static_cast<int>(p.rows.size());
+  sys.F.resize(ne);
+  sys.J.setZero(ne, nu);
+  for (int c = 0; c < nq; ++c) {
+    const auto& j = model.joints()[joint_of[c]];
+    if (s.limit[c] == Limit::Free) {
+      sys.free_coordinates.push_back(c);
+      sys.F[c] = e.Q[c];
+      sys.J.row(c).head(nq) = e.dQ_dq.row(c);
+      for (size_t u = 0; u < sys.unknown_cables.size(); ++u) sys.J(c, nq + static_cast<int>(u)) = e.dQ_dT(c, sys.unknown_cables[u]);
+    } else {
+      sys.F[c] = kContactScale * (s.q[c] - (s.limit[c] == Limit::Upper ? j.upper : j.lower));
+      sys.J(c, c) = kContactScale;
+    }
+  }
+  for (size_t r = 0; r < p.rows.size(); ++r) {
+    const int row = nq + static_cast<int>(r);
+    double sum = 0;
+    for (int c : p.rows[r].coordinates) {
+      sum += s.q[c];
+      sys.J(row, c) = 1.0;
+    }
+    sys.F[row] = sum - p.rows[r].target;
+  }
+}
+
+double max_abs(const VectorX& v, int from, int to) {
+  double m = 0;
+  for (int i = from; i < to; ++i) m = std::max(m, std::abs(v[i]));
+  return m;
+}
+
+// Symmetric stiffness over the free coordinates under the given control, −sym(∂Q/∂q).
+MatrixX free_stiffness(const State& s, const MatrixX& dQ_dq) {
+  std::vector<int> free;
+  for (int c = 0; c < static_cast<int>(s.limit.size()); ++c)
+    if (s.limit[c] == Limit::Free) free.push_back(c);
+  MatrixX K(free.size(), free.size());
+  for (size_t a = 0; a < free.size(); ++a)
+    for (size_t b = 0; b < free.size(); ++b) K(a, b) = -0.5 * (dQ_dq(free[a], free[b]) + dQ_dq(free[b], free[a]));
+  return K;
+}
+
+void check_stability(const Options& options, const State& s, const MatrixX& dQ_dq, const char* mode, StaticsResult& r) {
+  r.control_mode = mode;
+  if (options.stability == StabilityCheck::None) return;
+  const MatrixX K = free_stiffness(s, dQ_dq);
+  r.stability_checked = true;
+  if (K.rows() == 0) {
+    r.stable = true;  // every joint rests on an interlock
+    return;
+  }
+  if (options.stability == StabilityCheck::Eigenvalue) {
+    Eigen::SelfAdjointEigenSolver<MatrixX> eig(K, Eigen::EigenvaluesOnly);
+    r.min_stiffness_eigenvalue = eig.eigenvalues()[0];
+    r.stable = r.min_stiffness_eigenvalue > 0;
+  } else {
+    Eigen::LLT<MatrixX> llt(K);
+    r.stable = llt.info() == Eigen::Success;
+  }
+}
+
+// Displacement-control stiffness at a state whose tensions were solved otherwise (the inverse):
+// the cables become springs at their current stretch.
+MatrixX displacement_control_jacobian(const Problem& p, const Evaluation& e) {
+  const auto& model = p.model;
+  const int m = model.cable_count(), nq = model.coordinate_count();
+  MatrixX dT_dq = MatrixX::Zero(m, nq);
+  VectorX gradient(nq);
+  for (int k = 0; k < m; ++k) {
+    if (e.tensions[k] <= 0) continue;
+    stretch_compliance_gradient(model, e.terms, k, p.directions[k], gradient);
+    dT_dq.row(k) = (e.terms.J_L.row(k) - e.tensions[k] * gradient.transpose()) / e.compliance[k];
+  }
+  MatrixX J = e.dQ_dq;
+  J.noalias() += e.dQ_dT * dT_dq;
+  return J;
+}
+
+std::string cable_list(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+// The active set at a state (semismooth min-map): coordinate c is locked on a limit when
+// q_c + Q_c/κ lies beyond it, i.e. on the limit the other forces press it there; free otherwise.
+// In the inverse a section-sum row keeps its least-pressing coordinate free: held on its limit by
+// the others and the sum, its equation Q_c = 0 sets the least tension that keeps the others pressing.
+void update_active_set(const Problem& p, const std::vector<int>& joint_of, State& s, const VectorX& Q) {
+  const auto& model = p.model;
+  for (int c = 0; c < model.coordinate_count(); ++c) {
+    const auto& j = model.joints()[joint_of[c]];
+    const double z = s.q[c] + Q[c] / kContactScale;
+    s.limit[c] = z >= j.upper ? Limit::Upper : z <= j.lower ? Limit::Lower : Limit::Free;
+  }
+  for (const auto& row : p.rows) {
+    int least = -1;
+    double least_pressure = std::numeric_limits<double>::infinity();
+    for (int c : row.coordinates) {
+      if (s.limit[c] == Limit::Free) {
+        least = -1;
+        break;
+      }
+      const auto& j = model.joints()[joint_of[c]];
+      const double z = s.q[c] + Q[c] / kContactScale;
+      const double pressure = s.limit[c] == Limit::Upper ? z - j.upper : j.lower - z;
+      if (pressure < least_pressure) {
+        least_pressure = pressure;
+        least = c;
+      }
+    }
+    if (least >= 0) s.limit[least] = Limit::Free;
+  }
+}
+
+StaticsResult solve(Problem& p, State s, const Options& options) {
+  options.validate();
+  validate_load(p.load);
+  validate_directions(p.model, p.directions);
+  const auto& model = p.model;
+  const int nq = model.coordinate_count(), m = model.cable_count();
+  const auto joint_of = joint_of_coordinate(model);
+  const double tol_q = options.residual_tolerance, tol_c = options.constraint_tolerance;
+  constexpr double kConstraintWeight = 1.0;  // N·m per rad, to compare constraint rows with Q rows
+
+  StaticsResult result;
+  Evaluation e;
+  System sys;
+  std::set<std::vector<bool>> visited_driver_sets{s.driver};
+  bool converged = false;
+  int iteration = 0;
+  std::string failure;
+  Status failure_status = Status::MaxIterations;
+
+  auto merit = [&](const System& sy) {
+    return 0.5 * (sy.F.head(nq).squaredNorm() + (kConstraintWeight * sy.F.tail(sy.F.size() - nq)).squaredNorm());
+  };
+  auto residual_of = [&](const System& sy) {
+    double r = 0;
+    for (int c : sy.free_coordinates) r = std::max(r, std::abs(sy.F[c]));
+    return r;
+  };
+  auto is_small = [&](const System& sy) {
+    // Free joints balanced, locked joints exactly on their limits, section sums met.
+    return residual_of(sy) <= tol_q && max_abs(sy.F, 0, nq) <= std::max(tol_q, 1e-14) &&
+           max_abs(sy.F, nq, static_cast<int>(sy.F.size())) <= tol_c;
+  };
+  auto prepare = [&](State& st, Evaluation& ev, System& sy) {
+    evaluate(p, st, ev);
+    update_active_set(p, joint_of, st, ev.Q);
+    build_system(p, st, ev, joint_of, sy);
+  };
+
+  prepare(s, e, sys);
+  while (true) {
+    if (is_small(sys)) {
+      // Converged on this active set. The inverse's spare cables: the driver furthest below its
+      // pretension becomes a spare, a spare of its section drives.
+      bool changed = false;
+      if (p.mode == Mode::Inverse) {
+        int low = -1;
+        double low_by = 1e-9;
+        for (int k = 0; k < m; ++k) {
+          const double below = model.cables()[k].pretension - s.tensions[k];
+          if (s.driver[k] && below > low_by) {
+            low_by = below;
+            low = k;
+          }
+        }
+        if (low >= 0) {
+          const int sec = model.cables()[low].section;
+          int replacement = -1;
+          for (int other : p.section_cables[sec])
+            if (!s.driver[other]) {
+              replacement = other;
+              break;
+            }
+          if (replacement >= 0) {
+            s.driver[low] = false;
+            s.tensions[low] = model.cables()[low].pretension;
+            s.driver[replacement] = true;
+            changed = true;
+          }
+          // A choice of spares seen before: no admissible tension set holds the section.
+          if (!changed || !visited_driver_sets.insert(s.driver).second) {
+            failure = fmt::format("section {} cannot be held with every cable at or above its pretension: cable {} "
+                                  "would need {:.2f} N (pretension {:.1f} N) whichever cable is spare",
+                                  sec + 1, model.cables()[low].name, model.cables()[low].pretension - low_by,
+                                  model.cables()[low].pretension);
+            failure_status = Status::Infeasible;
+            break;
+          }
+        }
+      }
+      if (!changed) {
+        converged = true;
+        break;
+      }
+      prepare(s, e, sys);
+      continue;
+    }
+    if (iteration >= options.max_iterations) break;
+    ++iteration;
+    if (sys.J.rows() != sys.J.cols()) {
+      failure = fmt::format("internal: {} equations for {} unknowns", sys.J.rows(), sys.J.cols());
+      failure_status = Status::Singular;
+      break;
+    }
+    const Eigen::PartialPivLU<MatrixX> lu(sys.J);
+    const VectorX delta = -lu.solve(sys.F);
+    if (!delta.allFinite() || (sys.J * delta + sys.F).norm() > 1e-6 * (1 + sys.F.norm())) {
+      failure = "the Newton system is singular (a section cannot be moved by its cables here)";
+      failure_status = Status::Singular;
+      break;
+    }
+    // Step limit on the free coordinates; locked ones move onto their limits.
+    double biggest = 0;
+    for (int c : sys.free_coordinates) biggest = std::max(biggest, std::abs(delta[c]));
+    const double alpha0 = biggest > options.max_step ? options.max_step / biggest : 1.0;
+    const double f0 = merit(sys);
+    State trial = s;
+    Evaluation et;
+    System st;
+    double a = alpha0;
+    auto try_step = [&](const VectorX& step, double scale) {
+      trial.q = s.q + scale * step.head(nq);
+      for (int c = 0; c < nq; ++c)  // exactly onto a limit, not a rounding error past it
+        if (s.limit[c] != Limit::Free && scale == 1.0)
+          trial.q[c] = s.limit[c] == Limit::Upper ? upper_of(model, joint_of, c) : lower_of(model, joint_of, c);
+      for (size_t u = 0; u < sys.unknown_cables.size(); ++u)
+        trial.tensions[sys.unknown_cables[u]] = s.tensions[sys.unknown_cables[u]] + scale * step[nq + static_cast<int>(u)];
+      prepare(trial, et, st);
+      return merit(st);
+    };
+    bool decreased = false;
+    for (int tries = 0; tries < 20; ++tries, a *= 0.5) {
+      if (try_step(delta, a) <= (1 - 1e-4 * a) * f0) {
+        decreased = true;
+        break;
+      }
+    }
+    if (!decreased) {
+      // Newton's direction does not descend (a nearly singular system, e.g. near a buckling
+      // bifurcation of a section): Levenberg–Marquardt steps on the same residual instead.
+      const MatrixX JtJ = sys.J.transpose() * sys.J;
+      const VectorX JtF = sys.J.transpose() * sys.F;
+      double lambda = 1e-8 * std::max(1.0, JtJ.diagonal().maxCoeff());
+      for (int tries = 0; tries < 14 && !decreased; ++tries, lambda *= 10) {
+        MatrixX A = JtJ;
+        A.diagonal().array() += lambda;
+        const VectorX step = -A.ldlt().solve(JtF);
+        double big = 0;
+        for (int c : sys.free_coordinates) big = std::max(big, std::abs(step[c]));
+        if (!step.allFinite() || big > options.max_step) continue;
+        decreased = try_step(step, 1.0) < f0;
+      }
+      if (!decreased) {
+        failure = fmt::format("stalled at residual {:.3e} N·m: no step reduces it (a local minimum of the "
+                              "residual, not an equilibrium)", residual_of(sys));
+        break;
+      }
+    }
+    s = std::move(trial);
+    std::swap(e, et);
+    std::swap(sys, st);
+    if (options.progress) options.progress(iteration, residual_of(sys));
+  }
+
+  // Results (e and sys belong to s).
+  result.iterations = iteration;
+  result.residual = residual_of(sys);
+  result.joint_angles = s.q;
+  result.tensions = e.tensions;
+  result.length_changes = e.terms.delta_L;
+  result.stretches = e.tensions.cwiseProduct(e.compliance);
+  result.displacements = result.stretches - e.terms.delta_L;
+  result.contact_moments = VectorX::Zero(nq);
+  result.at_limit.assign(nq, false);
+  for (int c = 0; c < nq; ++c) {
+    const auto& j = model.joints()[joint_of[c]];
+    if (s.q[c] < j.upper && s.q[c] > j.lower) continue;
+    result.at_limit[c] = true;
+    result.contact_moments[c] = -e.Q[c];
+  }
+  result.X_WT = e.terms.kinematics.X_WT;
+  for (int k = 0; k < m; ++k)
+    if (e.slack[k]) result.slack_cables.push_back(model.cables()[k].name);
+
+  if (!converged) {
+    result.status = failure.empty() ? Status::MaxIterations : failure_status;
+    result.message = failure.empty() ? fmt::format("no equilibrium within {} iterations", options.max_iterations) : failure;
+    return result;
+  }
+  result.status = Status::Converged;
+  if (p.mode == Mode::Displacement) {
+    check_stability(options, s, e.dQ_dq, "displacement", result);
+  } else if (p.mode == Mode::Tension) {
+    check_stability(options, s, e.dQ_dq, "tension", result);
+  } else {
+    check_stability(options, s, displacement_control_jacobian(p, e), "displacement", result);
+  }
+  // Loads against the cables' ratings.
+  std::vector<std::string> over;
+  for (int k = 0; k < m; ++k) {
+    const auto& c = model.cables()[k];
+    if (e.tensions[k] > c.rated_load)
+      over.push_back(fmt::format("{} (section {}) needs {:.1f} N, rated {:.1f} N", c.name, c.section + 1, e.tensions[k], c.rated_load));
+  }
+  if (!over.empty()) {
+    result.status = p.mode == Mode::Inverse ? Status::Infeasible : Status::RatedLoadExceeded;
+    result.message = "beyond the rated load: " + cable_list(over);
+  }
+  if (p.mode == Mode::Displacement && !result.slack_cables.empty())
+    result.message += (result.message.empty() ? "" : "; ") + std::string("slack: ") + cable_list(result.slack_cables);
+  return result;
+}
+
+std::vector<Limit> limits_at(const model::RobotModel& model, const VectorX& q) {
+  std::vector<Limit> limit(model.coordinate_count(), Limit::Free);
+  for (const auto& j : model.joints())
+    for (int k = 0; k < j.dof; ++k) {
+      const double v = q[j.coordinate + k];
+      if (v >= j.upper) limit[j.coordinate + k] = Limit::Upper;
+      if (v <= j.lower) limit[j.coordinate + k] = Limit::Lower;
+    }
+  return limit;
+}
+
+void check_start(const model::RobotModel& model, const VectorX& q_start) {
+  if (q_start.size() != model.coordinate_count())
+    throw InvalidArgument(fmt::format("start has {} joint coordinates, the robot has {}", q_start.size(), model.coordinate_count()));
+  kinematics::check_joint_limits(model, q_start);
+}
+
+// Direction in the section's plane in which a cable pulls it: +y lever for 1-DoF sections,
+// the hole's phase for 2-DoF ones.
+double cable_alignment(const model::RobotModel& model, int cable, const kinematics::SectionBend& bend, int dof) {
+  const auto& hole = model.cables()[cable].pieces.back().hole_xy;
+  if (dof == 1) return bend.theta >= 0 ? hole.y() : -hole.y();
+  return hole.x() * std::cos(bend.phi) + hole.y() * std::sin(bend.phi);
+}
+
+}  // namespace
+
+std::vector<FrictionDirection> uniform_directions(const model::RobotModel& model, FrictionDirection direction) {
+  return std::vector<FrictionDirection>(model.cable_count(), direction);
+}
+
+namespace {
+
+StaticsResult solve_inverse_once(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,
+                                 const Load& load, const std::vector<FrictionDirection>& directions,
+                                 const Options& options, const StaticsResult* warm_start) {
+  const VectorX q_even = kinematics::joints_from_sections(model, configuration);
+  Problem p{Mode::Inverse, model, load, directions, direction_mask(directions), {}, {}, {}};
+  validate_directions(model, directions);
+  p.section_cables.resize(model.section_count());
+  for (int k = 0; k < model.cable_count(); ++k) p.section_cables[model.cables()[k].section].push_back(k);
+  // Section-sum rows: 1-DoF sections one (towards y); 2-DoF sections two (towards x, towards y).
+  for (int sec = 0; sec < model.section_count(); ++sec) {
+    const auto& section = model.sections()[sec];
+    const auto sums = kinematics::section_sums(model, q_even, sec);
+    ConstraintRow towards_x{sec, {}, sums.towards_x}, towards_y{sec, {}, sums.towards_y};
+    for (int jj = section.first_joint; jj < section.first_joint + section.joint_count; ++jj) {
+      const auto& j = model.joints()[jj];
+      if (j.axis == model::JointAxis::X) towards_y.coordinates.push_back(j.coordinate);
+      if (j.axis == model::JointAxis::Y) towards_x.coordinates.push_back(j.coordinate);
+      if (j.axis == model::JointAxis::XY) {
+        towards_x.coordinates.push_back(j.coordinate);
+        towards_y.coordinates.push_back(j.coordinate + 1);
+      }
+    }
+    if (!towards_x.coordinates.empty()) p.rows.push_back(towards_x);
+    if (!towards_y.coordinates.empty()) p.rows.push_back(towards_y);
+    const int cables_here = static_cast<int>(p.section_cables[sec].size());
+    if (cables_here < section.dof)
+      throw InvalidArgument(fmt::format("section {} has {} DoF but only {} cables anchored there: it cannot be held",
+                                        sec + 1, section.dof, cables_here));
+  }
+  State s;
+  s.q = warm_start ? warm_start->joint_angles : q_even;
+  if (warm_start) check_start(model, s.q);
+  s.tensions.resize(model.cable_count());
+  s.driver.assign(model.cable_count(), false);
+  for (int k = 0; k < model.cable_count(); ++k) s.tensions[k] = model.cables()[k].pretension;
+  for (int sec = 0; sec < model.section_count(); ++sec) {
+    auto cables = p.section_cables[sec];
+    const int dof = model.sections()[sec].dof;
+    // Drivers: the cables that pull most towards the commanded bend (cold), or the most tensioned (warm).
+    std::sort(cables.begin(), cables.end(), [&](int a, int b) {
+      if (warm_start && warm_start->tensions.size() == model.cable_count()) {
+        const double ta = warm_start->tensions[a] - model.cables()[a].pretension;
+        const double tb = warm_start->tensions[b] - model.cables()[b].pretension;
+        if (ta != tb) return ta > tb;
+      }
+      return cable_alignment(model, a, configuration[sec], dof) > cable_alignment(model, b, configuration[sec], dof);
+    });
+    for (int i = 0; i < dof; ++i) {
+      s.driver[cables[i]] = true;
+      s.tensions[cables[i]] = warm_start && warm_start->tensions.size() == model.cable_count()
+                                  ? std::max(warm_start->tensions[cables[i]], model.cables()[cables[i]].pretension)
+                                  : model.cables()[cables[i]].pretension + 1.0;
+    }
+  }
+  s.limit = limits_at(model, s.q);
+  return solve(p, s, options);
+}
+
+// The configuration and load a fraction λ of the way from straight and unloaded to the target.
+kinematics::SectionConfiguration scaled(const kinematics::SectionConfiguration& c, double lambda) {
+  auto out = c;
+  for (auto& b : out) b.theta *= lambda;
+  return out;
+}
+
+}  // namespace
+
+StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,
+                            const Load& load, const std::vector<FrictionDirection>& directions, const Options& options,
+                            const StaticsResult* warm_start) {
+  StaticsResult r = solve_inverse_once(model, configuration, load, directions, options, warm_start);
+  // Newton from the even split can stall far from the equilibrium (the backbone is weak against the
+  // cables and gravity, so the split among a section's joints is ill-conditioned). Then continue
+  // from the straight, unloaded arm in steps, each warm-started from the last.
+  for (int steps = 4; steps <= 16 && (r.status == Status::MaxIterations || r.status == Status::Singular); steps *= 2) {
+    StaticsResult previous;
+    bool ok = true;
+    int iterations = r.iterations;
+    for (int i = 1; i <= steps && ok; ++i) {
+      const double lambda = static_cast<double>(i) / steps;
+      Load step_load = load;
+      step_load.payload_mass *= lambda;
+      step_load.tool_force_W *= lambda;
+      step_load.tool_moment_W *= lambda;
+      StaticsResult next = solve_inverse_once(model, scaled(configuration, lambda), step_load, directions, options,
+                                              i == 1 ? nullptr : &previous);
+      iterations += next.iterations;
+      ok = next.is_converged() || (i == steps && next.status == Status::Infeasible);
+      previous = std::move(next);
+    }
+    previous.iterations = iterations;
+    if (ok || previous.status == Status::Infeasible) {
+      r = std::move(previous);
+      break;
+    }
+  }
+  if (r.status != Status::Converged) {
+    // Name the section whose cables ran out: the cable furthest beyond its rated load. A solve that
+    // failed with a tension beyond the ratings is infeasible for that reason, whatever else happened.
+    int worst = -1;
+    double worst_ratio = 1.0;
+    for (int k = 0; k < model.cable_count(); ++k) {
+      const double ratio = r.tensions[k] / model.cables()[k].rated_load;
+      if (ratio > worst_ratio) {
+        worst_ratio = ratio;
+        worst = k;
+      }
+    }
+    if (worst >= 0) {
+      const auto& c = model.cables()[worst];
+      r.message = fmt::format("section {} cannot be held: cable {} would need {:.1f} N, above its rated load {:.1f} N ({})",
+                              c.section + 1, c.name, r.tensions[worst], c.rated_load, r.message);
+      r.status = Status::Infeasible;
+    }
+  }
+  return r;
+}
+
+StaticsResult solve_forward_tension(const model::RobotModel& model, const VectorX& tensions, const Load& load,
+                                    const std::vector<FrictionDirection>& directions, const VectorX& q_start,
+                                    const Options& options) {
+  if (tensions.size() != model.cable_count())
+    throw InvalidArgument(fmt::format("expected {} tensions, got {}", model.cable_count(), tensions.size()));
+  for (int k = 0; k < tensions.size(); ++k)
+    if (!std::isfinite(tensions[k]) || tensions[k] < 0)
+      throw InvalidArgument(fmt::format("tension of cable {} must be zero or positive, got {} N", model.cables()[k].name, tensions[k]));
+  check_start(model, q_start);
+  Problem p{Mode::Tension, model, load, directions, direction_mask(directions), tensions, {}, {}};
+  State s{q_start, tensions, limits_at(model, q_start), {}};
+  return solve(p, s, options);
+}
+
+StaticsResult solve_forward_displacement(const model::RobotModel& model, const VectorX& displacements,
+                                         const Load& load, const std::vector<FrictionDirection>& directions,
+                                         const VectorX& q_start, const Options& options) {
+  if (displacements.size() != model.cable_count())
+    throw InvalidArgument(fmt::format("expected {} displacements, got {}", model.cable_count(), displacements.size()));
+  for (int k = 0; k < displacements.size(); ++k)
+    if (!std::isfinite(displacements[k]))
+      throw InvalidArgument(fmt::format("displacement of cable {} is not a finite number", model.cables()[k].name));
+  check_start(model, q_start);
+  auto once = [&](const VectorX& u, const Load& l, const VectorX& start) {
+    Problem p{Mode::Displacement, model, l, directions, direction_mask(directions), u, {}, {}};
+    State s{start, VectorX::Zero(model.cable_count()), limits_at(model, start), {}};
+    return solve(p, s, options);
+  };
+  StaticsResult r = once(displacements, load, q_start);
+  // Far from the start Newton can stall; then continue the displacements and the load from a
+  // fraction of the way in steps, each warm-started from the last (the equilibrium reached is the
+  // one this continuation from the start leads to).
+  for (int steps = 4; steps <= 16 && !r.is_converged(); steps *= 2) {
+    StaticsResult previous;
+    previous.joint_angles = q_start;
+    bool ok = true;
+    int iterations = r.iterations;
+    for (int i = 1; i <= steps && ok; ++i) {
+      const double lambda = static_cast<double>(i) / steps;
+      Load step_load = load;
+      step_load.payload_mass *= lambda;
+      step_load.tool_force_W *= lambda;
+      step_load.tool_moment_W *= lambda;
+      StaticsResult next = once(lambda * displacements, step_load, previous.joint_angles);
+      iterations += next.iterations;
+      ok = next.is_converged();
+      previous = std::move(next);
+    }
+    previous.iterations = iterations;
+    if (ok) r = std::move(previous);
+  }
+  return r;
+}
+
+}  // namespace slender::statics

@@ -1,0 +1,314 @@
+#include "slender/statics/solvers.hpp"
+
+#include <cmath>
+#include <random>
+
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "slender/core/units.hpp"
+#include "slender/kinematics/cable_kinematics.hpp"
+#include "slender/kinematics/configuration.hpp"
+#include "slender/kinematics/forward_kinematics.hpp"
+#include "slender/statics/friction.hpp"
+#include "statics_test_support.hpp"
+
+namespace slender::statics {
+namespace {
+
+using kinematics::SectionConfiguration;
+using test::default_robot;
+using units::deg_to_rad;
+
+// A random admissible configuration: body sections from −9° to 20°, tip sections up to 45° in any
+// direction. (Far into the tip's range under payload, its tensioned cables can soften a section
+// past buckling, where the inverse may report that it did not converge; docs/statics.md.)
+SectionConfiguration random_configuration(const model::RobotModel& model, std::mt19937& rng) {
+  SectionConfiguration c(model.section_count());
+  std::uniform_real_distribution<double> body(deg_to_rad(-9), deg_to_rad(20)), bend(0, deg_to_rad(45)),
+      dir(0, 2 * units::kPi);
+  for (int s = 0; s < model.section_count(); ++s) {
+    if (model.sections()[s].dof == 1)
+      c[s].theta = body(rng);
+    else
+      c[s] = {bend(rng), dir(rng)};
+  }
+  return c;
+}
+
+TEST(StaticsInverse, DisplacementForwardFromStraightReturnsTheInverse) {
+  const auto& model = default_robot();
+  std::mt19937 rng(2024);
+  Load load;
+  load.payload_mass = 0.125;
+  // The inverse is Newton's method on an ill-conditioned system (the backbone is weak against the
+  // cables and gravity) and can stall on a shape, saying so; over this range the inverse or the
+  // forward solve from straight does so for about 1 shape in 30 (docs/statics.md). The test allows
+  // two such shapes in its 24 and checks every other.
+  int not_converged = 0;
+  for (auto direction : {FrictionDirection::Pulling, FrictionDirection::Releasing}) {
+    const auto dirs = uniform_directions(model, direction);
+    for (int trial = 0; trial < 12; ++trial) {
+      const auto c = random_configuration(model, rng);
+      const StaticsResult inv = solve_inverse(model, c, load, dirs);
+      std::string shape;
+      for (const auto& b : c)
+        shape += fmt::format("{}{:.3f}:{:.3f}", shape.empty() ? "" : ",", units::rad_to_deg(b.theta), units::rad_to_deg(b.phi));
+      if (inv.status == Status::MaxIterations) {
+        ++not_converged;
+        EXPECT_LE(not_converged, 2) << inv.brief_report() << " at " << shape;
+        continue;
+      }
+      ASSERT_EQ(inv.status, Status::Converged) << inv.brief_report() << " at " << shape;
+      // The shape holds the commanded section sums.
+      const auto back = kinematics::sections_from_joints(model, inv.joint_angles);
+      for (int s = 0; s < model.section_count(); ++s) EXPECT_NEAR(back[s].theta, c[s].theta, 1e-10);
+      for (int k = 0; k < model.cable_count(); ++k) {
+        EXPECT_GE(inv.tensions[k], model.cables()[k].pretension - 1e-9);
+        EXPECT_LE(inv.tensions[k], model.cables()[k].rated_load);
+      }
+      const StaticsResult fwd = solve_forward_displacement(model, inv.displacements, load, dirs,
+                                                           VectorX::Zero(model.coordinate_count()));
+      if (fwd.status == Status::MaxIterations) {
+        ++not_converged;
+        EXPECT_LE(not_converged, 2) << "forward from straight: " << fwd.brief_report() << " at " << shape;
+        continue;
+      }
+      ASSERT_EQ(fwd.status, Status::Converged) << fwd.brief_report();
+      EXPECT_LT((fwd.joint_angles - inv.joint_angles).cwiseAbs().maxCoeff(), 1e-8) << "trial " << trial;
+      EXPECT_LT((fwd.tensions - inv.tensions).cwiseAbs().maxCoeff(), 1e-4) << "trial " << trial;
+      // Tension control started at the inverse's shape stays there.
+      const StaticsResult ten = solve_forward_tension(model, inv.tensions, load, dirs, inv.joint_angles);
+      ASSERT_EQ(ten.status, Status::Converged) << ten.brief_report();
+      EXPECT_LT((ten.joint_angles - inv.joint_angles).cwiseAbs().maxCoeff(), 1e-8);
+    }
+  }
+}
+
+TEST(StaticsForward, SingleSectionFrictionlessWeightlessMatchesHandSolution) {
+  // K·θ_j = T·m(θ_j), m(θ) = d·cos(θ_s − θ/2)/cos θ_s, the lever of the gap formula.
+  const auto model = test::variant([](model::RobotDescription& d) { test::no_gravity(d); test::no_friction(d); });
+  VectorX T = VectorX::Zero(model.cable_count());
+  const int k = model.find_cable("s1+");
+  T[k] = 2.0;
+  const auto r = solve_forward_tension(model, T, {}, uniform_directions(model, FrictionDirection::None),
+                                       VectorX::Zero(model.coordinate_count()));
+  ASSERT_EQ(r.status, Status::Converged) << r.brief_report();
+  const auto& piece = model.cables()[k].pieces[0];
+  for (int j = 0; j < 8; ++j) {
+    const double theta = r.joint_angles[j];
+    const double lever = piece.lever * std::cos(piece.face_slope - theta / 2) / std::cos(piece.face_slope);
+    EXPECT_NEAR(model.joints()[j].stiffness * theta, T[k] * lever, 1e-12);
+    EXPECT_NEAR(theta, r.joint_angles[0], 1e-14);  // no friction: all equal
+  }
+  for (int c = 8; c < model.coordinate_count(); ++c) EXPECT_EQ(r.joint_angles[c], 0.0);
+}
+
+TEST(StaticsForward, FrictionMakesJointAnglesDecreaseDistally) {
+  const auto model = test::variant(test::no_gravity);
+  VectorX T = VectorX::Zero(model.coordinate_count() > 0 ? model.cable_count() : 0);
+  const int k = model.find_cable("s1+");
+  T[k] = 2.0;
+  const auto dirs = uniform_directions(model, FrictionDirection::Pulling);
+  const auto r = solve_forward_tension(model, T, {}, dirs, VectorX::Zero(model.coordinate_count()));
+  ASSERT_EQ(r.status, Status::Converged) << r.brief_report();
+  const auto& piece = model.cables()[k].pieces[0];
+  double factor = 1.0;
+  for (int j = 0; j < 8; ++j) {
+    const Eigen::Vector2d in(0, j == 0 ? 0.0 : r.joint_angles[j - 1]), out(0, r.joint_angles[j]);
+    factor *= tension_ratio(model.friction(), in, out, FrictionDirection::Pulling);
+    const double theta = r.joint_angles[j];
+    const double lever = piece.lever * std::cos(piece.face_slope - theta / 2) / std::cos(piece.face_slope);
+    // Each joint sees the tension the friction law leaves after every hole before it.
+    EXPECT_NEAR(model.joints()[j].stiffness * theta, T[k] * factor * lever, 1e-12);
+    if (j > 0) EXPECT_LT(theta, r.joint_angles[j - 1]);
+  }
+  EXPECT_LT(factor, 0.98);
+}
+
+TEST(StaticsForward, ContinuousBackboneMatchesEulerBernoulliCantilever) {
+  // δ = F·L³/(3·E·I). Twenty constant-curvature pieces integrate the bending moment by the midpoint
+  // rule; with the small load's geometric nonlinearity the difference stays below 0.5 %.
+  const auto& model = test::tdcr_robot();
+  Load load;
+  const double F = 1e-3;
+  load.tool_force_W = Vector3(F, 0, 0);
+  const auto r = solve_forward_tension(model, VectorX::Zero(model.cable_count()), load,
+                                       uniform_directions(model, FrictionDirection::None),
+                                       VectorX::Zero(model.coordinate_count()));
+  ASSERT_EQ(r.status, Status::Converged) << r.brief_report();
+  const double L = 0.4, E = 54e9, I = units::kPi * std::pow(1.4e-3, 4) / 64;
+  const double expected = F * L * L * L / (3 * E * I);
+  EXPECT_NEAR(r.X_WT.translation().x(), expected, 0.005 * expected);
+  EXPECT_NEAR(r.X_WT.translation().y(), 0.0, 1e-12);
+}
+
+TEST(StaticsInverse, PulledCablesNeedMoreTensionThanReleasedOnes) {
+  // Hysteresis (model-notes §3), one section bent at a time, weightless: the section's drivers need
+  // more input tension pulled in than paid out, frictionless lies between, the spread grows with μ.
+  // (In the whole arm bent at once this need not hold cable by cable: a proximal section's driver can
+  // need less when pulled, because the distal cables through it then carry more tension.)
+  const auto model = test::variant(test::no_gravity);
+  const auto doubled = test::variant([](model::RobotDescription& d) {
+    test::no_gravity(d);
+    for (auto& co : d.friction.coefficients) co *= 2;
+  });
+  for (int s : {0, 4, 9, 10, 12}) {
+    SectionConfiguration c(model.section_count());
+    c[s] = model.sections()[s].dof == 1 ? kinematics::SectionBend{deg_to_rad(60), 0}
+                                        : kinematics::SectionBend{deg_to_rad(60), deg_to_rad(75)};
+    auto inverse = [&](const model::RobotModel& m, const std::vector<FrictionDirection>& dirs) {
+      const auto r = solve_inverse(m, c, {}, dirs);
+      EXPECT_EQ(r.status, Status::Converged) << r.brief_report();
+      return r;
+    };
+    const auto pull = inverse(model, uniform_directions(model, FrictionDirection::Pulling));
+    const auto release = inverse(model, uniform_directions(model, FrictionDirection::Releasing));
+    const auto none = inverse(model, uniform_directions(model, FrictionDirection::None));
+    const auto pull2 = inverse(doubled, uniform_directions(doubled, FrictionDirection::Pulling));
+    const auto release2 = inverse(doubled, uniform_directions(doubled, FrictionDirection::Releasing));
+    std::vector<int> drivers;
+    for (int k = 0; k < model.cable_count(); ++k)
+      if (model.cables()[k].section == s && pull.tensions[k] > model.cables()[k].pretension + 1e-6) drivers.push_back(k);
+    ASSERT_EQ(static_cast<int>(drivers.size()), model.sections()[s].dof) << "section " << s + 1;
+    double sum_pull = 0, sum_release = 0;
+    for (int k : drivers) {
+      const auto& name = model.cables()[k].name;
+      EXPECT_GT(pull.tensions[k], none.tensions[k]) << name;
+      EXPECT_GT(none.tensions[k], release.tensions[k]) << name;
+      EXPECT_GT(pull2.tensions[k] - release2.tensions[k], pull.tensions[k] - release.tensions[k]) << name;
+      sum_pull += pull.tensions[k];
+      sum_release += release.tensions[k];
+    }
+    if (drivers.size() == 2) {
+      // Per cable: one driver pulled, the other paid out, lands in between.
+      auto mixed = uniform_directions(model, FrictionDirection::Pulling);
+      mixed[drivers[1]] = FrictionDirection::Releasing;
+      const auto between = inverse(model, mixed);
+      const double sum_between = between.tensions[drivers[0]] + between.tensions[drivers[1]];
+      EXPECT_GT(sum_between, sum_release);
+      EXPECT_LT(sum_between, sum_pull);
+    }
+  }
+}
+
+TEST(StaticsInverse, InterlockCarriesContactOfTheRightSign) {
+  const auto& model = default_robot();
+  Load load;
+  load.payload_mass = 0.125;
+  const auto c = kinematics::cc_configuration(model, 0.56414);
+  const auto r = solve_inverse(model, c, load, uniform_directions(model, FrictionDirection::Pulling));
+  ASSERT_EQ(r.status, Status::Converged) << r.brief_report();
+  int pressing = 0;
+  for (int j = 0; j < 8; ++j) {
+    EXPECT_TRUE(r.at_limit[j]);
+    EXPECT_EQ(r.joint_angles[j], model.joints()[j].upper);
+    // At the upper interlock the bevels push back: contact ≤ 0.
+    EXPECT_LE(r.contact_moments[j], 1e-9);
+    if (r.contact_moments[j] < -1e-6) ++pressing;
+  }
+  EXPECT_GE(pressing, 1);
+  // Beyond the interlock is refused, naming section and joint.
+  auto beyond = c;
+  beyond[0].theta = deg_to_rad(91);
+  EXPECT_THAT([&] { solve_inverse(model, beyond, load, uniform_directions(model, FrictionDirection::Pulling)); },
+              testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("section 1, joint 1")));
+}
+
+TEST(StaticsForward, UnstableEquilibriumUnderTensionControlIsReported) {
+  // Antagonistic tension on a soft backbone: straight is an equilibrium, but each tensioned cable
+  // softens the joints by T·|d|·sin(θ_s)/(2 cos θ_s) until the net stiffness is negative.
+  const auto model = test::variant([](model::RobotDescription& d) {
+    test::no_gravity(d);
+    test::no_friction(d);
+    for (auto& s : d.sections) s.backbone.youngs_modulus = 5e9;
+  });
+  VectorX T = VectorX::Zero(model.cable_count());
+  T[model.find_cable("s1+")] = 100;
+  T[model.find_cable("s1-")] = 100;
+  const auto r = solve_forward_tension(model, T, {}, uniform_directions(model, FrictionDirection::None),
+                                       VectorX::Zero(model.coordinate_count()));
+  ASSERT_TRUE(r.is_converged()) << r.brief_report();
+  EXPECT_TRUE(r.stability_checked);
+  EXPECT_FALSE(r.stable);
+  EXPECT_LT(r.min_stiffness_eigenvalue, 0);
+  EXPECT_THAT(r.brief_report(), testing::HasSubstr("UNSTABLE"));
+  // The same tensions held by displacement control are stable: the cables are springs.
+  const auto held = solve_forward_displacement(model, r.displacements, {}, uniform_directions(model, FrictionDirection::None),
+                                               VectorX::Zero(model.coordinate_count()));
+  ASSERT_TRUE(held.is_converged()) << held.brief_report();
+  EXPECT_LT(held.min_stiffness_eigenvalue, r.min_stiffness_eigenvalue);
+}
+
+TEST(StaticsForward, SlackCableIsReportedByName) {
+  const auto& model = default_robot();
+  VectorX u = VectorX::Constant(model.cable_count(), 1e-4);
+  u[model.find_cable("s3-")] = -0.01;  // paid out by 10 mm
+  const auto r = solve_forward_displacement(model, u, {}, uniform_directions(model, FrictionDirection::None),
+                                            VectorX::Zero(model.coordinate_count()));
+  ASSERT_TRUE(r.is_converged()) << r.brief_report();
+  EXPECT_THAT(r.slack_cables, testing::Contains("s3-"));
+  EXPECT_THAT(r.message, testing::HasSubstr("s3-"));
+}
+
+TEST(StaticsInverse, ShapeBeyondTheRatedLoadsIsInfeasibleAndNamesTheCable) {
+  const auto& model = default_robot();
+  Load load;
+  load.payload_mass = 3.0;  // far beyond the tip's capacity
+  SectionConfiguration c(model.section_count());
+  for (int s = 10; s < 13; ++s) c[s] = {deg_to_rad(80), deg_to_rad(90)};
+  const auto r = solve_inverse(model, c, load, uniform_directions(model, FrictionDirection::Pulling));
+  EXPECT_EQ(r.status, Status::Infeasible);
+  EXPECT_THAT(r.message, testing::HasSubstr("rated load"));
+  EXPECT_THAT(r.message, testing::HasSubstr("section"));
+}
+
+TEST(StaticsInputs, BadInputsAreRefusedWithMessages) {
+  const auto& model = default_robot();
+  const auto dirs = uniform_directions(model, FrictionDirection::None);
+  const VectorX q0 = VectorX::Zero(model.coordinate_count());
+  VectorX T = VectorX::Constant(model.cable_count(), 5.0);
+  T[3] = -1;
+  EXPECT_THAT([&] { solve_forward_tension(model, T, {}, dirs, q0); },
+              testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("s2-")));
+  EXPECT_THAT([&] { solve_forward_tension(model, VectorX::Constant(3, 5.0), {}, dirs, q0); },
+              testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("expected 29 tensions")));
+  Load bad;
+  bad.payload_mass = -0.1;
+  EXPECT_THAT([&] { solve_forward_tension(model, VectorX::Constant(model.cable_count(), 5.0), bad, dirs, q0); },
+              testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("payload")));
+  Options o;
+  o.max_iterations = 0;
+  EXPECT_THAT([&] { solve_forward_tension(model, VectorX::Constant(model.cable_count(), 5.0), {}, dirs, q0, o); },
+              testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("iteration limit")));
+}
+
+TEST(StaticsInverse, NonConvergenceIsAStatusNotAResult) {
+  const auto& model = default_robot();
+  Options o;
+  o.max_iterations = 1;
+  const auto r = solve_inverse(model, kinematics::cc_configuration(model, 0.56414), {},
+                               uniform_directions(model, FrictionDirection::Pulling), o);
+  EXPECT_FALSE(r.is_converged());
+  EXPECT_THAT(r.brief_report(), testing::HasSubstr("not converged"));
+}
+
+TEST(StaticsInverse, WarmStartFromANearbySolutionConverges) {
+  const auto& model = default_robot();
+  Load load;
+  load.payload_mass = 0.125;
+  const auto dirs = uniform_directions(model, FrictionDirection::Pulling);
+  auto c = kinematics::cc_configuration(model, 0.56414);
+  const auto first = solve_inverse(model, c, load, dirs);
+  ASSERT_EQ(first.status, Status::Converged);
+  for (int s = 1; s < model.section_count(); ++s) c[s].theta += deg_to_rad(model.sections()[s].dof == 1 ? -1 : 1);
+  const auto cold = solve_inverse(model, c, load, dirs);
+  const auto warm = solve_inverse(model, c, load, dirs, {}, &first);
+  ASSERT_EQ(warm.status, Status::Converged) << warm.brief_report();
+  EXPECT_LE(warm.iterations, cold.iterations);
+  EXPECT_LT((warm.joint_angles - cold.joint_angles).cwiseAbs().maxCoeff(), 1e-8);
+}
+
+}  // namespace
+}  // namespace slender::statics
