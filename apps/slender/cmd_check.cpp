@@ -7,6 +7,8 @@
 #include "cli.hpp"
 #include "slender/core/units.hpp"
 #include "slender/io/text_table.hpp"
+#include "slender/kinematics/configuration.hpp"
+#include "slender/statics/solvers.hpp"
 
 namespace slender::cli {
 
@@ -16,7 +18,7 @@ struct CheckOptions {
   RobotOptions robot;
 };
 
-enum class Verdict { Pass, Fail, NotEvaluated };
+enum class Verdict { Pass, Fail };
 
 struct Requirement {
   std::string name;
@@ -29,7 +31,6 @@ const char* verdict_text(Verdict v) {
   switch (v) {
     case Verdict::Pass: return "pass";
     case Verdict::Fail: return "FAIL";
-    case Verdict::NotEvaluated: return "not evaluated";
   }
   return "?";
 }
@@ -79,6 +80,31 @@ std::string range_deg(double lo, double hi) {
   return fmt::format("{:+.1f}° to {:+.1f}°", units::rad_to_deg(lo), units::rad_to_deg(hi));
 }
 
+// Sec. II: the 125 g tool held at the tip in the C-c shape (model-notes §5), as mounted in the robot
+// file, within every cable's rated load; the margin of the worst cable.
+Requirement payload_requirement(const model::RobotModel& model) {
+  constexpr double kRequiredPayload = 0.125;
+  Requirement r{"tip payload", "≥ 125 g held in the C-c shape", "", Verdict::Fail};
+  statics::Load load;
+  load.payload_mass = kRequiredPayload;
+  statics::Options options;
+  options.stability = statics::StabilityCheck::None;
+  const auto result = statics::solve_inverse(model, kinematics::cc_configuration(model, 0.56414), load,
+                                             statics::uniform_directions(model, statics::FrictionDirection::Pulling), options);
+  if (!result.is_converged()) {
+    r.actual = result.status == statics::Status::Infeasible ? result.message : "statics: " + result.brief_report();
+    return r;
+  }
+  int worst = 0;
+  for (int k = 0; k < model.cable_count(); ++k)
+    if (result.tensions[k] / model.cables()[k].rated_load > result.tensions[worst] / model.cables()[worst].rated_load) worst = k;
+  const auto& c = model.cables()[worst];
+  r.actual = fmt::format("worst cable {} at {:.1f} N of {:.0f} N rated (margin {:.0f} %)", c.name, result.tensions[worst],
+                         c.rated_load, 100.0 * (1.0 - result.tensions[worst] / c.rated_load));
+  r.verdict = verdict_of(result.status == statics::Status::Converged);
+  return r;
+}
+
 int check(const CheckOptions& o, std::ostream& out) {
   const auto model = load_model(o.robot);
   const double length = model.total_length();
@@ -96,8 +122,8 @@ int check(const CheckOptions& o, std::ostream& out) {
       {"sections", "≥ 11", std::to_string(model.section_count()), verdict_of(model.section_count() >= 11)},
       {"diameter-to-length ratio", "< 0.02", fmt::format("{:.4f}", diameter / length), verdict_of(diameter / length < 0.02)},
       {"inner-to-outer diameter ratio", "> 0.5", fmt::format("{:.3f}", inner_outer), verdict_of(inner_outer > 0.5)},
-      {"tip payload", "≥ 125 g held in the C-c shape", "needs the statics engine", Verdict::NotEvaluated},
   };
+  reqs.push_back(payload_requirement(model));
   const bool all_pass = std::none_of(reqs.begin(), reqs.end(), [](const Requirement& r) { return r.verdict == Verdict::Fail; });
 
   std::vector<std::string> order;

@@ -1,32 +1,53 @@
 #include "slender/kinematics/cable_kinematics.hpp"
 
 #include <cmath>
+#include <vector>
 
 #include "slender/kinematics/forward_kinematics.hpp"
 
 namespace slender::kinematics {
 
+namespace {
+// One side of the gap formula (s = +1 for holes with d > 0, −1 for d < 0), with
+// sin(θ_s − s·θ/2) expanded so that a joint needs one sincos of θ/2 for all its pieces.
+void side_factors(double sin_slope, double cos_slope, double s, double sin_half, double cos_half, BevelFactors& f,
+                  int side) {
+  const double sn = sin_slope * cos_half - s * cos_slope * sin_half;  // sin(θ_s − s·θ/2)
+  const double cs = cos_slope * cos_half + s * sin_slope * sin_half;  // cos(θ_s − s·θ/2)
+  f.gap[side] = 2.0 * (sn - sin_slope) / cos_slope;
+  f.slope[side] = -s * cs / cos_slope;
+  f.curvature[side] = -sn / (2.0 * cos_slope);
+}
+}  // namespace
+
+BevelFactors bevel_factors(const model::Joint& joint, double theta) {
+  BevelFactors f{};
+  const double sin_half = std::sin(theta / 2), cos_half = std::cos(theta / 2);
+  side_factors(joint.face_slope_sin[0], joint.face_slope_cos[0], 1.0, sin_half, cos_half, f, 0);
+  side_factors(joint.face_slope_sin[1], joint.face_slope_cos[1], -1.0, sin_half, cos_half, f, 1);
+  return f;
+}
+
 double bevel_gap_change(double lever, double face_slope, double theta) {
   if (lever == 0.0) return 0.0;
-  const double s = lever > 0 ? 1.0 : -1.0;
-  return 2.0 * std::abs(lever) * (std::sin(face_slope - s * theta / 2) - std::sin(face_slope)) / std::cos(face_slope);
+  BevelFactors f{};
+  side_factors(std::sin(face_slope), std::cos(face_slope), lever > 0 ? 1.0 : -1.0, std::sin(theta / 2),
+               std::cos(theta / 2), f, 0);
+  return std::abs(lever) * f.gap[0];
 }
 
 double bevel_gap_change_derivative(double lever, double face_slope, double theta) {
   if (lever == 0.0) return 0.0;
-  const double s = lever > 0 ? 1.0 : -1.0;
-  return -lever * std::cos(face_slope - s * theta / 2) / std::cos(face_slope);
+  BevelFactors f{};
+  side_factors(std::sin(face_slope), std::cos(face_slope), lever > 0 ? 1.0 : -1.0, std::sin(theta / 2),
+               std::cos(theta / 2), f, 0);
+  return std::abs(lever) * f.slope[0];
 }
 
 PieceLength piece_length(const model::RobotModel& model, const model::CablePiece& piece, const VectorX& q) {
   const model::Joint& j = model.joints()[piece.joint];
   PieceLength out;
-  if (j.axis != model::JointAxis::XY) {
-    const double theta = q[j.coordinate];
-    out.delta = bevel_gap_change(piece.lever, piece.face_slope, theta);
-    out.d_dq[0] = bevel_gap_change_derivative(piece.lever, piece.face_slope, theta);
-    return out;
-  }
+  if (j.axis != model::JointAxis::XY) return piece_length(piece, bevel_factors(j, q[j.coordinate]));
   JointStep step;
   joint_step(j.segment_length, bend_vector(j, q), step);
   const Vector3 h(piece.hole_xy.x(), piece.hole_xy.y(), 0.0);
@@ -42,13 +63,27 @@ PieceLength piece_length(const model::RobotModel& model, const model::CablePiece
   return out;
 }
 
+namespace {
+// Calls visit(cable, piece, length) for every piece, with the gap formula's trigonometry done
+// once per joint rather than once per piece.
+template <typename Visit>
+void for_each_piece_length(const model::RobotModel& model, const VectorX& q, Visit&& visit) {
+  std::vector<BevelFactors> factors(model.joint_count());
+  for (int j = 0; j < model.joint_count(); ++j) {
+    const auto& joint = model.joints()[j];
+    if (joint.axis != model::JointAxis::XY) factors[j] = bevel_factors(joint, q[joint.coordinate]);
+  }
+  for (int k = 0; k < model.cable_count(); ++k)
+    for (const auto& piece : model.cables()[k].pieces) {
+      const auto& joint = model.joints()[piece.joint];
+      visit(k, piece, joint.axis == model::JointAxis::XY ? piece_length(model, piece, q) : piece_length(piece, factors[piece.joint]));
+    }
+}
+}  // namespace
+
 void cable_length_changes(const model::RobotModel& model, const VectorX& q, VectorX& delta_L) {
   delta_L.setZero(model.cable_count());
-  for (int k = 0; k < model.cable_count(); ++k) {
-    double sum = 0.0;
-    for (const auto& piece : model.cables()[k].pieces) sum += piece_length(model, piece, q).delta;
-    delta_L[k] = sum;
-  }
+  for_each_piece_length(model, q, [&](int k, const model::CablePiece&, const PieceLength& pl) { delta_L[k] += pl.delta; });
 }
 
 VectorX cable_length_changes(const model::RobotModel& model, const VectorX& q) {
@@ -59,13 +94,10 @@ VectorX cable_length_changes(const model::RobotModel& model, const VectorX& q) {
 
 void cable_jacobian(const model::RobotModel& model, const VectorX& q, MatrixX& J_L_q) {
   J_L_q.setZero(model.cable_count(), model.coordinate_count());
-  for (int k = 0; k < model.cable_count(); ++k) {
-    for (const auto& piece : model.cables()[k].pieces) {
-      const model::Joint& j = model.joints()[piece.joint];
-      const PieceLength pl = piece_length(model, piece, q);
-      for (int c = 0; c < j.dof; ++c) J_L_q(k, j.coordinate + c) = pl.d_dq[c];
-    }
-  }
+  for_each_piece_length(model, q, [&](int k, const model::CablePiece& piece, const PieceLength& pl) {
+    const model::Joint& j = model.joints()[piece.joint];
+    for (int c = 0; c < j.dof; ++c) J_L_q(k, j.coordinate + c) = pl.d_dq[c];
+  });
 }
 
 MatrixX cable_jacobian(const model::RobotModel& model, const VectorX& q) {

@@ -211,6 +211,10 @@ RobotModel RobotModel::compile(const RobotDescription& d) {
       if (sd.joint_kind != JointKind::Continuous) {
         j.face_slope_positive = sd.interlock_positive / 2;
         j.face_slope_negative = sd.interlock_negative / 2;
+        j.face_slope_sin[0] = std::sin(j.face_slope_positive);
+        j.face_slope_cos[0] = std::cos(j.face_slope_positive);
+        j.face_slope_sin[1] = std::sin(j.face_slope_negative);
+        j.face_slope_cos[1] = std::cos(j.face_slope_negative);
       }
       j.disk_mass = sd.disk.mass;
       m.joints_.push_back(j);

@@ -92,22 +92,23 @@ void evaluate_cables(const model::RobotModel& model, const VectorX& q, bool with
     t.H_L_diagonal.setZero(m, nq);
     t.H_L_cross.setZero(m, nq);
   }
+  std::vector<kinematics::BevelFactors> factors(model.joint_count());
+  for (int ji = 0; ji < model.joint_count(); ++ji) {
+    const auto& joint = model.joints()[ji];
+    if (joint.axis != model::JointAxis::XY) factors[ji] = kinematics::bevel_factors(joint, q[joint.coordinate]);
+  }
   for (int k = 0; k < m; ++k) {
     for (const auto& piece : model.cables()[k].pieces) {
       const model::Joint& j = model.joints()[piece.joint];
-      const auto pl = kinematics::piece_length(model, piece, q);
+      const auto pl = j.axis == model::JointAxis::XY ? kinematics::piece_length(model, piece, q)
+                                                     : kinematics::piece_length(piece, factors[piece.joint]);
       t.delta_L[k] += pl.delta;
       t.piece_lengths(k, piece.joint) = piece.rest_length + pl.delta;
       for (int c = 0; c < j.dof; ++c) t.J_L(k, j.coordinate + c) = pl.d_dq[c];
       if (!with_derivatives) continue;
       if (j.dof == 1) {
-        // ∂²Δl/∂θ² of the gap formula: −|d|·sin(θ_s − sgn(d)·θ/2)/(2 cos θ_s).
-        const double theta = q[j.coordinate];
-        const double s = piece.lever > 0 ? 1.0 : -1.0;
         t.H_L_diagonal(k, j.coordinate) =
-            piece.lever == 0 ? 0.0
-                             : -std::abs(piece.lever) * std::sin(piece.face_slope - s * theta / 2) /
-                                   (2 * std::cos(piece.face_slope));
+            piece.lever == 0 ? 0.0 : std::abs(piece.lever) * factors[piece.joint].curvature[kinematics::bevel_side(piece.lever)];
       } else {
         // Chords: central differences of the analytic first derivative.
         for (int b = 0; b < 2; ++b) {

@@ -264,7 +264,19 @@ void update_active_set(const Problem& p, const std::vector<int>& joint_of, State
   }
 }
 
-StaticsResult solve(Problem& p, State s, const Options& options) {
+}  // namespace
+
+struct Workspace::Buffers {
+  Evaluation e, et;
+  System sys, st;
+  State trial;
+};
+Workspace::Workspace() : buffers_(std::make_unique<Buffers>()) {}
+Workspace::~Workspace() = default;
+
+namespace {
+
+StaticsResult solve(Problem& p, State s, const Options& options, Workspace* workspace) {
   options.validate();
   validate_load(p.load);
   validate_directions(p.model, p.directions);
@@ -275,8 +287,16 @@ StaticsResult solve(Problem& p, State s, const Options& options) {
   constexpr double kConstraintWeight = 1.0;  // N·m per rad, to compare constraint rows with Q rows
 
   StaticsResult result;
-  Evaluation e;
-  System sys;
+  // Buffers for the current state and a trial step, kept across iterations and, with a caller's
+  // workspace, across solves (no reallocation in a warm solve).
+  Workspace local;
+  Workspace::Buffers& b = (workspace ? *workspace : local).buffers();
+  Evaluation& e = b.e;
+  Evaluation& et = b.et;
+  System& sys = b.sys;
+  System& st = b.st;
+  State& trial = b.trial;
+  trial = s;
   std::set<std::vector<bool>> visited_driver_sets{s.driver};
   bool converged = false;
   int iteration = 0;
@@ -369,9 +389,7 @@ StaticsResult solve(Problem& p, State s, const Options& options) {
     for (int c : sys.free_coordinates) biggest = std::max(biggest, std::abs(delta[c]));
     const double alpha0 = biggest > options.max_step ? options.max_step / biggest : 1.0;
     const double f0 = merit(sys);
-    State trial = s;
-    Evaluation et;
-    System st;
+    trial = s;
     double a = alpha0;
     auto try_step = [&](const VectorX& step, double scale) {
       trial.q = s.q + scale * step.head(nq);
@@ -501,7 +519,7 @@ namespace {
 
 StaticsResult solve_inverse_once(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,
                                  const Load& load, const std::vector<FrictionDirection>& directions,
-                                 const Options& options, const StaticsResult* warm_start) {
+                                 const Options& options, const StaticsResult* warm_start, Workspace* workspace) {
   const VectorX q_even = kinematics::joints_from_sections(model, configuration);
   Problem p{Mode::Inverse, model, load, directions, direction_mask(directions), {}, {}, {}};
   validate_directions(model, directions);
@@ -554,7 +572,7 @@ StaticsResult solve_inverse_once(const model::RobotModel& model, const kinematic
     }
   }
   s.limit = limits_at(model, s.q);
-  return solve(p, s, options);
+  return solve(p, s, options, workspace);
 }
 
 // The configuration and load a fraction λ of the way from straight and unloaded to the target.
@@ -568,8 +586,8 @@ kinematics::SectionConfiguration scaled(const kinematics::SectionConfiguration& 
 
 StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,
                             const Load& load, const std::vector<FrictionDirection>& directions, const Options& options,
-                            const StaticsResult* warm_start) {
-  StaticsResult r = solve_inverse_once(model, configuration, load, directions, options, warm_start);
+                            const StaticsResult* warm_start, Workspace* workspace) {
+  StaticsResult r = solve_inverse_once(model, configuration, load, directions, options, warm_start, workspace);
   // Newton from the even split can stall far from the equilibrium (the backbone is weak against the
   // cables and gravity, so the split among a section's joints is ill-conditioned). Then continue
   // from the straight, unloaded arm in steps, each warm-started from the last.
@@ -584,7 +602,7 @@ StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::Se
       step_load.tool_force_W *= lambda;
       step_load.tool_moment_W *= lambda;
       StaticsResult next = solve_inverse_once(model, scaled(configuration, lambda), step_load, directions, options,
-                                              i == 1 ? nullptr : &previous);
+                                              i == 1 ? nullptr : &previous, workspace);
       iterations += next.iterations;
       ok = next.is_converged() || (i == steps && next.status == Status::Infeasible);
       previous = std::move(next);
@@ -619,7 +637,7 @@ StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::Se
 
 StaticsResult solve_forward_tension(const model::RobotModel& model, const VectorX& tensions, const Load& load,
                                     const std::vector<FrictionDirection>& directions, const VectorX& q_start,
-                                    const Options& options) {
+                                    const Options& options, Workspace* workspace) {
   if (tensions.size() != model.cable_count())
     throw InvalidArgument(fmt::format("expected {} tensions, got {}", model.cable_count(), tensions.size()));
   for (int k = 0; k < tensions.size(); ++k)
@@ -628,12 +646,12 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
   check_start(model, q_start);
   Problem p{Mode::Tension, model, load, directions, direction_mask(directions), tensions, {}, {}};
   State s{q_start, tensions, limits_at(model, q_start), {}};
-  return solve(p, s, options);
+  return solve(p, s, options, workspace);
 }
 
 StaticsResult solve_forward_displacement(const model::RobotModel& model, const VectorX& displacements,
                                          const Load& load, const std::vector<FrictionDirection>& directions,
-                                         const VectorX& q_start, const Options& options) {
+                                         const VectorX& q_start, const Options& options, Workspace* workspace) {
   if (displacements.size() != model.cable_count())
     throw InvalidArgument(fmt::format("expected {} displacements, got {}", model.cable_count(), displacements.size()));
   for (int k = 0; k < displacements.size(); ++k)
@@ -643,7 +661,7 @@ StaticsResult solve_forward_displacement(const model::RobotModel& model, const V
   auto once = [&](const VectorX& u, const Load& l, const VectorX& start) {
     Problem p{Mode::Displacement, model, l, directions, direction_mask(directions), u, {}, {}};
     State s{start, VectorX::Zero(model.cable_count()), limits_at(model, start), {}};
-    return solve(p, s, options);
+    return solve(p, s, options, workspace);
   };
   StaticsResult r = once(displacements, load, q_start);
   // Far from the start Newton can stall; then continue the displacements and the load from a

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_support.hpp"
 #include "slender/io/robot_file.hpp"
 
 namespace slender {
@@ -24,25 +25,8 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;
-};
-
-/// Runs the CLI with `args`; output is stdout, or stdout and stderr with merge_stderr.
-CliRun run_cli(const std::string& args, bool merge_stderr = false) {
-  const std::string command =
-      std::string("'") + SLENDER_CLI_PATH + "' " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using test::CliRun;
+using test::run_cli;
 
 /// A fresh scratch directory per test.
 fs::path scratch(const std::string& name) {

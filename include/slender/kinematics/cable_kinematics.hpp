@@ -8,6 +8,8 @@
 /// which closes the rest gap 2|d|·tan θ_s exactly at the interlock θ = 2θ_s.
 /// On a continuous joint the piece is the chord between the hole points of the two disks:
 /// Δl = |P + R·h − h| − Δℓ, with h the hole point in the disk frame.
+#include <cmath>
+
 #include "slender/core/types.hpp"
 #include "slender/model/robot_model.hpp"
 
@@ -24,8 +26,26 @@ double bevel_gap_change(double lever, double face_slope, double theta);
 /// Its derivative with respect to θ.
 double bevel_gap_change_derivative(double lever, double face_slope, double theta);
 
+/// The gap formula's dependence on θ for each side of a bevelled joint, so that a piece at lever d
+/// on that side has Δl = |d|·gap, ∂Δl/∂θ = |d|·slope, ∂²Δl/∂θ² = |d|·curvature. Side 0 holds the
+/// holes with d > 0, side 1 those with d < 0. Computed once per joint and shared by all its pieces.
+struct BevelFactors {
+  double gap[2];
+  double slope[2];
+  double curvature[2];
+};
+BevelFactors bevel_factors(const model::Joint& joint, double theta);
+inline int bevel_side(double lever) { return lever > 0 ? 0 : 1; }
+
 /// Length change of one cable piece across joint piece.joint at coordinates q.
 PieceLength piece_length(const model::RobotModel& model, const model::CablePiece& piece, const VectorX& q);
+
+/// Length change and derivative of a piece on a 1-DoF joint from its joint's factors.
+inline PieceLength piece_length(const model::CablePiece& piece, const BevelFactors& f) {
+  const int side = bevel_side(piece.lever);
+  const double d = std::abs(piece.lever);
+  return {d * f.gap[side], Eigen::Vector2d(d * f.slope[side], 0.0)};
+}
 
 /// ΔL_k for every cable (m), positive when the cable's path through the arm gets longer.
 void cable_length_changes(const model::RobotModel& model, const VectorX& q, VectorX& delta_L);

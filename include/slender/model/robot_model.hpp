@@ -46,6 +46,9 @@ struct Joint {
   double lower = 0, upper = 0;  ///< limits of each coordinate [rad] (±inf without limits)
   double face_slope_positive = 0;  ///< θ_s on the side the joint bends towards for θ > 0 [rad]
   double face_slope_negative = 0;  ///< θ_s on the other side [rad]
+  /// sin and cos of the face slopes, [0] the positive side, [1] the negative (for the gap formula).
+  double face_slope_sin[2] = {0, 0};
+  double face_slope_cos[2] = {1, 1};
   double disk_mass = 0;       ///< mass of the joint's distal disk [kg]
 };
 

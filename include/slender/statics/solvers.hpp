@@ -17,6 +17,7 @@
 /// - solve_forward_displacement: motor displacements plus the load → q and the tensions, the
 ///   cables acting as springs: T_k = (u_k + ΔL_k(q))/c_k(q), c_k the cable's compliance (inside
 ///   and outside the arm); a cable that would need negative tension goes slack (T_k = 0).
+#include <memory>
 #include <vector>
 
 #include "slender/kinematics/configuration.hpp"
@@ -24,6 +25,21 @@
 #include "slender/statics/statics_types.hpp"
 
 namespace slender::statics {
+
+/// Buffers a solve reuses: pass the same one to every solve of a control loop, so that a warm solve
+/// does not allocate. Not shared between threads.
+class Workspace {
+ public:
+  Workspace();
+  ~Workspace();
+  Workspace(const Workspace&) = delete;
+  Workspace& operator=(const Workspace&) = delete;
+  struct Buffers;
+  Buffers& buffers() { return *buffers_; }
+
+ private:
+  std::unique_ptr<Buffers> buffers_;
+};
 
 /// The same direction for every cable.
 std::vector<FrictionDirection> uniform_directions(const model::RobotModel& model, FrictionDirection direction);
@@ -33,17 +49,19 @@ std::vector<FrictionDirection> uniform_directions(const model::RobotModel& model
 /// @throws InvalidArgument for a configuration beyond an interlock, a bad load or option.
 StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,
                             const Load& load, const std::vector<FrictionDirection>& directions,
-                            const Options& options = {}, const StaticsResult* warm_start = nullptr);
+                            const Options& options = {}, const StaticsResult* warm_start = nullptr,
+                            Workspace* workspace = nullptr);
 
 /// @param q_start where the continuation starts (e.g. straight, or a previous solution).
 /// @throws InvalidArgument for a negative or non-finite tension, a bad load, a start beyond a limit.
 StaticsResult solve_forward_tension(const model::RobotModel& model, const VectorX& tensions, const Load& load,
                                     const std::vector<FrictionDirection>& directions, const VectorX& q_start,
-                                    const Options& options = {});
+                                    const Options& options = {}, Workspace* workspace = nullptr);
 
 /// @throws InvalidArgument for a non-finite displacement, a bad load, a start beyond a limit.
 StaticsResult solve_forward_displacement(const model::RobotModel& model, const VectorX& displacements,
                                          const Load& load, const std::vector<FrictionDirection>& directions,
-                                         const VectorX& q_start, const Options& options = {});
+                                         const VectorX& q_start, const Options& options = {},
+                                         Workspace* workspace = nullptr);
 
 }  // namespace slender::statics

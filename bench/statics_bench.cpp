@@ -1,0 +1,108 @@
+// Statics on the default robot: 110 joints, 29 cables, friction, gravity, 125 g payload, in the
+// C-c configuration. Cold: from the even split (inverse) or straight (forward). Warm: from the
+// solution of a configuration 1° away, as a control loop would call it.
+#include <benchmark/benchmark.h>
+
+#include "bench_fixture.hpp"
+#include "slender/core/units.hpp"
+#include "slender/kinematics/configuration.hpp"
+#include "slender/statics/solvers.hpp"
+
+namespace slender::bench {
+namespace {
+
+struct StaticsCase {
+  kinematics::SectionConfiguration target, nearby;
+  statics::Load load;
+  std::vector<statics::FrictionDirection> directions;
+  statics::Options options;
+  statics::StaticsResult at_target, at_nearby;
+};
+
+const StaticsCase& statics_case() {
+  static const StaticsCase c = [] {
+    const auto& model = default_robot();
+    StaticsCase s;
+    s.target = kinematics::cc_configuration(model, 0.56414);
+    s.nearby = s.target;
+    for (int i = 1; i < model.section_count(); ++i)
+      s.nearby[i].theta += units::deg_to_rad(model.sections()[i].dof == 1 ? -1.0 : 1.0);
+    s.load.payload_mass = 0.125;
+    s.directions = statics::uniform_directions(model, statics::FrictionDirection::Pulling);
+    s.options.stability = statics::StabilityCheck::None;  // as in a control loop
+    s.at_target = statics::solve_inverse(model, s.target, s.load, s.directions, s.options);
+    s.at_nearby = statics::solve_inverse(model, s.nearby, s.load, s.directions, s.options);
+    return s;
+  }();
+  return c;
+}
+
+statics::Workspace& workspace() {
+  static statics::Workspace w;
+  return w;
+}
+
+void report(benchmark::State& state, const statics::StaticsResult& r) {
+  state.counters["iterations"] = r.iterations;
+  state.counters["converged"] = r.is_converged() ? 1 : 0;
+}
+
+void BM_InverseStatics_Cold(benchmark::State& state) {
+  const auto& c = statics_case();
+  statics::StaticsResult r;
+  for (auto _ : state) r = statics::solve_inverse(default_robot(), c.target, c.load, c.directions, c.options, nullptr, &workspace());
+  report(state, r);
+}
+BENCHMARK(BM_InverseStatics_Cold)->Unit(benchmark::kMillisecond);
+
+void BM_InverseStatics_Warm(benchmark::State& state) {
+  const auto& c = statics_case();
+  statics::StaticsResult r;
+  for (auto _ : state) r = statics::solve_inverse(default_robot(), c.target, c.load, c.directions, c.options, &c.at_nearby, &workspace());
+  report(state, r);
+}
+BENCHMARK(BM_InverseStatics_Warm)->Unit(benchmark::kMicrosecond);
+
+void BM_ForwardStatics_Tension_Cold(benchmark::State& state) {
+  const auto& c = statics_case();
+  const VectorX straight = VectorX::Zero(default_robot().coordinate_count());
+  statics::StaticsResult r;
+  for (auto _ : state)
+    r = statics::solve_forward_tension(default_robot(), c.at_target.tensions, c.load, c.directions, straight, c.options, &workspace());
+  report(state, r);
+}
+BENCHMARK(BM_ForwardStatics_Tension_Cold)->Unit(benchmark::kMillisecond);
+
+void BM_ForwardStatics_Tension_Warm(benchmark::State& state) {
+  const auto& c = statics_case();
+  statics::StaticsResult r;
+  for (auto _ : state)
+    r = statics::solve_forward_tension(default_robot(), c.at_target.tensions, c.load, c.directions,
+                                       c.at_nearby.joint_angles, c.options, &workspace());
+  report(state, r);
+}
+BENCHMARK(BM_ForwardStatics_Tension_Warm)->Unit(benchmark::kMicrosecond);
+
+void BM_ForwardStatics_Displacement_Cold(benchmark::State& state) {
+  const auto& c = statics_case();
+  const VectorX straight = VectorX::Zero(default_robot().coordinate_count());
+  statics::StaticsResult r;
+  for (auto _ : state)
+    r = statics::solve_forward_displacement(default_robot(), c.at_target.displacements, c.load, c.directions, straight,
+                                            c.options, &workspace());
+  report(state, r);
+}
+BENCHMARK(BM_ForwardStatics_Displacement_Cold)->Unit(benchmark::kMillisecond);
+
+void BM_ForwardStatics_Displacement_Warm(benchmark::State& state) {
+  const auto& c = statics_case();
+  statics::StaticsResult r;
+  for (auto _ : state)
+    r = statics::solve_forward_displacement(default_robot(), c.at_target.displacements, c.load, c.directions,
+                                            c.at_nearby.joint_angles, c.options, &workspace());
+  report(state, r);
+}
+BENCHMARK(BM_ForwardStatics_Displacement_Warm)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace slender::bench

@@ -1,0 +1,133 @@
+// The CLI end to end: help, tables, JSON, and the exit codes 0 (done), 1 (answer is no), 2 (malformed).
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+#include "test_support.hpp"
+
+namespace slender {
+namespace {
+
+using ::testing::HasSubstr;
+using test::run_cli;
+
+const std::string kCcSections = "90,-5.586,-5.586,-5.586,-5.586,-5.586,-5.586,-5.586,-5.586,-5.586,5.586:270,5.586:270,5.586:270";
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(Cli, HelpExplainsEveryCommand) {
+  const auto r = run_cli("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* cmd : {"robot", "check", "fk", "cables", "statics", "stiffness"}) EXPECT_THAT(r.output, HasSubstr(cmd));
+  const auto sub = run_cli("statics inverse --help");
+  EXPECT_EQ(sub.exit_code, 0);
+  EXPECT_THAT(sub.output, HasSubstr("--payload-g"));
+  EXPECT_THAT(sub.output, HasSubstr("--friction"));
+}
+
+TEST(Cli, CheckPassesOnTheDefaultRobotAndEvaluatesThePayload) {
+  const auto r = run_cli("check");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("tip payload"));
+  EXPECT_THAT(r.output, HasSubstr("worst cable"));
+  const auto j = nlohmann::json::parse(run_cli("check --json").output);
+  EXPECT_TRUE(j["passed"].get<bool>());
+  EXPECT_EQ(j["dof"], 16);
+}
+
+TEST(Cli, CheckFailsWithExitOneForAShortRobot) {
+  std::ifstream in(test::source_path("robots/aeroengine-16dof.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string from = "    length_mm: 55\n    joints: 8";
+  text.replace(text.find(from), from.size(), "    length_mm: 45\n    joints: 8");
+  const auto path = write_temp("short-robot.yaml", text);
+  const auto r = run_cli("check --robot " + path);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("FAIL"));
+}
+
+TEST(Cli, MalformedRequestsExitTwoWithAMessage) {
+  auto r = run_cli("fk --sections-deg 95,0,0,0,0,0,0,0,0,0,0:0,0:0,0:0", true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("section 1, joint 1"));
+  r = run_cli("fk --sections-deg 1,2,x", true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("expected 13 values"));
+  r = run_cli("cables --joints-deg 1,2,3", true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("expected 110 joint angles"));
+  r = run_cli("fk --no-such-flag", true);
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_cli("check --robot /no/such/robot.yaml", true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("/no/such/robot.yaml"));
+  r = run_cli("statics forward", true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("exactly one of --tensions-n or --displacements-mm"));
+  r = run_cli("statics inverse --shape cc --friction s99=pull", true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("no cable 's99'"));
+  r = run_cli("statics inverse --shape cc --tool-force-n 1,2", true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("--tool-force-n"));
+  const auto bad_config = write_temp("bad-config.yaml", "sections_deg: [1, 2]\n");
+  r = run_cli("fk --config " + bad_config, true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr(":1"));
+}
+
+TEST(Cli, FkAndCablesAgreeWithTheLibrary) {
+  const auto j = nlohmann::json::parse(run_cli("fk --shape cc --json").output);
+  ASSERT_EQ(j["X_WD"].size(), 111u);
+  const auto p = j["X_WT"]["position_m"];
+  EXPECT_NEAR(p[1].get<double>(), -0.555112352948, 1e-9);  // base R_X(180°): y_B → −Y_W
+  const auto c = nlohmann::json::parse(run_cli("cables --sections-deg " + kCcSections + " --json").output);
+  ASSERT_EQ(c["cables"].size(), 29u);
+  EXPECT_LT(c["cables"][0]["length_change_m"].get<double>(), 0.0);  // s1+ shortens in the c-turn
+}
+
+TEST(Cli, StaticsInverseThenForwardDisplacementReturnsTheShape) {
+  const auto inv = nlohmann::json::parse(run_cli("statics inverse --shape cc --payload-g 125 --json").output);
+  ASSERT_TRUE(inv["converged"].get<bool>()) << inv["message"];
+  std::string u;
+  for (const auto& cable : inv["cables"]) u += (u.empty() ? "" : ",") + std::to_string(cable["displacement_m"].get<double>() * 1e3);
+  const auto fwd = nlohmann::json::parse(run_cli("statics forward --payload-g 125 --json --displacements-mm " + u).output);
+  ASSERT_TRUE(fwd["converged"].get<bool>()) << fwd["message"];
+  // The displacements were printed to 6 decimals in mm: agreement to about a micrometre of cable.
+  EXPECT_NEAR(fwd["X_WT"]["position_m"][1].get<double>(), inv["X_WT"]["position_m"][1].get<double>(), 2e-4);
+}
+
+TEST(Cli, InfeasibleShapeExitsOneAndSaysWhy) {
+  const auto r = run_cli("statics inverse --sections-deg 0,0,0,0,0,0,0,0,0,0,80:90,80:90,80:90 --payload-g 3000", true);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("rated load"));
+}
+
+TEST(Cli, StiffnessReportsADeflectionPerPayload) {
+  const auto j = nlohmann::json::parse(run_cli("stiffness --shape straight --payloads-g 0,45.4 --json").output);
+  ASSERT_TRUE(j["ok"].get<bool>()) << j["message"];
+  ASSERT_EQ(j["points"].size(), 2u);
+  EXPECT_NEAR(j["points"][0]["deflection_m"].get<double>(), 0.0, 1e-9);
+  EXPECT_GT(j["points"][1]["deflection_m"].get<double>(), 1e-5);
+}
+
+TEST(Cli, RobotShowJsonHasTheStableSchema) {
+  const auto j = nlohmann::json::parse(run_cli("robot show --json").output);
+  EXPECT_EQ(j["schema"], "slender.robot/1");
+  EXPECT_EQ(j["joints"].size(), 110u);
+  EXPECT_EQ(j["cables"].size(), 29u);
+  EXPECT_EQ(j["cables"][28]["pieces"].size(), 110u);
+  EXPECT_TRUE(j["cables"][0]["pieces"][0].contains("hole_xy_m"));
+}
+
+}  // namespace
+}  // namespace slender
