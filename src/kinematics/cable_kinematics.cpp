@@ -1,7 +1,6 @@
 #include "slender/kinematics/cable_kinematics.hpp"
 
 #include <cmath>
-#include <vector>
 
 #include "slender/kinematics/forward_kinematics.hpp"
 
@@ -64,20 +63,22 @@ PieceLength piece_length(const model::RobotModel& model, const model::CablePiece
 }
 
 namespace {
-// Calls visit(cable, piece, length) for every piece, with the gap formula's trigonometry done
-// once per joint rather than once per piece.
+// Calls visit(cable, piece, length) for every piece, joint by joint, so that the gap formula's
+// trigonometry is done once per joint rather than once per piece (a cable's pieces are indexed
+// by joint: piece j crosses joint j).
 template <typename Visit>
 void for_each_piece_length(const model::RobotModel& model, const VectorX& q, Visit&& visit) {
-  std::vector<BevelFactors> factors(model.joint_count());
   for (int j = 0; j < model.joint_count(); ++j) {
     const auto& joint = model.joints()[j];
-    if (joint.axis != model::JointAxis::XY) factors[j] = bevel_factors(joint, q[joint.coordinate]);
-  }
-  for (int k = 0; k < model.cable_count(); ++k)
-    for (const auto& piece : model.cables()[k].pieces) {
-      const auto& joint = model.joints()[piece.joint];
-      visit(k, piece, joint.axis == model::JointAxis::XY ? piece_length(model, piece, q) : piece_length(piece, factors[piece.joint]));
+    const bool chord = joint.axis == model::JointAxis::XY;
+    const BevelFactors factors = chord ? BevelFactors{} : bevel_factors(joint, q[joint.coordinate]);
+    for (int k = 0; k < model.cable_count(); ++k) {
+      const auto& cable = model.cables()[k];
+      if (cable.anchor_joint < j) continue;
+      const auto& piece = cable.pieces[j];
+      visit(k, piece, chord ? piece_length(model, piece, q) : piece_length(piece, factors));
     }
+  }
 }
 }  // namespace
 

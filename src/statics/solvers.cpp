@@ -300,6 +300,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   std::set<std::vector<bool>> visited_driver_sets{s.driver};
   bool converged = false;
   int iteration = 0;
+  int watchdog_budget = 5;  // non-monotone full steps allowed per solve
   std::string failure;
   Status failure_status = Status::MaxIterations;
 
@@ -329,38 +330,42 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
       // pretension becomes a spare, a spare of its section drives.
       bool changed = false;
       if (p.mode == Mode::Inverse) {
-        int low = -1;
-        double low_by = 1e-9;
-        for (int k = 0; k < m; ++k) {
-          const double below = model.cables()[k].pretension - s.tensions[k];
-          if (s.driver[k] && below > low_by) {
-            low_by = below;
-            low = k;
+        // In every section, the driver furthest below its pretension becomes a spare and a spare
+        // of that section drives.
+        for (int sec = 0; sec < model.section_count() && failure.empty(); ++sec) {
+          int low = -1;
+          double low_by = 1e-9;
+          for (int k : p.section_cables[sec]) {
+            const double below = model.cables()[k].pretension - s.tensions[k];
+            if (s.driver[k] && below > low_by) {
+              low_by = below;
+              low = k;
+            }
           }
-        }
-        if (low >= 0) {
-          const int sec = model.cables()[low].section;
+          if (low < 0) continue;
           int replacement = -1;
           for (int other : p.section_cables[sec])
             if (!s.driver[other]) {
               replacement = other;
               break;
             }
-          if (replacement >= 0) {
-            s.driver[low] = false;
-            s.tensions[low] = model.cables()[low].pretension;
-            s.driver[replacement] = true;
-            changed = true;
-          }
-          // A choice of spares seen before: no admissible tension set holds the section.
-          if (!changed || !visited_driver_sets.insert(s.driver).second) {
-            failure = fmt::format("section {} cannot be held with every cable at or above its pretension: cable {} "
-                                  "would need {:.2f} N (pretension {:.1f} N) whichever cable is spare",
+          if (replacement < 0) {
+            failure = fmt::format("section {} cannot be held: cable {} would need {:.2f} N, below its pretension {:.1f} N",
                                   sec + 1, model.cables()[low].name, model.cables()[low].pretension - low_by,
                                   model.cables()[low].pretension);
-            failure_status = Status::Infeasible;
             break;
           }
+          s.driver[low] = false;
+          s.tensions[low] = model.cables()[low].pretension;
+          s.driver[replacement] = true;
+          changed = true;
+        }
+        // A choice of spares seen before: no admissible tension set holds the shape.
+        if (failure.empty() && changed && !visited_driver_sets.insert(s.driver).second)
+          failure = "no choice of spare cables keeps every tension at or above its pretension";
+        if (!failure.empty()) {
+          failure_status = Status::Infeasible;
+          break;
         }
       }
       if (!changed) {
@@ -403,7 +408,12 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     };
     bool decreased = false;
     for (int tries = 0; tries < 20; ++tries, a *= 0.5) {
-      if (try_step(delta, a) <= (1 - 1e-4 * a) * f0) {
+      const double f = try_step(delta, a);
+      // A full step that changes which joints rest on interlocks is taken unless it makes the
+      // residual much worse (a watchdog: the merit is not smooth across such a change).
+      const bool set_changed = a == 1.0 && trial.limit != s.limit && watchdog_budget > 0;
+      if (f <= (1 - 1e-4 * a) * f0 || (set_changed && f < 4 * f0)) {
+        if (set_changed && f > f0) --watchdog_budget;
         decreased = true;
         break;
       }
