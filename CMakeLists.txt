@@ -33,8 +33,9 @@ slender_add_module(core       DEPS Eigen3::Eigen fmt::fmt)
 slender_add_module(model      DEPS slender::core)
 slender_add_module(kinematics DEPS slender::model)
 slender_add_module(statics    DEPS slender::kinematics)
-slender_add_module(calibration DEPS slender::kinematics)
-slender_add_module(io         DEPS slender::statics slender::calibration nlohmann_json::nlohmann_json PRIVATE_DEPS yaml-cpp)
+slender_add_module(calibration DEPS slender::statics)
+slender_add_module(planning   DEPS slender::statics)
+slender_add_module(io         DEPS slender::statics slender::calibration slender::planning nlohmann_json::nlohmann_json PRIVATE_DEPS yaml-cpp)
 
 # Where a build from this tree finds robots/, scenes/ and data/ before it is installed.
 target_compile_definitions(slender_io PRIVATE SLENDER_SOURCE_DIR_FALLBACK="${PROJECT_SOURCE_DIR}")

@@ -22,15 +22,14 @@ build: deps $(BUILD_DIR)/CMakeCache.txt
 run: build
 	$(SLENDER) check
 	@echo
-	$(SLENDER) fk --shape cc --tool-only
-	@echo
-	$(SLENDER) cables --shape cc
+	$(SLENDER) mission
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
+# Optimised (-O2 -g): Eigen without optimisation makes the statics tests minutes long under ASan.
 test-sanitize: deps
-	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Debug -DSLENDER_SANITIZE=ON -DSLENDER_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
+	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSLENDER_SANITIZE=ON -DSLENDER_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS)
 

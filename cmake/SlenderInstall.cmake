@@ -7,7 +7,7 @@ install(TARGETS ${SLENDER_MODULE_TARGETS} slender_all EXPORT slenderTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT slenderTargets NAMESPACE slender:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slender)
-install(DIRECTORY robots data DESTINATION ${CMAKE_INSTALL_DATADIR}/slender)
+install(DIRECTORY robots scenes data DESTINATION ${CMAKE_INSTALL_DATADIR}/slender)
 
 configure_package_config_file(cmake/slenderConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/slenderConfig.cmake

@@ -87,6 +87,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   register_statics_command(app, action);
   register_stiffness_command(app, action);
   register_experiment_command(app, action);
+  register_navigate_command(app, action);
+  register_reach_command(app, action);
+  register_mission_command(app, action);
+  register_fit_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -69,5 +69,9 @@ void register_cables_command(CLI::App& app, Action& action);
 void register_statics_command(CLI::App& app, Action& action);
 void register_stiffness_command(CLI::App& app, Action& action);
 void register_experiment_command(CLI::App& app, Action& action);
+void register_navigate_command(CLI::App& app, Action& action);
+void register_reach_command(CLI::App& app, Action& action);
+void register_mission_command(CLI::App& app, Action& action);
+void register_fit_command(CLI::App& app, Action& action);
 
 }  // namespace slender::cli

@@ -1,46 +1,53 @@
 // slender experiment: the paper's validation tests (Sec. IV), one sub-subcommand each.
-//   friction   test i: μ per cable angle and the quadratic μ(ψ) from a test-i data set
+//   friction   test i: μ per cable angle and the quadratic μ(ψ) (cmd_experiment_friction.cpp)
+//   section    test ii: one body section bent 0°→90° (cmd_experiment_section.cpp)
+//   cc         test iii: the C-c shape and its radius (cmd_experiment_cc.cpp)
+//   stiffness  test iv: tool deflection per payload (cmd_experiment_stiffness.cpp)
+//   all        the four, filed into a directory with an index page (cmd_experiment_all.cpp)
 // Each experiment: load → call the library → table or --json to stdout, plots to --out,
-// messages about written files to stderr.
+// messages about written files to stderr. This file holds what they share.
 #include <algorithm>
-#include <array>
-#include <filesystem>
+#include <cmath>
 #include <fstream>
-#include <optional>
+#include <sstream>
 
 #include <fmt/format.h>
 
-#include "cli.hpp"
-#include "slender/calibration/friction_fit.hpp"
+#include "experiment_common.hpp"
 #include "slender/core/error.hpp"
 #include "slender/core/units.hpp"
-#include "slender/io/friction_csv.hpp"
 #include "slender/io/robot_file.hpp"
-#include "slender/io/svg_plot.hpp"
 #include "slender/io/text_table.hpp"
+#include "slender/model/mounting.hpp"
 
 namespace slender::cli {
 
-namespace {
+namespace experiment {
 
-namespace fs = std::filesystem;
-
-// ---------------------------------------------------------------------------------------------
-// Shared by every experiment
-
-/// Options every experiment takes: --robot, --json, --out.
-struct ExperimentOptions {
-  RobotOptions robot;
-  std::string out_dir = "out/experiments";
-};
-
-void add_experiment_options(CLI::App& cmd, ExperimentOptions& options) {
+void add_common_options(CLI::App& cmd, CommonOptions& options, bool base_option) {
   add_robot_options(cmd, options.robot);
   cmd.add_option("--out", options.out_dir, "Directory for the experiment's plots (created if missing)")
       ->capture_default_str();
+  if (base_option)
+    cmd.add_flag("--file-base", options.file_base,
+                 "Keep the robot file's base pose instead of the test rig's (base axis horizontal along world +Y, "
+                 "bending plane vertical, bending upwards)");
 }
 
-/// Creates the output directory. @throws Error when it cannot be created.
+model::RobotDescription load_description(const RobotOptions& options, std::string* path) {
+  const std::string p = options.robot_path.empty() ? io::default_robot_path() : options.robot_path;
+  if (path) *path = p;
+  return io::load_robot_description(p);
+}
+
+model::PoseDescription rig_base(const CommonOptions& options, const model::RobotDescription& robot) {
+  return options.file_base ? robot.base : model::test_rig_base();
+}
+
+std::string base_text(const CommonOptions& options) {
+  return options.file_base ? "the robot file's base" : "test-rig base (model-notes §5: base axis along world +Y, bending up)";
+}
+
 fs::path prepare_out_dir(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -49,7 +56,6 @@ fs::path prepare_out_dir(const std::string& dir) {
   return fs::path(dir);
 }
 
-/// Writes text to a file, creating its directory. @throws Error when it cannot be written.
 void write_text_file(const fs::path& path, const std::string& text) {
   std::error_code ec;
   if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
@@ -59,262 +65,115 @@ void write_text_file(const fs::path& path, const std::string& text) {
   if (!file) throw Error(fmt::format("cannot write '{}'", path.string()));
 }
 
-/// The default data set data/<name> in slender's data directory.
 std::string default_data_path(const std::string& name) {
   return (fs::path(io::data_directory()) / "data" / name).string();
 }
 
-nlohmann::json array3(const std::array<double, 3>& a) { return nlohmann::json::array({a[0], a[1], a[2]}); }
-
-nlohmann::json matrix3(const Eigen::Matrix3d& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int i = 0; i < 3; ++i) rows.push_back({m(i, 0), m(i, 1), m(i, 2)});
-  return rows;
+void write_plots(Report& report, const fs::path& dir, std::ostream& err) {
+  if (report.plots.empty()) return;
+  nlohmann::json paths = nlohmann::json::array();
+  std::string names;
+  for (const auto& [file, svg] : report.plots) {
+    const fs::path path = dir / file;
+    write_text_file(path, svg);
+    paths.push_back(path.string());
+    names += (names.empty() ? "" : ", ") + path.string();
+  }
+  report.json["plots"] = paths;
+  err << "slender: wrote " << names << "\n";
 }
 
-// ---------------------------------------------------------------------------------------------
-// Test i: friction
-
-struct FrictionOptions {
-  ExperimentOptions common;
-  std::string data_path;    ///< empty: data/friction-test-i.csv in the data directory
-  std::string write_robot;  ///< empty: write no robot file
-};
-
-nlohmann::json coefficients_json(const calibration::FrictionFit& fit, bool per_degree) {
-  nlohmann::json j;
-  j["coefficients"] = array3(per_degree ? fit.coefficients_per_degree() : fit.coefficients());
-  if (fit.has_uncertainty()) {
-    j["standard_errors"] = array3(per_degree ? fit.standard_errors_per_degree() : fit.standard_errors());
-    j["covariance"] = matrix3(per_degree ? fit.covariance_per_degree() : fit.covariance);
-  } else {
-    j["standard_errors"] = nullptr;
-    j["covariance"] = nullptr;
+int finish(const Report& report, bool json, std::ostream& out, std::ostream& err) {
+  if (json) write_json(out, report.json);
+  else out << report.text;
+  if (!report.ok) {
+    err << "slender: " << report.message << "\n";
+    return kExitAnswerNo;
   }
-  return j;
-}
-
-nlohmann::json friction_json(const io::FrictionCsv& data, const calibration::FrictionFit& fit) {
-  nlohmann::json j;
-  j["schema"] = "slender.experiment.friction/1";
-  j["data"] = data.dataset.source;
-  j["data_comments"] = data.comments;
-  j["sample_count"] = fit.sample_count;
-  j["angles"] = nlohmann::json::array();
-  for (const auto& a : fit.angles)
-    j["angles"].push_back({{"cable_angle_deg", units::rad_to_deg(a.cable_angle)},
-                           {"cable_angle_rad", a.cable_angle},
-                           {"samples", a.sample_count},
-                           {"mu", a.mu},
-                           {"mu_standard_error", a.mu_standard_error},
-                           {"r_squared", a.r_squared},
-                           {"rows", a.rows},
-                           {"normal_force_n", a.normal_forces},
-                           {"friction_force_n", a.friction_forces},
-                           {"residuals_n", a.residuals}});
-  nlohmann::json q;
-  q["law"] = "mu = c0 + c1*psi + c2*psi^2, psi = cable angle theta";
-  q["weights"] = "1/se^2 of each angle's mu";
-  q["covariance_scaling"] = "(X^T W X)^-1 times max(1, reduced chi-square)";
-  q["is_exact_fit"] = fit.is_exact_fit;
-  q["has_uncertainty"] = fit.has_uncertainty();
-  q["chi_square"] = fit.chi_square;
-  q["degrees_of_freedom"] = fit.degrees_of_freedom;
-  q["residuals"] = fit.quadratic_residuals;
-  q["psi_rad"] = coefficients_json(fit, false);
-  q["psi_deg"] = coefficients_json(fit, true);
-  j["quadratic"] = q;
-  return j;
-}
-
-/// μ per angle with ±se bars and the fitted quadratic (paper Fig. 6(c)).
-io::Plot friction_mu_plot(const calibration::FrictionFit& fit) {
-  io::Plot plot;
-  plot.title = "Test i: friction coefficient vs cable angle";
-  plot.x = {"cable angle θ (= ψ)", "°"};
-  plot.y = {"friction coefficient μ", "–"};
-  plot.y.min = 0.0;
-  plot.legend_position = io::LegendPosition::TopLeft;
-
-  io::PlotSeries measured;
-  measured.label = "μ per angle (±1 se)";
-  for (const auto& a : fit.angles) {
-    measured.x.push_back(units::rad_to_deg(a.cable_angle));
-    measured.y.push_back(a.mu);
-    measured.y_error.push_back(a.mu_standard_error);
-  }
-  const double psi_max = 1.1 * fit.angles.back().cable_angle;
-  io::PlotSeries curve, upper, lower;
-  const auto c = fit.coefficients_per_degree();
-  curve.label = fmt::format("fit μ = {:.4g} + {:.4g}·ψ + {:.4g}·ψ² (ψ in °)", c[0], c[1], c[2]);
-  curve.points = upper.points = lower.points = false;
-  curve.line = upper.line = lower.line = true;
-  curve.color = "#d62728";
-  upper.color = lower.color = "#d62728";
-  upper.dashed = lower.dashed = true;
-  upper.line_width = lower.line_width = 1.0;
-  upper.label = "fit ±1σ";
-  constexpr int kCurvePoints = 101;
-  for (int i = 0; i < kCurvePoints; ++i) {
-    const double psi = psi_max * i / (kCurvePoints - 1);
-    const double deg = units::rad_to_deg(psi);
-    curve.x.push_back(deg);
-    curve.y.push_back(fit.mu(psi));
-    upper.x.push_back(deg);
-    upper.y.push_back(fit.mu(psi) + fit.mu_standard_error(psi));
-    lower.x.push_back(deg);
-    lower.y.push_back(fit.mu(psi) - fit.mu_standard_error(psi));
-  }
-  measured.color = "#1f77b4";
-  plot.series.push_back(measured);
-  plot.series.push_back(curve);
-  if (fit.has_uncertainty()) {
-    plot.series.push_back(upper);
-    plot.series.push_back(lower);
-  }
-  plot.x.min = 0.0;
-  return plot;
-}
-
-/// F_f against F_N per angle with the fitted lines through the origin (paper Fig. 6(b)).
-io::Plot friction_forces_plot(const calibration::FrictionFit& fit) {
-  io::Plot plot;
-  plot.title = "Test i: friction force vs normal force per cable angle";
-  plot.x = {"normal force F_N = (F + W)·sin(θ/2)", "N"};
-  plot.y = {"friction force F_f = F − W", "N"};
-  plot.x.min = 0.0;
-  plot.legend_position = io::LegendPosition::TopLeft;
-  for (const auto& a : fit.angles) {
-    io::PlotSeries points;
-    points.label = fmt::format("θ = {:g}°: μ = {:.4f}", units::rad_to_deg(a.cable_angle), a.mu);
-    points.x = a.normal_forces;
-    points.y = a.friction_forces;
-    plot.series.push_back(points);
-  }
-  // Each angle's line in the colour of its points.
-  for (size_t i = 0; i < fit.angles.size(); ++i) {
-    const auto& a = fit.angles[i];
-    const double f_max = *std::max_element(a.normal_forces.begin(), a.normal_forces.end());
-    io::PlotSeries line;
-    line.points = false;
-    line.line = true;
-    line.x = {0.0, 1.05 * f_max};
-    line.y = {0.0, 1.05 * f_max * a.mu};
-    line.color = io::palette_colour(i);
-    plot.series[i].color = line.color;
-    plot.series.push_back(line);
-  }
-  return plot;
-}
-
-int run_friction(const FrictionOptions& o, std::ostream& out, std::ostream& err) {
-  const std::string data_path = o.data_path.empty() ? default_data_path("friction-test-i.csv") : o.data_path;
-  const io::FrictionCsv data = io::load_friction_csv(data_path);
-  const calibration::FrictionFit fit = calibration::fit_friction(data.dataset);
-
-  // The robot, when one is to be written or was named.
-  std::optional<model::RobotDescription> robot;
-  std::string robot_path;
-  if (!o.write_robot.empty() || !o.common.robot.robot_path.empty()) {
-    robot_path = o.common.robot.robot_path.empty() ? io::default_robot_path() : o.common.robot.robot_path;
-    robot = io::load_robot_description(robot_path);
-  }
-  const model::FrictionDescription robot_friction_before = robot ? robot->friction : model::FrictionDescription{};
-
-  const fs::path dir = prepare_out_dir(o.common.out_dir);
-  const fs::path mu_svg = dir / "friction.svg", forces_svg = dir / "friction-forces.svg";
-  write_text_file(mu_svg, io::render_svg(friction_mu_plot(fit)));
-  write_text_file(forces_svg, io::render_svg(friction_forces_plot(fit)));
-  err << "slender: wrote " << mu_svg.string() << " and " << forces_svg.string() << "\n";
-
-  if (robot) {
-    robot->friction = fit.friction;
-    if (!o.write_robot.empty()) {
-      const std::string yaml = io::format_robot_yaml(*robot);
-      (void)io::parse_robot(yaml, o.write_robot);  // what is written must load back
-      write_text_file(o.write_robot, yaml);
-      err << "slender: wrote " << o.write_robot << " (" << robot_path << " with the fitted μ(ψ))\n";
-    }
-  }
-
-  if (o.common.robot.json) {
-    nlohmann::json j = friction_json(data, fit);
-    j["plots"] = {mu_svg.string(), forces_svg.string()};
-    j["robot"] = robot ? nlohmann::json(robot_path) : nlohmann::json(nullptr);
-    j["robot_mu_coefficients_before_psi_rad"] =
-        robot ? array3(robot_friction_before.coefficients) : nlohmann::json(nullptr);
-    j["robot_written"] = o.write_robot.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.write_robot);
-    write_json(out, j);
-    return kExitDone;
-  }
-
-  out << fmt::format("Test i, friction (paper Sec. IV.A): {} samples at {} cable angles from {}\n", fit.sample_count,
-                     fit.angles.size(), data_path);
-  if (!data.comments.empty() && !data.comments.front().empty()) out << "  data: " << data.comments.front() << "\n";
-  out << "\nPer angle: least-squares line through the origin F_f = μ·F_N, with F_f = F − W and "
-         "F_N = (F + W)·sin(θ/2)\n";
-  io::TextTable per_angle({"angle θ [°]", "samples", "μ", "se(μ)", "R²", "rows"});
-  for (const auto& a : fit.angles) {
-    const auto [lo, hi] = std::minmax_element(a.rows.begin(), a.rows.end());
-    per_angle.add_row({fmt::format("{:g}", units::rad_to_deg(a.cable_angle)), std::to_string(a.sample_count),
-                       io::fixed(a.mu, 5), io::fixed(a.mu_standard_error, 5), io::fixed(a.r_squared, 4),
-                       fmt::format("{}–{}", *lo, *hi)});
-  }
-  out << per_angle.render() << "\n";
-
-  out << "Quadratic μ(ψ) = c0 + c1·ψ + c2·ψ², ψ = θ, weighted by 1/se(μ)²\n";
-  const auto c_deg = fit.coefficients_per_degree();
-  const auto& c_rad = fit.coefficients();
-  const auto se_deg = fit.standard_errors_per_degree();
-  const auto se_rad = fit.standard_errors();
-  auto pm = [&](double value, double se) {
-    return fit.has_uncertainty() ? fmt::format("{:.6g} ± {:.2g}", value, se) : fmt::format("{:.6g}", value);
-  };
-  io::TextTable coefficients({"coefficient", "ψ in degrees", "ψ in rad"});
-  const char* names[] = {"c0", "c1", "c2"};
-  for (int i = 0; i < 3; ++i) coefficients.add_row({names[i], pm(c_deg[i], se_deg[i]), pm(c_rad[i], se_rad[i])});
-  out << coefficients.render();
-  if (fit.is_exact_fit)
-    out << "Exact fit: three angles fix the quadratic, so no uncertainty is available (give four or more).\n";
-  else
-    out << fmt::format("χ² = {:.3g} on {} degrees of freedom (reduced {:.3g}); ± is one standard error from the "
-                       "per-angle errors, times √(reduced χ²) when that exceeds 1.\n",
-                       fit.chi_square, fit.degrees_of_freedom, fit.chi_square / fit.degrees_of_freedom);
-  out << fmt::format("Robot file: friction: {{psi_unit: deg, mu_coefficients: [{:.6g}, {:.6g}, {:.6g}]}}\n", c_deg[0],
-                     c_deg[1], c_deg[2]);
-  if (robot) {
-    const auto& b = robot_friction_before.coefficients;
-    const double k = 1.0 / units::kDegPerRad;
-    out << fmt::format("{} had [{:.6g}, {:.6g}, {:.6g}] (ψ in degrees){}\n", robot_path, b[0], b[1] * k, b[2] * k * k,
-                       o.write_robot.empty() ? "" : fmt::format("; written with the fit to {}", o.write_robot));
-  }
-  out << fmt::format("Plots: {}, {}\n", mu_svg.string(), forces_svg.string());
   return kExitDone;
 }
 
-void register_friction(CLI::App& experiment, Action& action) {
-  auto options = std::make_shared<FrictionOptions>();
-  auto* cmd = experiment.add_subcommand(
-      "friction",
-      "Test i: fit μ per cable angle (F_f = μ·F_N through the origin) and the quadratic μ(ψ) through them; "
-      "write plots, optionally a robot file with the fitted μ");
-  add_experiment_options(*cmd, options->common);
-  cmd->add_option("--data", options->data_path,
-                  "Test-i CSV: cable_angle_deg, weight_kg (or weight_n), load_cell_n; "
-                  "default: data/friction-test-i.csv in the data directory");
-  cmd->add_option("--write-robot", options->write_robot,
-                  "Write the robot (--robot, or the default robot) with the fitted μ(ψ) to this YAML file");
-  cmd->callback([&action, options] {
-    action = [options](std::ostream& out, std::ostream& err) { return run_friction(*options, out, err); };
-  });
+void add_synthetic_options(CLI::App& cmd, SyntheticOptions& options, bool heading_noise) {
+  auto* file = cmd.add_option("--write-synthetic", options.file,
+                              "Instead of running the experiment, write a SYNTHETIC measurement file made by the model "
+                              "(with --perturb and --noise-mm) to this CSV file");
+  cmd.add_option("--noise-mm", options.noise_mm, "Synthetic data: Gaussian noise σ on every position/deflection [mm]")
+      ->check(CLI::NonNegativeNumber)
+      ->needs(file)
+      ->capture_default_str();
+  if (heading_noise)
+    cmd.add_option("--noise-deg", options.noise_deg, "Synthetic data: Gaussian noise σ on every heading [°]")
+        ->check(CLI::NonNegativeNumber)
+        ->needs(file)
+        ->capture_default_str();
+  cmd.add_option("--seed", options.seed, "Synthetic data: seed of the noise generator")->needs(file)->capture_default_str();
+  cmd.add_option("--perturb", options.perturb,
+                 "Synthetic data: the 'true' robot, as scales on fit parameters, e.g. cable_EA=0.8,mu=1.3 "
+                 "(names as for `slender fit --params`)")
+      ->needs(file);
 }
 
-}  // namespace
+std::pair<std::vector<calibration::FitParameter>, std::vector<double>> parse_perturbation(const std::string& text) {
+  std::vector<calibration::FitParameter> parameters;
+  std::vector<double> scales;
+  if (text.empty()) return {parameters, scales};
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos)
+      throw InvalidArgument(fmt::format("--perturb: '{}' is not NAME=SCALE (e.g. cable_EA=0.8)", item));
+    const auto p = calibration::parse_fit_parameters(item.substr(0, eq));
+    double scale = 0;
+    try {
+      size_t used = 0;
+      scale = std::stod(item.substr(eq + 1), &used);
+      if (used != item.size() - eq - 1) throw std::invalid_argument("trailing");
+    } catch (const std::exception&) {
+      throw InvalidArgument(fmt::format("--perturb: '{}' is not a number in '{}'", item.substr(eq + 1), item));
+    }
+    if (!(scale > 0) || !std::isfinite(scale))
+      throw InvalidArgument(fmt::format("--perturb: the scale of {} must be positive, got {}", item.substr(0, eq), scale));
+    if (std::find(parameters.begin(), parameters.end(), p.front()) != parameters.end())
+      throw InvalidArgument(fmt::format("--perturb: {} is given twice", item.substr(0, eq)));
+    parameters.push_back(p.front());
+    scales.push_back(scale);
+  }
+  return {parameters, scales};
+}
+
+std::vector<std::string> synthetic_comments(const std::string& test, const std::string& robot_path,
+                                            const SyntheticOptions& options, const std::string& noise_text,
+                                            const std::string& command) {
+  const auto [parameters, scales] = parse_perturbation(options.perturb);
+  std::string truth;
+  for (size_t i = 0; i < parameters.size(); ++i)
+    truth += fmt::format("{}{} x {:g}", i ? ", " : "", calibration::parameter_name(parameters[i]), scales[i]);
+  return {
+      fmt::format("SYNTHETIC {} data set: NOT a measurement. Made by the model, for trying the comparison and "
+                  "`slender fit`.",
+                  test),
+      fmt::format("Robot: {} with {}", fs::path(robot_path).filename().string(),
+                  truth.empty() ? "its own parameters" : truth + " (the 'true' values a fit should recover)"),
+      fmt::format("Noise: {}, seed {} (mt19937_64, Box-Muller)", noise_text, options.seed),
+      "Made by: " + command + " (scripts/generate-experiment-data.sh remakes the shipped files)",
+      "Rig frame: origin at the base disk centre, y along the base axis (horizontal), z up [mm]."};
+}
+
+std::string mm_text(double metres, int decimals) { return io::fixed(units::m_to_mm(metres), decimals); }
+std::string percent_text(double value, int decimals) { return io::fixed(value, decimals); }
+std::string grams_text(double kg) { return fmt::format("{:g}", units::kg_to_g(kg)); }
+
+}  // namespace experiment
 
 void register_experiment_command(CLI::App& app, Action& action) {
-  auto* experiment = app.add_subcommand("experiment", "Reproduce the paper's validation tests (Sec. IV)");
-  experiment->require_subcommand(1);
-  register_friction(*experiment, action);
+  auto* cmd = app.add_subcommand("experiment", "Reproduce the paper's validation tests (Sec. IV)");
+  cmd->require_subcommand(1);
+  experiment::register_friction(*cmd, action);
+  experiment::register_section(*cmd, action);
+  experiment::register_cc(*cmd, action);
+  experiment::register_stiffness(*cmd, action);
+  experiment::register_all(*cmd, action);
 }
 
 }  // namespace slender::cli

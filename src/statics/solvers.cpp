@@ -369,7 +369,15 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
         }
       }
       if (!changed) {
-        converged = true;
+        // An equilibrium with a joint past its interlock is no answer (a section sum can hold a
+        // coordinate there when its row's active set is wrong): say so rather than return it.
+        for (int c = 0; c < nq && failure.empty(); ++c) {
+          const auto& j = model.joints()[joint_of[c]];
+          if (s.q[c] > j.upper + 1e-9 || s.q[c] < j.lower - 1e-9)
+            failure = fmt::format("the equilibrium found puts {} at {:.4f}°, beyond its interlock",
+                                  kinematics::joint_label(model, joint_of[c]), units::rad_to_deg(s.q[c]));
+        }
+        converged = failure.empty();
         break;
       }
       prepare(s, e, sys);
@@ -456,8 +464,11 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   result.contact_moments = VectorX::Zero(nq);
   result.at_limit.assign(nq, false);
   for (int c = 0; c < nq; ++c) {
+    // On a limit to rounding: a coordinate held there by a section sum lands within an ulp of it.
     const auto& j = model.joints()[joint_of[c]];
-    if (s.q[c] < j.upper && s.q[c] > j.lower) continue;
+    constexpr double kOnLimit = 1e-12;
+    if (s.q[c] < j.upper - kOnLimit && s.q[c] > j.lower + kOnLimit) continue;
+    result.joint_angles[c] = s.q[c] >= j.upper - kOnLimit ? j.upper : j.lower;
     result.at_limit[c] = true;
     result.contact_moments[c] = -e.Q[c];
   }
@@ -591,6 +602,34 @@ kinematics::SectionConfiguration scaled(const kinematics::SectionConfiguration& 
   for (auto& b : out) b.theta *= lambda;
   return out;
 }
+Load scaled(const Load& load, double lambda) {
+  Load out = load;
+  out.payload_mass *= lambda;
+  out.tool_force_W *= lambda;
+  out.tool_moment_W *= lambda;
+  return out;
+}
+
+// Continuation after a failed solve: step(λ, previous) for λ = 1/n, 2/n, … 1, each warm-started
+// from the step before, with n = 4, 8, 16 until every step converges (the last may also end
+// infeasible: beyond the rated loads is an answer). Returns the failed result if none does.
+template <typename Step>
+StaticsResult continue_in_steps(StaticsResult failed, Step&& step) {
+  for (int steps = 4; steps <= 16; steps *= 2) {
+    StaticsResult previous;
+    bool ok = true;
+    int iterations = failed.iterations;
+    for (int i = 1; i <= steps && ok; ++i) {
+      StaticsResult next = step(static_cast<double>(i) / steps, i == 1 ? nullptr : &previous);
+      iterations += next.iterations;
+      ok = next.is_converged() || (i == steps && next.status == Status::Infeasible);
+      previous = std::move(next);
+    }
+    previous.iterations = iterations;
+    if (ok) return previous;
+  }
+  return failed;
+}
 
 }  // namespace
 
@@ -601,27 +640,11 @@ StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::Se
   // Newton from the even split can stall far from the equilibrium (the backbone is weak against the
   // cables and gravity, so the split among a section's joints is ill-conditioned). Then continue
   // from the straight, unloaded arm in steps, each warm-started from the last.
-  for (int steps = 4; steps <= 16 && (r.status == Status::MaxIterations || r.status == Status::Singular); steps *= 2) {
-    StaticsResult previous;
-    bool ok = true;
-    int iterations = r.iterations;
-    for (int i = 1; i <= steps && ok; ++i) {
-      const double lambda = static_cast<double>(i) / steps;
-      Load step_load = load;
-      step_load.payload_mass *= lambda;
-      step_load.tool_force_W *= lambda;
-      step_load.tool_moment_W *= lambda;
-      StaticsResult next = solve_inverse_once(model, scaled(configuration, lambda), step_load, directions, options,
-                                              i == 1 ? nullptr : &previous, workspace);
-      iterations += next.iterations;
-      ok = next.is_converged() || (i == steps && next.status == Status::Infeasible);
-      previous = std::move(next);
-    }
-    previous.iterations = iterations;
-    if (ok || previous.status == Status::Infeasible) {
-      r = std::move(previous);
-      break;
-    }
+  if (r.status == Status::MaxIterations || r.status == Status::Singular) {
+    r = continue_in_steps(std::move(r), [&](double lambda, const StaticsResult* previous) {
+      return solve_inverse_once(model, scaled(configuration, lambda), scaled(load, lambda), directions, options,
+                                previous, workspace);
+    });
   }
   if (r.status != Status::Converged) {
     // Name the section whose cables ran out: the cable furthest beyond its rated load. A solve that
@@ -677,24 +700,10 @@ StaticsResult solve_forward_displacement(const model::RobotModel& model, const V
   // Far from the start Newton can stall; then continue the displacements and the load from a
   // fraction of the way in steps, each warm-started from the last (the equilibrium reached is the
   // one this continuation from the start leads to).
-  for (int steps = 4; steps <= 16 && !r.is_converged(); steps *= 2) {
-    StaticsResult previous;
-    previous.joint_angles = q_start;
-    bool ok = true;
-    int iterations = r.iterations;
-    for (int i = 1; i <= steps && ok; ++i) {
-      const double lambda = static_cast<double>(i) / steps;
-      Load step_load = load;
-      step_load.payload_mass *= lambda;
-      step_load.tool_force_W *= lambda;
-      step_load.tool_moment_W *= lambda;
-      StaticsResult next = once(lambda * displacements, step_load, previous.joint_angles);
-      iterations += next.iterations;
-      ok = next.is_converged();
-      previous = std::move(next);
-    }
-    previous.iterations = iterations;
-    if (ok) r = std::move(previous);
+  if (!r.is_converged()) {
+    r = continue_in_steps(std::move(r), [&](double lambda, const StaticsResult* previous) {
+      return once(lambda * displacements, scaled(load, lambda), previous ? previous->joint_angles : q_start);
+    });
   }
   return r;
 }

@@ -1,0 +1,98 @@
+// slender mission: the main job — insertion to full C-c with the tool, then the tool over the repair patch.
+#include <chrono>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "planning_support.hpp"
+#include "reach_support.hpp"
+#include "slender/io/planning_output.hpp"
+
+namespace slender::cli {
+
+namespace {
+
+struct MissionOptions {
+  PlanningOptions planning;
+  std::string out_dir = "out/mission";
+  double patch_size_mm = 40.0;
+  int patch_points = 5;
+};
+
+int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto s = make_planning(o.planning);
+  const auto& model = s->planner->model();
+  const std::filesystem::path dir = o.out_dir;
+  const auto plan = s->planner->insert();
+  const auto summary = planning::summarize(model, plan);
+  const auto t1 = std::chrono::steady_clock::now();
+  // Trajectory, tables and plots (also for a partial plan).
+  write_file(dir / "insertion-steps.csv", io::plan_steps_csv(model, plan));
+  nlohmann::json j;
+  j["schema"] = "slender.mission/1";
+  j["insertion"] = io::plan_summary_to_json(model, plan, summary);
+  planning::Trajectory traj;
+  const auto topt = trajectory_options(o.planning);
+  int knots = 0;
+  for (const auto& st : plan.steps) knots += st.has_statics;
+  if (knots >= 2) {
+    traj = planning::time_parametrise(plan, topt);
+    write_file(dir / "trajectory.csv", io::trajectory_csv(model, traj));
+    write_file(dir / "trajectory.json", io::trajectory_to_json(model, plan, traj, topt).dump(1) + "\n");
+    j["trajectory"] = {{"duration_s", traj.duration}, {"slowed_stretches", traj.slowed_stretches},
+                       {"peak_cable_speed_m_s", traj.peak_cable_speed}, {"samples", traj.time.size()}};
+  }
+  write_file(dir / "deviation.svg", io::plot_plan_svg(model, plan, "deviation"));
+  write_file(dir / "clearance.svg", io::plot_plan_svg(model, plan, "clearance"));
+  write_file(dir / "tension.svg", io::plot_plan_svg(model, plan, "tension"));
+  if (!plan.steps.empty()) write_file(dir / "shape.svg", io::plot_scene_svg(s->scene, *s->planner, plan.steps.back(), s->path));
+  out << "Mission: default insertion to full C-c with the " << fmt::format("{:.0f} g", units::kg_to_g(s->scene.tool.mass))
+      << " tool, then the tool over the repair patch\n\n";
+  out << io::plan_summary_text(model, plan, summary);
+  if (knots >= 2)
+    out << fmt::format("  trajectory       {:.1f} s at {:.1f} mm/s feed, {} stretches slowed by the {:.1f} mm/s cable limit, "
+                       "peak cable speed {:.2f} mm/s\n",
+                       traj.duration, o.planning.feed_speed_mm_s, traj.slowed_stretches, o.planning.max_cable_speed_mm_s,
+                       units::m_to_mm(traj.peak_cable_speed));
+  out << fmt::format("  planning time    {:.2f} s\n\n", std::chrono::duration<double>(t1 - t0).count());
+  int code = kExitDone;
+  if (!plan.is_complete()) {
+    err << "slender: mission stopped during the insertion: " << plan.message << "\n";
+    code = kExitAnswerNo;
+  } else {
+    const WorkSite site{plan.steps.back().feed, plan.steps.back().configuration, plan.steps.back().p_WT};
+    const auto map = map_patch(*s, site, units::mm_to_m(o.patch_size_mm), o.patch_points);
+    out << "Tool placement over the repair patch (outer liner, centred above the tool at full insertion):\n"
+        << patch_table(map);
+    write_file(dir / "reach-patch.csv", patch_csv(map));
+    write_file(dir / "reach-patch.svg", patch_svg(map));
+    j["reach"] = patch_to_json(map);
+    if (map.reachable == 0) {
+      // The nearest pose for the patch centre says how far off it is.
+      const auto& centre = map.points[map.points.size() / 2].result;
+      out << fmt::format("  nearest pose to the patch centre: nozzle {:.1f} mm from its goal, {:.1f}° off the normal\n",
+                         units::m_to_mm(centre.position_error), units::rad_to_deg(centre.angle_error));
+    }
+  }
+  write_file(dir / "summary.json", j.dump(1) + "\n");
+  out << "\nWrote " << dir.string() << "/ (trajectory.csv/.json, insertion-steps.csv, reach-patch.csv, summary.json, "
+      << "deviation/clearance/tension/shape/reach-patch .svg)\n";
+  return code;
+}
+
+}  // namespace
+
+void register_mission_command(CLI::App& app, Action& action) {
+  auto o = std::make_shared<MissionOptions>();
+  auto* cmd = app.add_subcommand(
+      "mission", "The main job: the default insertion to full C-c with the 125 g tool, then the tool placed over the "
+                 "default repair patch; prints a summary and writes out/mission/; exit 1 when the insertion stops");
+  add_planning_options(*cmd, o->planning);
+  cmd->add_option("--out", o->out_dir, "Output directory (default out/mission)");
+  cmd->add_option("--patch-size-mm", o->patch_size_mm, "Side of the square repair patch [mm]")->check(CLI::PositiveNumber);
+  cmd->add_option("--patch-points", o->patch_points, "Grid points a side of the patch")->check(CLI::Range(1, 41));
+  cmd->callback([&action, o] { action = [o](std::ostream& out, std::ostream& err) { return mission(*o, out, err); }; });
+}
+
+}  // namespace slender::cli

@@ -1,0 +1,102 @@
+// slender navigate: tip-following insertion (and retraction) through the port (docs/planning.md).
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "planning_support.hpp"
+#include "slender/io/planning_output.hpp"
+#include "slender/io/text_table.hpp"
+
+namespace slender::cli {
+
+namespace {
+
+struct NavigateOptions {
+  PlanningOptions planning;
+  bool retract = false;
+  std::string out_dir;
+  double table_every_mm = 50.0;
+};
+
+std::string steps_table(const model::RobotModel& model, const planning::InsertionResult& plan, double every) {
+  io::TextTable t({"step", "feed mm", "max dev mm", "where", "clearance mm", "closest", "peak T N"});
+  double next = 0.0;
+  for (size_t i = 0; i < plan.steps.size(); ++i) {
+    const auto& st = plan.steps[i];
+    const double travelled = std::abs(st.feed - plan.steps.front().feed);
+    if (i + 1 != plan.steps.size() && travelled + 1e-9 < next) continue;
+    next = travelled + every * 1e-3;
+    t.add_row({std::to_string(st.index), io::fixed(units::m_to_mm(st.feed), 1), io::fixed(units::m_to_mm(st.max_deviation), 3),
+               fmt::format("disk {} (s{})", st.deviation_disk, st.deviation_section + 1),
+               io::fixed(units::m_to_mm(st.clearance.distance), 3), st.clearance.surface,
+               st.has_statics ? io::fixed(st.tensions.maxCoeff(), 1) : "-"});
+  }
+  (void)model;
+  return t.render();
+}
+
+void write_outputs(const std::filesystem::path& dir, const std::string& name, const PlanningSetup& s,
+                   const planning::InsertionResult& plan, const planning::PlanSummary& summary, const PlanningOptions& o) {
+  const auto& model = s.planner->model();
+  write_file(dir / (name + "-steps.csv"), io::plan_steps_csv(model, plan));
+  nlohmann::json j = io::plan_summary_to_json(model, plan, summary);
+  j["step_details"] = io::plan_steps_to_json(model, plan);
+  write_file(dir / (name + ".json"), j.dump(1) + "\n");
+  int knots = 0;
+  for (const auto& st : plan.steps) knots += st.has_statics;
+  if (knots >= 2) {
+    const auto topt = trajectory_options(o);
+    const auto traj = planning::time_parametrise(plan, topt);
+    write_file(dir / (name + "-trajectory.csv"), io::trajectory_csv(model, traj));
+    write_file(dir / (name + "-trajectory.json"), io::trajectory_to_json(model, plan, traj, topt).dump(1) + "\n");
+  }
+}
+
+int navigate(const NavigateOptions& o, std::ostream& out, std::ostream& err) {
+  const auto s = make_planning(o.planning);
+  const auto& model = s->planner->model();
+  planning::InsertionResult plan = s->planner->insert();
+  std::vector<std::pair<std::string, planning::InsertionResult>> plans;
+  plans.emplace_back("insertion", plan);
+  if (o.retract && plan.is_complete()) plans.emplace_back("retraction", s->planner->retract(plan));
+  nlohmann::json j;
+  j["schema"] = "slender.navigate/1";
+  bool ok = true;
+  for (const auto& [name, p] : plans) {
+    const auto summary = planning::summarize(model, p);
+    ok = ok && p.is_complete();
+    if (o.planning.robot.json) {
+      j[name] = io::plan_summary_to_json(model, p, summary);
+    } else {
+      out << io::plan_summary_text(model, p, summary) << "\n" << steps_table(model, p, o.table_every_mm) << "\n";
+    }
+    if (!o.out_dir.empty()) write_outputs(o.out_dir, name, *s, p, summary, o.planning);
+  }
+  if (o.planning.robot.json) write_json(out, j);
+  if (!o.out_dir.empty() && !o.planning.robot.json) out << "Wrote " << o.out_dir << "/\n";
+  if (!ok) {
+    for (const auto& [name, p] : plans)
+      if (!p.is_complete()) err << "slender: " << name << " stopped: " << p.message << "\n";
+    return kExitAnswerNo;
+  }
+  return kExitDone;
+}
+
+}  // namespace
+
+void register_navigate_command(CLI::App& app, Action& action) {
+  auto o = std::make_shared<NavigateOptions>();
+  auto* cmd = app.add_subcommand(
+      "navigate", "Tip-following insertion through the port: per feed step the section configuration, deviation "
+                  "from the path, clearance to the scene, tensions and displacements; exit 1 on a collision, a "
+                  "rated load exceeded, a joint beyond its interlock or a statics solve that does not converge "
+                  "(the partial plan is still written)");
+  add_planning_options(*cmd, o->planning);
+  cmd->add_flag("--retract", o->retract, "Also plan the retraction (the same shapes in reverse, friction reversed)");
+  cmd->add_option("--out", o->out_dir, "Write steps CSV, summary JSON and the time-parametrised trajectory (CSV, JSON) here");
+  cmd->add_option("--table-every-mm", o->table_every_mm, "Rows of the step table every this many mm")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([&action, o] { action = [o](std::ostream& out, std::ostream& err) { return navigate(*o, out, err); }; });
+}
+
+}  // namespace slender::cli

@@ -1,0 +1,97 @@
+// slender reach: tool placement at the work site with the body fixed at full insertion (docs/planning.md).
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "planning_support.hpp"
+#include "reach_support.hpp"
+#include "slender/io/statics_input.hpp"
+#include "slender/io/planning_output.hpp"
+#include "slender/io/text_table.hpp"
+
+namespace slender::cli {
+
+namespace {
+
+struct ReachCommandOptions {
+  PlanningOptions planning;
+  std::string target_mm;
+  bool patch = false;
+  double patch_size_mm = 40.0;
+  int patch_points = 5;
+  std::string out_dir;
+};
+
+int reach_command(const ReachCommandOptions& o, std::ostream& out, std::ostream& err) {
+  PlanningOptions po = o.planning;
+  po.no_statics = true;  // the body's shape at full insertion is kinematic
+  const auto s = make_planning(po);
+  const auto site = work_site(*s);
+  if (o.patch) {
+    const auto map = map_patch(*s, site, units::mm_to_m(o.patch_size_mm), o.patch_points);
+    if (o.planning.robot.json) {
+      write_json(out, patch_to_json(map));
+    } else {
+      out << patch_table(map);
+    }
+    if (!o.out_dir.empty()) {
+      write_file(std::filesystem::path(o.out_dir) / "reach-patch.svg", patch_svg(map));
+      write_file(std::filesystem::path(o.out_dir) / "reach-patch.csv", patch_csv(map));
+    }
+    return map.reachable > 0 ? kExitDone : kExitAnswerNo;
+  }
+  planning::ReachTarget target;
+  if (o.target_mm.empty()) {
+    target = planning::liner_patch(s->scene, site.tool_W, 0.0, 1).front();
+  } else {
+    target.point_W = io::parse_vector3(o.target_mm, "--target-mm") * 1e-3;
+    // The normal of the nearer liner, into the annulus.
+    const auto& c = s->scene.combustor;
+    const Vector3 w = target.point_W - c.axis_point_W;
+    const Vector3 radial = (w - c.axis_direction_W.dot(w) * c.axis_direction_W).normalized();
+    const double r = (w - c.axis_direction_W.dot(w) * c.axis_direction_W).norm();
+    target.normal_W = std::abs(r - c.outer_radius()) < std::abs(r - c.inner_radius()) ? Vector3(-radial) : radial;
+  }
+  const auto r = planning::reach(*s->planner, site.feed, site.configuration, target, s->scene.tool);
+  if (o.planning.robot.json) {
+    write_json(out, io::reach_to_json(r));
+  } else {
+    out << fmt::format("Target {:.1f}, {:.1f}, {:.1f} mm (normal {:.3f}, {:.3f}, {:.3f}), stand-off {:.0f} mm\n",
+                       units::m_to_mm(target.point_W.x()), units::m_to_mm(target.point_W.y()),
+                       units::m_to_mm(target.point_W.z()), target.normal_W.x(), target.normal_W.y(), target.normal_W.z(),
+                       units::m_to_mm(s->scene.tool.stand_off));
+    out << fmt::format("{}: nozzle {:.2f} mm from its goal, {:.2f}° off the normal", r.is_success() ? "REACHED" : "NOT REACHED",
+                       units::m_to_mm(r.position_error), units::rad_to_deg(r.angle_error));
+    if (r.reached && r.held) out << fmt::format("; held, peak tension {:.1f} N ({})", r.peak_tension, r.peak_cable);
+    out << "\n";
+    io::TextTable t({"section", "θ deg", "φ deg"});
+    for (size_t k = 10; k < r.configuration.size(); ++k)
+      t.add_row({std::to_string(k + 1), io::fixed(units::rad_to_deg(r.configuration[k].theta), 2),
+                 io::fixed(units::rad_to_deg(r.configuration[k].phi), 1)});
+    out << t.render();
+  }
+  if (!r.is_success()) {
+    err << "slender: " << r.message << "\n";
+    return kExitAnswerNo;
+  }
+  return kExitDone;
+}
+
+}  // namespace
+
+void register_reach_command(CLI::App& app, Action& action) {
+  auto o = std::make_shared<ReachCommandOptions>();
+  auto* cmd = app.add_subcommand(
+      "reach", "Tool placement with the body fixed at full insertion: the three tip sections put the nozzle at the "
+               "stand-off from a liner point, along its normal, with the statics check of the tool's mass; exit 1 "
+               "when out of reach (the nearest pose is reported) or not held within the rated loads");
+  add_planning_options(*cmd, o->planning);
+  cmd->add_option("--target-mm", o->target_mm, "Target point on a liner, world frame: X,Y,Z [mm]; default the patch centre");
+  cmd->add_flag("--patch", o->patch, "Map which part of the default repair patch is reachable (table; SVG with --out)");
+  cmd->add_option("--patch-size-mm", o->patch_size_mm, "Side of the square patch [mm]")->check(CLI::PositiveNumber);
+  cmd->add_option("--patch-points", o->patch_points, "Grid points a side")->check(CLI::Range(1, 41));
+  cmd->add_option("--out", o->out_dir, "Write reach-patch.csv and reach-patch.svg here (with --patch)");
+  cmd->callback([&action, o] { action = [o](std::ostream& out, std::ostream& err) { return reach_command(*o, out, err); }; });
+}
+
+}  // namespace slender::cli

@@ -1,0 +1,124 @@
+#pragma once
+// Shared by the `slender experiment ...` subcommands and `slender fit`: a report per experiment
+// (table, JSON, plots) that a single command prints and `experiment all` files into a directory.
+#include <cstdint>
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli.hpp"
+#include "slender/calibration/parameter_fit.hpp"
+#include "slender/model/robot_description.hpp"
+
+namespace slender::cli::experiment {
+
+namespace fs = std::filesystem;
+
+/// What one experiment produced.
+struct Report {
+  std::string name;      ///< "friction", "section", "cc", "stiffness": file names in `experiment all`
+  std::string title;     ///< "Test ii: one body section"
+  std::string headline;  ///< one line of the key numbers, for the index page
+  std::string text;      ///< the human table
+  nlohmann::json json;   ///< the JSON summary (its "plots" are added when they are written)
+  std::vector<std::pair<std::string, std::string>> plots;  ///< file name → SVG document
+  bool ok = true;        ///< false: a solve failed (exit 1)
+  std::string message;   ///< why, when !ok
+};
+
+/// Options every experiment takes: --robot, --json, --out (and --file-base where a base pose matters).
+struct CommonOptions {
+  RobotOptions robot;
+  std::string out_dir = "out/experiments";
+  bool file_base = false;
+};
+void add_common_options(CLI::App& cmd, CommonOptions& options, bool base_option);
+
+/// The robot file's description (--robot or the default) and its path.
+model::RobotDescription load_description(const RobotOptions& options, std::string* path = nullptr);
+/// The base of the rigs: model-notes §5's test rig, or the robot file's with --file-base.
+model::PoseDescription rig_base(const CommonOptions& options, const model::RobotDescription& robot);
+std::string base_text(const CommonOptions& options);
+
+/// Creates a directory. @throws Error when it cannot be created.
+fs::path prepare_out_dir(const std::string& dir);
+/// Writes text to a file, creating its directory. @throws Error when it cannot be written.
+void write_text_file(const fs::path& path, const std::string& text);
+/// data/<name> in slender's data directory.
+std::string default_data_path(const std::string& name);
+
+/// Writes the report's plots into dir, records their paths in report.json["plots"], says so on err.
+void write_plots(Report& report, const fs::path& dir, std::ostream& err);
+/// Prints the table or the JSON; on failure also the message to err. Returns the exit code.
+int finish(const Report& report, bool json, std::ostream& out, std::ostream& err);
+
+/// --write-synthetic FILE --noise-mm S [--noise-deg S] --seed N --perturb NAME=SCALE,...
+struct SyntheticOptions {
+  std::string file;  ///< empty: no synthetic file
+  double noise_mm = 0.05;
+  double noise_deg = 0.1;
+  std::uint64_t seed = 1;
+  std::string perturb;  ///< e.g. "cable_EA=0.8,mu=1.3"
+};
+void add_synthetic_options(CLI::App& cmd, SyntheticOptions& options, bool heading_noise);
+/// Parses --perturb. @throws InvalidArgument for an unknown name or a scale that is not positive.
+std::pair<std::vector<calibration::FitParameter>, std::vector<double>> parse_perturbation(const std::string& text);
+/// The header comments of a synthetic file: SYNTHETIC, how it was made, how to remake it.
+std::vector<std::string> synthetic_comments(const std::string& test, const std::string& robot_path,
+                                            const SyntheticOptions& options, const std::string& noise_text,
+                                            const std::string& command);
+
+/// "0.123" with `decimals`, for tables.
+std::string mm_text(double metres, int decimals = 3);
+std::string percent_text(double value, int decimals = 2);
+std::string grams_text(double kg);
+
+// The experiments. Each returns its report; files it must write besides plots (a synthetic data
+// set, a robot) it writes itself and names on err.
+struct FrictionRequest {
+  CommonOptions common;
+  std::string data_path;    ///< empty: data/friction-test-i.csv
+  std::string write_robot;  ///< empty: none
+};
+Report friction_report(const FrictionRequest& request, std::ostream& err);
+
+struct SectionRequest {
+  CommonOptions common;
+  std::string measured;
+  int steps = 9;
+  bool steps_given = false;
+  double payload_g = 90.8;
+  SyntheticOptions synthetic;
+};
+Report section_report(const SectionRequest& request, std::ostream& err);
+
+struct CcRequest {
+  CommonOptions common;
+  std::string measured;
+  double radius_mm = 564.14;
+  double payload_g = 0.0;
+  SyntheticOptions synthetic;
+};
+Report cc_report(const CcRequest& request, std::ostream& err);
+
+struct StiffnessRequest {
+  CommonOptions common;
+  std::string measured;
+  double radius_mm = 564.14;
+  std::string payloads_g = "0,45.4,90.8,136.2";
+  SyntheticOptions synthetic;
+};
+Report stiffness_report(const StiffnessRequest& request, std::ostream& err);
+
+void register_friction(CLI::App& experiment, Action& action);
+void register_section(CLI::App& experiment, Action& action);
+void register_cc(CLI::App& experiment, Action& action);
+void register_stiffness(CLI::App& experiment, Action& action);
+void register_all(CLI::App& experiment, Action& action);
+
+}  // namespace slender::cli::experiment

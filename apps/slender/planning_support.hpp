@@ -1,0 +1,88 @@
+#pragma once
+// Shared set-up of the planning commands (navigate, reach, mission): scene, path, planner options.
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "cli.hpp"
+#include "slender/core/error.hpp"
+#include "slender/core/units.hpp"
+#include "slender/io/scene_file.hpp"
+#include "slender/planning/distance.hpp"
+#include "slender/planning/insertion.hpp"
+#include "slender/planning/path.hpp"
+#include "slender/planning/trajectory.hpp"
+
+namespace slender::cli {
+
+struct PlanningOptions {
+  RobotOptions robot;
+  std::string scene_path;  ///< empty: scenes/combustor.yaml
+  std::string path_csv;    ///< waypoints instead of the scene's path
+  double step_mm = 1.0;
+  double statics_every_mm = 10.0;
+  bool no_statics = false;
+  double feed_speed_mm_s = 5.0;
+  double max_cable_speed_mm_s = 5.0;
+  double rate_hz = 1000.0;
+};
+
+inline void add_planning_options(CLI::App& app, PlanningOptions& o) {
+  add_robot_options(app, o.robot);
+  app.add_option("--scene", o.scene_path, "Scene file (YAML); default: scenes/combustor.yaml");
+  app.add_option("--path-csv", o.path_csv, "Waypoints (CSV with x_mm,y_mm,z_mm in W) instead of the scene's path");
+  app.add_option("--step-mm", o.step_mm, "Feed step [mm]")->check(CLI::PositiveNumber);
+  app.add_option("--statics-every-mm", o.statics_every_mm,
+                 "Solve the tensions every this many mm of feed (and at the end); the trajectory interpolates between")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--no-statics", o.no_statics, "Shapes and clearances only");
+  app.add_option("--feed-speed-mm-s", o.feed_speed_mm_s, "Nominal feed speed [mm/s]")->check(CLI::PositiveNumber);
+  app.add_option("--max-cable-speed-mm-s", o.max_cable_speed_mm_s, "Motor speed limit of every cable [mm/s]")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--rate-hz", o.rate_hz, "Trajectory sample rate [Hz]")->check(CLI::PositiveNumber);
+}
+
+/// Everything a planning command needs, built once.
+struct PlanningSetup {
+  model::RobotModel robot;
+  planning::Scene scene;
+  planning::Path path;
+  std::unique_ptr<planning::SceneDistanceChecker> checker;
+  std::unique_ptr<planning::InsertionPlanner> planner;
+};
+
+inline std::unique_ptr<PlanningSetup> make_planning(const PlanningOptions& o) {
+  auto s = std::make_unique<PlanningSetup>(PlanningSetup{load_model(o.robot), {}, {}, nullptr, nullptr});
+  s->scene = io::load_scene(o.scene_path.empty() ? io::default_scene_path() : o.scene_path);
+  planning::check_robot_fits(s->scene, s->robot);
+  s->path = o.path_csv.empty() ? planning::path_from_scene(s->scene, s->robot.total_length())
+                               : io::load_waypoint_path(o.path_csv);
+  s->checker = std::make_unique<planning::SceneDistanceChecker>(s->scene, s->robot);
+  planning::InsertionOptions io;
+  io.step = units::mm_to_m(o.step_mm);
+  io.payload_mass = s->scene.tool.mass;
+  io.with_statics = !o.no_statics;
+  io.statics_every = std::max(1, static_cast<int>(std::lround(o.statics_every_mm / o.step_mm)));
+  s->planner = std::make_unique<planning::InsertionPlanner>(s->robot, s->scene, s->path, *s->checker, io);
+  return s;
+}
+
+inline planning::TrajectoryOptions trajectory_options(const PlanningOptions& o) {
+  planning::TrajectoryOptions t;
+  t.feed_speed = units::mm_to_m(o.feed_speed_mm_s);
+  t.max_cable_speed = units::mm_to_m(o.max_cable_speed_mm_s);
+  t.rate = o.rate_hz;
+  return t;
+}
+
+inline void write_file(const std::filesystem::path& p, const std::string& text) {
+  std::filesystem::create_directories(p.parent_path());
+  std::ofstream f(p);
+  if (!f) throw InvalidArgument("cannot write " + p.string());
+  f << text;
+}
+
+}  // namespace slender::cli

@@ -1,0 +1,115 @@
+#pragma once
+// The work site and the patch map, shared by reach and mission.
+#include <fmt/format.h>
+
+#include "planning_support.hpp"
+#include "slender/io/planning_output.hpp"
+#include "slender/io/svg_plot.hpp"
+#include "slender/io/text_table.hpp"
+#include "slender/planning/reach.hpp"
+
+namespace slender::cli {
+
+struct WorkSite {
+  double feed = 0.0;
+  kinematics::SectionConfiguration configuration;
+  Vector3 tool_W = Vector3::Zero();
+};
+
+/// The body at full insertion (tip-following, kinematic).
+inline WorkSite work_site(const PlanningSetup& s, const planning::InsertionResult* plan = nullptr) {
+  planning::InsertionResult local;
+  if (!plan || plan->steps.empty()) {
+    local = s.planner->insert();
+    plan = &local;
+  }
+  const auto& last = plan->steps.back();
+  return {last.feed, last.configuration, last.p_WT};
+}
+
+struct PatchPoint {
+  planning::ReachTarget target;
+  planning::ReachResult result;
+  double axial_mm = 0, circumferential_mm = 0;
+};
+struct PatchMap {
+  std::vector<PatchPoint> points;
+  int reachable = 0;
+  double size = 0;
+};
+
+inline PatchMap map_patch(const PlanningSetup& s, const WorkSite& site, double size, int n) {
+  PatchMap m;
+  m.size = size;
+  const auto targets = planning::liner_patch(s.scene, site.tool_W, size, n);
+  for (size_t i = 0; i < targets.size(); ++i) {
+    PatchPoint p;
+    p.target = targets[i];
+    p.axial_mm = n == 1 ? 0 : units::m_to_mm(size * (static_cast<double>(i / n) / (n - 1) - 0.5));
+    p.circumferential_mm = n == 1 ? 0 : units::m_to_mm(size * (static_cast<double>(i % n) / (n - 1) - 0.5));
+    p.result = planning::reach(*s.planner, site.feed, site.configuration, p.target, s.scene.tool);
+    m.reachable += p.result.is_success();
+    m.points.push_back(p);
+  }
+  return m;
+}
+
+inline std::string patch_table(const PatchMap& m) {
+  io::TextTable t({"axial mm", "circ. mm", "reached", "held", "error mm", "angle °", "peak T N"});
+  for (const auto& p : m.points)
+    t.add_row({io::fixed(p.axial_mm, 1), io::fixed(p.circumferential_mm, 1), p.result.reached ? "yes" : "no",
+               p.result.reached ? (p.result.held ? "yes" : "no") : "-", io::fixed(units::m_to_mm(p.result.position_error), 2),
+               io::fixed(units::rad_to_deg(p.result.angle_error), 2),
+               p.result.reached && p.result.held ? io::fixed(p.result.peak_tension, 1) : "-"});
+  return t.render() + fmt::format("Reach coverage: {} of {} points ({:.0f} %) of the {:.0f} mm patch\n", m.reachable,
+                                  m.points.size(), 100.0 * m.reachable / static_cast<double>(m.points.size()),
+                                  units::m_to_mm(m.size));
+}
+
+inline std::string patch_csv(const PatchMap& m) {
+  std::string out = "axial_mm,circumferential_mm,reached,held,position_error_mm,angle_error_deg,peak_tension_n\n";
+  for (const auto& p : m.points)
+    out += fmt::format("{:.2f},{:.2f},{},{},{:.4f},{:.4f},{:.3f}\n", p.axial_mm, p.circumferential_mm, p.result.reached ? 1 : 0,
+                       p.result.held ? 1 : 0, units::m_to_mm(p.result.position_error),
+                       units::rad_to_deg(p.result.angle_error), p.result.peak_tension);
+  return out;
+}
+
+inline nlohmann::json patch_to_json(const PatchMap& m) {
+  nlohmann::json j;
+  j["schema"] = "slender.reach-patch/1";
+  j["reachable"] = m.reachable;
+  j["points"] = m.points.size();
+  j["coverage"] = static_cast<double>(m.reachable) / static_cast<double>(m.points.size());
+  j["targets"] = nlohmann::json::array();
+  for (const auto& p : m.points) {
+    auto r = io::reach_to_json(p.result);
+    r["axial_mm"] = p.axial_mm;
+    r["circumferential_mm"] = p.circumferential_mm;
+    j["targets"].push_back(r);
+  }
+  return j;
+}
+
+inline std::string patch_svg(const PatchMap& m) {
+  io::Plot p;
+  p.title = "Reach over the repair patch (outer liner)";
+  p.x = {"circumferential", "mm"};
+  p.y = {"axial", "mm"};
+  p.equal_aspect = true;
+  io::PlotSeries yes, no;
+  yes.label = "reached and held";
+  yes.color = "#22aa44";
+  no.label = "not";
+  no.color = "#cc2222";
+  for (const auto& pt : m.points) {
+    auto& s = pt.result.is_success() ? yes : no;
+    s.x.push_back(pt.circumferential_mm);
+    s.y.push_back(pt.axial_mm);
+  }
+  if (!yes.x.empty()) p.series.push_back(yes);
+  if (!no.x.empty()) p.series.push_back(no);
+  return io::render_svg(p);
+}
+
+}  // namespace slender::cli

@@ -1,0 +1,311 @@
+#include "slender/io/planning_output.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "slender/core/units.hpp"
+#include "slender/io/svg_plot.hpp"
+#include "slender/io/text_table.hpp"
+
+namespace slender::io {
+
+namespace {
+
+using units::m_to_mm;
+using units::rad_to_deg;
+
+nlohmann::json clearance_json(const planning::Clearance& c) {
+  return {{"clearance_m", c.distance}, {"surface", c.surface}, {"robot_part", c.robot_part()}, {"disk", c.disk},
+          {"section", c.section + 1}};
+}
+
+std::vector<std::string> config_headers(const model::RobotModel& model) {
+  std::vector<std::string> h;
+  for (int s = 0; s < model.section_count(); ++s) {
+    if (model.sections()[s].dof == 1) {
+      h.push_back(fmt::format("s{}_theta_deg", s + 1));
+    } else {
+      h.push_back(fmt::format("s{}_theta_deg", s + 1));
+      h.push_back(fmt::format("s{}_phi_deg", s + 1));
+    }
+  }
+  return h;
+}
+
+}  // namespace
+
+nlohmann::json plan_summary_to_json(const model::RobotModel& model, const planning::InsertionResult& plan,
+                                    const planning::PlanSummary& s) {
+  (void)model;
+  nlohmann::json j;
+  j["schema"] = "slender.plan/1";
+  j["motion"] = plan.retraction ? "retraction" : "insertion";
+  j["status"] = planning::to_string(plan.status);
+  j["complete"] = plan.is_complete();
+  if (!plan.is_complete()) j["message"] = plan.message;
+  j["partial"] = !plan.is_complete();
+  j["steps"] = plan.steps.size();
+  j["full_feed_m"] = plan.full_feed;
+  j["feed_travel_m"] = s.feed_travel;
+  const auto& worst = plan.steps.empty() ? planning::InsertionStep{} : plan.steps[s.worst_deviation_step];
+  j["worst_deviation"] = {{"deviation_m", s.worst_deviation}, {"step", s.worst_deviation_step},
+                          {"feed_m", worst.feed}, {"disk", s.worst_deviation_disk},
+                          {"section", s.worst_deviation_section + 1}};
+  const auto& least = plan.steps.empty() ? planning::InsertionStep{} : plan.steps[s.least_clearance_step];
+  auto c = clearance_json(s.least_clearance_where);
+  c["step"] = s.least_clearance_step;
+  c["feed_m"] = least.feed;
+  j["least_clearance"] = c;
+  j["peak_tensions"] = nlohmann::json::array();
+  for (const auto& p : s.peaks)
+    j["peak_tensions"].push_back({{"stage", p.stage}, {"tension_n", p.tension}, {"rated_load_n", p.rated_load},
+                                  {"cable", p.cable}, {"step", p.step}});
+  int deferred = 0, solved = 0;
+  for (const auto& st : plan.steps) deferred += st.deferred_flips, solved += st.has_statics;
+  j["statics_steps"] = solved;
+  j["deferred_friction_flips"] = deferred;
+  return j;
+}
+
+nlohmann::json plan_steps_to_json(const model::RobotModel& model, const planning::InsertionResult& plan) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const auto& st : plan.steps) {
+    nlohmann::json j;
+    j["step"] = st.index;
+    j["feed_m"] = st.feed;
+    nlohmann::json cfg = nlohmann::json::array();
+    for (size_t s = 0; s < st.configuration.size(); ++s)
+      cfg.push_back({{"section", s + 1}, {"theta_rad", st.configuration[s].theta}, {"phi_rad", st.configuration[s].phi}});
+    j["configuration"] = cfg;
+    j["max_deviation_m"] = st.max_deviation;
+    j["deviation_disk"] = st.deviation_disk;
+    j["deviation_section"] = st.deviation_section + 1;
+    j["clearance"] = clearance_json(st.clearance);
+    if (st.has_statics) {
+      nlohmann::json cables = nlohmann::json::array();
+      for (int k = 0; k < model.cable_count(); ++k)
+        cables.push_back({{"cable", model.cables()[k].name}, {"tension_n", st.tensions[k]},
+                          {"displacement_m", st.displacements[k]}, {"friction", statics::to_string(st.directions[k])}});
+      j["cables"] = cables;
+      j["deferred_friction_flips"] = st.deferred_flips;
+    }
+    steps.push_back(j);
+  }
+  return steps;
+}
+
+std::string plan_steps_csv(const model::RobotModel& model, const planning::InsertionResult& plan) {
+  std::string out = fmt::format("# slender {} plan, status: {}{}\n", plan.retraction ? "retraction" : "insertion",
+                                planning::to_string(plan.status), plan.is_complete() ? "" : " (PARTIAL: " + plan.message + ")");
+  out += "step,feed_mm";
+  for (const auto& h : config_headers(model)) out += "," + h;
+  out += ",max_deviation_mm,deviation_disk,deviation_section,clearance_mm,clearance_disk,clearance_section,statics";
+  for (const auto& c : model.cables()) out += "," + c.name + "_n";
+  for (const auto& c : model.cables()) out += "," + c.name + "_mm";
+  out += "\n";
+  for (const auto& st : plan.steps) {
+    out += fmt::format("{},{:.3f}", st.index, m_to_mm(st.feed));
+    for (int s = 0; s < model.section_count(); ++s) {
+      out += fmt::format(",{:.5f}", rad_to_deg(st.configuration[s].theta));
+      if (model.sections()[s].dof == 2) out += fmt::format(",{:.4f}", rad_to_deg(st.configuration[s].phi));
+    }
+    out += fmt::format(",{:.4f},{},{},{:.4f},{},{},{}", m_to_mm(st.max_deviation), st.deviation_disk,
+                       st.deviation_section + 1, m_to_mm(st.clearance.distance), st.clearance.disk,
+                       st.clearance.section + 1, st.has_statics ? 1 : 0);
+    for (int k = 0; k < model.cable_count(); ++k) out += st.has_statics ? fmt::format(",{:.4f}", st.tensions[k]) : ",nan";
+    for (int k = 0; k < model.cable_count(); ++k)
+      out += st.has_statics ? fmt::format(",{:.5f}", m_to_mm(st.displacements[k])) : ",nan";
+    out += "\n";
+  }
+  return out;
+}
+
+std::string trajectory_csv(const model::RobotModel& model, const planning::Trajectory& t) {
+  std::string out = "time_s,feed_mm,feed_speed_mm_s";
+  for (const auto& c : model.cables()) out += "," + c.name + "_mm";
+  for (const auto& c : model.cables()) out += "," + c.name + "_mm_s";
+  out += "\n";
+  out.reserve(t.time.size() * 64 * 9);
+  for (size_t i = 0; i < t.time.size(); ++i) {
+    out += fmt::format("{:.3f},{:.4f},{:.4f}", t.time[i], m_to_mm(t.feed[i]), m_to_mm(t.feed_speed[i]));
+    for (int k = 0; k < model.cable_count(); ++k) out += fmt::format(",{:.4f}", m_to_mm(t.displacement(i, k)));
+    for (int k = 0; k < model.cable_count(); ++k) out += fmt::format(",{:.4f}", m_to_mm(t.velocity(i, k)));
+    out += "\n";
+  }
+  return out;
+}
+
+nlohmann::json trajectory_to_json(const model::RobotModel& model, const planning::InsertionResult& plan,
+                                  const planning::Trajectory& t, const planning::TrajectoryOptions& o) {
+  nlohmann::json j;
+  j["schema"] = "slender.trajectory/1";
+  j["motion"] = plan.retraction ? "retraction" : "insertion";
+  j["partial"] = !plan.is_complete();
+  j["feed_speed_m_s"] = o.feed_speed;
+  j["max_cable_speed_m_s"] = o.max_cable_speed;
+  j["rate_hz"] = o.rate;
+  j["duration_s"] = t.duration;
+  j["slowed_stretches"] = t.slowed_stretches;
+  j["peak_cable_speed_m_s"] = t.peak_cable_speed;
+  nlohmann::json names = nlohmann::json::array();
+  for (const auto& c : model.cables()) names.push_back(c.name);
+  j["cables"] = names;
+  nlohmann::json knots = nlohmann::json::array();
+  size_t k = 0;
+  for (const auto& st : plan.steps) {
+    if (!st.has_statics) continue;
+    nlohmann::json u = nlohmann::json::array();
+    for (int c = 0; c < st.displacements.size(); ++c) u.push_back(st.displacements[c]);
+    knots.push_back({{"time_s", t.knot_time[k]}, {"feed_m", st.feed}, {"step", st.index}, {"displacements_m", u}});
+    ++k;
+  }
+  j["knots"] = knots;
+  return j;
+}
+
+std::string plan_summary_text(const model::RobotModel& model, const planning::InsertionResult& plan,
+                              const planning::PlanSummary& s) {
+  (void)model;
+  std::string out;
+  const char* motion = plan.retraction ? "Retraction" : "Insertion";
+  out += fmt::format("{}: {} ({} steps, feed travel {:.1f} mm of {:.1f} mm){}\n", motion, planning::to_string(plan.status),
+                     plan.steps.size(), m_to_mm(s.feed_travel), m_to_mm(plan.full_feed),
+                     plan.is_complete() ? "" : " — PARTIAL");
+  if (!plan.is_complete()) out += "  " + plan.message + "\n";
+  if (plan.steps.empty()) return out;
+  const auto& w = plan.steps[s.worst_deviation_step];
+  out += fmt::format("  worst deviation  {:8.3f} mm at step {} (feed {:.1f} mm), disk {} (section {})\n",
+                     m_to_mm(s.worst_deviation), s.worst_deviation_step, m_to_mm(w.feed), s.worst_deviation_disk,
+                     s.worst_deviation_section + 1);
+  const auto& c = plan.steps[s.least_clearance_step];
+  out += fmt::format("  least clearance  {:8.3f} mm at step {} (feed {:.1f} mm), {} to the {}\n", m_to_mm(s.least_clearance),
+                     s.least_clearance_step, m_to_mm(c.feed), s.least_clearance_where.robot_part(),
+                     s.least_clearance_where.surface);
+  for (const auto& p : s.peaks)
+    out += fmt::format("  peak tension {:<4} {:8.2f} N of {:.0f} N rated ({:.0f} %), cable {} at step {}\n", p.stage,
+                       p.tension, p.rated_load, 100 * p.tension / p.rated_load, p.cable, p.step);
+  return out;
+}
+
+nlohmann::json reach_to_json(const planning::ReachResult& r) {
+  nlohmann::json cfg = nlohmann::json::array();
+  for (size_t s = 0; s < r.configuration.size(); ++s)
+    cfg.push_back({{"section", s + 1}, {"theta_rad", r.configuration[s].theta}, {"phi_rad", r.configuration[s].phi}});
+  return {{"reached", r.reached}, {"held", r.held}, {"success", r.is_success()},
+          {"position_error_m", r.position_error}, {"angle_error_rad", r.angle_error},
+          {"nozzle_m", {r.p_nozzle_W.x(), r.p_nozzle_W.y(), r.p_nozzle_W.z()}},
+          {"peak_tension_n", r.peak_tension}, {"peak_cable", r.peak_cable}, {"message", r.message},
+          {"configuration", cfg}};
+}
+
+std::string plot_plan_svg(const model::RobotModel& model, const planning::InsertionResult& plan, const std::string& what) {
+  Plot p;
+  p.x = {"feed", "mm"};
+  if (what == "deviation") {
+    p.title = "Largest disk deviation from the path";
+    p.y = {"max deviation", "mm"};
+    PlotSeries s;
+    s.points = false, s.line = true;
+    for (const auto& st : plan.steps) s.x.push_back(m_to_mm(st.feed)), s.y.push_back(m_to_mm(st.max_deviation));
+    p.series.push_back(s);
+  } else if (what == "clearance") {
+    p.title = "Least clearance to the scene";
+    p.y = {"clearance", "mm"};
+    PlotSeries s;
+    s.points = false, s.line = true;
+    for (const auto& st : plan.steps) s.x.push_back(m_to_mm(st.feed)), s.y.push_back(m_to_mm(st.clearance.distance));
+    p.series.push_back(s);
+  } else {
+    p.title = "Peak cable tension per stage";
+    p.y = {"tension", "N"};
+    std::vector<std::string> stages;
+    for (const auto& c : model.cables())
+      if (std::find(stages.begin(), stages.end(), model.sections()[c.section].stage) == stages.end())
+        stages.push_back(model.sections()[c.section].stage);
+    for (const auto& stage : stages) {
+      PlotSeries s;
+      s.label = stage;
+      s.points = false, s.line = true;
+      double rated = 1e9;
+      for (const auto& st : plan.steps) {
+        if (!st.has_statics) continue;
+        double peak = 0;
+        for (int k = 0; k < model.cable_count(); ++k)
+          if (model.sections()[model.cables()[k].section].stage == stage) {
+            peak = std::max(peak, st.tensions[k]);
+            rated = std::min(rated, model.cables()[k].rated_load);
+          }
+        s.x.push_back(m_to_mm(st.feed));
+        s.y.push_back(peak);
+      }
+      p.series.push_back(s);
+      if (!s.x.empty()) {
+        PlotSeries r;
+        r.label = stage + " rated";
+        r.points = false, r.line = true, r.dashed = true;
+        r.x = {s.x.front(), s.x.back()};
+        r.y = {rated, rated};
+        p.series.push_back(r);
+      }
+    }
+  }
+  return render_svg(p);
+}
+
+std::string plot_scene_svg(const planning::Scene& scene, const planning::InsertionPlanner& planner,
+                           const planning::InsertionStep& step, const planning::Path& path) {
+  Plot p;
+  p.title = fmt::format("Shape at feed {:.0f} mm, seen along the engine axis", m_to_mm(step.feed));
+  p.x = {"Y", "mm"};
+  p.y = {"Z", "mm"};
+  p.equal_aspect = true;
+  p.legend_position = LegendPosition::BottomLeft;
+  const auto& c = scene.combustor;
+  const double cy = c.axis_point_W.y(), cz = c.axis_point_W.z();
+  // Liner arcs over the working region.
+  auto arc = [&](double R, const std::string& label, const std::string& colour) {
+    PlotSeries s;
+    s.label = label, s.points = false, s.line = true, s.color = colour;
+    for (int i = 0; i <= 120; ++i) {
+      const double a = units::deg_to_rad(-10.0 + 100.0 * i / 120.0);
+      s.x.push_back(m_to_mm(cy - R * std::sin(a)));
+      s.y.push_back(m_to_mm(cz + R * std::cos(a)));
+    }
+    p.series.push_back(s);
+  };
+  arc(c.outer_radius(), "outer liner", "#444444");
+  arc(c.inner_radius(), "inner liner", "#888888");
+  // Port walls.
+  const Vector3 e = scene.port.entry_W, d = scene.port.direction_W;
+  const Vector3 side = d.cross(c.axis_direction_W).normalized() * (0.5 * scene.port.diameter);
+  for (int k = -1; k <= 1; k += 2) {
+    PlotSeries s;
+    s.label = k < 0 ? "port" : "";
+    s.points = false, s.line = true, s.color = "#aa5500";
+    const Vector3 a = e + k * side, b = e + scene.port.length * d + k * side;
+    s.x = {m_to_mm(a.y()), m_to_mm(b.y())};
+    s.y = {m_to_mm(a.z()), m_to_mm(b.z())};
+    p.series.push_back(s);
+  }
+  PlotSeries ps;
+  ps.label = "path", ps.points = false, ps.line = true, ps.dashed = true, ps.color = "#2277cc";
+  for (double sg = 0; sg <= path.length(); sg += 0.002) {
+    const Vector3 q = path.point(sg);
+    ps.x.push_back(m_to_mm(q.y()));
+    ps.y.push_back(m_to_mm(q.z()));
+  }
+  p.series.push_back(ps);
+  PlotSeries arm;
+  arm.label = "arm (disk centres)", arm.points = true, arm.line = true, arm.color = "#cc2222", arm.marker_radius = 1.5;
+  for (const auto& X : planner.disk_frames(step.feed, step.joint_angles)) {
+    arm.x.push_back(m_to_mm(X.translation().y()));
+    arm.y.push_back(m_to_mm(X.translation().z()));
+  }
+  p.series.push_back(arm);
+  p.width = 800, p.height = 800;
+  return render_svg(p);
+}
+
+}  // namespace slender::io

@@ -1,0 +1,557 @@
+#include "slender/planning/insertion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Cholesky>
+#include <fmt/format.h>
+
+#include "slender/core/error.hpp"
+#include "slender/core/units.hpp"
+#include "slender/kinematics/cable_kinematics.hpp"
+#include "slender/kinematics/forward_kinematics.hpp"
+#include "slender/model/mounting.hpp"
+#include "slender/statics/solvers.hpp"
+
+namespace slender::planning {
+
+namespace {
+
+/// R = R_X(α)·R_Y(β)·R_Z(γ) → (α, β, γ).
+Vector3 xyz_angles(const Matrix3& R) {
+  const double beta = std::asin(std::clamp(R(0, 2), -1.0, 1.0));
+  return {std::atan2(-R(1, 2), R(2, 2)), beta, std::atan2(-R(0, 1), R(0, 0))};
+}
+
+/// The base's y: towards the path's first turn.
+Vector3 first_turn_direction(const Path& path, const Vector3& z) {
+  for (const PathPiece& p : path.pieces()) {
+    Vector3 n = p.radius > 0 ? p.normal_W : p.tangent_W;
+    n -= n.dot(z) * z;
+    if (n.norm() > 1e-9) return n.normalized();
+  }
+  Vector3 n = Vector3::UnitX().cross(z);
+  if (n.norm() < 1e-6) n = Vector3::UnitY().cross(z);
+  return n.normalized();
+}
+
+/// Penalty weight and margin of the port clearance in the tip-following objective.
+constexpr double kPortWeight = 1000.0;
+constexpr double kPortMargin = 0.00015;  // [m], for the disks' tilt and the tube between them
+
+std::string mm(double m) { return fmt::format("{:.1f} mm", units::m_to_mm(m)); }
+
+}  // namespace
+
+const char* to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::Complete: return "complete";
+    case PlanStatus::Collision: return "collision";
+    case PlanStatus::RatedLoadExceeded: return "rated load exceeded";
+    case PlanStatus::JointLimit: return "joint beyond its interlock";
+    case PlanStatus::StaticsFailed: return "statics did not converge";
+  }
+  return "?";
+}
+
+void InsertionOptions::validate() const {
+  if (!(step > 0.0) || step > 0.05) throw InvalidArgument("insertion: the feed step must be in (0, 50] mm");
+  if (!(payload_mass >= 0.0)) throw InvalidArgument("insertion: the payload must not be negative");
+  if (max_iterations < 1) throw InvalidArgument("insertion: max_iterations must be at least 1");
+  if (statics_every < 1) throw InvalidArgument("insertion: statics_every must be at least 1");
+  if (!(step_tolerance > 0.0)) throw InvalidArgument("insertion: step_tolerance must be positive");
+  statics.validate();
+}
+
+InsertionPlanner::InsertionPlanner(const model::RobotModel& robot, const Scene& scene, Path path,
+                                   const DistanceChecker& checker, InsertionOptions options)
+    : model_(robot), scene_(scene), path_(std::move(path)), checker_(checker), options_(std::move(options)) {
+  options_.validate();
+  check_robot_fits(scene_, robot);
+  // Base on the feed: at path(0), z along the port axis, y towards the first turn.
+  const Vector3 z = path_.tangent(0.0);
+  const Vector3 y = first_turn_direction(path_, z);
+  Matrix3 R;
+  R.col(0) = y.cross(z);
+  R.col(1) = y;
+  R.col(2) = z;
+  model::PoseDescription base;
+  base.position = path_.point(0.0);
+  base.rotation_xyz = xyz_angles(R);
+  model_ = model::remount(robot, base);
+  feed_direction_W_ = z;
+  full_feed_ = path_.length() - model_.total_length();
+  if (!(full_feed_ > 0.0)) throw InvalidArgument("insertion: the path is shorter than the arm");
+  if (path_.pieces().front().length < full_feed_ - 1e-9)
+    throw InvalidArgument(fmt::format("insertion: the feed moves the base straight for {}, but the path's first "
+                                      "straight piece is only {} long", mm(full_feed_), mm(path_.pieces().front().length)));
+  // Arc length of every disk from the base.
+  disk_arc_.assign(model_.joint_count() + 1, 0.0);
+  for (int j = 0; j < model_.joint_count(); ++j) disk_arc_[j + 1] = disk_arc_[j] + model_.joints()[j].segment_length;
+  // Configuration numbers and the even split.
+  var_.assign(model_.coordinate_count(), 0);
+  factor_.assign(model_.coordinate_count(), 0.0);
+  lower_.resize(model_.dof());
+  upper_.resize(model_.dof());
+  lower_.setConstant(-1e9);
+  upper_.setConstant(1e9);
+  var_section_.assign(model_.dof(), 0);
+  int k = 0;
+  for (int s = 0; s < model_.section_count(); ++s) {
+    const model::Section& sec = model_.sections()[s];
+    int count_x = 0, count_y = 0;  // coordinates bending towards x / towards y
+    for (int i = 0; i < sec.joint_count; ++i) {
+      const model::Joint& j = model_.joints()[sec.first_joint + i];
+      if (j.axis == model::JointAxis::Y) ++count_x;
+      if (j.axis == model::JointAxis::X) ++count_y;
+      if (j.axis == model::JointAxis::XY) ++count_x, ++count_y;
+    }
+    const int kx = sec.dof == 1 ? k : k, ky = sec.dof == 1 ? k : k + 1;
+    for (int i = 0; i < sec.joint_count; ++i) {
+      const model::Joint& j = model_.joints()[sec.first_joint + i];
+      auto assign = [&](int coordinate, int var, int count) {
+        var_[coordinate] = var;
+        factor_[coordinate] = 1.0 / count;
+        lower_[var] = std::max(lower_[var], j.lower * count);
+        upper_[var] = std::min(upper_[var], j.upper * count);
+      };
+      switch (j.axis) {
+        case model::JointAxis::X: assign(j.coordinate, ky, count_y); break;
+        case model::JointAxis::Y: assign(j.coordinate, kx, count_x); break;
+        case model::JointAxis::XY:
+          assign(j.coordinate, kx, count_x);
+          assign(j.coordinate + 1, ky, count_y);
+          break;
+      }
+    }
+    for (int d = 0; d < sec.dof; ++d) var_section_[k + d] = s;
+    k += sec.dof;
+  }
+}
+
+Isometry3 InsertionPlanner::X_WB(double feed) const {
+  Isometry3 X = model_.X_WB();
+  X.translation() += feed * feed_direction_W_;
+  return X;
+}
+
+VectorX InsertionPlanner::joints_of(const VectorX& x) const {
+  VectorX q(model_.coordinate_count());
+  for (int c = 0; c < q.size(); ++c) q[c] = x[var_[c]] * factor_[c];
+  return q;
+}
+
+kinematics::SectionConfiguration InsertionPlanner::configuration_of(const VectorX& x) const {
+  kinematics::SectionConfiguration config(model_.section_count());
+  int k = 0;
+  for (int s = 0; s < model_.section_count(); ++s) {
+    if (model_.sections()[s].dof == 1) {
+      config[s].theta = x[k++];
+    } else {
+      const double tx = x[k], ty = x[k + 1];
+      k += 2;
+      config[s].theta = std::hypot(tx, ty);
+      double phi = config[s].theta > 0 ? std::atan2(ty, tx) : 0.0;
+      if (phi < 0) phi += 2 * std::numbers::pi;
+      config[s].phi = phi;
+    }
+  }
+  return config;
+}
+
+std::vector<Isometry3> InsertionPlanner::disk_frames(double feed, const VectorX& q) const {
+  kinematics::KinematicsResult kin;
+  kinematics::forward(model_, q, kin);
+  for (Isometry3& X : kin.X_WD) X.translation() += feed * feed_direction_W_;
+  return kin.X_WD;
+}
+
+double InsertionPlanner::follow(double feed, VectorX& x) const {
+  const int n = model_.joint_count();  // disks 1..n are free
+  const int m = model_.dof();
+  std::vector<Vector3> targets(n + 1);
+  for (int i = 0; i <= n; ++i) targets[i] = path_.point(feed + disk_arc_[i]) - feed * feed_direction_W_;
+  kinematics::KinematicsResult kin;
+  kinematics::JointTwists tw;
+  // The port's clearance as a penalty: a disk centre inside the channel more than rho_allow off
+  // its axis adds w·(ρ − rho_allow) along the radial direction (zero while it keeps clear).
+  const Port& port = scene_.port;
+  const Vector3 entry = port.entry_W - feed * feed_direction_W_;  // in the feed-0 frame of the kinematics
+  const double rho_allow = 0.5 * port.diameter - 0.5 * model_.outer_diameter() - kPortMargin;
+  const double half_thickness = 0.5 * model_.sections().back().disk.thickness;
+  double past_mouth = 0.0;
+  for (const model::Joint& j : model_.joints()) past_mouth = std::max(past_mouth, j.segment_length);
+  auto port_excess = [&](const Isometry3& X, Vector3& e_rho) {
+    const Vector3 w = X.translation() - entry;
+    const double t_axial = w.dot(port.direction_W);
+    // Also one segment past the mouth: the tube from there to the last disk inside passes the edge.
+    if (t_axial < -half_thickness || t_axial > port.length + past_mouth) return 0.0;
+    const Vector3 radial_W = w - t_axial * port.direction_W;
+    // The rim of a tilted disk reaches h·sin(tilt) further out.
+    const double rho = radial_W.norm() + half_thickness * X.linear().col(2).cross(port.direction_W).norm();
+    if (rho <= rho_allow || radial_W.norm() < 1e-12) return 0.0;
+    e_rho = radial_W / radial_W.norm();
+    return rho - rho_allow;
+  };
+  auto cost_of = [&](const VectorX& xx) {
+    kinematics::forward(model_, joints_of(xx), kin);
+    double c = 0;
+    Vector3 e;
+    for (int i = 1; i <= n; ++i) {
+      c += (kin.X_WD[i].translation() - targets[i]).squaredNorm();
+      const double ex = port_excess(kin.X_WD[i], e);
+      c += kPortWeight * kPortWeight * ex * ex;
+    }
+    return c;
+  };
+  x = x.cwiseMax(lower_).cwiseMin(upper_);
+  double cost = cost_of(x);
+  double lambda = 1e-3;
+  MatrixX JtJ(m, m);
+  VectorX Jtr(m);
+  // Prefix sums per configuration number, walking out from the base.
+  Eigen::Matrix<double, 3, Eigen::Dynamic> V(3, m), W(3, m), Z(3, m);
+  for (int it = 0; it < options_.max_iterations; ++it) {
+    const VectorX q = joints_of(x);
+    kinematics::forward(model_, q, kin);
+    kinematics::joint_twists(model_, q, kin, tw);
+    JtJ.setZero();
+    Jtr.setZero();
+    V.setZero();
+    W.setZero();
+    Z.setZero();
+    Eigen::Matrix<double, 3, Eigen::Dynamic> J(3, m);
+    for (int i = 1; i <= n; ++i) {
+      // Coordinates of joint i−1 move disk i and everything distal.
+      const model::Joint& j = model_.joints()[i - 1];
+      const Vector3 o = kin.X_WD[i].translation();
+      for (int d = 0; d < j.dof; ++d) {
+        const int c = j.coordinate + d;
+        const double f = factor_[c];
+        const int v = var_[c];
+        V.col(v) += f * tw.v_W.col(c);
+        W.col(v) += f * tw.w_W.col(c);
+        Z.col(v) += f * tw.w_W.col(c).cross(o);
+      }
+      const Vector3 r = o - targets[i];
+      const int last = model_.sections()[j.section].dof + [&] {
+        int k0 = 0;
+        for (int s = 0; s < j.section; ++s) k0 += model_.sections()[s].dof;
+        return k0;
+      }();
+      for (int v = 0; v < last; ++v) J.col(v) = V.col(v) + W.col(v).cross(o) - Z.col(v);
+      JtJ.topLeftCorner(last, last).noalias() += J.leftCols(last).transpose() * J.leftCols(last);
+      Jtr.head(last).noalias() += J.leftCols(last).transpose() * r;
+      Vector3 e;
+      if (const double ex = port_excess(kin.X_WD[i], e); ex > 0.0) {
+        const Eigen::RowVectorXd Je = kPortWeight * (e.transpose() * J.leftCols(last));
+        JtJ.topLeftCorner(last, last).noalias() += Je.transpose() * Je;
+        Jtr.head(last).noalias() += Je.transpose() * (kPortWeight * ex);
+      }
+    }
+    // Active bounds: numbers on a limit whose descent direction points out.
+    std::vector<int> free;
+    for (int v = 0; v < m; ++v) {
+      const bool at_lo = x[v] <= lower_[v] + 1e-12 && Jtr[v] > 0;
+      const bool at_hi = x[v] >= upper_[v] - 1e-12 && Jtr[v] < 0;
+      if (!(at_lo || at_hi)) free.push_back(v);
+    }
+    if (free.empty()) break;
+    const int nf = static_cast<int>(free.size());
+    bool improved = false;
+    double max_step = 0;
+    for (int attempt = 0; attempt < 8 && !improved; ++attempt) {
+      MatrixX A(nf, nf);
+      VectorX b(nf);
+      for (int a = 0; a < nf; ++a) {
+        b[a] = -Jtr[free[a]];
+        for (int c = 0; c < nf; ++c) A(a, c) = JtJ(free[a], free[c]);
+        A(a, a) += lambda * (JtJ(free[a], free[a]) + 1e-9);
+      }
+      const VectorX delta = A.ldlt().solve(b);
+      VectorX x_new = x;
+      for (int a = 0; a < nf; ++a) x_new[free[a]] += delta[a];
+      x_new = x_new.cwiseMax(lower_).cwiseMin(upper_);
+      max_step = (x_new - x).cwiseAbs().maxCoeff();
+      const double cost_new = cost_of(x_new);
+      if (cost_new <= cost) {
+        x = x_new;
+        improved = cost_new < cost || max_step == 0;
+        cost = cost_new;
+        lambda = std::max(lambda / 4, 1e-9);
+        improved = true;
+      } else {
+        lambda *= 8;
+      }
+    }
+    if (!improved || max_step < options_.step_tolerance) break;
+  }
+  return cost;
+}
+
+void InsertionPlanner::evaluate(double feed, const VectorX& x, InsertionStep& step) const {
+  step.feed = feed;
+  step.configuration = configuration_of(x);
+  step.joint_angles = joints_of(x);
+  const auto X_WD = disk_frames(feed, step.joint_angles);
+  step.max_deviation = -1;
+  double sum = 0;
+  for (size_t i = 0; i < X_WD.size(); ++i) {
+    const double d = path_.distance(X_WD[i].translation(), feed + disk_arc_[i], 0.08);
+    sum += d * d;
+    if (d > step.max_deviation) {
+      step.max_deviation = d;
+      step.deviation_disk = static_cast<int>(i);
+      step.deviation_section = i == 0 ? 0 : model_.joints()[i - 1].section;
+    }
+  }
+  step.rms_deviation = std::sqrt(sum / static_cast<double>(X_WD.size()));
+  step.p_WT = (X_WD.back() * model_.X_LT()).translation();
+  step.clearance = checker_.clearance(X_WD);
+}
+
+namespace {
+
+/// A cable whose displacement changes by less than this over a step keeps its friction direction [m]
+/// (static friction holds it; it also keeps the solver's last digits from flipping directions).
+constexpr double kRateThreshold = 1e-6;
+/// Newton steps allowed from the last step's solution before starting again from the even split.
+constexpr int kWarmIterations = 25;
+/// Intermediate shapes of the continuation tried when both starts fail.
+constexpr int kContinuationSteps = 4;
+
+/// Friction directions from the displacement change du: pulling when it increases; ties keep the previous.
+std::vector<statics::FrictionDirection> directions_from_rate(const VectorX& du,
+                                                             const std::vector<statics::FrictionDirection>& previous) {
+  std::vector<statics::FrictionDirection> d = previous;
+  for (int k = 0; k < du.size(); ++k) {
+    if (du[k] > kRateThreshold) d[k] = statics::FrictionDirection::Pulling;
+    if (du[k] < -kRateThreshold) d[k] = statics::FrictionDirection::Releasing;
+  }
+  return d;
+}
+
+/// Statics of one step; returns false and fills the result's status on failure.
+bool solve_step_statics(const model::RobotModel& model, const statics::Options& options, double payload,
+                        InsertionStep& step, const InsertionStep* previous, const statics::StaticsResult* warm,
+                        statics::StaticsResult& out, InsertionResult& result, const std::string& where,
+                        statics::Workspace& workspace,
+                        const std::function<kinematics::SectionConfiguration(double)>& between) {
+  statics::Load load;
+  load.payload_mass = payload;
+  // Predicted directions from the geometric length change (u ≈ −ΔL), then checked against the solve.
+  std::vector<statics::FrictionDirection> dirs =
+      previous ? previous->directions
+               : statics::uniform_directions(model, result.retraction ? statics::FrictionDirection::Releasing
+                                                                      : statics::FrictionDirection::Pulling);
+  if (previous) {
+    const VectorX du = kinematics::cable_length_changes(model, previous->joint_angles) -
+                       kinematics::cable_length_changes(model, step.joint_angles);
+    dirs = directions_from_rate(du, previous->directions);
+  }
+  statics::StaticsResult first;
+  std::vector<statics::FrictionDirection> first_dirs;
+  for (int pass = 0; pass < 2; ++pass) {
+    try {
+      statics::Options warm_options = options;
+      warm_options.max_iterations = std::min(options.max_iterations, kWarmIterations);
+      if (warm) out = statics::solve_inverse(model, step.configuration, load, dirs, warm_options, warm, &workspace);
+      // A warm start from the last step can stall on a hard shape; the even split is the other start.
+      if (!warm || !out.is_converged()) {
+        statics::StaticsResult cold = statics::solve_inverse(model, step.configuration, load, dirs, options, nullptr, &workspace);
+        // Continuation: from the last step's solution through intermediate shapes.
+        if (!cold.is_converged() && warm && between) {
+          statics::StaticsResult stage = *warm;
+          bool ok = true;
+          for (int k = 1; k <= kContinuationSteps && ok; ++k) {
+            stage = statics::solve_inverse(model, between(static_cast<double>(k) / kContinuationSteps), load, dirs, options,
+                                           &stage, &workspace);
+            ok = stage.is_converged();
+          }
+          if (ok) cold = stage;
+        }
+        out = cold;
+      }
+    } catch (const InvalidArgument& e) {
+      result.status = PlanStatus::JointLimit;
+      result.message = fmt::format("{}: {}", where, e.what());
+      return false;
+    }
+    if (pass == 1 && !out.is_converged()) {
+      // The corrected directions found no equilibrium: keep the geometric prediction's.
+      out = first;
+      dirs = first_dirs;
+      break;
+    }
+    if (!previous || !out.is_converged()) break;
+    const auto checked = directions_from_rate(out.displacements - previous->displacements, previous->directions);
+    if (checked == dirs) break;
+    first = out;
+    first_dirs = dirs;
+    dirs = checked;
+  }
+  if (previous && !out.is_converged() && dirs != previous->directions) {
+    // No equilibrium with the new directions from any start: defer the flips by one step (the
+    // cables keep sliding as they did; static friction holds them through the reversal).
+    statics::StaticsResult kept = statics::solve_inverse(model, step.configuration, load, previous->directions, options,
+                                                         warm, &workspace);
+    if (kept.is_converged()) {
+      out = kept;
+      dirs = previous->directions;
+      step.deferred_flips = true;
+    }
+  }
+  if (out.status == statics::Status::RatedLoadExceeded || out.status == statics::Status::Infeasible) {
+    result.status = PlanStatus::RatedLoadExceeded;
+    result.message = fmt::format("{}: {}", where, out.message);
+    return false;
+  }
+  if (!out.is_converged()) {
+    result.status = PlanStatus::StaticsFailed;
+    result.message = fmt::format("{}: the inverse statics did not converge: {} ({})", where, out.message,
+                                 out.brief_report());
+    return false;
+  }
+  try {
+    kinematics::check_joint_limits(model, out.joint_angles);
+  } catch (const InvalidArgument& e) {
+    result.status = PlanStatus::JointLimit;
+    result.message = fmt::format("{}: {}", where, e.what());
+    return false;
+  }
+  step.has_statics = true;
+  step.tensions = out.tensions;
+  step.displacements = out.displacements;
+  step.statics_joint_angles = out.joint_angles;
+  step.directions = dirs;
+  step.statics_iterations = out.iterations;
+  return true;
+}
+
+std::string step_label(const InsertionStep& s) {
+  return fmt::format("step {} (feed {})", s.index, mm(s.feed));
+}
+
+}  // namespace
+
+InsertionResult InsertionPlanner::insert() const {
+  InsertionResult result;
+  result.full_feed = full_feed_;
+  const double end = std::isnan(options_.final_feed) ? full_feed_ : std::clamp(options_.final_feed, 0.0, full_feed_);
+  const int count = static_cast<int>(std::ceil(end / options_.step - 1e-9)) + 1;
+  VectorX x = VectorX::Zero(model_.dof()), x_previous = x;
+  int last_solved = -1;
+  statics::StaticsResult warm, solved;
+  statics::Workspace workspace;
+  for (int k = 0; k < count; ++k) {
+    const double feed = std::min(k * options_.step, end);
+    follow(feed, x);
+    InsertionStep step;
+    step.index = k;
+    evaluate(feed, x, step);
+    const std::string where = step_label(step);
+    if (step.clearance.distance < options_.collision_clearance) {
+      result.status = PlanStatus::Collision;
+      result.message = fmt::format("{}: collision of the {} with the {}: clearance {:.3f} mm", where,
+                                   step.clearance.robot_part(), step.clearance.surface,
+                                   units::m_to_mm(step.clearance.distance));
+      result.steps.push_back(std::move(step));
+      return result;
+    }
+    if (options_.with_statics && (k % options_.statics_every == 0 || k == count - 1)) {
+      const InsertionStep* previous = last_solved >= 0 ? &result.steps[last_solved] : nullptr;
+      const bool ok = solve_step_statics(model_, options_.statics, options_.payload_mass, step, previous,
+                                         previous ? &warm : nullptr, solved, result, where, workspace,
+                                         [&](double t) { return configuration_of((1 - t) * x_previous + t * x); });
+      if (!ok) {
+        result.steps.push_back(std::move(step));
+        return result;
+      }
+      warm = solved;
+      last_solved = k;
+      x_previous = x;
+    }
+    result.steps.push_back(std::move(step));
+    if (options_.progress) options_.progress(k, count);
+  }
+  return result;
+}
+
+InsertionResult InsertionPlanner::retract(const InsertionResult& insertion) const {
+  InsertionResult result;
+  result.retraction = true;
+  result.full_feed = full_feed_;
+  statics::StaticsResult warm, solved;
+  statics::Workspace workspace;
+  int last_solved = -1;
+  const int count = static_cast<int>(insertion.steps.size());
+  for (int k = 0; k < count; ++k) {
+    InsertionStep step = insertion.steps[count - 1 - k];
+    step.index = k;
+    const bool solve = step.has_statics;
+    step.has_statics = false;
+    if (options_.with_statics && solve) {
+      if (last_solved < 0) {
+        // The first retraction step is the last insertion step as it stands: same friction state.
+        step = insertion.steps[count - 1];
+        step.index = 0;
+        statics::Load load;
+        load.payload_mass = options_.payload_mass;
+        warm = statics::solve_inverse(model_, step.configuration, load, step.directions, options_.statics, nullptr,
+                                      &workspace);
+      } else {
+        const bool ok = solve_step_statics(model_, options_.statics, options_.payload_mass, step,
+                                           &result.steps[last_solved], &warm, solved, result,
+                                           step_label(step) + " of the retraction", workspace, nullptr);
+        if (!ok) {
+          result.steps.push_back(std::move(step));
+          return result;
+        }
+        warm = solved;
+      }
+      last_solved = k;
+    }
+    result.steps.push_back(std::move(step));
+    if (options_.progress) options_.progress(k, count);
+  }
+  return result;
+}
+
+PlanSummary summarize(const model::RobotModel& model, const InsertionResult& result) {
+  PlanSummary s;
+  if (result.steps.empty()) return s;
+  s.feed_travel = std::abs(result.steps.back().feed - result.steps.front().feed);
+  for (const InsertionStep& st : result.steps) {
+    if (st.max_deviation > s.worst_deviation) {
+      s.worst_deviation = st.max_deviation;
+      s.worst_deviation_step = st.index;
+      s.worst_deviation_disk = st.deviation_disk;
+      s.worst_deviation_section = st.deviation_section;
+    }
+    if (st.clearance.distance < s.least_clearance) {
+      s.least_clearance = st.clearance.distance;
+      s.least_clearance_step = st.index;
+      s.least_clearance_where = st.clearance;
+    }
+    if (!st.has_statics) continue;
+    for (int k = 0; k < model.cable_count(); ++k) {
+      const model::Cable& cable = model.cables()[k];
+      const std::string& stage = model.sections()[cable.section].stage;
+      auto it = std::find_if(s.peaks.begin(), s.peaks.end(), [&](const auto& p) { return p.stage == stage; });
+      if (it == s.peaks.end()) {
+        s.peaks.push_back({stage, 0.0, cable.rated_load, cable.name, st.index});
+        it = s.peaks.end() - 1;
+      }
+      it->rated_load = std::min(it->rated_load, cable.rated_load);
+      if (st.tensions[k] > it->tension) {
+        it->tension = st.tensions[k];
+        it->cable = cable.name;
+        it->step = st.index;
+      }
+    }
+  }
+  return s;
+}
+
+}  // namespace slender::planning

@@ -1,0 +1,114 @@
+#include "slender/planning/scene.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "slender/core/error.hpp"
+#include "slender/core/units.hpp"
+
+namespace slender::planning {
+
+namespace {
+
+void require_positive(double value, const char* field) {
+  if (!(value > 0.0) || !std::isfinite(value))
+    throw InvalidArgument(fmt::format("scene: {} must be a positive number, got {}", field, value));
+}
+
+void normalise(Vector3& v, const std::string& field) {
+  const double n = v.norm();
+  if (!(n > 1e-12) || !std::isfinite(n)) throw InvalidArgument(fmt::format("scene: {} must be a non-zero direction", field));
+  v /= n;
+}
+
+/// Radial distance of p from the engine axis [m].
+double radial(const Combustor& c, const Vector3& p) {
+  const Vector3 w = p - c.axis_point_W;
+  return (w - c.axis_direction_W.dot(w) * c.axis_direction_W).norm();
+}
+
+}  // namespace
+
+Scene default_scene(double first_section_length) {
+  Scene s;
+  const double r_c = first_section_length / (std::numbers::pi / 2);
+  const double z_pierce = std::sqrt(s.combustor.outer_radius() * s.combustor.outer_radius() - r_c * r_c);
+  s.port.entry_W = Vector3(0.0, r_c, z_pierce + s.port.length);
+  return s;
+}
+
+double port_offset(const Scene& scene) {
+  const Combustor& c = scene.combustor;
+  const Vector3 w = scene.port.entry_W - c.axis_point_W;
+  // The two axes are perpendicular (validated): the offset is the part of w along neither.
+  const Vector3 n = c.axis_direction_W.cross(scene.port.direction_W);
+  return std::abs(n.normalized().dot(w));
+}
+
+void validate_scene(Scene& scene) {
+  Combustor& c = scene.combustor;
+  normalise(c.axis_direction_W, "combustor.engine_axis.direction");
+  require_positive(c.midline_radius, "combustor.midline_radius_mm");
+  require_positive(c.annulus_height, "combustor.annulus_height_mm");
+  require_positive(c.axial_depth, "combustor.axial_depth_mm");
+  if (c.annulus_height >= 2 * c.midline_radius)
+    throw InvalidArgument(fmt::format("scene: combustor.annulus_height_mm ({:.1f}) must be less than twice the mid-line "
+                                      "radius ({:.1f})", units::m_to_mm(c.annulus_height), units::m_to_mm(c.midline_radius)));
+  Port& p = scene.port;
+  normalise(p.direction_W, "port.direction");
+  require_positive(p.diameter, "port.diameter_mm");
+  require_positive(p.length, "port.length_mm");
+  if (std::abs(p.direction_W.dot(c.axis_direction_W)) > 1e-9)
+    throw InvalidArgument("scene: port.direction must be perpendicular to the engine axis (the robot works in the "
+                          "plane perpendicular to it, model-notes §6)");
+  const double r_entry = radial(c, p.entry_W), r_inner = radial(c, p.inner_end_W());
+  if (!(r_entry > c.outer_radius()))
+    throw InvalidArgument(fmt::format("scene: port.entry_mm lies {:.1f} mm from the engine axis, inside the outer liner "
+                                      "({:.1f} mm); the entry is outside the casing", units::m_to_mm(r_entry),
+                                      units::m_to_mm(c.outer_radius())));
+  if (std::abs(r_inner - c.outer_radius()) > 1e-3)
+    throw InvalidArgument(fmt::format("scene: the port's inner end (entry + length along its axis) is {:.2f} mm from "
+                                      "the engine axis; it must pierce the outer liner ({:.2f} mm) within 1 mm",
+                                      units::m_to_mm(r_inner), units::m_to_mm(c.outer_radius())));
+  if (!(port_offset(scene) < c.midline_radius))
+    throw InvalidArgument("scene: the port axis must pass within the mid-line radius of the engine axis");
+  require_positive(scene.feed.tube_diameter, "feed.tube_diameter_mm");
+  require_positive(scene.feed.travel, "feed.travel_mm");
+  if (scene.feed.tube_diameter >= p.diameter)
+    throw InvalidArgument(fmt::format("scene: the feed tube (ø{:.2f} mm) is not narrower than the port (ø{:.2f} mm)",
+                                      units::m_to_mm(scene.feed.tube_diameter), units::m_to_mm(p.diameter)));
+  require_positive(scene.tool.nozzle_offset, "tool.nozzle_offset_mm");
+  require_positive(scene.tool.stand_off, "tool.stand_off_mm");
+  if (!(scene.tool.mass >= 0.0)) throw InvalidArgument("scene: tool.mass_g must not be negative");
+  for (size_t i = 0; i < scene.obstacles.size(); ++i) {
+    Obstacle& o = scene.obstacles[i];
+    const std::string field = fmt::format("obstacles[{}] ('{}')", i, o.name);
+    switch (o.kind) {
+      case ObstacleKind::Cylinder:
+        require_positive(o.radius, (field + ".radius_mm").c_str());
+        if ((o.point2_W - o.point_W).norm() < 1e-9)
+          throw InvalidArgument(fmt::format("scene: {}: the cylinder's two axis points coincide", field));
+        break;
+      case ObstacleKind::Plane: normalise(o.normal_W, field + ".normal"); break;
+      case ObstacleKind::Box:
+        for (int k = 0; k < 3; ++k) require_positive(o.half_extents[k], (field + ".size_mm").c_str());
+        break;
+    }
+  }
+}
+
+void check_robot_fits(const Scene& scene, const model::RobotModel& model) {
+  const double arm = model.outer_diameter();
+  if (!(scene.port.diameter > arm))
+    throw InvalidArgument(fmt::format("scene '{}': the port (ø{:.2f} mm) is not wider than the arm (ø{:.2f} mm); the "
+                                      "robot cannot enter", scene.name, units::m_to_mm(scene.port.diameter),
+                                      units::m_to_mm(arm)));
+  if (!(scene.port.diameter > scene.feed.tube_diameter))
+    throw InvalidArgument(fmt::format("scene '{}': the port (ø{:.2f} mm) is not wider than the feed tube (ø{:.2f} mm)",
+                                      scene.name, units::m_to_mm(scene.port.diameter),
+                                      units::m_to_mm(scene.feed.tube_diameter)));
+}
+
+}  // namespace slender::planning
