@@ -7,7 +7,6 @@
 
 #include "experiment_common.hpp"
 #include "slender/io/svg_plot.hpp"
-#include "slender/io/text_table.hpp"
 
 namespace slender::cli::experiment {
 
@@ -95,7 +94,7 @@ int run_all(const AllRequest& o, std::ostream& out, std::ostream& err) {
   j["schema"] = "slender.experiment.all/1";
   j["out"] = dir.string();
   j["experiments"] = nlohmann::json::array();
-  io::TextTable t({"test", "status", "time [s]", "result"});
+  std::string summary;
   for (size_t i = 0; i < reports.size(); ++i) {
     Report& r = reports[i];
     write_plots(r, dir, err);
@@ -103,7 +102,8 @@ int run_all(const AllRequest& o, std::ostream& out, std::ostream& err) {
     write_text_file(dir / (r.name + ".txt"), r.text);
     write_text_file(dir / (r.name + ".json"), r.json.dump(2) + "\n");
     ok = ok && r.ok;
-    t.add_row({r.title, r.ok ? "ok" : "FAILED", io::fixed(seconds[i], 2), r.ok ? r.headline : r.message});
+    summary += fmt::format("{:<27} {:<6} {:>5.2f} s  {}\n", r.title, r.ok ? "ok" : "FAILED", seconds[i],
+                           r.ok ? r.headline : r.message);
     nlohmann::json je{{"name", r.name},     {"title", r.title},     {"ok", r.ok},
                       {"headline", r.headline}, {"message", r.message}, {"seconds", seconds[i]},
                       {"table", (dir / (r.name + ".txt")).string()}, {"json", (dir / (r.name + ".json")).string()},
@@ -117,7 +117,7 @@ int run_all(const AllRequest& o, std::ostream& out, std::ostream& err) {
   j["index"] = (dir / "index.html").string();
   j["ok"] = ok;
   if (o.common.robot.json) write_json(out, j);
-  else out << t.render() << "Index: " << (dir / "index.html").string() << "\n";
+  else out << summary << "Index: " << (dir / "index.html").string() << "\n";
   for (const auto& r : reports)
     if (!r.ok) err << "slender: " << r.title << ": " << r.message << "\n";
   return ok ? kExitDone : kExitAnswerNo;

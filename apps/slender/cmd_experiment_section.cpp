@@ -19,13 +19,11 @@ namespace slender::cli::experiment {
 namespace {
 
 using calibration::SectionComparison;
-using calibration::SectionPrediction;
 
 std::string payload_file_tag(double kg) { return fmt::format("{:g}g", units::kg_to_g(kg)); }
 
 /// Model disk centres per step (and the measured ones) for one payload.
-io::Plot section_plot(const SectionPrediction& p, const calibration::SectionRun& run,
-                      const calibration::SectionMeasurement* measured) {
+io::Plot section_plot(const calibration::SectionRun& run, const calibration::SectionMeasurement* measured) {
   io::Plot plot;
   plot.title = fmt::format("Test ii: disk centres per step, payload {} g", grams_text(run.payload_mass));
   plot.x = {"y, along the base axis", "mm"};
@@ -57,7 +55,6 @@ io::Plot section_plot(const SectionPrediction& p, const calibration::SectionRun&
       }
     plot.series.push_back(std::move(s));
   }
-  (void)p;
   return plot;
 }
 
@@ -255,7 +252,7 @@ Report section_report(const SectionRequest& r, std::ostream& err) {
   }
   for (const auto& run : p.runs)
     report.plots.push_back({fmt::format("section-{}.svg", payload_file_tag(run.payload_mass)),
-                            io::render_svg(section_plot(p, run, measured ? &*measured : nullptr))});
+                            io::render_svg(section_plot(run, measured ? &*measured : nullptr))});
   std::string plots;
   for (const auto& [file, svg] : report.plots)
     plots += (plots.empty() ? "" : ", ") + (fs::path(r.common.out_dir) / file).string();
