@@ -317,11 +317,13 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     return residual_of(sy) <= tol_q && max_abs(sy.F, 0, nq) <= std::max(tol_q, 1e-14) &&
            max_abs(sy.F, nq, static_cast<int>(sy.F.size())) <= tol_c;
   };
-  auto prepare = [&](State& st, Evaluation& ev, System& sy) {
-    evaluate(p, st, ev);
-    update_active_set(p, joint_of, st, ev.Q);
-    build_system(p, st, ev, joint_of, sy);
+  auto prepare = [&](State& state, Evaluation& ev, System& sy) {
+    evaluate(p, state, ev);
+    update_active_set(p, joint_of, state, ev.Q);
+    build_system(p, state, ev, joint_of, sy);
   };
+  // Stagnation: the merit ten iterations ago, to stop a solve that no longer makes progress.
+  std::vector<double> merit_history;
 
   prepare(s, e, sys);
   while (true) {
@@ -380,6 +382,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
         converged = failure.empty();
         break;
       }
+      merit_history.clear();  // the spares changed: a new problem
       prepare(s, e, sys);
       continue;
     }
@@ -446,6 +449,15 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
                               "residual, not an equilibrium)", residual_of(sys));
         break;
       }
+    }
+    merit_history.push_back(merit(st));
+    if (merit_history.size() > 10 && merit_history.back() > 0.999 * merit_history[merit_history.size() - 11]) {
+      failure = fmt::format("stalled at residual {:.3e} N·m: ten iterations reduced it by less than 0.1 %",
+                            residual_of(st));
+      s = std::move(trial);
+      std::swap(e, et);
+      std::swap(sys, st);
+      break;
     }
     s = std::move(trial);
     std::swap(e, et);
