@@ -279,11 +279,7 @@ void register_cc(CLI::App& experiment, Action& action) {
   cmd->add_option("--payload-g", o->payload_g, "Payload on the tool [g]")->check(CLI::NonNegativeNumber)->capture_default_str();
   add_synthetic_options(*cmd, o->synthetic, true);
   cmd->callback([&action, o] {
-    action = [o](std::ostream& out, std::ostream& err) {
-      Report report = cc_report(*o, err);
-      if (o->synthetic.file.empty()) write_plots(report, prepare_out_dir(o->common.out_dir), err);
-      return finish(report, o->common.robot.json, out, err);
-    };
+    action = experiment_action(o, cc_report);
   });
 }
 

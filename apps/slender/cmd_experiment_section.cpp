@@ -279,11 +279,7 @@ void register_section(CLI::App& experiment, Action& action) {
   add_synthetic_options(*cmd, o->synthetic, false);
   cmd->callback([&action, o, cmd] {
     o->steps_given = cmd->count("--steps") > 0;
-    action = [o](std::ostream& out, std::ostream& err) {
-      Report report = section_report(*o, err);
-      if (o->synthetic.file.empty()) write_plots(report, prepare_out_dir(o->common.out_dir), err);
-      return finish(report, o->common.robot.json, out, err);
-    };
+    action = experiment_action(o, section_report);
   });
 }
 

@@ -279,11 +279,7 @@ void register_stiffness(CLI::App& experiment, Action& action) {
   cmd->add_option("--payloads-g", o->payloads_g, "Payloads on the tool [g], comma-separated")->capture_default_str();
   add_synthetic_options(*cmd, o->synthetic, false);
   cmd->callback([&action, o] {
-    action = [o](std::ostream& out, std::ostream& err) {
-      Report report = stiffness_report(*o, err);
-      if (o->synthetic.file.empty()) write_plots(report, prepare_out_dir(o->common.out_dir), err);
-      return finish(report, o->common.robot.json, out, err);
-    };
+    action = experiment_action(o, stiffness_report);
   });
 }
 

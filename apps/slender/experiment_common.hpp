@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <iosfwd>
+#include <memory>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -56,6 +58,17 @@ std::string default_data_path(const std::string& name);
 void write_plots(Report& report, const fs::path& dir, std::ostream& err);
 /// Prints the table or the JSON; on failure also the message to err. Returns the exit code.
 int finish(const Report& report, bool json, std::ostream& out, std::ostream& err);
+
+/// The action of a test ii–iv subcommand: make its report, write its plots (unless it writes a
+/// synthetic file instead), print it. `make_report(request, err)` returns the Report.
+template <typename Request, typename MakeReport>
+Action experiment_action(std::shared_ptr<Request> request, MakeReport make_report) {
+  return [request, make_report](std::ostream& out, std::ostream& err) {
+    Report report = make_report(*request, err);
+    if (request->synthetic.file.empty()) write_plots(report, prepare_out_dir(request->common.out_dir), err);
+    return finish(report, request->common.robot.json, out, err);
+  };
+}
 
 /// --write-synthetic FILE --noise-mm S [--noise-deg S] --seed N --perturb NAME=SCALE,...
 struct SyntheticOptions {
