@@ -27,5 +27,6 @@ add_test(NAME install_and_consume
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
     -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    -DSANITIZE=${SLENDER_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300 ENVIRONMENT "SLENDER_DATA_DIR=${PROJECT_SOURCE_DIR}")
