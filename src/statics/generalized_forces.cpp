@@ -170,29 +170,29 @@ void evaluate_passive(const model::RobotModel& model, const VectorX& q, const Lo
     }
   }
   if (!with_derivatives) return;
-  t.dQ_passive.resize(nq, nq);
-  std::vector<int> joint_of(nq);
-  for (const model::Joint& j : model.joints())
-    for (int k = 0; k < j.dof; ++k) joint_of[j.coordinate + k] = static_cast<int>(&j - model.joints().data());
-  for (int c = 0; c < nq; ++c) {
-    for (int d = 0; d < nq; ++d) {
-      const int jc = joint_of[c], jd = joint_of[d];
-      double h;
-      if (jc < jd) {
-        h = w.col(c).dot(U.col(d));
-      } else if (jc > jd) {
-        h = w.col(d).dot(U.col(c)) + M.dot(w.col(d).cross(w.col(c)));
-      } else {
-        const model::Joint& j = model.joints()[jc];
+  // Off the diagonal blocks, ∂Q_c/∂q_d = w_c·U_d (joint of c proximal of d's) or
+  // w_d·U_c + M·(w_d × w_c) = w_d·(U_c + w_c × M) (distal): two small matrix products.
+  Eigen::Matrix<double, 3, Eigen::Dynamic> U_moment(3, nq);
+  for (int c = 0; c < nq; ++c) U_moment.col(c) = U.col(c) + w.col(c).cross(M);
+  t.dQ_passive.noalias() = w.transpose() * U;            // (c, d) = w_c·U_d
+  MatrixX& distal = t.dQ_passive_scratch;
+  distal.noalias() = U_moment.transpose() * w;          // (c, d) = U'_c·w_d
+  for (const model::Joint& j : model.joints()) {
+    const int ji = static_cast<int>(&j - model.joints().data());
+    const int first = j.coordinate, end = j.coordinate + j.dof;
+    // Rows of this joint: columns of proximal joints come from the distal product.
+    for (int c = first; c < end; ++c) t.dQ_passive.row(c).head(first) = distal.row(c).head(first);
+    // Its own block: second derivatives of its own step.
+    for (int c = first; c < end; ++c)
+      for (int d = first; d < end; ++d) {
         Vector3 P_ab, Omega_ab;
-        step_second_derivatives(j, q, c - j.coordinate, d - j.coordinate, P_ab, Omega_ab);
-        const Matrix3& R_WP = X_WD[jc].linear();
+        step_second_derivatives(j, q, c - first, d - first, P_ab, Omega_ab);
+        const Matrix3& R_WP = X_WD[ji].linear();
         const Vector3 v_ab = R_WP * P_ab, w_ab = R_WP * Omega_ab;
-        h = F[jc].dot(v_ab) + ((skew(w_ab) + skew(w.col(c)) * skew(w.col(d))) * S_rho[jc]).trace() + M.dot(w_ab);
+        double h = F[ji].dot(v_ab) + ((skew(w_ab) + skew(w.col(c)) * skew(w.col(d))) * S_rho[ji]).trace() + M.dot(w_ab);
         if (c == d) h -= j.stiffness;
+        t.dQ_passive(c, d) = h;
       }
-      t.dQ_passive(c, d) = h;
-    }
   }
 }
 

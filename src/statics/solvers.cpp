@@ -264,12 +264,59 @@ void update_active_set(const Problem& p, const std::vector<int>& joint_of, State
   }
 }
 
+// The Newton step of a system: a locked coordinate's row fixes its step (onto its limit), so only
+// the free coordinates, the unknown tensions and the rows that are not locks are solved together
+// — in the C-c shape about 40 of the 110 coordinates, a dense LU some 20 times smaller.
+struct ReducedSystem {
+  std::vector<int> rows, columns;
+  MatrixX J;
+  VectorX rhs;
+  Eigen::PartialPivLU<MatrixX> lu;
+};
+
+VectorX newton_step(const System& sys, int nq, ReducedSystem& r) {
+  const int ne = static_cast<int>(sys.F.size()), nu = static_cast<int>(sys.J.cols());
+  VectorX delta = VectorX::Zero(nu);
+  r.rows.clear();
+  r.columns.clear();
+  std::vector<bool> locked(nq, true);
+  for (int c : sys.free_coordinates) locked[c] = false;
+  for (int c = 0; c < nq; ++c) {
+    if (locked[c]) {
+      delta[c] = -sys.F[c] / sys.J(c, c);
+    } else {
+      r.rows.push_back(c);
+      r.columns.push_back(c);
+    }
+  }
+  for (int i = nq; i < ne; ++i) r.rows.push_back(i);
+  for (int u = nq; u < nu; ++u) r.columns.push_back(u);
+  const int n = static_cast<int>(r.rows.size());
+  if (n == 0) return delta;
+  r.J.resize(n, static_cast<int>(r.columns.size()));
+  r.rhs.resize(n);
+  for (int a = 0; a < n; ++a) {
+    const int row = r.rows[a];
+    double rhs = -sys.F[row];
+    for (int c = 0; c < nq; ++c)
+      if (locked[c]) rhs -= sys.J(row, c) * delta[c];
+    r.rhs[a] = rhs;
+    for (size_t b = 0; b < r.columns.size(); ++b) r.J(a, static_cast<int>(b)) = sys.J(row, r.columns[b]);
+  }
+  if (r.J.rows() != r.J.cols()) return VectorX::Constant(nu, std::numeric_limits<double>::quiet_NaN());
+  r.lu.compute(r.J);
+  const VectorX x = r.lu.solve(r.rhs);
+  for (size_t b = 0; b < r.columns.size(); ++b) delta[r.columns[b]] = x[static_cast<int>(b)];
+  return delta;
+}
+
 }  // namespace
 
 struct Workspace::Buffers {
   Evaluation e, et;
   System sys, st;
   State trial;
+  ReducedSystem reduced;
 };
 Workspace::Workspace() : buffers_(std::make_unique<Buffers>()) {}
 Workspace::~Workspace() = default;
@@ -393,8 +440,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
       failure_status = Status::Singular;
       break;
     }
-    const Eigen::PartialPivLU<MatrixX> lu(sys.J);
-    const VectorX delta = -lu.solve(sys.F);
+    const VectorX delta = newton_step(sys, nq, b.reduced);
     if (!delta.allFinite() || (sys.J * delta + sys.F).norm() > 1e-6 * (1 + sys.F.norm())) {
       failure = "the Newton system is singular (a section cannot be moved by its cables here)";
       failure_status = Status::Singular;
