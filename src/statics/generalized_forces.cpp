@@ -44,59 +44,69 @@ Eigen::Vector2d beta_in_at(const model::RobotModel& model, const VectorX& q, int
   return disk == 0 ? Eigen::Vector2d::Zero() : bend_vector(model.joints()[disk - 1], q);
 }
 
-void evaluate_friction(const model::RobotModel& model, const VectorX& q, const DirectionMask& used,
-                       bool with_derivatives, ConfigurationTerms& t) {
-  const int n = model.joint_count(), nq = model.coordinate_count();
+// Values: the cumulative factors Π_{i≤j} x_i per direction in use.
+void evaluate_friction(const model::RobotModel& model, const VectorX& q, const DirectionMask& used, ConfigurationTerms& t) {
+  const int n = model.joint_count();
   const auto& friction = model.friction();
   for (int dir = 0; dir < 3; ++dir) {
     t.factor[dir].setOnes(n);
-    t.dlog_own[dir].setZero(nq);
-    t.dlog_next[dir].setZero(nq);
     if (!used[dir] || dir == index_of(FrictionDirection::None)) continue;
     const auto direction = static_cast<FrictionDirection>(dir);
     double cumulative = 1.0;
     for (int i = 0; i < n; ++i) {
+      cumulative *= tension_ratio(friction, beta_in_at(model, q, i), bend_vector(model.joints()[i], q), direction);
+      t.factor[dir][i] = cumulative;
+    }
+  }
+}
+
+// Derivatives: ∂ln x_i with respect to the outgoing joint i and the incoming joint i − 1.
+void evaluate_friction_derivatives(const model::RobotModel& model, const VectorX& q, const DirectionMask& used,
+                                   ConfigurationTerms& t) {
+  const int n = model.joint_count(), nq = model.coordinate_count();
+  const auto& friction = model.friction();
+  for (int dir = 0; dir < 3; ++dir) {
+    t.dlog_own[dir].setZero(nq);
+    t.dlog_next[dir].setZero(nq);
+    if (!used[dir] || dir == index_of(FrictionDirection::None)) continue;
+    const auto direction = static_cast<FrictionDirection>(dir);
+    for (int i = 0; i < n; ++i) {
       const model::Joint& jo = model.joints()[i];
       const Eigen::Vector2d b_in = beta_in_at(model, q, i), b_out = bend_vector(jo, q);
-      const double x = tension_ratio(friction, b_in, b_out, direction);
-      cumulative *= x;
-      t.factor[dir][i] = cumulative;
-      if (!with_derivatives) continue;
-      // ∂ln x_i with respect to the outgoing joint i ...
       for (int k = 0; k < jo.dof; ++k) {
         const Eigen::Vector2d e = bend_direction(jo, k) * kRatioStep;
         const double xp = tension_ratio(friction, b_in, b_out + e, direction);
         const double xm = tension_ratio(friction, b_in, b_out - e, direction);
         t.dlog_own[dir][jo.coordinate + k] = (std::log(xp) - std::log(xm)) / (2 * kRatioStep);
       }
-      // ... and the incoming joint i − 1.
-      if (i > 0) {
-        const model::Joint& ji = model.joints()[i - 1];
-        for (int k = 0; k < ji.dof; ++k) {
-          const Eigen::Vector2d e = bend_direction(ji, k) * kRatioStep;
-          const double xp = tension_ratio(friction, b_in + e, b_out, direction);
-          const double xm = tension_ratio(friction, b_in - e, b_out, direction);
-          t.dlog_next[dir][ji.coordinate + k] = (std::log(xp) - std::log(xm)) / (2 * kRatioStep);
-        }
+      if (i == 0) continue;
+      const model::Joint& ji = model.joints()[i - 1];
+      for (int k = 0; k < ji.dof; ++k) {
+        const Eigen::Vector2d e = bend_direction(ji, k) * kRatioStep;
+        const double xp = tension_ratio(friction, b_in + e, b_out, direction);
+        const double xm = tension_ratio(friction, b_in - e, b_out, direction);
+        t.dlog_next[dir][ji.coordinate + k] = (std::log(xp) - std::log(xm)) / (2 * kRatioStep);
       }
     }
   }
 }
 
-void evaluate_cables(const model::RobotModel& model, const VectorX& q, bool with_derivatives, ConfigurationTerms& t) {
-  const int m = model.cable_count(), nq = model.coordinate_count();
-  t.delta_L.setZero(m);
-  t.J_L.setZero(m, nq);
-  t.piece_lengths.setZero(m, model.joint_count());
-  if (with_derivatives) {
-    t.H_L_diagonal.setZero(m, nq);
-    t.H_L_cross.setZero(m, nq);
-  }
+std::vector<kinematics::BevelFactors> bevel_factors_at(const model::RobotModel& model, const VectorX& q) {
   std::vector<kinematics::BevelFactors> factors(model.joint_count());
   for (int ji = 0; ji < model.joint_count(); ++ji) {
     const auto& joint = model.joints()[ji];
     if (joint.axis != model::JointAxis::XY) factors[ji] = kinematics::bevel_factors(joint, q[joint.coordinate]);
   }
+  return factors;
+}
+
+// Values: length changes, their first derivatives and the pieces' lengths.
+void evaluate_cables(const model::RobotModel& model, const VectorX& q, ConfigurationTerms& t) {
+  const int m = model.cable_count(), nq = model.coordinate_count();
+  t.delta_L.setZero(m);
+  t.J_L.setZero(m, nq);
+  t.piece_lengths.setZero(m, model.joint_count());
+  const auto factors = bevel_factors_at(model, q);
   for (int k = 0; k < m; ++k) {
     for (const auto& piece : model.cables()[k].pieces) {
       const model::Joint& j = model.joints()[piece.joint];
@@ -105,38 +115,57 @@ void evaluate_cables(const model::RobotModel& model, const VectorX& q, bool with
       t.delta_L[k] += pl.delta;
       t.piece_lengths(k, piece.joint) = piece.rest_length + pl.delta;
       for (int c = 0; c < j.dof; ++c) t.J_L(k, j.coordinate + c) = pl.d_dq[c];
-      if (!with_derivatives) continue;
+    }
+  }
+}
+
+// Derivatives: each piece's second derivatives with respect to its own joint.
+void evaluate_cable_derivatives(const model::RobotModel& model, const VectorX& q, ConfigurationTerms& t) {
+  const int m = model.cable_count(), nq = model.coordinate_count();
+  t.H_L_diagonal.setZero(m, nq);
+  t.H_L_cross.setZero(m, nq);
+  const auto factors = bevel_factors_at(model, q);
+  VectorX qp = q, qm = q;  // only the joint in question differs, and is put back
+  for (int k = 0; k < m; ++k) {
+    for (const auto& piece : model.cables()[k].pieces) {
+      const model::Joint& j = model.joints()[piece.joint];
       if (j.dof == 1) {
         t.H_L_diagonal(k, j.coordinate) =
             piece.lever == 0 ? 0.0 : std::abs(piece.lever) * factors[piece.joint].curvature[kinematics::bevel_side(piece.lever)];
-      } else {
-        // Chords: central differences of the analytic first derivative.
-        for (int b = 0; b < 2; ++b) {
-          VectorX qp = q, qm = q;  // small: only this joint's coordinates differ
-          qp[j.coordinate + b] += kSecondDerivativeStep;
-          qm[j.coordinate + b] -= kSecondDerivativeStep;
-          const auto lp = kinematics::piece_length(model, piece, qp), lm = kinematics::piece_length(model, piece, qm);
-          const Eigen::Vector2d d2 = (lp.d_dq - lm.d_dq) / (2 * kSecondDerivativeStep);
-          if (b == 0) t.H_L_diagonal(k, j.coordinate) = d2[0];
-          if (b == 1) {
-            t.H_L_diagonal(k, j.coordinate + 1) = d2[1];
-            t.H_L_cross(k, j.coordinate) = d2[0];
-          }
+        continue;
+      }
+      // Chords: central differences of the analytic first derivative.
+      for (int b = 0; b < 2; ++b) {
+        const int c = j.coordinate + b;
+        qp[c] += kSecondDerivativeStep;
+        qm[c] -= kSecondDerivativeStep;
+        const auto lp = kinematics::piece_length(model, piece, qp), lm = kinematics::piece_length(model, piece, qm);
+        qp[c] = qm[c] = q[c];
+        const Eigen::Vector2d d2 = (lp.d_dq - lm.d_dq) / (2 * kSecondDerivativeStep);
+        if (b == 0) t.H_L_diagonal(k, j.coordinate) = d2[0];
+        if (b == 1) {
+          t.H_L_diagonal(k, j.coordinate + 1) = d2[1];
+          t.H_L_cross(k, j.coordinate) = d2[0];
         }
       }
     }
   }
 }
 
-void evaluate_passive(const model::RobotModel& model, const VectorX& q, const Load& load, bool with_derivatives,
-                      ConfigurationTerms& t) {
-  const int n = model.joint_count(), nq = model.coordinate_count();
+// Suffix sums over the points distal of each joint j (every disk after it and the tool): force
+// F_j, Σ p×f and Σ p·fᵀ.
+struct DistalLoads {
+  std::vector<Vector3> F, N;
+  std::vector<Matrix3> S;
+};
+
+void distal_loads(const model::RobotModel& model, const ConfigurationTerms& t, const Load& load, DistalLoads& d) {
+  const int n = model.joint_count();
   const auto& X_WD = t.kinematics.X_WD;
   const Vector3& g = model.gravity_W();
-  const Vector3& M = load.tool_moment_W;
-  // Suffix sums over the points distal of each joint: force F, Σ p×f, Σ p·fᵀ.
-  std::vector<Vector3> F(n), N(n);
-  std::vector<Matrix3> S(n);
+  d.F.resize(n);
+  d.N.resize(n);
+  d.S.resize(n);
   Vector3 F_sum = (model.tool_mass() + load.payload_mass) * g + load.tool_force_W;
   const Vector3 p_T = t.kinematics.X_WT.translation();
   Vector3 N_sum = p_T.cross(F_sum);
@@ -147,29 +176,52 @@ void evaluate_passive(const model::RobotModel& model, const VectorX& q, const Lo
     F_sum += f;
     N_sum += p.cross(f);
     S_sum += p * f.transpose();
-    F[j] = F_sum;
-    N[j] = N_sum;
-    S[j] = S_sum;
+    d.F[j] = F_sum;
+    d.N[j] = N_sum;
+    d.S[j] = S_sum;
   }
+}
+
+// Values: gravity, external load and elasticity.
+void evaluate_passive(const model::RobotModel& model, const VectorX& q, const Load& load, ConfigurationTerms& t) {
+  DistalLoads d;
+  distal_loads(model, t, load, d);
+  const auto& X_WD = t.kinematics.X_WD;
   const auto& w = t.twists.w_W;
   const auto& v = t.twists.v_W;
-  t.Q_passive.resize(nq);
-  std::vector<Matrix3> S_rho(with_derivatives ? n : 0);
-  Eigen::Matrix<double, 3, Eigen::Dynamic> U(3, with_derivatives ? nq : 0);
+  const Vector3& M = load.tool_moment_W;
+  t.Q_passive.resize(model.coordinate_count());
   for (const model::Joint& j : model.joints()) {
     const int ji = static_cast<int>(&j - model.joints().data());
     const Vector3& o = X_WD[ji + 1].translation();
-    if (with_derivatives) S_rho[ji] = S[ji] - o * F[ji].transpose();
     for (int k = 0; k < j.dof; ++k) {
       const int c = j.coordinate + k;
-      t.Q_passive[c] = F[ji].dot(v.col(c)) + w.col(c).dot(N[ji] - o.cross(F[ji])) + M.dot(w.col(c)) - j.stiffness * q[c];
-      if (with_derivatives) {
-        // U_c = Σ (∂p/∂q_c) × f over the distal points.
-        U.col(c) = v.col(c).cross(F[ji]) + S_rho[ji] * w.col(c) - S_rho[ji].trace() * w.col(c);
-      }
+      t.Q_passive[c] =
+          d.F[ji].dot(v.col(c)) + w.col(c).dot(d.N[ji] - o.cross(d.F[ji])) + M.dot(w.col(c)) - j.stiffness * q[c];
     }
   }
-  if (!with_derivatives) return;
+}
+
+// Derivatives: ∂Q_passive/∂q.
+void evaluate_passive_derivatives(const model::RobotModel& model, const VectorX& q, const Load& load,
+                                  ConfigurationTerms& t) {
+  const int n = model.joint_count(), nq = model.coordinate_count();
+  DistalLoads distal_sums;
+  distal_loads(model, t, load, distal_sums);
+  const auto& X_WD = t.kinematics.X_WD;
+  const auto& w = t.twists.w_W;
+  const auto& v = t.twists.v_W;
+  const Vector3& M = load.tool_moment_W;
+  const auto& F = distal_sums.F;
+  std::vector<Matrix3> S_rho(n);
+  Eigen::Matrix<double, 3, Eigen::Dynamic> U(3, nq);
+  for (const model::Joint& j : model.joints()) {
+    const int ji = static_cast<int>(&j - model.joints().data());
+    S_rho[ji] = distal_sums.S[ji] - X_WD[ji + 1].translation() * F[ji].transpose();
+    // U_c = Σ (∂p/∂q_c) × f over the distal points.
+    for (int c = j.coordinate; c < j.coordinate + j.dof; ++c)
+      U.col(c) = v.col(c).cross(F[ji]) + S_rho[ji] * w.col(c) - S_rho[ji].trace() * w.col(c);
+  }
   // Off the diagonal blocks, ∂Q_c/∂q_d = w_c·U_d (joint of c proximal of d's) or
   // w_d·U_c + M·(w_d × w_c) = w_d·(U_c + w_c × M) (distal): two small matrix products.
   Eigen::Matrix<double, 3, Eigen::Dynamic> U_moment(3, nq);
@@ -208,10 +260,19 @@ void evaluate_terms(const model::RobotModel& model, const VectorX& q, const Load
                     bool with_derivatives, ConfigurationTerms& terms) {
   kinematics::forward(model, q, terms.kinematics);
   kinematics::joint_twists(model, q, terms.kinematics, terms.twists);
-  evaluate_cables(model, q, with_derivatives, terms);
-  evaluate_friction(model, q, used, with_derivatives, terms);
-  evaluate_passive(model, q, load, with_derivatives, terms);
-  terms.has_derivatives = with_derivatives;
+  evaluate_cables(model, q, terms);
+  evaluate_friction(model, q, used, terms);
+  evaluate_passive(model, q, load, terms);
+  terms.has_derivatives = false;
+  if (with_derivatives) add_derivatives(model, q, load, used, terms);
+}
+
+void add_derivatives(const model::RobotModel& model, const VectorX& q, const Load& load, const DirectionMask& used,
+                     ConfigurationTerms& terms) {
+  evaluate_cable_derivatives(model, q, terms);
+  evaluate_friction_derivatives(model, q, used, terms);
+  evaluate_passive_derivatives(model, q, load, terms);
+  terms.has_derivatives = true;
 }
 
 void add_cable_forces(const model::RobotModel& model, const ConfigurationTerms& terms, const VectorX& tensions,

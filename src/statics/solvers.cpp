@@ -42,6 +42,11 @@ struct Problem {
   VectorX given;  // tensions (Tension) or displacements (Displacement)
   std::vector<ConstraintRow> rows;            // Inverse
   std::vector<std::vector<int>> section_cables;  // Inverse: cables anchored at each section
+  // The first step keeps the start's own active set (the joints it has on their limits) instead of
+  // the min-map's guess from the start's residual. At a warm start — a previous equilibrium — that
+  // is the better guess: the min-map of the residual of a different problem moves many joints on
+  // and off their interlocks at once (C-c shape, 1° away, tension control: 4 iterations, not 8).
+  bool keep_start_set = true;
 };
 
 struct State {
@@ -87,30 +92,24 @@ struct Evaluation {
   MatrixX dQ_dT;      // coordinates × cables
   MatrixX dT_dq;      // Displacement: cables × coordinates
   VectorX compliance; // c_k [m/N]
+  VectorX gradient;   // scratch: ∂c_k/∂q
   std::vector<bool> slack;
 };
 
-void evaluate(const Problem& p, const State& s, Evaluation& e) {
+// Values at the state: tensions in force, Q. Enough for the active set and the merit.
+void evaluate_values(const Problem& p, const State& s, Evaluation& e) {
   const auto& model = p.model;
-  const int m = model.cable_count(), nq = model.coordinate_count();
-  evaluate_terms(model, s.q, p.load, p.mask, true, e.terms);
+  const int m = model.cable_count();
+  evaluate_terms(model, s.q, p.load, p.mask, false, e.terms);
   e.compliance.resize(m);
   for (int k = 0; k < m; ++k) e.compliance[k] = stretch_compliance(model, e.terms, k, p.directions[k]);
   e.slack.assign(m, false);
   if (p.mode == Mode::Displacement) {
     e.tensions.resize(m);
-    e.dT_dq.setZero(m, nq);
-    VectorX gradient(nq);
     for (int k = 0; k < m; ++k) {
       const double raw = (p.given[k] + e.terms.delta_L[k]) / e.compliance[k];
-      if (raw <= 0) {
-        e.tensions[k] = 0;
-        e.slack[k] = true;
-        continue;
-      }
-      e.tensions[k] = raw;
-      stretch_compliance_gradient(model, e.terms, k, p.directions[k], gradient);
-      e.dT_dq.row(k) = (e.terms.J_L.row(k) - raw * gradient.transpose()) / e.compliance[k];
+      e.slack[k] = raw <= 0;
+      e.tensions[k] = e.slack[k] ? 0.0 : raw;
     }
   } else if (p.mode == Mode::Tension) {
     e.tensions = p.given;
@@ -119,10 +118,25 @@ void evaluate(const Problem& p, const State& s, Evaluation& e) {
   }
   e.Q = e.terms.Q_passive;
   add_cable_forces(model, e.terms, e.tensions, p.directions, e.Q);
+}
+
+// Derivatives at the state whose values e holds: ∂Q/∂q along the mode's dependence of T on q, ∂Q/∂T.
+void evaluate_derivatives(const Problem& p, const State& s, Evaluation& e) {
+  const auto& model = p.model;
+  const int m = model.cable_count(), nq = model.coordinate_count();
+  add_derivatives(model, s.q, p.load, p.mask, e.terms);
   e.dQ_dq = e.terms.dQ_passive;
   add_cable_force_jacobian(model, e.terms, e.tensions, p.directions, e.dQ_dq);
   cable_force_tension_jacobian(model, e.terms, p.directions, e.dQ_dT);
-  if (p.mode == Mode::Displacement) e.dQ_dq.noalias() += e.dQ_dT * e.dT_dq;
+  if (p.mode != Mode::Displacement) return;
+  e.dT_dq.setZero(m, nq);
+  e.gradient.resize(nq);
+  for (int k = 0; k < m; ++k) {
+    if (e.slack[k]) continue;
+    stretch_compliance_gradient(model, e.terms, k, p.directions[k], e.gradient);
+    e.dT_dq.row(k) = (e.terms.J_L.row(k) - e.tensions[k] * e.gradient.transpose()) / e.compliance[k];
+  }
+  e.dQ_dq.noalias() += e.dQ_dT * e.dT_dq;
 }
 
 // The semismooth Newton system on the current active set (primal-dual active set for the
@@ -134,44 +148,56 @@ struct System {
   std::vector<int> free_coordinates;
   VectorX F;   // rows: coordinates (Q_c, or κ·(q_c − limit)), then constraints (Σq − target)
   MatrixX J;
+  bool has_jacobian = false;
 };
 
 // Scale between generalized forces and angles in the contact test and the merit [N·m/rad].
 constexpr double kContactScale = 1.0;
 
-void build_system(const Problem& p, const State& s, const Evaluation& e, const std::vector<int>& joint_of, System& sys) {
+// The residual F on the state's active set (free coordinates, unknown tensions).
+void build_residual(const Problem& p, const State& s, const Evaluation& e, const std::vector<int>& joint_of, System& sys) {
   const auto& model = p.model;
   const int nq = model.coordinate_count();
   sys.unknown_cables.clear();
   sys.free_coordinates.clear();
+  sys.has_jacobian = false;
   if (p.mode == Mode::Inverse)
     for (int k = 0; k < model.cable_count(); ++k)
       if (s.driver[k]) sys.unknown_cables.push_back(k);
-  const int nu = nq + static_cast<int>(sys.unknown_cables.size());
-  const int ne = nq + static_cast<int>(p.rows.size());
-  sys.F.resize(ne);
-  sys.J.setZero(ne, nu);
+  sys.F.resize(nq + static_cast<int>(p.rows.size()));
   for (int c = 0; c < nq; ++c) {
     const auto& j = model.joints()[joint_of[c]];
     if (s.limit[c] == Limit::Free) {
       sys.free_coordinates.push_back(c);
       sys.F[c] = e.Q[c];
-      sys.J.row(c).head(nq) = e.dQ_dq.row(c);
-      for (size_t u = 0; u < sys.unknown_cables.size(); ++u) sys.J(c, nq + static_cast<int>(u)) = e.dQ_dT(c, sys.unknown_cables[u]);
     } else {
       sys.F[c] = kContactScale * (s.q[c] - (s.limit[c] == Limit::Upper ? j.upper : j.lower));
-      sys.J(c, c) = kContactScale;
     }
   }
   for (size_t r = 0; r < p.rows.size(); ++r) {
-    const int row = nq + static_cast<int>(r);
     double sum = 0;
-    for (int c : p.rows[r].coordinates) {
-      sum += s.q[c];
-      sys.J(row, c) = 1.0;
-    }
-    sys.F[row] = sum - p.rows[r].target;
+    for (int c : p.rows[r].coordinates) sum += s.q[c];
+    sys.F[nq + static_cast<int>(r)] = sum - p.rows[r].target;
   }
+}
+
+// Its Jacobian J = ∂F/∂(q, unknown tensions), from the evaluation's derivatives.
+void build_jacobian(const Problem& p, const State& s, const Evaluation& e, System& sys) {
+  const int nq = p.model.coordinate_count();
+  const int nu = nq + static_cast<int>(sys.unknown_cables.size());
+  sys.J.setZero(sys.F.size(), nu);
+  for (int c = 0; c < nq; ++c) {
+    if (s.limit[c] != Limit::Free) {
+      sys.J(c, c) = kContactScale;
+      continue;
+    }
+    sys.J.row(c).head(nq) = e.dQ_dq.row(c);
+    for (size_t u = 0; u < sys.unknown_cables.size(); ++u)
+      sys.J(c, nq + static_cast<int>(u)) = e.dQ_dT(c, sys.unknown_cables[u]);
+  }
+  for (size_t r = 0; r < p.rows.size(); ++r)
+    for (int c : p.rows[r].coordinates) sys.J(nq + static_cast<int>(r), c) = 1.0;
+  sys.has_jacobian = true;
 }
 
 double max_abs(const VectorX& v, int from, int to) {
@@ -364,15 +390,26 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     return residual_of(sy) <= tol_q && max_abs(sy.F, 0, nq) <= std::max(tol_q, 1e-14) &&
            max_abs(sy.F, nq, static_cast<int>(sy.F.size())) <= tol_c;
   };
+  // Values, active set and residual at a state; its Jacobian only when a step is taken from it.
   auto prepare = [&](State& state, Evaluation& ev, System& sy) {
-    evaluate(p, state, ev);
+    evaluate_values(p, state, ev);
     update_active_set(p, joint_of, state, ev.Q);
-    build_system(p, state, ev, joint_of, sy);
+    build_residual(p, state, ev, joint_of, sy);
+  };
+  auto linearize = [&](const State& state, Evaluation& ev, System& sy) {
+    if (sy.has_jacobian) return;
+    evaluate_derivatives(p, state, ev);
+    build_jacobian(p, state, ev, sy);
   };
   // Stagnation: the merit ten iterations ago, to stop a solve that no longer makes progress.
   std::vector<double> merit_history;
 
-  prepare(s, e, sys);
+  if (!p.keep_start_set) {
+    prepare(s, e, sys);
+  } else {
+    evaluate_values(p, s, e);
+    build_residual(p, s, e, joint_of, sys);
+  }
   while (true) {
     if (is_small(sys)) {
       // Converged on this active set. The inverse's spare cables: the driver furthest below its
@@ -435,6 +472,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     }
     if (iteration >= options.max_iterations) break;
     ++iteration;
+    linearize(s, e, sys);
     if (sys.J.rows() != sys.J.cols()) {
       failure = fmt::format("internal: {} equations for {} unknowns", sys.J.rows(), sys.J.cols());
       failure_status = Status::Singular;
@@ -540,12 +578,15 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     return result;
   }
   result.status = Status::Converged;
+  if (options.stability != StabilityCheck::None) linearize(s, e, sys);
   if (p.mode == Mode::Displacement) {
     check_stability(options, s, e.dQ_dq, "displacement", result);
   } else if (p.mode == Mode::Tension) {
     check_stability(options, s, e.dQ_dq, "tension", result);
-  } else {
+  } else if (options.stability != StabilityCheck::None) {
     check_stability(options, s, displacement_control_jacobian(p, e), "displacement", result);
+  } else {
+    result.control_mode = "displacement";
   }
   // Loads against the cables' ratings.
   std::vector<std::string> over;
@@ -736,8 +777,15 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
       throw InvalidArgument(fmt::format("tension of cable {} must be zero or positive, got {} N", model.cables()[k].name, tensions[k]));
   check_start(model, q_start);
   Problem p{Mode::Tension, model, load, directions, direction_mask(directions), tensions, {}, {}};
-  State s{q_start, tensions, limits_at(model, q_start), {}};
-  return solve(p, s, options, workspace);
+  const State s{q_start, tensions, limits_at(model, q_start), {}};
+  StaticsResult r = solve(p, s, options, workspace);
+  if (r.is_converged()) return r;
+  // A start far from the equilibrium (a load added to a held shape folds it onto its interlocks):
+  // the min-map's guess from the start's residual.
+  p.keep_start_set = false;
+  StaticsResult again = solve(p, s, options, workspace);
+  again.iterations += r.iterations;
+  return again;
 }
 
 StaticsResult solve_forward_displacement(const model::RobotModel& model, const VectorX& displacements,
@@ -750,7 +798,9 @@ StaticsResult solve_forward_displacement(const model::RobotModel& model, const V
       throw InvalidArgument(fmt::format("displacement of cable {} is not a finite number", model.cables()[k].name));
   check_start(model, q_start);
   auto once = [&](const VectorX& u, const Load& l, const VectorX& start) {
-    Problem p{Mode::Displacement, model, l, directions, direction_mask(directions), u, {}, {}};
+    // The min-map's first guess: from straight it leads to the equilibrium the inverse solved
+    // for, where the start's set can lead to another one.
+    Problem p{Mode::Displacement, model, l, directions, direction_mask(directions), u, {}, {}, false};
     State s{start, VectorX::Zero(model.cable_count()), limits_at(model, start), {}};
     return solve(p, s, options, workspace);
   };

@@ -45,6 +45,10 @@ DirectionMask direction_mask(const std::vector<FrictionDirection>& directions);
 /// Evaluates the configuration terms at q.
 void evaluate_terms(const model::RobotModel& model, const VectorX& q, const Load& load, const DirectionMask& used,
                     bool with_derivatives, ConfigurationTerms& terms);
+/// Adds the derivatives to terms evaluated at the same q, load and directions without them (a
+/// line search evaluates values only, and the derivatives at the point it accepts).
+void add_derivatives(const model::RobotModel& model, const VectorX& q, const Load& load, const DirectionMask& used,
+                     ConfigurationTerms& terms);
 
 /// Adds Q^cable(q, T) to Q.
 void add_cable_forces(const model::RobotModel& model, const ConfigurationTerms& terms, const VectorX& tensions,
