@@ -318,8 +318,6 @@ namespace {
 constexpr double kRateThreshold = 1e-6;
 /// Newton steps allowed from the last step's solution before starting again from the even split.
 constexpr int kWarmIterations = 25;
-/// Intermediate shapes of the continuation tried when both starts fail.
-constexpr int kContinuationSteps = 4;
 
 /// Friction directions from the displacement change du: pulling when it increases; ties keep the previous.
 std::vector<statics::FrictionDirection> directions_from_rate(const VectorX& du,
@@ -336,8 +334,7 @@ std::vector<statics::FrictionDirection> directions_from_rate(const VectorX& du,
 bool solve_step_statics(const model::RobotModel& model, const statics::Options& options, double payload,
                         InsertionStep& step, const InsertionStep* previous, const statics::StaticsResult* warm,
                         statics::StaticsResult& out, InsertionResult& result, const std::string& where,
-                        statics::Workspace& workspace,
-                        const std::function<kinematics::SectionConfiguration(double)>& between) {
+                        statics::Workspace& workspace) {
   statics::Load load;
   load.payload_mass = payload;
   // Predicted directions from the geometric length change (u ≈ −ΔL), then checked against the solve.
@@ -350,29 +347,19 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
                        kinematics::cable_length_changes(model, step.joint_angles);
     dirs = directions_from_rate(du, previous->directions);
   }
+  // One solve from `start`: the last step's solution, or this step's with other directions (the
+  // solver falls back on the even split and a continuation from straight by itself).
+  auto attempt = [&](const std::vector<statics::FrictionDirection>& d, const statics::StaticsResult* start) {
+    statics::Options warm_options = options;
+    if (start) warm_options.max_iterations = std::min(options.max_iterations, kWarmIterations);
+    return statics::solve_inverse(model, step.configuration, load, d, warm_options, start, &workspace);
+  };
   statics::StaticsResult first;
   std::vector<statics::FrictionDirection> first_dirs;
   for (int pass = 0; pass < 2; ++pass) {
     try {
-      statics::Options warm_options = options;
-      warm_options.max_iterations = std::min(options.max_iterations, kWarmIterations);
-      if (warm) out = statics::solve_inverse(model, step.configuration, load, dirs, warm_options, warm, &workspace);
-      // A warm start from the last step can stall on a hard shape; the even split is the other start.
-      if (!warm || !out.is_converged()) {
-        statics::StaticsResult cold = statics::solve_inverse(model, step.configuration, load, dirs, options, nullptr, &workspace);
-        // Continuation: from the last step's solution through intermediate shapes.
-        if (!cold.is_converged() && warm && between) {
-          statics::StaticsResult stage = *warm;
-          bool ok = true;
-          for (int k = 1; k <= kContinuationSteps && ok; ++k) {
-            stage = statics::solve_inverse(model, between(static_cast<double>(k) / kContinuationSteps), load, dirs, options,
-                                           &stage, &workspace);
-            ok = stage.is_converged();
-          }
-          if (ok) cold = stage;
-        }
-        out = cold;
-      }
+      // The second pass starts from the first's solution: the same shape, a few directions flipped.
+      out = attempt(dirs, pass == 1 ? &first : warm);
     } catch (const InvalidArgument& e) {
       result.status = PlanStatus::JointLimit;
       result.message = fmt::format("{}: {}", where, e.what());
@@ -440,7 +427,7 @@ InsertionResult InsertionPlanner::insert() const {
   result.full_feed = full_feed_;
   const double end = std::isnan(options_.final_feed) ? full_feed_ : std::clamp(options_.final_feed, 0.0, full_feed_);
   const int count = static_cast<int>(std::ceil(end / options_.step - 1e-9)) + 1;
-  VectorX x = VectorX::Zero(model_.dof()), x_previous = x;
+  VectorX x = VectorX::Zero(model_.dof());
   int last_solved = -1;
   statics::StaticsResult warm, solved;
   statics::Workspace workspace;
@@ -462,15 +449,13 @@ InsertionResult InsertionPlanner::insert() const {
     if (options_.with_statics && (k % options_.statics_every == 0 || k == count - 1)) {
       const InsertionStep* previous = last_solved >= 0 ? &result.steps[last_solved] : nullptr;
       const bool ok = solve_step_statics(model_, options_.statics, options_.payload_mass, step, previous,
-                                         previous ? &warm : nullptr, solved, result, where, workspace,
-                                         [&](double t) { return configuration_of((1 - t) * x_previous + t * x); });
+                                         previous ? &warm : nullptr, solved, result, where, workspace);
       if (!ok) {
         result.steps.push_back(std::move(step));
         return result;
       }
       warm = solved;
       last_solved = k;
-      x_previous = x;
     }
     result.steps.push_back(std::move(step));
     if (options_.progress) options_.progress(k, count);
@@ -503,7 +488,7 @@ InsertionResult InsertionPlanner::retract(const InsertionResult& insertion) cons
       } else {
         const bool ok = solve_step_statics(model_, options_.statics, options_.payload_mass, step,
                                            &result.steps[last_solved], &warm, solved, result,
-                                           step_label(step) + " of the retraction", workspace, nullptr);
+                                           step_label(step) + " of the retraction", workspace);
         if (!ok) {
           result.steps.push_back(std::move(step));
           return result;

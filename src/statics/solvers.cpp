@@ -263,6 +263,8 @@ std::string cable_list(const std::vector<std::string>& names) {
 // q_c + Q_c/κ lies beyond it, i.e. on the limit the other forces press it there; free otherwise.
 // In the inverse a section-sum row keeps its least-pressing coordinate free: held on its limit by
 // the others and the sum, its equation Q_c = 0 sets the least tension that keeps the others pressing.
+void free_least_pressing(const Problem& p, const std::vector<int>& joint_of, State& s, const VectorX& Q);
+
 void update_active_set(const Problem& p, const std::vector<int>& joint_of, State& s, const VectorX& Q) {
   const auto& model = p.model;
   for (int c = 0; c < model.coordinate_count(); ++c) {
@@ -270,6 +272,13 @@ void update_active_set(const Problem& p, const std::vector<int>& joint_of, State
     const double z = s.q[c] + Q[c] / kContactScale;
     s.limit[c] = z >= j.upper ? Limit::Upper : z <= j.lower ? Limit::Lower : Limit::Free;
   }
+  free_least_pressing(p, joint_of, s, Q);
+}
+
+// The inverse's rule for a section-sum row whose coordinates all rest on limits: the one pressing
+// least stays free.
+void free_least_pressing(const Problem& p, const std::vector<int>& joint_of, State& s, const VectorX& Q) {
+  const auto& model = p.model;
   for (const auto& row : p.rows) {
     int least = -1;
     double least_pressure = std::numeric_limits<double>::infinity();
@@ -408,6 +417,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     prepare(s, e, sys);
   } else {
     evaluate_values(p, s, e);
+    free_least_pressing(p, joint_of, s, e.Q);
     build_residual(p, s, e, joint_of, sys);
   }
   while (true) {
@@ -695,12 +705,25 @@ StaticsResult solve_inverse_once(const model::RobotModel& model, const kinematic
   return solve(p, s, options, workspace);
 }
 
-// The configuration and load a fraction λ of the way from straight and unloaded to the target.
-kinematics::SectionConfiguration scaled(const kinematics::SectionConfiguration& c, double lambda) {
-  auto out = c;
-  for (auto& b : out) b.theta *= lambda;
+// The configuration a fraction λ of the way from `from` to `to`: θ of a 1-DoF section, and the
+// bending sums θ·cos φ, θ·sin φ of a 2-DoF one, in proportion.
+kinematics::SectionConfiguration blended(const model::RobotModel& model, const kinematics::SectionConfiguration& from,
+                                         const kinematics::SectionConfiguration& to, double lambda) {
+  auto out = to;
+  for (size_t i = 0; i < out.size(); ++i) {
+    if (model.sections()[i].dof == 1) {
+      out[i].theta = (1 - lambda) * from[i].theta + lambda * to[i].theta;
+      continue;
+    }
+    const double x = (1 - lambda) * from[i].theta * std::cos(from[i].phi) + lambda * to[i].theta * std::cos(to[i].phi);
+    const double y = (1 - lambda) * from[i].theta * std::sin(from[i].phi) + lambda * to[i].theta * std::sin(to[i].phi);
+    out[i].theta = std::hypot(x, y);
+    out[i].phi = out[i].theta > 0 ? std::atan2(y, x) : to[i].phi;
+  }
   return out;
 }
+// The load a fraction λ of the way from none to the target.
+
 Load scaled(const Load& load, double lambda) {
   Load out = load;
   out.payload_mass *= lambda;
@@ -736,13 +759,24 @@ StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::Se
                             const Load& load, const std::vector<FrictionDirection>& directions, const Options& options,
                             const StaticsResult* warm_start, Workspace* workspace) {
   StaticsResult r = solve_inverse_once(model, configuration, load, directions, options, warm_start, workspace);
-  // Newton from the even split can stall far from the equilibrium (the backbone is weak against the
-  // cables and gravity, so the split among a section's joints is ill-conditioned). Then continue
-  // from the straight, unloaded arm in steps, each warm-started from the last.
-  if (r.status == Status::MaxIterations || r.status == Status::Singular) {
+  auto stalled = [](const StaticsResult& result) {
+    return result.status == Status::MaxIterations || result.status == Status::Singular;
+  };
+  // Newton can stall far from the equilibrium (the backbone is weak against the cables and gravity,
+  // so the split among a section's joints is ill-conditioned, and a tip section can buckle into a
+  // zig-zag). Then start from the even split; then continue from the straight, unloaded arm in
+  // steps, each warm-started from the last. (A continuation from the warm start's shape stalls
+  // where the warm start did: at the target.)
+  if (stalled(r) && warm_start) {
+    StaticsResult cold = solve_inverse_once(model, configuration, load, directions, options, nullptr, workspace);
+    cold.iterations += r.iterations;
+    r = std::move(cold);
+  }
+  if (stalled(r)) {
+    const auto straight = kinematics::straight_configuration(model);
     r = continue_in_steps(std::move(r), [&](double lambda, const StaticsResult* previous) {
-      return solve_inverse_once(model, scaled(configuration, lambda), scaled(load, lambda), directions, options,
-                                previous, workspace);
+      return solve_inverse_once(model, blended(model, straight, configuration, lambda), scaled(load, lambda),
+                                directions, options, previous, workspace);
     });
   }
   if (r.status != Status::Converged) {
