@@ -304,20 +304,32 @@ void free_least_pressing(const Problem& p, const std::vector<int>& joint_of, Sta
 // — in the C-c shape about 40 of the 110 coordinates, a dense LU some 20 times smaller.
 struct ReducedSystem {
   std::vector<int> rows, columns;
-  MatrixX J;
-  VectorX rhs;
-  Eigen::PartialPivLU<MatrixX> lu;
+  std::vector<char> locked;
+  int n = 0;
+  // Kept at the largest size seen, used as n × n blocks: active-set changes resize the system, and
+  // reallocating ~100 kB matrices at every change costs page faults.
+  MatrixX J_storage, A_storage, JtJ_storage;
+  VectorX rhs, x, g;
+  Eigen::Ref<MatrixX> J() { return J_storage.topLeftCorner(n, n); }
 };
 
-VectorX newton_step(const System& sys, int nq, ReducedSystem& r) {
+void ensure_size(MatrixX& m, int n) {
+  if (m.rows() < n || m.cols() < n) m.resize(std::max<Eigen::Index>(n, m.rows()), std::max<Eigen::Index>(n, m.cols()));
+}
+
+// A locked coordinate's row fixes its step (onto its limit), so only the free coordinates, the
+// unknown tensions and the rows that are not locks are solved together — in the C-c shape about 40
+// of the 110 coordinates, a dense system some 20 times smaller. Writes the locked steps into delta
+// and the rest's system into r; false when it is not square.
+bool reduce(const System& sys, int nq, ReducedSystem& r, VectorX& delta) {
   const int ne = static_cast<int>(sys.F.size()), nu = static_cast<int>(sys.J.cols());
-  VectorX delta = VectorX::Zero(nu);
+  delta.setZero(nu);
   r.rows.clear();
   r.columns.clear();
-  std::vector<bool> locked(nq, true);
-  for (int c : sys.free_coordinates) locked[c] = false;
+  r.locked.assign(nq, 1);
+  for (int c : sys.free_coordinates) r.locked[c] = 0;
   for (int c = 0; c < nq; ++c) {
-    if (locked[c]) {
+    if (r.locked[c]) {
       delta[c] = -sys.F[c] / sys.J(c, c);
     } else {
       r.rows.push_back(c);
@@ -326,23 +338,64 @@ VectorX newton_step(const System& sys, int nq, ReducedSystem& r) {
   }
   for (int i = nq; i < ne; ++i) r.rows.push_back(i);
   for (int u = nq; u < nu; ++u) r.columns.push_back(u);
-  const int n = static_cast<int>(r.rows.size());
-  if (n == 0) return delta;
-  r.J.resize(n, static_cast<int>(r.columns.size()));
-  r.rhs.resize(n);
-  for (int a = 0; a < n; ++a) {
+  if (r.rows.size() != r.columns.size()) return false;
+  r.n = static_cast<int>(r.rows.size());
+  ensure_size(r.J_storage, r.n);
+  r.rhs.resize(r.n);
+  auto J = r.J();
+  for (int a = 0; a < r.n; ++a) {
     const int row = r.rows[a];
     double rhs = -sys.F[row];
     for (int c = 0; c < nq; ++c)
-      if (locked[c]) rhs -= sys.J(row, c) * delta[c];
+      if (r.locked[c]) rhs -= sys.J(row, c) * delta[c];
     r.rhs[a] = rhs;
-    for (size_t b = 0; b < r.columns.size(); ++b) r.J(a, static_cast<int>(b)) = sys.J(row, r.columns[b]);
+    for (int b = 0; b < r.n; ++b) J(a, b) = sys.J(row, r.columns[b]);
   }
-  if (r.J.rows() != r.J.cols()) return VectorX::Constant(nu, std::numeric_limits<double>::quiet_NaN());
-  r.lu.compute(r.J);
-  const VectorX x = r.lu.solve(r.rhs);
-  for (size_t b = 0; b < r.columns.size(); ++b) delta[r.columns[b]] = x[static_cast<int>(b)];
+  return true;
+}
+
+void scatter(const ReducedSystem& r, const VectorX& x, VectorX& delta) {
+  for (int b = 0; b < r.n; ++b) delta[r.columns[b]] = x[b];
+}
+
+// The Newton step (NaN when the system is not square).
+VectorX newton_step(const System& sys, int nq, ReducedSystem& r) {
+  VectorX delta;
+  if (!reduce(sys, nq, r, delta)) return VectorX::Constant(sys.J.cols(), std::numeric_limits<double>::quiet_NaN());
+  if (r.n == 0) return delta;
+  Eigen::Ref<MatrixX> J = r.J();
+  const Eigen::PartialPivLU<Eigen::Ref<MatrixX>> lu(J);  // in place
+  r.x = lu.solve(r.rhs);
+  scatter(r, r.x, delta);
   return delta;
+}
+
+// Levenberg–Marquardt steps of the same reduced system for growing damping λ: try(step) says
+// whether to stop. Returns whether a step was accepted.
+template <typename Try>
+bool levenberg_marquardt(const System& sys, int nq, ReducedSystem& r, double max_step, Try&& accept) {
+  VectorX delta;
+  if (!reduce(sys, nq, r, delta) || r.n == 0) return false;
+  ensure_size(r.JtJ_storage, r.n);
+  ensure_size(r.A_storage, r.n);
+  auto JtJ = r.JtJ_storage.topLeftCorner(r.n, r.n);
+  JtJ.noalias() = r.J().transpose() * r.J();
+  r.g.noalias() = r.J().transpose() * r.rhs;
+  double lambda = 1e-8 * std::max(1.0, JtJ.diagonal().maxCoeff());
+  for (int tries = 0; tries < 14; ++tries, lambda *= 10) {
+    Eigen::Ref<MatrixX> A = r.A_storage.topLeftCorner(r.n, r.n);
+    A = JtJ;
+    A.diagonal().array() += lambda;
+    const Eigen::LLT<Eigen::Ref<MatrixX>> llt(A);  // in place
+    if (llt.info() != Eigen::Success) continue;
+    r.x = llt.solve(r.g);
+    scatter(r, r.x, delta);
+    double big = 0;
+    for (int c : sys.free_coordinates) big = std::max(big, std::abs(delta[c]));
+    if (!delta.allFinite() || big > max_step) continue;
+    if (accept(delta)) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -512,7 +565,8 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
       return merit(st);
     };
     bool decreased = false;
-    for (int tries = 0; tries < 20; ++tries, a *= 0.5) {
+    // Down to a thousandth of the step: below that the Levenberg–Marquardt steps do better.
+    for (int tries = 0; tries < 11; ++tries, a *= 0.5) {
       const double f = try_step(delta, a);
       // A full step that changes which joints rest on interlocks is taken unless it makes the
       // residual much worse (a watchdog: the merit is not smooth across such a change).
@@ -526,18 +580,8 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     if (!decreased) {
       // Newton's direction does not descend (a nearly singular system, e.g. near a buckling
       // bifurcation of a section): Levenberg–Marquardt steps on the same residual instead.
-      const MatrixX JtJ = sys.J.transpose() * sys.J;
-      const VectorX JtF = sys.J.transpose() * sys.F;
-      double lambda = 1e-8 * std::max(1.0, JtJ.diagonal().maxCoeff());
-      for (int tries = 0; tries < 14 && !decreased; ++tries, lambda *= 10) {
-        MatrixX A = JtJ;
-        A.diagonal().array() += lambda;
-        const VectorX step = -A.ldlt().solve(JtF);
-        double big = 0;
-        for (int c : sys.free_coordinates) big = std::max(big, std::abs(step[c]));
-        if (!step.allFinite() || big > options.max_step) continue;
-        decreased = try_step(step, 1.0) < f0;
-      }
+      decreased = levenberg_marquardt(sys, nq, b.reduced, options.max_step,
+                                      [&](const VectorX& step) { return try_step(step, 1.0) < f0; });
       if (!decreased) {
         failure = fmt::format("stalled at residual {:.3e} N·m: no step reduces it (a local minimum of the "
                               "residual, not an equilibrium)", residual_of(sys));
