@@ -99,7 +99,7 @@ void BM_ForwardStatics_Displacement_Warm(benchmark::State& state) {
   statics::StaticsResult r;
   for (auto _ : state)
     r = statics::solve_forward_displacement(default_robot(), c.at_target.displacements, c.load, c.directions,
-                                            c.at_nearby.joint_angles, c.options, &workspace());
+                                            c.at_nearby, c.options, &workspace());
   report(state, r);
 }
 BENCHMARK(BM_ForwardStatics_Displacement_Warm)->Unit(benchmark::kMicrosecond);

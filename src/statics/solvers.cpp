@@ -93,6 +93,7 @@ struct Evaluation {
   MatrixX dT_dq;      // Displacement: cables × coordinates
   VectorX compliance; // c_k [m/N]
   VectorX gradient;   // scratch: ∂c_k/∂q
+  VectorX spring;     // Displacement: the tension each cable's stretch gives, max(0, (u + ΔL)/c) [N]
   std::vector<bool> slack;
 };
 
@@ -105,17 +106,14 @@ void evaluate_values(const Problem& p, const State& s, Evaluation& e) {
   for (int k = 0; k < m; ++k) e.compliance[k] = stretch_compliance(model, e.terms, k, p.directions[k]);
   e.slack.assign(m, false);
   if (p.mode == Mode::Displacement) {
-    e.tensions.resize(m);
+    e.spring.resize(m);
     for (int k = 0; k < m; ++k) {
       const double raw = (p.given[k] + e.terms.delta_L[k]) / e.compliance[k];
       e.slack[k] = raw <= 0;
-      e.tensions[k] = e.slack[k] ? 0.0 : raw;
+      e.spring[k] = e.slack[k] ? 0.0 : raw;
     }
-  } else if (p.mode == Mode::Tension) {
-    e.tensions = p.given;
-  } else {
-    e.tensions = s.tensions;
   }
+  e.tensions = p.mode == Mode::Tension ? p.given : s.tensions;
   e.Q = e.terms.Q_passive;
   add_cable_forces(model, e.terms, e.tensions, p.directions, e.Q);
 }
@@ -134,9 +132,8 @@ void evaluate_derivatives(const Problem& p, const State& s, Evaluation& e) {
   for (int k = 0; k < m; ++k) {
     if (e.slack[k]) continue;
     stretch_compliance_gradient(model, e.terms, k, p.directions[k], e.gradient);
-    e.dT_dq.row(k) = (e.terms.J_L.row(k) - e.tensions[k] * e.gradient.transpose()) / e.compliance[k];
+    e.dT_dq.row(k) = (e.terms.J_L.row(k) - e.spring[k] * e.gradient.transpose()) / e.compliance[k];
   }
-  e.dQ_dq.noalias() += e.dQ_dT * e.dT_dq;
 }
 
 // The semismooth Newton system on the current active set (primal-dual active set for the
@@ -153,6 +150,11 @@ struct System {
 
 // Scale between generalized forces and angles in the contact test and the merit [N·m/rad].
 constexpr double kContactScale = 1.0;
+// Under displacement control every tension is an unknown, with a row T_k − spring_k(q) = 0 for each
+// cable, weighted by this lever to compare it with the Q rows [m]: Newton on tensions and angles
+// together starts from the tensions of a warm start, where eliminating them starts from the
+// tensions the warm start's geometry gives the new displacements — stiff cables make those far off.
+constexpr double kCableRowWeight = 1e-3;
 
 // The residual F on the state's active set (free coordinates, unknown tensions).
 void build_residual(const Problem& p, const State& s, const Evaluation& e, const std::vector<int>& joint_of, System& sys) {
@@ -161,10 +163,12 @@ void build_residual(const Problem& p, const State& s, const Evaluation& e, const
   sys.unknown_cables.clear();
   sys.free_coordinates.clear();
   sys.has_jacobian = false;
-  if (p.mode == Mode::Inverse)
-    for (int k = 0; k < model.cable_count(); ++k)
-      if (s.driver[k]) sys.unknown_cables.push_back(k);
-  sys.F.resize(nq + static_cast<int>(p.rows.size()));
+  const int m = model.cable_count();
+  const bool cable_rows = p.mode == Mode::Displacement;
+  for (int k = 0; k < m; ++k)
+    if (cable_rows || (p.mode == Mode::Inverse && s.driver[k])) sys.unknown_cables.push_back(k);
+  const int nr = static_cast<int>(p.rows.size());
+  sys.F.resize(nq + nr + (cable_rows ? m : 0));
   for (int c = 0; c < nq; ++c) {
     const auto& j = model.joints()[joint_of[c]];
     if (s.limit[c] == Limit::Free) {
@@ -179,6 +183,8 @@ void build_residual(const Problem& p, const State& s, const Evaluation& e, const
     for (int c : p.rows[r].coordinates) sum += s.q[c];
     sys.F[nq + static_cast<int>(r)] = sum - p.rows[r].target;
   }
+  if (cable_rows)
+    for (int k = 0; k < m; ++k) sys.F[nq + nr + k] = kCableRowWeight * (s.tensions[k] - e.spring[k]);
 }
 
 // Its Jacobian J = ∂F/∂(q, unknown tensions), from the evaluation's derivatives.
@@ -195,8 +201,14 @@ void build_jacobian(const Problem& p, const State& s, const Evaluation& e, Syste
     for (size_t u = 0; u < sys.unknown_cables.size(); ++u)
       sys.J(c, nq + static_cast<int>(u)) = e.dQ_dT(c, sys.unknown_cables[u]);
   }
-  for (size_t r = 0; r < p.rows.size(); ++r)
-    for (int c : p.rows[r].coordinates) sys.J(nq + static_cast<int>(r), c) = 1.0;
+  const int nr = static_cast<int>(p.rows.size());
+  for (int r = 0; r < nr; ++r)
+    for (int c : p.rows[r].coordinates) sys.J(nq + r, c) = 1.0;
+  if (p.mode == Mode::Displacement)
+    for (int k = 0; k < p.model.cable_count(); ++k) {
+      sys.J(nq + nr + k, nq + k) = kCableRowWeight;
+      if (!e.slack[k]) sys.J.row(nq + nr + k).head(nq) = -kCableRowWeight * e.dT_dq.row(k);
+    }
   sys.has_jacobian = true;
 }
 
@@ -447,10 +459,13 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     for (int c : sy.free_coordinates) r = std::max(r, std::abs(sy.F[c]));
     return r;
   };
+  const int constraint_end = nq + static_cast<int>(p.rows.size());
   auto is_small = [&](const System& sy) {
-    // Free joints balanced, locked joints exactly on their limits, section sums met.
+    // Free joints balanced, locked joints exactly on their limits, section sums met, every tension
+    // its cable's stretch (to tol_q/kCableRowWeight: 1e-8 N at the default tolerance).
     return residual_of(sy) <= tol_q && max_abs(sy.F, 0, nq) <= std::max(tol_q, 1e-14) &&
-           max_abs(sy.F, nq, static_cast<int>(sy.F.size())) <= tol_c;
+           max_abs(sy.F, nq, constraint_end) <= tol_c &&
+           max_abs(sy.F, constraint_end, static_cast<int>(sy.F.size())) <= tol_q;
   };
   // Values, active set and residual at a state; its Jacobian only when a step is taken from it.
   auto prepare = [&](State& state, Evaluation& ev, System& sy) {
@@ -633,9 +648,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   }
   result.status = Status::Converged;
   if (options.stability != StabilityCheck::None) linearize(s, e, sys);
-  if (p.mode == Mode::Displacement) {
-    check_stability(options, s, e.dQ_dq, "displacement", result);
-  } else if (p.mode == Mode::Tension) {
+  if (p.mode == Mode::Tension) {
     check_stability(options, s, e.dQ_dq, "tension", result);
   } else if (options.stability != StabilityCheck::None) {
     check_stability(options, s, displacement_control_jacobian(p, e), "displacement", result);
@@ -866,32 +879,63 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
   return again;
 }
 
-StaticsResult solve_forward_displacement(const model::RobotModel& model, const VectorX& displacements,
-                                         const Load& load, const std::vector<FrictionDirection>& directions,
-                                         const VectorX& q_start, const Options& options, Workspace* workspace) {
+namespace {
+
+// The tension each cable's stretch gives at q for displacements u: max(0, (u + ΔL(q))/c(q)).
+VectorX spring_tensions(const model::RobotModel& model, const VectorX& u, const Load& load,
+                        const std::vector<FrictionDirection>& directions, const VectorX& q) {
+  ConfigurationTerms terms;
+  evaluate_terms(model, q, load, direction_mask(directions), false, terms);
+  VectorX T(model.cable_count());
+  for (int k = 0; k < model.cable_count(); ++k)
+    T[k] = std::max(0.0, (u[k] + terms.delta_L[k]) / stretch_compliance(model, terms, k, directions[k]));
+  return T;
+}
+
+StaticsResult forward_displacement(const model::RobotModel& model, const VectorX& displacements, const Load& load,
+                                   const std::vector<FrictionDirection>& directions, const VectorX& q_start,
+                                   const VectorX* tensions_start, const Options& options, Workspace* workspace) {
   if (displacements.size() != model.cable_count())
     throw InvalidArgument(fmt::format("expected {} displacements, got {}", model.cable_count(), displacements.size()));
   for (int k = 0; k < displacements.size(); ++k)
     if (!std::isfinite(displacements[k]))
       throw InvalidArgument(fmt::format("displacement of cable {} is not a finite number", model.cables()[k].name));
   check_start(model, q_start);
-  auto once = [&](const VectorX& u, const Load& l, const VectorX& start) {
+  validate_directions(model, directions);
+  auto once = [&](const VectorX& u, const Load& l, const VectorX& q0, const VectorX* T0) {
     // The min-map's first guess: from straight it leads to the equilibrium the inverse solved
     // for, where the start's set can lead to another one.
     Problem p{Mode::Displacement, model, l, directions, direction_mask(directions), u, {}, {}, false};
-    State s{start, VectorX::Zero(model.cable_count()), limits_at(model, start), {}};
+    const bool given = T0 && T0->size() == model.cable_count();
+    State s{q0, given ? *T0 : spring_tensions(model, u, l, directions, q0), limits_at(model, q0), {}};
     return solve(p, s, options, workspace);
   };
-  StaticsResult r = once(displacements, load, q_start);
+  StaticsResult r = once(displacements, load, q_start, tensions_start);
   // Far from the start Newton can stall; then continue the displacements and the load from a
   // fraction of the way in steps, each warm-started from the last (the equilibrium reached is the
   // one this continuation from the start leads to).
   if (!r.is_converged()) {
     r = continue_in_steps(std::move(r), [&](double lambda, const StaticsResult* previous) {
-      return once(lambda * displacements, scaled(load, lambda), previous ? previous->joint_angles : q_start);
+      return once(lambda * displacements, scaled(load, lambda), previous ? previous->joint_angles : q_start,
+                  previous ? &previous->tensions : nullptr);
     });
   }
   return r;
+}
+
+}  // namespace
+
+StaticsResult solve_forward_displacement(const model::RobotModel& model, const VectorX& displacements,
+                                         const Load& load, const std::vector<FrictionDirection>& directions,
+                                         const VectorX& q_start, const Options& options, Workspace* workspace) {
+  return forward_displacement(model, displacements, load, directions, q_start, nullptr, options, workspace);
+}
+
+StaticsResult solve_forward_displacement(const model::RobotModel& model, const VectorX& displacements,
+                                         const Load& load, const std::vector<FrictionDirection>& directions,
+                                         const StaticsResult& start, const Options& options, Workspace* workspace) {
+  return forward_displacement(model, displacements, load, directions, start.joint_angles, &start.tensions, options,
+                              workspace);
 }
 
 }  // namespace slender::statics

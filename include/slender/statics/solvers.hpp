@@ -58,10 +58,17 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
                                     const std::vector<FrictionDirection>& directions, const VectorX& q_start,
                                     const Options& options = {}, Workspace* workspace = nullptr);
 
+/// Newton on the joint angles and the tensions together (each tension equal to its cable's
+/// stretch force); from q_start the tensions start at what the stretch gives there.
 /// @throws InvalidArgument for a non-finite displacement, a bad load, a start beyond a limit.
 StaticsResult solve_forward_displacement(const model::RobotModel& model, const VectorX& displacements,
                                          const Load& load, const std::vector<FrictionDirection>& directions,
                                          const VectorX& q_start, const Options& options = {},
+                                         Workspace* workspace = nullptr);
+/// Warm start from a previous solution (a control loop's last step): its joint angles and tensions.
+StaticsResult solve_forward_displacement(const model::RobotModel& model, const VectorX& displacements,
+                                         const Load& load, const std::vector<FrictionDirection>& directions,
+                                         const StaticsResult& start, const Options& options = {},
                                          Workspace* workspace = nullptr);
 
 }  // namespace slender::statics
