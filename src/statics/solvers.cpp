@@ -867,16 +867,32 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
     if (!std::isfinite(tensions[k]) || tensions[k] < 0)
       throw InvalidArgument(fmt::format("tension of cable {} must be zero or positive, got {} N", model.cables()[k].name, tensions[k]));
   check_start(model, q_start);
-  Problem p{Mode::Tension, model, load, directions, direction_mask(directions), tensions, {}, {}};
-  const State s{q_start, tensions, limits_at(model, q_start), {}};
-  StaticsResult r = solve(p, s, options, workspace);
-  if (r.is_converged()) return r;
-  // A start far from the equilibrium (a load added to a held shape folds it onto its interlocks):
-  // the min-map's guess from the start's residual.
-  p.keep_start_set = false;
-  StaticsResult again = solve(p, s, options, workspace);
-  again.iterations += r.iterations;
-  return again;
+  auto once = [&](const VectorX& T, const Load& l, const VectorX& start) {
+    Problem p{Mode::Tension, model, l, directions, direction_mask(directions), T, {}, {}};
+    const State s{start, T, limits_at(model, start), {}};
+    StaticsResult r = solve(p, s, options, workspace);
+    if (r.is_converged()) return r;
+    // A start far from the equilibrium (a load added to a held shape folds it onto its
+    // interlocks): the min-map's guess from the start's residual.
+    p.keep_start_set = false;
+    StaticsResult again = solve(p, s, options, workspace);
+    again.iterations += r.iterations;
+    return again;
+  };
+  StaticsResult r = once(tensions, load, q_start);
+  // Still no equilibrium (e.g. from straight to the C-c shape, where the body's interlocks are
+  // reached in an order Newton cannot follow): continue from every cable at its pretension and no
+  // load to the given tensions and load, each step started at the last one's equilibrium. The
+  // equilibrium returned is the one this continuation reaches.
+  if (!r.is_converged()) {
+    VectorX pretension(model.cable_count());
+    for (int k = 0; k < model.cable_count(); ++k) pretension[k] = std::min(model.cables()[k].pretension, tensions[k]);
+    r = continue_in_steps(std::move(r), [&](double lambda, const StaticsResult* previous) {
+      return once((1 - lambda) * pretension + lambda * tensions, scaled(load, lambda),
+                  previous ? previous->joint_angles : q_start);
+    });
+  }
+  return r;
 }
 
 namespace {

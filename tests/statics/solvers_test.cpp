@@ -122,7 +122,9 @@ TEST(StaticsForward, FrictionMakesJointAnglesDecreaseDistally) {
     const double lever = piece.lever * std::cos(piece.face_slope - theta / 2) / std::cos(piece.face_slope);
     // Each joint sees the tension the friction law leaves after every hole before it.
     EXPECT_NEAR(model.joints()[j].stiffness * theta, T[k] * factor * lever, 1e-12);
-    if (j > 0) EXPECT_LT(theta, r.joint_angles[j - 1]);
+    if (j > 0) {
+      EXPECT_LT(theta, r.joint_angles[j - 1]);
+    }
   }
   EXPECT_LT(factor, 0.98);
 }
@@ -308,6 +310,58 @@ TEST(StaticsInverse, WarmStartFromANearbySolutionConverges) {
   ASSERT_EQ(warm.status, Status::Converged) << warm.brief_report();
   EXPECT_LE(warm.iterations, cold.iterations);
   EXPECT_LT((warm.joint_angles - cold.joint_angles).cwiseAbs().maxCoeff(), 1e-8);
+}
+
+// The C-c shape with the tool and a warm start from its solution 1° away in every section, as a
+// control loop would call the forward solves.
+struct NearbyCase {
+  Load load;
+  std::vector<FrictionDirection> dirs;
+  StaticsResult target, nearby;
+};
+NearbyCase cc_nearby_case() {
+  const auto& model = default_robot();
+  NearbyCase n;
+  n.load.payload_mass = 0.125;
+  n.dirs = uniform_directions(model, FrictionDirection::Pulling);
+  auto c = kinematics::cc_configuration(model, 0.56414);
+  n.target = solve_inverse(model, c, n.load, n.dirs);
+  for (int s = 1; s < model.section_count(); ++s) c[s].theta += deg_to_rad(model.sections()[s].dof == 1 ? -1 : 1);
+  n.nearby = solve_inverse(model, c, n.load, n.dirs);
+  return n;
+}
+
+TEST(StaticsForward, DisplacementControlWarmStartedFromANearbySolutionReturnsTheInverse) {
+  const auto& model = default_robot();
+  const auto n = cc_nearby_case();
+  ASSERT_EQ(n.target.status, Status::Converged);
+  ASSERT_EQ(n.nearby.status, Status::Converged);
+  const auto warm = solve_forward_displacement(model, n.target.displacements, n.load, n.dirs, n.nearby);
+  ASSERT_EQ(warm.status, Status::Converged) << warm.brief_report();
+  EXPECT_LT((warm.joint_angles - n.target.joint_angles).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LT((warm.tensions - n.target.tensions).cwiseAbs().maxCoeff(), 1e-4);
+  // Starting from the nearby tensions as well as its angles is what makes it a warm start: the
+  // angles alone (tensions from the stretch there) take more Newton steps to the same answer.
+  const auto angles_only =
+      solve_forward_displacement(model, n.target.displacements, n.load, n.dirs, n.nearby.joint_angles);
+  ASSERT_EQ(angles_only.status, Status::Converged) << angles_only.brief_report();
+  EXPECT_LT((angles_only.joint_angles - n.target.joint_angles).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LT(warm.iterations, angles_only.iterations);
+}
+
+TEST(StaticsForward, TensionControlFromStraightReachesAnEquilibriumByContinuation) {
+  const auto& model = default_robot();
+  const auto n = cc_nearby_case();
+  ASSERT_EQ(n.target.status, Status::Converged);
+  const VectorX straight = VectorX::Zero(model.coordinate_count());
+  const auto r = solve_forward_tension(model, n.target.tensions, n.load, n.dirs, straight);
+  ASSERT_TRUE(r.is_converged()) << r.brief_report();
+  EXPECT_LE(r.residual, 1e-9);
+  // An equilibrium: started there, the solve stays (the one the continuation reaches, which under
+  // tension control need not be the inverse's).
+  const auto again = solve_forward_tension(model, n.target.tensions, n.load, n.dirs, r.joint_angles);
+  ASSERT_TRUE(again.is_converged()) << again.brief_report();
+  EXPECT_LT((again.joint_angles - r.joint_angles).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 }  // namespace
