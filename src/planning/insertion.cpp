@@ -337,16 +337,6 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
                         statics::Workspace& workspace) {
   statics::Load load;
   load.payload_mass = payload;
-  // Predicted directions from the geometric length change (u ≈ −ΔL), then checked against the solve.
-  std::vector<statics::FrictionDirection> dirs =
-      previous ? previous->directions
-               : statics::uniform_directions(model, result.retraction ? statics::FrictionDirection::Releasing
-                                                                      : statics::FrictionDirection::Pulling);
-  if (previous) {
-    const VectorX du = kinematics::cable_length_changes(model, previous->joint_angles) -
-                       kinematics::cable_length_changes(model, step.joint_angles);
-    dirs = directions_from_rate(du, previous->directions);
-  }
   // One solve from `start`: the last step's solution, or this step's with other directions (the
   // solver falls back on the even split and a continuation from straight by itself).
   auto attempt = [&](const std::vector<statics::FrictionDirection>& d, const statics::StaticsResult* start) {
@@ -354,40 +344,49 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
     if (start) warm_options.max_iterations = std::min(options.max_iterations, kWarmIterations);
     return statics::solve_inverse(model, step.configuration, load, d, warm_options, start, &workspace);
   };
-  statics::StaticsResult first;
-  std::vector<statics::FrictionDirection> first_dirs;
-  for (int pass = 0; pass < 2; ++pass) {
-    try {
-      // The second pass starts from the first's solution: the same shape, a few directions flipped.
-      out = attempt(dirs, pass == 1 ? &first : warm);
-    } catch (const InvalidArgument& e) {
-      result.status = PlanStatus::JointLimit;
-      result.message = fmt::format("{}: {}", where, e.what());
-      return false;
+  // First every cable keeps sliding as it did (the first step: all pulled in, or all paid out in a
+  // retraction); when that finds no equilibrium, the directions of the geometric length change
+  // (u ≈ −ΔL). Then the directions are checked against the solved displacement rates, and a cable
+  // whose rate reversed is flipped in a second solve from the first's solution. Predicting from
+  // the last step rather than from the geometry keeps the warm start's friction state: the
+  // geometric guess flips cables whose stretch, not their path, sets the rate, and the solve
+  // from a warm start with other directions often stalls.
+  std::vector<statics::FrictionDirection> dirs =
+      previous ? previous->directions
+               : statics::uniform_directions(model, result.retraction ? statics::FrictionDirection::Releasing
+                                                                      : statics::FrictionDirection::Pulling);
+  try {
+    out = attempt(dirs, warm);
+    if (!out.is_converged() && previous) {
+      const VectorX du = kinematics::cable_length_changes(model, previous->joint_angles) -
+                         kinematics::cable_length_changes(model, step.joint_angles);
+      const auto geometric = directions_from_rate(du, previous->directions);
+      if (geometric != dirs) {
+        auto again = attempt(geometric, warm);
+        if (again.is_converged() || again.status == statics::Status::Infeasible) {
+          out = std::move(again);
+          dirs = geometric;
+        }
+      }
     }
-    if (pass == 1 && !out.is_converged()) {
-      // The corrected directions found no equilibrium: keep the geometric prediction's.
-      out = first;
-      dirs = first_dirs;
-      break;
+    if (previous && out.is_converged()) {
+      const auto checked = directions_from_rate(out.displacements - previous->displacements, dirs);
+      if (checked != dirs) {
+        auto flipped = attempt(checked, &out);
+        if (flipped.is_converged()) {
+          out = std::move(flipped);
+          dirs = checked;
+        } else {
+          // No equilibrium with the reversed cables: defer their flips by one step (static
+          // friction holds them through the reversal).
+          step.deferred_flips = true;
+        }
+      }
     }
-    if (!previous || !out.is_converged()) break;
-    const auto checked = directions_from_rate(out.displacements - previous->displacements, previous->directions);
-    if (checked == dirs) break;
-    first = out;
-    first_dirs = dirs;
-    dirs = checked;
-  }
-  if (previous && !out.is_converged() && dirs != previous->directions) {
-    // No equilibrium with the new directions from any start: defer the flips by one step (the
-    // cables keep sliding as they did; static friction holds them through the reversal).
-    statics::StaticsResult kept = statics::solve_inverse(model, step.configuration, load, previous->directions, options,
-                                                         warm, &workspace);
-    if (kept.is_converged()) {
-      out = kept;
-      dirs = previous->directions;
-      step.deferred_flips = true;
-    }
+  } catch (const InvalidArgument& e) {
+    result.status = PlanStatus::JointLimit;
+    result.message = fmt::format("{}: {}", where, e.what());
+    return false;
   }
   if (out.status == statics::Status::RatedLoadExceeded || out.status == statics::Status::Infeasible) {
     result.status = PlanStatus::RatedLoadExceeded;
