@@ -23,7 +23,7 @@ struct PlanningOptions {
   std::string scene_path;  ///< empty: scenes/combustor.yaml
   std::string path_csv;    ///< waypoints instead of the scene's path
   double step_mm = 1.0;
-  double statics_every_mm = 10.0;
+  double statics_every_mm = 1.0;  // every step (the whole default insertion: about 4 s)
   bool no_statics = false;
   double feed_speed_mm_s = 5.0;
   double max_cable_speed_mm_s = 5.0;
