@@ -42,10 +42,10 @@ TEST(StaticsInverse, DisplacementForwardFromStraightReturnsTheInverse) {
   std::mt19937 rng(2024);
   Load load;
   load.payload_mass = 0.125;
-  // The inverse is Newton's method on an ill-conditioned system (the backbone is weak against the
-  // cables and gravity) and can stall on a shape, saying so; over this range the inverse or the
-  // forward solve from straight does so for about 1 shape in 30 (docs/statics.md). The test allows
-  // two such shapes in its 24 and checks every other.
+  // Every inverse must converge. The forward solve from straight is Newton's method from far away on
+  // an ill-conditioned system (the backbone is weak against the cables and gravity) and can stall,
+  // saying so: over this range for about 1 shape in 30 (docs/statics.md). The test allows two such
+  // shapes in its 24 and checks every other.
   int not_converged = 0;
   for (auto direction : {FrictionDirection::Pulling, FrictionDirection::Releasing}) {
     const auto dirs = uniform_directions(model, direction);
@@ -55,11 +55,6 @@ TEST(StaticsInverse, DisplacementForwardFromStraightReturnsTheInverse) {
       std::string shape;
       for (const auto& b : c)
         shape += fmt::format("{}{:.3f}:{:.3f}", shape.empty() ? "" : ",", units::rad_to_deg(b.theta), units::rad_to_deg(b.phi));
-      if (inv.status == Status::MaxIterations) {
-        ++not_converged;
-        EXPECT_LE(not_converged, 2) << inv.brief_report() << " at " << shape;
-        continue;
-      }
       ASSERT_EQ(inv.status, Status::Converged) << inv.brief_report() << " at " << shape;
       // The shape holds the commanded section sums.
       const auto back = kinematics::sections_from_joints(model, inv.joint_angles);
