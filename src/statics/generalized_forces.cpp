@@ -24,8 +24,6 @@ int index_of(FrictionDirection d) { return static_cast<int>(d); }
 // Step size for the central differences of one joint's analytic first derivatives, which give
 // its own second derivatives (truncation and round-off both about 1e-12 of the step's size).
 constexpr double kSecondDerivativeStep = 1e-6;
-// Step for the derivatives of a hole's tension ratio with respect to its two neighbouring joints.
-constexpr double kRatioStep = 1e-7;
 
 // Second derivatives of one joint's step, for coordinate pair (a, b) of that joint, in the
 // proximal disk frame: ∂²P/∂q_a∂q_b and ∂Ω_a/∂q_b.
@@ -72,21 +70,12 @@ void evaluate_friction_derivatives(const model::RobotModel& model, const VectorX
     const auto direction = static_cast<FrictionDirection>(dir);
     for (int i = 0; i < n; ++i) {
       const model::Joint& jo = model.joints()[i];
-      const Eigen::Vector2d b_in = beta_in_at(model, q, i), b_out = bend_vector(jo, q);
-      for (int k = 0; k < jo.dof; ++k) {
-        const Eigen::Vector2d e = bend_direction(jo, k) * kRatioStep;
-        const double xp = tension_ratio(friction, b_in, b_out + e, direction);
-        const double xm = tension_ratio(friction, b_in, b_out - e, direction);
-        t.dlog_own[dir][jo.coordinate + k] = (std::log(xp) - std::log(xm)) / (2 * kRatioStep);
-      }
+      Eigen::Vector4d g;  // ∂x/∂β_in, ∂x/∂β_out
+      const double x = tension_ratio(friction, beta_in_at(model, q, i), bend_vector(jo, q), direction, g);
+      for (int k = 0; k < jo.dof; ++k) t.dlog_own[dir][jo.coordinate + k] = g.tail<2>().dot(bend_direction(jo, k)) / x;
       if (i == 0) continue;
       const model::Joint& ji = model.joints()[i - 1];
-      for (int k = 0; k < ji.dof; ++k) {
-        const Eigen::Vector2d e = bend_direction(ji, k) * kRatioStep;
-        const double xp = tension_ratio(friction, b_in + e, b_out, direction);
-        const double xm = tension_ratio(friction, b_in - e, b_out, direction);
-        t.dlog_next[dir][ji.coordinate + k] = (std::log(xp) - std::log(xm)) / (2 * kRatioStep);
-      }
+      for (int k = 0; k < ji.dof; ++k) t.dlog_next[dir][ji.coordinate + k] = g.head<2>().dot(bend_direction(ji, k)) / x;
     }
   }
 }

@@ -237,5 +237,33 @@ TEST(Friction, OutOfPlaneRatioSatisfiesTheFrictionLaw) {
   }
 }
 
+TEST(Friction, RatioGradientMatchesFiniteDifferences) {
+  // The forward-mode gradient (∂x/∂β_in, ∂x/∂β_out) against central differences, in and out of the
+  // plane; at a straight pass (a kink of the law) both give the symmetric derivative, 0.
+  const auto& model = default_robot();
+  const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> cases = {
+      {{0, deg_to_rad(7)}, {0, deg_to_rad(4)}},
+      {{deg_to_rad(10), 0}, {0, deg_to_rad(-6)}},
+      {{deg_to_rad(-3), deg_to_rad(12)}, {deg_to_rad(8), deg_to_rad(2)}},
+      {{0, 0}, {0, deg_to_rad(5)}},
+      {{0, 0}, {0, 0}}};
+  constexpr double h = 1e-7;
+  for (auto dir : {FrictionDirection::Pulling, FrictionDirection::Releasing}) {
+    for (const auto& [in, out] : cases) {
+      Eigen::Vector4d g;
+      const double x = tension_ratio(model.friction(), in, out, dir, g);
+      EXPECT_DOUBLE_EQ(x, tension_ratio(model.friction(), in, out, dir));
+      for (int a = 0; a < 4; ++a) {
+        Eigen::Vector2d ip = in, im = in, op = out, om = out;
+        (a < 2 ? ip[a] : op[a - 2]) += h;
+        (a < 2 ? im[a] : om[a - 2]) -= h;
+        const double fd =
+            (tension_ratio(model.friction(), ip, op, dir) - tension_ratio(model.friction(), im, om, dir)) / (2 * h);
+        EXPECT_NEAR(g[a], fd, 1e-7) << "component " << a << " at in " << in.transpose() << ", out " << out.transpose();
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace slender::statics

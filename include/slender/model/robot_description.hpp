@@ -81,7 +81,11 @@ struct CableDescription {
 /// μ(ψ) = c0 + c1·ψ + c2·ψ², ψ the cable's turn angle at a hole [rad] (model-notes §3).
 struct FrictionDescription {
   std::array<double, 3> coefficients{0.0, 0.0, 0.0};
-  double mu(double psi) const { return coefficients[0] + psi * (coefficients[1] + psi * coefficients[2]); }
+  /// μ(ψ), ψ the turn angle [rad]; a template for the derivatives of the friction law.
+  template <typename S>
+  S mu(const S& psi) const {
+    return coefficients[0] + psi * (coefficients[1] + psi * coefficients[2]);
+  }
 };
 
 /// Base pose in the world, or tool pose in the last disk's frame: R_X(α)·R_Y(β)·R_Z(γ), p.

@@ -29,5 +29,9 @@ double turn_angle(const Eigen::Vector2d& beta_in, const Eigen::Vector2d& beta_ou
 /// T_out/T_in at one hole, for friction coefficient function μ(ψ) and the given direction.
 double tension_ratio(const model::FrictionDescription& friction, const Eigen::Vector2d& beta_in,
                      const Eigen::Vector2d& beta_out, FrictionDirection direction);
+/// The same, and its gradient (∂x/∂β_in, ∂x/∂β_out) by forward-mode differentiation; at a straight
+/// pass, where the law has a kink, the symmetric derivative (0).
+double tension_ratio(const model::FrictionDescription& friction, const Eigen::Vector2d& beta_in,
+                     const Eigen::Vector2d& beta_out, FrictionDirection direction, Eigen::Vector4d& gradient);
 
 }  // namespace slender::statics
