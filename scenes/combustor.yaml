@@ -23,4 +23,8 @@ tool:
   nozzle_offset_mm: 30        # nozzle ahead of the tool frame along its z
   stand_off_mm: 20            # nozzle to liner
   mass_g: 125                 # flame-spray unit, carried as the payload
+# Where the default 40 mm x 40 mm repair patch lies: its centre this arc along the outer liner from
+# radially outward of the tool at full insertion (model-notes §6: 0), + towards the tip.
+repair_patch:
+  circumferential_offset_mm: 0
 obstacles: []

@@ -1,6 +1,7 @@
 // slender mission: the main job — insertion to full C-c with the tool, then the tool over the repair patch.
 #include <chrono>
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -17,11 +18,13 @@ struct MissionOptions {
   std::string out_dir = "out/mission";
   double patch_size_mm = 40.0;
   int patch_points = 5;
+  std::optional<double> patch_offset_mm;  ///< default: the scene's repair_patch
 };
 
 int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto s = make_planning(o.planning);
+  const double offset = patch_offset(*s, o.patch_offset_mm);  // a bad flag fails before the planning
   const auto& model = s->planner->model();
   const std::filesystem::path dir = o.out_dir;
   const auto plan = s->planner->insert();
@@ -61,9 +64,11 @@ int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
     err << "slender: mission stopped during the insertion: " << plan.message << "\n";
     code = kExitAnswerNo;
   } else {
-    const WorkSite site{plan.steps.back().feed, plan.steps.back().configuration, plan.steps.back().p_WT};
-    const auto map = map_patch(*s, site, units::mm_to_m(o.patch_size_mm), o.patch_points);
-    out << "Tool placement over the repair patch (outer liner, centred above the tool at full insertion):\n"
+    const WorkSite site = work_site(*s, &plan);
+    const auto map = map_patch(*s, site, units::mm_to_m(o.patch_size_mm), o.patch_points, offset);
+    out << fmt::format("Tool placement over the repair patch (outer liner, centred {:.0f} mm along it from above the tool "
+                       "at full insertion; docs/planning.md):\n",
+                       units::m_to_mm(offset))
         << patch_table(map);
     write_file(dir / "reach-patch.csv", patch_csv(map));
     write_file(dir / "reach-patch.svg", patch_svg(map));
@@ -92,6 +97,9 @@ void register_mission_command(CLI::App& app, Action& action) {
   cmd->add_option("--out", o->out_dir, "Output directory (default out/mission)");
   cmd->add_option("--patch-size-mm", o->patch_size_mm, "Side of the square repair patch [mm]")->check(CLI::PositiveNumber);
   cmd->add_option("--patch-points", o->patch_points, "Grid points a side of the patch")->check(CLI::Range(1, 41));
+  cmd->add_option("--patch-offset-mm", o->patch_offset_mm,
+                  "Arc along the outer liner from above the tool at full insertion to the patch centre, + towards the "
+                  "tip [mm]; default the scene's repair_patch.circumferential_offset_mm");
   cmd->callback([&action, o] { action = [o](std::ostream& out, std::ostream& err) { return mission(*o, out, err); }; });
 }
 

@@ -1,5 +1,6 @@
 // slender reach: tool placement at the work site with the body fixed at full insertion (docs/planning.md).
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -19,6 +20,7 @@ struct ReachCommandOptions {
   bool patch = false;
   double patch_size_mm = 40.0;
   int patch_points = 5;
+  std::optional<double> patch_offset_mm;  ///< default: the scene's repair_patch
   std::string out_dir;
 };
 
@@ -26,9 +28,10 @@ int reach_command(const ReachCommandOptions& o, std::ostream& out, std::ostream&
   PlanningOptions po = o.planning;
   po.no_statics = true;  // the body's shape at full insertion is kinematic
   const auto s = make_planning(po);
+  const double offset = patch_offset(*s, o.patch_offset_mm);
   const auto site = work_site(*s);
   if (o.patch) {
-    const auto map = map_patch(*s, site, units::mm_to_m(o.patch_size_mm), o.patch_points);
+    const auto map = map_patch(*s, site, units::mm_to_m(o.patch_size_mm), o.patch_points, offset);
     if (o.planning.robot.json) {
       write_json(out, patch_to_json(map));
     } else {
@@ -42,7 +45,7 @@ int reach_command(const ReachCommandOptions& o, std::ostream& out, std::ostream&
   }
   planning::ReachTarget target;
   if (o.target_mm.empty()) {
-    target = planning::liner_patch(s->scene, site.tool_W, 0.0, 1).front();
+    target = patch_targets(*s, site, 0.0, 1, offset).front();
   } else {
     target.point_W = io::parse_vector3(o.target_mm, "--target-mm") * 1e-3;
     // The normal of the nearer liner, into the annulus.
@@ -90,6 +93,9 @@ void register_reach_command(CLI::App& app, Action& action) {
   cmd->add_flag("--patch", o->patch, "Map which part of the default repair patch is reachable (table; SVG with --out)");
   cmd->add_option("--patch-size-mm", o->patch_size_mm, "Side of the square patch [mm]")->check(CLI::PositiveNumber);
   cmd->add_option("--patch-points", o->patch_points, "Grid points a side")->check(CLI::Range(1, 41));
+  cmd->add_option("--patch-offset-mm", o->patch_offset_mm,
+                  "Arc along the outer liner from above the tool at full insertion to the patch centre, + towards the "
+                  "tip [mm]; default the scene's repair_patch.circumferential_offset_mm");
   cmd->add_option("--out", o->out_dir, "Write reach-patch.csv and reach-patch.svg here (with --patch)");
   cmd->callback([&action, o] { action = [o](std::ostream& out, std::ostream& err) { return reach_command(*o, out, err); }; });
 }

@@ -1,5 +1,8 @@
 #pragma once
 // The work site and the patch map, shared by reach and mission.
+#include <cmath>
+#include <optional>
+
 #include <fmt/format.h>
 
 #include "planning_support.hpp"
@@ -14,6 +17,7 @@ struct WorkSite {
   double feed = 0.0;
   kinematics::SectionConfiguration configuration;
   Vector3 tool_W = Vector3::Zero();
+  Vector3 heading_W = Vector3::Zero();  ///< the arm's heading at the tool (the path's end tangent)
 };
 
 /// The body at full insertion (tip-following, kinematic).
@@ -24,7 +28,26 @@ inline WorkSite work_site(const PlanningSetup& s, const planning::InsertionResul
     plan = &local;
   }
   const auto& last = plan->steps.back();
-  return {last.feed, last.configuration, last.p_WT};
+  return {last.feed, last.configuration, last.p_WT, s.planner->path().tangent(s.planner->path().length())};
+}
+
+/// The patch centre's offset along the liner: the flag's [mm] when given, else the scene's.
+/// @throws InvalidArgument for an offset beyond half the outer liner's circumference.
+inline double patch_offset(const PlanningSetup& s, const std::optional<double>& offset_mm) {
+  if (!offset_mm) return s.scene.repair_patch.circumferential_offset;
+  const double half_round = units::kPi * s.scene.combustor.outer_radius();
+  const double offset = units::mm_to_m(*offset_mm);
+  if (!(std::abs(offset) <= half_round))
+    throw InvalidArgument(fmt::format("--patch-offset-mm {} must lie within half the outer liner's circumference "
+                                      "(±{:.1f} mm)", *offset_mm, units::m_to_mm(half_round)));
+  return offset;
+}
+
+/// The patch's targets: `size` square, n a side, its centre `offset` along the outer liner from
+/// radially above the tool at full insertion (the scene's repair_patch by default).
+inline std::vector<planning::ReachTarget> patch_targets(const PlanningSetup& s, const WorkSite& site, double size, int n,
+                                                        double offset) {
+  return planning::liner_patch(s.scene, site.tool_W, size, n, offset, site.heading_W);
 }
 
 struct PatchPoint {
@@ -36,12 +59,14 @@ struct PatchMap {
   std::vector<PatchPoint> points;
   int reachable = 0;
   double size = 0;
+  double offset = 0;  ///< of the centre, along the liner [m]
 };
 
-inline PatchMap map_patch(const PlanningSetup& s, const WorkSite& site, double size, int n) {
+inline PatchMap map_patch(const PlanningSetup& s, const WorkSite& site, double size, int n, double offset) {
   PatchMap m;
   m.size = size;
-  const auto targets = planning::liner_patch(s.scene, site.tool_W, size, n);
+  m.offset = offset;
+  const auto targets = patch_targets(s, site, size, n, offset);
   for (size_t i = 0; i < targets.size(); ++i) {
     PatchPoint p;
     p.target = targets[i];
@@ -61,9 +86,10 @@ inline std::string patch_table(const PatchMap& m) {
                p.result.reached ? (p.result.held ? "yes" : "no") : "-", io::fixed(units::m_to_mm(p.result.position_error), 2),
                io::fixed(units::rad_to_deg(p.result.angle_error), 2),
                p.result.reached && p.result.held ? io::fixed(p.result.peak_tension, 1) : "-"});
-  return t.render() + fmt::format("Reach coverage: {} of {} points ({:.0f} %) of the {:.0f} mm patch\n", m.reachable,
-                                  m.points.size(), 100.0 * m.reachable / static_cast<double>(m.points.size()),
-                                  units::m_to_mm(m.size));
+  return t.render() + fmt::format("Reach coverage: {} of {} points ({:.0f} %) of the {:.0f} mm patch centred {:.0f} mm "
+                                  "along the liner from above the tool at full insertion\n",
+                                  m.reachable, m.points.size(), 100.0 * m.reachable / static_cast<double>(m.points.size()),
+                                  units::m_to_mm(m.size), units::m_to_mm(m.offset));
 }
 
 inline std::string patch_csv(const PatchMap& m) {
@@ -81,6 +107,8 @@ inline nlohmann::json patch_to_json(const PatchMap& m) {
   j["reachable"] = m.reachable;
   j["points"] = m.points.size();
   j["coverage"] = static_cast<double>(m.reachable) / static_cast<double>(m.points.size());
+  j["size_m"] = m.size;
+  j["circumferential_offset_m"] = m.offset;
   j["targets"] = nlohmann::json::array();
   for (const auto& p : m.points) {
     auto r = io::reach_to_json(p.result);

@@ -102,7 +102,7 @@ planning::Scene parse_scene(const std::string& yaml_text, const std::string& fil
   std::map<std::string, int> lines;
   const Reader r(file_name, lines);
   constexpr double mm = 1e-3;
-  const auto top = r.map(root, "", 1, {"format_version", "name", "combustor", "port", "feed", "tool", "obstacles"});
+  const auto top = r.map(root, "", 1, {"format_version", "name", "combustor", "port", "feed", "tool", "repair_patch", "obstacles"});
   const auto& version = r.require(top, "format_version", "", 1);
   if (!version.first.IsScalar() || version.first.Scalar() != std::to_string(kFormatVersion))
     r.fail(version.second, "format_version", fmt::format("this build reads scene format {} only", kFormatVersion));
@@ -142,6 +142,12 @@ planning::Scene parse_scene(const std::string& yaml_text, const std::string& fil
       s.tool.mass = r.number(t.at("mass_g"), "tool.mass_g", 1e-3, false);
       if (s.tool.mass < 0) r.fail(t.at("mass_g").second, "tool.mass_g", "must not be negative");
     }
+  }
+  if (const auto it = top.find("repair_patch"); it != top.end()) {
+    const auto rp = r.map(it->second.first, "repair_patch", it->second.second, {"circumferential_offset_mm"});
+    if (rp.count("circumferential_offset_mm"))
+      s.repair_patch.circumferential_offset =
+          r.number(rp.at("circumferential_offset_mm"), "repair_patch.circumferential_offset_mm", mm, false);
   }
   if (const auto it = top.find("obstacles"); it != top.end()) {
     if (!it->second.first.IsSequence()) r.fail(it->second.second, "obstacles", "expected a list of obstacles");

@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <fmt/format.h>
 
+#include "slender/core/error.hpp"
 #include "slender/core/units.hpp"
 #include "slender/kinematics/forward_kinematics.hpp"
 #include "slender/statics/solvers.hpp"
@@ -134,21 +135,24 @@ ReachResult reach(const InsertionPlanner& planner, double feed, const kinematics
   return r;
 }
 
-std::vector<ReachTarget> liner_patch(const Scene& scene, const Vector3& p_W, double size, int n) {
+std::vector<ReachTarget> liner_patch(const Scene& scene, const Vector3& p_W, double size, int n, double offset,
+                                     const Vector3& heading_W) {
+  if (n < 1) throw InvalidArgument("liner_patch: at least one point a side");
+  if (!(size >= 0.0)) throw InvalidArgument("liner_patch: the size must not be negative");
   const Combustor& c = scene.combustor;
   const Vector3& a = c.axis_direction_W;
   const Vector3 w = p_W - c.axis_point_W;
   const double x0 = a.dot(w);
   const Vector3 radial = (w - x0 * a).normalized();
-  const double angle0 = 0.0;
-  const Vector3 tangential = a.cross(radial);
-  std::vector<ReachTarget> targets;
+  Vector3 tangential = a.cross(radial);
+  if (heading_W.dot(tangential) < 0) tangential = -tangential;
   const double R = c.outer_radius();
+  std::vector<ReachTarget> targets;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       const double u = n == 1 ? 0.0 : size * (static_cast<double>(i) / (n - 1) - 0.5);  // axial
       const double v = n == 1 ? 0.0 : size * (static_cast<double>(j) / (n - 1) - 0.5);  // circumferential
-      const double phi = angle0 + v / R;
+      const double phi = (offset + v) / R;
       const Vector3 dir = std::cos(phi) * radial + std::sin(phi) * tangential;
       ReachTarget t;
       t.point_W = c.axis_point_W + (x0 + u) * a + R * dir;

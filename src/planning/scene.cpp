@@ -82,6 +82,12 @@ void validate_scene(Scene& scene) {
   require_positive(scene.tool.nozzle_offset, "tool.nozzle_offset_mm");
   require_positive(scene.tool.stand_off, "tool.stand_off_mm");
   if (!(scene.tool.mass >= 0.0)) throw InvalidArgument("scene: tool.mass_g must not be negative");
+  const double half_round = std::numbers::pi * c.outer_radius();
+  if (!(std::abs(scene.repair_patch.circumferential_offset) <= half_round))
+    throw InvalidArgument(fmt::format("scene: repair_patch.circumferential_offset_mm ({:.1f}) must be a finite arc within "
+                                      "half the outer liner's circumference (±{:.1f} mm)",
+                                      units::m_to_mm(scene.repair_patch.circumferential_offset),
+                                      units::m_to_mm(half_round)));
   for (size_t i = 0; i < scene.obstacles.size(); ++i) {
     Obstacle& o = scene.obstacles[i];
     const std::string field = fmt::format("obstacles[{}] ('{}')", i, o.name);

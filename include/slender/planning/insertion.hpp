@@ -125,6 +125,9 @@ class InsertionPlanner {
   /// The robot mounted on the feed at feed 0 (base pose from the scene's feed, not the robot file).
   const model::RobotModel& model() const { return model_; }
   const Path& path() const { return path_; }
+  const Scene& scene() const { return scene_; }
+  /// The clearance checker the planner was given.
+  const DistanceChecker& checker() const { return checker_; }
   double full_feed() const { return full_feed_; }
   /// Base disk pose at feed s.
   Isometry3 X_WB(double feed) const;

@@ -50,8 +50,12 @@ struct ReachResult {
 ReachResult reach(const InsertionPlanner& planner, double feed, const kinematics::SectionConfiguration& body,
                   const ReachTarget& target, const ToolGeometry& tool, const ReachOptions& options = {});
 
-/// The default repair patch (model-notes §6): a grid of targets on the outer liner, `size` square
-/// (axial × circumferential), centred radially outward of the point `p_W`, `n` points a side.
-std::vector<ReachTarget> liner_patch(const Scene& scene, const Vector3& p_W, double size = 0.040, int n = 5);
+/// A grid of targets on the outer liner, `size` square (axial × circumferential), `n` points a
+/// side (row-major: axial outer, circumferential inner), centred radially outward of the point
+/// `p_W` moved `offset` along the liner's circumference. Circumferential coordinates are
+/// positive the way `heading_W` turns about the engine axis (the arm's heading at the tool: from
+/// the port towards the tip); with a zero heading, right-handed about the engine axis.
+std::vector<ReachTarget> liner_patch(const Scene& scene, const Vector3& p_W, double size = 0.040, int n = 5,
+                                     double offset = 0.0, const Vector3& heading_W = Vector3::Zero());
 
 }  // namespace slender::planning

@@ -44,6 +44,15 @@ struct ToolGeometry {
   double mass = 0.125;           ///< flame-spray unit, carried as the payload [kg]
 };
 
+/// Where the default repair patch lies on the outer liner (docs/planning.md, "Tool placement").
+/// Its size and grid are the planner's (reach/mission flags); the scene says where the work is.
+struct RepairPatch {
+  /// Arc along the outer liner from the point radially outward of the tool at full insertion to
+  /// the patch centre, positive the way the arm heads there (from the port towards the tip) [m].
+  /// The default, 0, is model-notes §6: centred radially outward of the tool at full insertion.
+  double circumferential_offset = 0.0;
+};
+
 enum class ObstacleKind { Cylinder, Plane, Box };
 
 /// A solid obstacle. Cylinder: axis from `point_W` to `point2_W`, `radius`. Plane: the half-space
@@ -66,6 +75,7 @@ struct Scene {
   Port port;
   FeedStage feed;
   ToolGeometry tool;
+  RepairPatch repair_patch;
   std::vector<Obstacle> obstacles;
 };
 
@@ -78,7 +88,8 @@ double port_offset(const Scene& scene);
 
 /// Checks the scene on its own: positive sizes, unit directions (normalised in place), the port
 /// axis perpendicular to the engine axis, its inner end on the outer liner (within 1 mm), the feed
-/// tube fitting the port. @throws InvalidArgument naming the field.
+/// tube fitting the port, the repair patch's offset within half the outer liner's circumference.
+/// @throws InvalidArgument naming the field.
 void validate_scene(Scene& scene);
 
 /// Checks that the robot can enter the scene at all: the port wider than the arm and the feed tube.
