@@ -45,20 +45,72 @@ void BM_PlanInsertion(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanInsertion)->Arg(0)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// One tool placement at the work site (DLS on the tip sections; statics only when reached).
-void BM_Reach(benchmark::State& state) {
+const planning::InsertionPlanner& kinematic_planner() {
   const auto& f = fixture();
   planning::InsertionOptions o;
   o.with_statics = false;
-  const planning::InsertionPlanner planner(bench::default_robot(), f.scene, f.path, *f.checker, o);
-  static const auto plan = planner.insert();
-  const auto& last = plan.steps.back();
-  const auto target = planning::liner_patch(f.scene, last.p_WT, 0.0, 1).front();
+  static const planning::InsertionPlanner planner(bench::default_robot(), f.scene, f.path, *f.checker, o);
+  return planner;
+}
+
+const planning::InsertionStep& full_insertion() {
+  static const auto plan = kinematic_planner().insert();
+  return plan.steps.back();
+}
+
+std::vector<planning::ReachTarget> default_patch(double size, int n) {
+  const auto& f = fixture();
+  return planning::liner_patch(f.scene, full_insertion().p_WT, size, n, f.scene.repair_patch.circumferential_offset,
+                               f.path.tangent(f.path.length()));
+}
+
+// One tool placement at the centre of the default repair patch, the body fixed at full insertion:
+// multi-start search, the inverse statics of the loaded arm and its goal correction, clearance.
+// The solver (with the work site's own statics) is built once per work site, outside the loop.
+void BM_Reach(benchmark::State& state) {
+  const auto& f = fixture();
+  const auto& last = full_insertion();
+  const planning::ReachSolver solver(kinematic_planner(), last.feed, last.configuration, f.scene.tool);
+  const auto target = default_patch(0.0, 1).front();
   for (auto _ : state) {
-    auto r = planning::reach(planner, last.feed, last.configuration, target, f.scene.tool);
+    auto r = solver.solve(target);
     benchmark::DoNotOptimize(r);
+    if (!r.is_success()) state.SkipWithError(r.message.c_str());
   }
 }
 BENCHMARK(BM_Reach)->Unit(benchmark::kMillisecond);
+
+// Setting up a work site: the loaded body's inverse statics (cold), once per work site.
+void BM_ReachSite(benchmark::State& state) {
+  const auto& f = fixture();
+  const auto& last = full_insertion();
+  for (auto _ : state) {
+    const planning::ReachSolver solver(kinematic_planner(), last.feed, last.configuration, f.scene.tool);
+    benchmark::DoNotOptimize(solver.site_statics());
+  }
+}
+BENCHMARK(BM_ReachSite)->Unit(benchmark::kMillisecond);
+
+// The default 40 mm patch, 5 × 5 targets, each started from the last solved one (as `slender
+// reach --patch` does); the time is per patch, items are placements.
+void BM_ReachPatch(benchmark::State& state) {
+  const auto& f = fixture();
+  const auto& last = full_insertion();
+  const planning::ReachSolver solver(kinematic_planner(), last.feed, last.configuration, f.scene.tool);
+  const auto targets = default_patch(0.040, 5);
+  for (auto _ : state) {
+    planning::ReachResult previous;
+    int reached = 0;
+    for (const auto& t : targets) {
+      auto r = solver.solve(t, previous.is_success() ? &previous : nullptr);
+      reached += r.is_success();
+      if (r.is_success()) previous = std::move(r);
+    }
+    benchmark::DoNotOptimize(reached);
+    state.counters["reached"] = reached;
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(targets.size()));
+}
+BENCHMARK(BM_ReachPatch)->Unit(benchmark::kMillisecond);
 
 }  // namespace

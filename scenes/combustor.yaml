@@ -23,8 +23,9 @@ tool:
   nozzle_offset_mm: 30        # nozzle ahead of the tool frame along its z
   stand_off_mm: 20            # nozzle to liner
   mass_g: 125                 # flame-spray unit, carried as the payload
-# Where the default 40 mm x 40 mm repair patch lies: its centre this arc along the outer liner from
-# radially outward of the tool at full insertion (model-notes §6: 0), + towards the tip.
+# Where the default 40 mm x 40 mm repair patch lies. Model-notes §6 centre it radially outward of the
+# tool at full insertion, but the tip sections cannot face the liner there (docs/planning.md): the
+# centre is moved this arc along the outer liner, back towards the port, onto the strip they can.
 repair_patch:
-  circumferential_offset_mm: 0
+  circumferential_offset_mm: -20
 obstacles: []

@@ -65,11 +65,15 @@ int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
     code = kExitAnswerNo;
   } else {
     const WorkSite site = work_site(*s, &plan);
+    const auto t2 = std::chrono::steady_clock::now();
     const auto map = map_patch(*s, site, units::mm_to_m(o.patch_size_mm), o.patch_points, offset);
+    const auto t3 = std::chrono::steady_clock::now();
     out << fmt::format("Tool placement over the repair patch (outer liner, centred {:.0f} mm along it from above the tool "
                        "at full insertion; docs/planning.md):\n",
                        units::m_to_mm(offset))
-        << patch_table(map);
+        << patch_table(map)
+        << fmt::format("  placement time   {:.2f} s for {} targets\n", std::chrono::duration<double>(t3 - t2).count(),
+                       map.points.size());
     write_file(dir / "reach-patch.csv", patch_csv(map));
     write_file(dir / "reach-patch.svg", patch_svg(map));
     j["reach"] = patch_to_json(map);

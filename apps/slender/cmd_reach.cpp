@@ -26,7 +26,7 @@ struct ReachCommandOptions {
 
 int reach_command(const ReachCommandOptions& o, std::ostream& out, std::ostream& err) {
   PlanningOptions po = o.planning;
-  po.no_statics = true;  // the body's shape at full insertion is kinematic
+  po.no_statics = true;  // the insertion's shapes only; the reach solves the loaded work site itself
   const auto s = make_planning(po);
   const double offset = patch_offset(*s, o.patch_offset_mm);
   const auto site = work_site(*s);
@@ -63,10 +63,18 @@ int reach_command(const ReachCommandOptions& o, std::ostream& out, std::ostream&
                        units::m_to_mm(target.point_W.x()), units::m_to_mm(target.point_W.y()),
                        units::m_to_mm(target.point_W.z()), target.normal_W.x(), target.normal_W.y(), target.normal_W.z(),
                        units::m_to_mm(s->scene.tool.stand_off));
-    out << fmt::format("{}: nozzle {:.2f} mm from its goal, {:.2f}° off the normal", r.is_success() ? "REACHED" : "NOT REACHED",
-                       units::m_to_mm(r.position_error), units::rad_to_deg(r.angle_error));
+    const bool loaded = r.has_statics && r.statics.is_converged();
+    out << fmt::format("{}: nozzle {:.2f} mm from its goal, {:.2f}° off the normal{}",
+                       r.is_success() ? "REACHED" : fmt::format("NOT REACHED ({})", planning::to_string(r.status)),
+                       units::m_to_mm(r.position_error), units::rad_to_deg(r.angle_error),
+                       loaded ? fmt::format(" under load (the statics moves it {:.1f} mm from the even split)",
+                                            units::m_to_mm(r.statics_offset))
+                              : "");
     if (r.reached && r.held) out << fmt::format("; held, peak tension {:.1f} N ({})", r.peak_tension, r.peak_cable);
-    out << "\n";
+    if (r.reached && r.clearance.distance < 1e8)
+      out << fmt::format("; clearance {:.2f} mm ({} to the {})", units::m_to_mm(r.clearance.distance),
+                         r.clearance.robot_part(), r.clearance.surface);
+    out << fmt::format("; {} start(s), {} statics solve(s)\n", r.starts, r.statics_solves);
     io::TextTable t({"section", "θ deg", "φ deg"});
     for (size_t k = 10; k < r.configuration.size(); ++k)
       t.add_row({std::to_string(k + 1), io::fixed(units::rad_to_deg(r.configuration[k].theta), 2),
@@ -86,8 +94,9 @@ void register_reach_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<ReachCommandOptions>();
   auto* cmd = app.add_subcommand(
       "reach", "Tool placement with the body fixed at full insertion: the three tip sections put the nozzle at the "
-               "stand-off from a liner point, along its normal, with the statics check of the tool's mass; exit 1 "
-               "when out of reach (the nearest pose is reported) or not held within the rated loads");
+               "stand-off from a liner point, along its normal; judged on the loaded arm (inverse statics with the "
+               "tool's mass) and its clearance; exit 1 when out of reach (the nearest pose is reported), not held "
+               "within the rated loads, or in collision");
   add_planning_options(*cmd, o->planning);
   cmd->add_option("--target-mm", o->target_mm, "Target point on a liner, world frame: X,Y,Z [mm]; default the patch centre");
   cmd->add_flag("--patch", o->patch, "Map which part of the default repair patch is reachable (table; SVG with --out)");

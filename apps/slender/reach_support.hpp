@@ -62,42 +62,61 @@ struct PatchMap {
   double offset = 0;  ///< of the centre, along the liner [m]
 };
 
+/// Every grid point, through one ReachSolver; each point starts from a solved neighbour (the one
+/// before it in its row, else the one above), whose statics is also its warm start.
 inline PatchMap map_patch(const PlanningSetup& s, const WorkSite& site, double size, int n, double offset) {
   PatchMap m;
   m.size = size;
   m.offset = offset;
   const auto targets = patch_targets(s, site, size, n, offset);
+  const planning::ReachSolver solver(*s.planner, site.feed, site.configuration, s.scene.tool);
   for (size_t i = 0; i < targets.size(); ++i) {
     PatchPoint p;
     p.target = targets[i];
     p.axial_mm = n == 1 ? 0 : units::m_to_mm(size * (static_cast<double>(i / n) / (n - 1) - 0.5));
     p.circumferential_mm = n == 1 ? 0 : units::m_to_mm(size * (static_cast<double>(i % n) / (n - 1) - 0.5));
-    p.result = planning::reach(*s.planner, site.feed, site.configuration, p.target, s.scene.tool);
+    const planning::ReachResult* near = nullptr;
+    if (i % n != 0 && m.points[i - 1].result.is_success()) near = &m.points[i - 1].result;
+    else if (i >= static_cast<size_t>(n) && m.points[i - n].result.is_success()) near = &m.points[i - n].result;
+    p.result = solver.solve(p.target, near);
     m.reachable += p.result.is_success();
-    m.points.push_back(p);
+    m.points.push_back(std::move(p));
   }
   return m;
 }
 
 inline std::string patch_table(const PatchMap& m) {
-  io::TextTable t({"axial mm", "circ. mm", "reached", "held", "error mm", "angle °", "peak T N"});
-  for (const auto& p : m.points)
-    t.add_row({io::fixed(p.axial_mm, 1), io::fixed(p.circumferential_mm, 1), p.result.reached ? "yes" : "no",
-               p.result.reached ? (p.result.held ? "yes" : "no") : "-", io::fixed(units::m_to_mm(p.result.position_error), 2),
-               io::fixed(units::rad_to_deg(p.result.angle_error), 2),
-               p.result.reached && p.result.held ? io::fixed(p.result.peak_tension, 1) : "-"});
-  return t.render() + fmt::format("Reach coverage: {} of {} points ({:.0f} %) of the {:.0f} mm patch centred {:.0f} mm "
-                                  "along the liner from above the tool at full insertion\n",
-                                  m.reachable, m.points.size(), 100.0 * m.reachable / static_cast<double>(m.points.size()),
-                                  units::m_to_mm(m.size), units::m_to_mm(m.offset));
+  io::TextTable t({"axial mm", "circ. mm", "status", "error mm", "angle °", "statics mm", "clear. mm", "peak T N"});
+  for (const auto& p : m.points) {
+    const auto& r = p.result;
+    t.add_row({io::fixed(p.axial_mm, 1), io::fixed(p.circumferential_mm, 1), planning::to_string(r.status),
+               io::fixed(units::m_to_mm(r.position_error), 2), io::fixed(units::rad_to_deg(r.angle_error), 2),
+               r.has_statics && r.statics.is_converged() ? io::fixed(units::m_to_mm(r.statics_offset), 1) : "-",
+               r.reached && r.clearance.distance < 1e8 ? io::fixed(units::m_to_mm(r.clearance.distance), 2) : "-",
+               r.reached && r.held ? io::fixed(r.peak_tension, 1) : "-"});
+  }
+  return t.render() +
+         fmt::format("Reach coverage: {} of {} points ({:.0f} %) of the {:.0f} mm patch centred {:.0f} mm along the liner "
+                     "from above the tool at full insertion\n"
+                     "(error and angle: the loaded nozzle, by the inverse statics with the tool's mass; statics: how far "
+                     "the statics' joint split moves it from the even split the search starts from)\n",
+                     m.reachable, m.points.size(), 100.0 * m.reachable / static_cast<double>(m.points.size()),
+                     units::m_to_mm(m.size), units::m_to_mm(m.offset));
 }
 
 inline std::string patch_csv(const PatchMap& m) {
-  std::string out = "axial_mm,circumferential_mm,reached,held,position_error_mm,angle_error_deg,peak_tension_n\n";
-  for (const auto& p : m.points)
-    out += fmt::format("{:.2f},{:.2f},{},{},{:.4f},{:.4f},{:.3f}\n", p.axial_mm, p.circumferential_mm, p.result.reached ? 1 : 0,
-                       p.result.held ? 1 : 0, units::m_to_mm(p.result.position_error),
-                       units::rad_to_deg(p.result.angle_error), p.result.peak_tension);
+  std::string out =
+      "axial_mm,circumferential_mm,status,reached,held,clear,position_error_mm,angle_error_deg,statics_offset_mm,"
+      "clearance_mm,peak_tension_n\n";
+  for (const auto& p : m.points) {
+    const auto& r = p.result;
+    out += fmt::format("{:.2f},{:.2f},{},{},{},{},{:.4f},{:.4f},{:.3f},{},{:.3f}\n", p.axial_mm, p.circumferential_mm,
+                       planning::to_string(r.status), r.reached ? 1 : 0, r.held ? 1 : 0, r.clear ? 1 : 0,
+                       units::m_to_mm(r.position_error), units::rad_to_deg(r.angle_error),
+                       units::m_to_mm(r.statics_offset),
+                       r.clearance.distance < 1e8 ? fmt::format("{:.3f}", units::m_to_mm(r.clearance.distance)) : "",
+                       r.peak_tension);
+  }
   return out;
 }
 

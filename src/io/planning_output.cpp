@@ -193,11 +193,17 @@ nlohmann::json reach_to_json(const planning::ReachResult& r) {
   nlohmann::json cfg = nlohmann::json::array();
   for (size_t s = 0; s < r.configuration.size(); ++s)
     cfg.push_back({{"section", s + 1}, {"theta_rad", r.configuration[s].theta}, {"phi_rad", r.configuration[s].phi}});
-  return {{"reached", r.reached}, {"held", r.held}, {"success", r.is_success()},
-          {"position_error_m", r.position_error}, {"angle_error_rad", r.angle_error},
-          {"nozzle_m", {r.p_nozzle_W.x(), r.p_nozzle_W.y(), r.p_nozzle_W.z()}},
-          {"peak_tension_n", r.peak_tension}, {"peak_cable", r.peak_cable}, {"message", r.message},
-          {"configuration", cfg}};
+  nlohmann::json j = {{"status", planning::to_string(r.status)}, {"reached", r.reached}, {"held", r.held},
+                      {"clear", r.clear}, {"success", r.is_success()},
+                      {"position_error_m", r.position_error}, {"angle_error_rad", r.angle_error},
+                      {"statics_offset_m", r.statics_offset},
+                      {"nozzle_m", {r.p_nozzle_W.x(), r.p_nozzle_W.y(), r.p_nozzle_W.z()}},
+                      {"peak_tension_n", r.peak_tension}, {"peak_cable", r.peak_cable}, {"starts", r.starts},
+                      {"statics_solves", r.statics_solves}, {"message", r.message}, {"configuration", cfg}};
+  if (r.clearance.distance < 1e8)
+    j["clearance"] = {{"distance_m", r.clearance.distance}, {"surface", r.clearance.surface},
+                      {"robot_part", r.clearance.robot_part()}};
+  return j;
 }
 
 std::string plot_plan_svg(const model::RobotModel& model, const planning::InsertionResult& plan, const std::string& what) {

@@ -1,8 +1,10 @@
 #include "slender/planning/reach.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <numbers>
+#include <limits>
+#include <utility>
 
 #include <Eigen/Cholesky>
 #include <fmt/format.h>
@@ -14,6 +16,28 @@
 
 namespace slender::planning {
 
+const char* to_string(ReachStatus status) {
+  switch (status) {
+    case ReachStatus::Reached: return "reached";
+    case ReachStatus::OutOfReach: return "out of reach";
+    case ReachStatus::NotHeld: return "not held";
+    case ReachStatus::Collision: return "collision";
+  }
+  return "?";
+}
+
+void ReachOptions::validate() const {
+  if (max_iterations < 1) throw InvalidArgument("reach: max_iterations must be at least 1");
+  if (max_starts < 1) throw InvalidArgument("reach: max_starts must be at least 1");
+  if (max_corrections < 0) throw InvalidArgument("reach: max_corrections must not be negative");
+  if (!(damping > 0.0)) throw InvalidArgument("reach: damping must be positive");
+  if (!(orientation_weight > 0.0)) throw InvalidArgument("reach: orientation_weight must be positive");
+  if (!(position_tolerance > 0.0)) throw InvalidArgument("reach: position_tolerance must be positive");
+  if (!(angle_tolerance > 0.0)) throw InvalidArgument("reach: angle_tolerance must be positive");
+  if (!std::isfinite(min_clearance)) throw InvalidArgument("reach: min_clearance must be finite");
+  statics.validate();
+}
+
 namespace {
 
 Matrix3 skew(const Vector3& v) {
@@ -22,117 +46,564 @@ Matrix3 skew(const Vector3& v) {
   return S;
 }
 
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix66 = Eigen::Matrix<double, 6, 6>;
+
+/// The search keeps every tip disk's rim this far from the liners and the axial walls [m] ...
+constexpr double kClearanceMargin = 1.0e-3;
+/// ... with this weight on the shortfall (1: a millimetre of shortfall costs as much as a
+/// millimetre of nozzle error).
+constexpr double kClearanceWeight = 1.0;
+
+/// The statics of the search's rounds is solved to this residual [N·m] and section-sum error [rad]
+/// (a joint to about 1e-4 rad: enough to take its split), the last round's then polished to the
+/// options' tolerances from there.
+constexpr double kRoundResidual = 1e-5;
+constexpr double kRoundConstraint = 1e-8;
+
+/// Radical inverse of i in base b (the Halton sequence), in [0, 1).
+double radical_inverse(int i, int b) {
+  double f = 1.0, r = 0.0;
+  while (i > 0) {
+    f /= b;
+    r += f * (i % b);
+    i /= b;
+  }
+  return r;
+}
+
+/// Structured starts, per tip section (towards x, towards y) bending sums [deg]: S-shapes that
+/// first bend away from the liner the tool must face, then back past it (towards +y of the tip
+/// base is outward at the default work site; both signs are tried), in and out of the plane.
+constexpr std::array<std::array<double, 6>, 6> kShapeStarts{{
+    {0, -40, 0, 40, 0, 80},
+    {0, 40, 0, -40, 0, -80},
+    {30, -50, -40, 60, 0, 75},
+    {-30, -50, 40, 60, 0, 75},
+    {0, -60, 0, 70, 0, 70},
+    {0, 60, 0, -70, 0, -70},
+}};
+
 }  // namespace
 
-ReachResult reach(const InsertionPlanner& planner, double feed, const kinematics::SectionConfiguration& body,
-                  const ReachTarget& target, const ToolGeometry& tool, const ReachOptions& options) {
-  const model::RobotModel& model = planner.model();
-  // The configuration numbers of `body`; the tip sections' (2-DoF) are the unknowns.
-  VectorX x(model.dof());
-  std::vector<int> tip;
-  int k = 0;
+struct ReachSolver::Impl {
+  Impl(const InsertionPlanner& p, double f, const kinematics::SectionConfiguration& b, const ToolGeometry& t,
+       ReachOptions o)
+      : planner(p), model(p.model()), feed(f), tool(t), options(std::move(o)), body(b) {}
+  const InsertionPlanner& planner;
+  const model::RobotModel& model;
+  double feed;
+  ToolGeometry tool;
+  ReachOptions options;
+  kinematics::SectionConfiguration body;
+  VectorX x_body;                 ///< all configuration numbers of `body`
+  std::vector<int> tip;           ///< indices of the unknown numbers in x (the 2-DoF sections')
+  int first_joint = 0;            ///< first joint moved by an unknown
+  std::vector<int> coord_var;     ///< per coordinate from first_joint's: which unknown (0..5), −1 none
+  std::vector<double> coord_factor;
+  Vector6d lo, hi;                ///< the box on the unknowns
+  Vector3 offset_W = Vector3::Zero();  ///< the feed's translation of the model mounted at feed 0
+  VectorX q_fixed;                ///< the body's coordinates (its loaded split with statics)
+  Isometry3 X_W_first = Isometry3::Identity();  ///< the disk frame at first_joint, with the feed
+  statics::StaticsResult site;
+  bool has_site = false;
+  bool with_penalty = true;        ///< the soft clearance term in the search (with_clearance)
+  statics::Options round_statics;  ///< the rounds' statics: the options' with kRoundResidual at most
+  bool polish = false;             ///< the rounds' statics is looser than the verdict's
+  double disk_reach = 0.0;         ///< a tip disk's rim from its centre, at most [m]
+  mutable statics::Workspace workspace;
+  mutable std::vector<Isometry3> frames;
+  mutable std::vector<kinematics::JointStep> steps;
+
+  // Kinematics on the fixed body: tool pose and its Jacobian per unknown.
+  struct Pose {
+    Isometry3 X_WT = Isometry3::Identity();
+    Eigen::Matrix<double, 6, 6> J = Eigen::Matrix<double, 6, 6>::Zero();  // rows: v of the tool origin, ω
+  };
+
+  /// The arm's coordinates: the fixed body's, the even split of u on the tip plus `split` (a
+  /// per-section-zero-sum redistribution of the tip's joints, e.g. the statics' at a nearby shape).
+  VectorX coordinates(const Vector6d& u, const VectorX* split = nullptr) const {
+    VectorX q = q_fixed;
+    const int c0 = model.joints()[first_joint].coordinate;
+    for (size_t k = 0; k < coord_var.size(); ++k)
+      if (coord_var[k] >= 0) q[c0 + static_cast<int>(k)] = coord_factor[k] * u[coord_var[k]];
+    if (split) q.tail(split->size()) += *split;
+    return q;
+  }
+
+  void pose(const Vector6d& u, bool jacobian, Pose& out, const VectorX* split = nullptr) const {
+    const auto& joints = model.joints();
+    const int n = model.joint_count();
+    const VectorX q = coordinates(u, split);
+    frames[0] = X_W_first;
+    for (int i = first_joint; i < n; ++i) {
+      kinematics::JointStep& st = steps[i - first_joint];
+      kinematics::joint_step(joints[i].segment_length, kinematics::bend_vector(joints[i], q), st);
+      const Isometry3& P = frames[i - first_joint];
+      Isometry3& C = frames[i - first_joint + 1];
+      C.linear().noalias() = P.linear() * st.R;
+      C.translation().noalias() = P.translation() + P.linear() * st.P;
+      C.makeAffine();
+    }
+    out.X_WT = frames[n - first_joint] * model.X_LT();
+    if (!jacobian) return;
+    out.J.setZero();
+    const Vector3 p_WT = out.X_WT.translation();
+    const int c0 = joints[first_joint].coordinate;
+    for (int i = first_joint; i < n; ++i) {
+      const model::Joint& j = joints[i];
+      const kinematics::JointStep& st = steps[i - first_joint];
+      const Matrix3& R_WP = frames[i - first_joint].linear();
+      const Vector3& o_WC = frames[i - first_joint + 1].translation();
+      for (int k = 0; k < j.dof; ++k) {
+        const int local = j.coordinate + k - c0;
+        const int a = coord_var[local];
+        if (a < 0) continue;
+        const Eigen::Vector2d db = kinematics::bend_direction(j, k);
+        const Vector3 w = R_WP * (st.omega_dbeta * db);
+        const Vector3 v = R_WP * (st.dP_dbeta * db) + w.cross(p_WT - o_WC);
+        out.J.block<3, 1>(0, a) += coord_factor[local] * v;
+        out.J.block<3, 1>(3, a) += coord_factor[local] * w;
+      }
+    }
+  }
+
+  Vector6d unknowns_of(const kinematics::SectionConfiguration& config) const {
+    Vector6d u;
+    int a = 0;
+    for (int s = 0; s < model.section_count(); ++s) {
+      if (model.sections()[s].dof != 2) continue;
+      u[a++] = config[s].theta * std::cos(config[s].phi);
+      u[a++] = config[s].theta * std::sin(config[s].phi);
+    }
+    return u.cwiseMax(lo).cwiseMin(hi);
+  }
+
+  kinematics::SectionConfiguration configuration_of(const Vector6d& u) const {
+    VectorX x = x_body;
+    for (int a = 0; a < 6; ++a) x[tip[a]] = u[a];
+    return planner.configuration_of(x);
+  }
+
+  /// The soft clearance term of the search, on the tip's disks (the body is fixed): for every disk
+  /// centre closer than its rim radius plus kClearanceMargin to the inner liner, the outer liner or
+  /// an axial wall, a residual kClearanceWeight·(shortfall). Adds its cost, and with `jac` its
+  /// Gauss–Newton terms, from the frames of the last pose().
+  double clearance_penalty(bool jac, Matrix66& H, Vector6d& g) const {
+    const Combustor& cb = planner.scene().combustor;
+    const Vector3& axis = cb.axis_direction_W;
+    const int n = model.joint_count();
+    const int c0 = model.joints()[first_joint].coordinate;
+    double cost = 0.0;
+    Eigen::Matrix<double, 3, 6> V = Eigen::Matrix<double, 3, 6>::Zero(), W = V, Z = V;
+    for (int i = first_joint; i < n; ++i) {
+      const int li = i - first_joint;
+      if (jac) {
+        const model::Joint& j = model.joints()[i];
+        const kinematics::JointStep& st = steps[li];
+        const Matrix3& R_WP = frames[li].linear();
+        const Vector3& o = frames[li + 1].translation();
+        for (int k = 0; k < j.dof; ++k) {
+          const int local = j.coordinate + k - c0;
+          const int a = coord_var[local];
+          if (a < 0) continue;
+          const Eigen::Vector2d db = kinematics::bend_direction(j, k);
+          const Vector3 w = coord_factor[local] * (R_WP * (st.omega_dbeta * db));
+          const Vector3 v = coord_factor[local] * (R_WP * (st.dP_dbeta * db));
+          V.col(a) += v;
+          W.col(a) += w;
+          Z.col(a) += w.cross(o);
+        }
+      }
+      const Vector3 p = frames[li + 1].translation();
+      const Vector3 rel = p - cb.axis_point_W;
+      const double along = axis.dot(rel);
+      const Vector3 radial_vec = rel - along * axis;
+      const double rho = radial_vec.norm();
+      const Vector3 radial = radial_vec / rho;
+      // (distance to the surface, its gradient in p): inner liner, outer liner, the two axial walls.
+      const std::array<std::pair<double, Vector3>, 4> gaps{{
+          {rho - cb.inner_radius(), radial},
+          {cb.outer_radius() - rho, -radial},
+          {0.5 * cb.axial_depth - along, -axis},
+          {0.5 * cb.axial_depth + along, axis},
+      }};
+      for (const auto& [gap, grad] : gaps) {
+        const double shortfall = disk_reach + kClearanceMargin - gap;
+        if (shortfall <= 0.0) continue;
+        cost += kClearanceWeight * kClearanceWeight * shortfall * shortfall;
+        if (!jac) continue;
+        Eigen::Matrix<double, 3, 6> Jp;
+        for (int a = 0; a < 6; ++a) Jp.col(a) = V.col(a) + W.col(a).cross(p) - Z.col(a);
+        const Eigen::Matrix<double, 1, 6> row = -kClearanceWeight * (grad.transpose() * Jp);
+        H.noalias() += row.transpose() * row;
+        g.noalias() += row.transpose() * (kClearanceWeight * shortfall);
+      }
+    }
+    return cost;
+  }
+
+  struct Search {
+    Vector6d u;
+    double position_error = 0, angle_error = 0;
+    int iterations = 0;
+  };
+
+  /// Damped least squares from u towards nozzle goal `goal` with the tool z along `z_goal`, with
+  /// the soft clearance term; the tip's joints split evenly plus `split`.
+  Search search(Vector6d u, const Vector3& goal, const Vector3& z_goal, const VectorX* split = nullptr) const {
+    Pose P;
+    const double w = options.orientation_weight;
+    Matrix66 H;
+    Vector6d g;
+    Vector6d e;
+    auto evaluate = [&](const Vector6d& uu, bool jac) {
+      pose(uu, jac, P, split);
+      const Vector3 z = P.X_WT.linear().col(2);
+      e.head<3>() = P.X_WT.translation() + tool.nozzle_offset * z - goal;
+      e.tail<3>() = w * (z - z_goal);
+      if (jac) {
+        Matrix66 J;
+        J.topRows<3>() = P.J.topRows<3>() - tool.nozzle_offset * skew(z) * P.J.bottomRows<3>();
+        J.bottomRows<3>() = -w * skew(z) * P.J.bottomRows<3>();
+        H.noalias() = J.transpose() * J;
+        g.noalias() = J.transpose() * e;
+      }
+      return e.squaredNorm() + (with_penalty ? clearance_penalty(jac, H, g) : 0.0);
+    };
+    Search s;
+    u = u.cwiseMax(lo).cwiseMin(hi);
+    double cost = evaluate(u, true);
+    Matrix66 H_u = H;
+    Vector6d g_u = g;
+    double lambda = options.damping;
+    int stalls = 0;
+    // Converged far inside the tolerances: 1 µm and 2e-5 rad.
+    constexpr double kDone = 1e-12;
+    for (int it = 0; it < options.max_iterations && cost > kDone; ++it) {
+      ++s.iterations;
+      // Active bounds: a number on a bound whose descent direction points out of the box is held.
+      std::array<int, 6> free{};
+      int nf = 0;
+      for (int a = 0; a < 6; ++a) {
+        const bool at_lo = u[a] <= lo[a] + 1e-12 && g_u[a] > 0;
+        const bool at_hi = u[a] >= hi[a] - 1e-12 && g_u[a] < 0;
+        if (!(at_lo || at_hi)) free[nf++] = a;
+      }
+      if (nf == 0) break;
+      Eigen::MatrixXd A(nf, nf);
+      Eigen::VectorXd b(nf);
+      for (int i = 0; i < nf; ++i) {
+        b[i] = -g_u[free[i]];
+        for (int k = 0; k < nf; ++k) A(i, k) = H_u(free[i], free[k]);
+        A(i, i) += lambda;
+      }
+      const Eigen::VectorXd d = A.ldlt().solve(b);
+      Vector6d u_new = u;
+      for (int i = 0; i < nf; ++i) u_new[free[i]] += d[i];
+      u_new = u_new.cwiseMax(lo).cwiseMin(hi);
+      const double cost_new = evaluate(u_new, true);
+      if (cost_new < cost) {
+        const double moved = (u_new - u).cwiseAbs().maxCoeff();
+        stalls = cost - cost_new < 1e-6 * cost ? stalls + 1 : 0;
+        u = u_new;
+        cost = cost_new;
+        H_u = H;
+        g_u = g;
+        lambda = std::max(lambda / 3, 1e-9);
+        if (moved < 1e-12 || stalls >= 3) break;
+      } else {
+        lambda *= 5;
+        if (lambda > 1e3) break;
+      }
+    }
+    pose(u, false, P, split);
+    const Vector3 z = P.X_WT.linear().col(2);
+    s.u = u;
+    s.position_error = (P.X_WT.translation() + tool.nozzle_offset * z - goal).norm();
+    s.angle_error = std::acos(std::clamp(z.dot(z_goal.normalized()), -1.0, 1.0));
+    return s;
+  }
+
+  bool within(double position_error, double angle_error) const {
+    return position_error <= options.position_tolerance && angle_error <= options.angle_tolerance;
+  }
+
+  /// The starts, in order: a neighbour's configuration (if any), the body's tip entries, the
+  /// structured S-shapes, then Halton points over the box; `count` of them.
+  std::vector<Vector6d> starts(int count, const kinematics::SectionConfiguration* near) const {
+    std::vector<Vector6d> out;
+    if (near) out.push_back(unknowns_of(*near));
+    out.push_back(unknowns_of(body));
+    for (const auto& shape : kShapeStarts) {
+      Vector6d u;
+      for (int a = 0; a < 6; ++a) u[a] = units::deg_to_rad(shape[a]);
+      out.push_back(u.cwiseMax(lo).cwiseMin(hi));
+    }
+    constexpr std::array<int, 6> kBases{2, 3, 5, 7, 11, 13};
+    for (int h = 1; static_cast<int>(out.size()) < count; ++h) {
+      Vector6d u;
+      for (int a = 0; a < 6; ++a) u[a] = lo[a] + radical_inverse(h, kBases[a]) * (hi[a] - lo[a]);
+      out.push_back(u);
+    }
+    out.resize(std::min<size_t>(out.size(), static_cast<size_t>(count)));
+    return out;
+  }
+};
+
+ReachSolver::ReachSolver(const InsertionPlanner& planner, double feed, const kinematics::SectionConfiguration& body,
+                         const ToolGeometry& tool, ReachOptions options)
+    : impl_(std::make_unique<Impl>(planner, feed, body, tool, std::move(options))) {
+  Impl& m = *impl_;
+  m.options.validate();
+  const model::RobotModel& model = m.model;
+  if (static_cast<int>(body.size()) != model.section_count())
+    throw InvalidArgument(fmt::format("reach: the body configuration has {} sections, the robot {}", body.size(),
+                                      model.section_count()));
+  // The configuration numbers of `body`; the 2-DoF sections' are the unknowns.
+  m.x_body.resize(model.dof());
+  int k = 0, first_section = -1;
   for (int s = 0; s < model.section_count(); ++s) {
     if (model.sections()[s].dof == 1) {
-      x[k++] = body[s].theta;
+      m.x_body[k++] = body[s].theta;
     } else {
-      x[k] = body[s].theta * std::cos(body[s].phi);
-      x[k + 1] = body[s].theta * std::sin(body[s].phi);
-      tip.push_back(k);
-      tip.push_back(k + 1);
+      m.x_body[k] = body[s].theta * std::cos(body[s].phi);
+      m.x_body[k + 1] = body[s].theta * std::sin(body[s].phi);
+      m.tip.push_back(k);
+      m.tip.push_back(k + 1);
+      if (first_section < 0) first_section = s;
       k += 2;
     }
   }
-  const int m = static_cast<int>(tip.size());
-  // Bounds and ∂q/∂x from the planner's even split: probe each number.
+  if (m.tip.size() != 6)
+    throw InvalidArgument(fmt::format("reach: the tool is placed by three 2-DoF sections; this robot has {}",
+                                      m.tip.size() / 2));
+  m.first_joint = model.sections()[first_section].first_joint;
+  const int c0 = model.joints()[m.first_joint].coordinate;
+  const int nc = model.coordinate_count() - c0;
+  // ∂q/∂u from the planner's even split (linear): probe each unknown.
   const VectorX q0 = planner.joints_of(VectorX::Zero(model.dof()));
-  MatrixX dq_dx(model.coordinate_count(), m);
-  for (int a = 0; a < m; ++a) {
-    VectorX e = VectorX::Zero(model.dof());
-    e[tip[a]] = 1.0;
-    dq_dx.col(a) = planner.joints_of(e) - q0;
-  }
-  VectorX lo(m), hi(m);
-  for (int a = 0; a < m; ++a) {
-    lo[a] = -1e9, hi[a] = 1e9;
+  m.coord_var.assign(nc, -1);
+  m.coord_factor.assign(nc, 0.0);
+  m.lo.setConstant(-1e9);
+  m.hi.setConstant(1e9);
+  for (int a = 0; a < 6; ++a) {
+    VectorX x = VectorX::Zero(model.dof());
+    x[m.tip[a]] = 1.0;
+    const VectorX dq = planner.joints_of(x) - q0;
     for (int c = 0; c < model.coordinate_count(); ++c) {
-      if (dq_dx(c, a) == 0.0) continue;
-      const model::Joint* joint = nullptr;
-      for (const model::Joint& j : model.joints())
-        if (c >= j.coordinate && c < j.coordinate + j.dof) joint = &j;
-      lo[a] = std::max(lo[a], joint->lower / dq_dx(c, a));
-      hi[a] = std::min(hi[a], joint->upper / dq_dx(c, a));
+      if (dq[c] == 0.0) continue;
+      SLENDER_DEMAND(c >= c0 && m.coord_var[c - c0] < 0, "reach: a coordinate moved by two unknowns or by the body");
+      m.coord_var[c - c0] = a;
+      m.coord_factor[c - c0] = dq[c];
+      for (const model::Joint& j : model.joints()) {
+        if (c < j.coordinate || c >= j.coordinate + j.dof) continue;
+        const double b1 = j.lower / dq[c], b2 = j.upper / dq[c];
+        // A hair inside the interlocks, so that the even split never passes one by rounding.
+        m.lo[a] = std::max(m.lo[a], std::min(b1, b2) + 1e-9);
+        m.hi[a] = std::min(m.hi[a], std::max(b1, b2) - 1e-9);
+      }
     }
   }
-  const Vector3 n = target.normal_W.normalized();
-  const Vector3 goal = target.point_W + tool.stand_off * n;
-  const Vector3 offset = feed * planner.X_WB(1.0).translation() - feed * planner.X_WB(0.0).translation();
-  kinematics::KinematicsResult kin;
-  ReachResult r;
-  Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, m);
-  Vector6 e;
-  auto evaluate = [&](const VectorX& xx, bool jac) {
-    kinematics::forward(model, planner.joints_of(xx), kin, jac);
-    const Vector3 z = kin.X_WT.linear().col(2);
-    const Vector3 p = kin.X_WT.translation() + offset + tool.nozzle_offset * z;
-    e.head<3>() = p - goal;
-    e.tail<3>() = options.orientation_weight * (z + n);
-    if (jac) {
-      const auto Jp = kin.J_T_q.topRows<3>() * dq_dx;
-      const auto Jw = kin.J_T_q.bottomRows<3>() * dq_dx;
-      J.topRows<3>() = Jp - tool.nozzle_offset * skew(z) * Jw;
-      J.bottomRows<3>() = -options.orientation_weight * skew(z) * Jw;
-    }
-    return e.squaredNorm();
-  };
-  double cost = evaluate(x, true);
-  double lambda = options.damping;
-  for (int it = 0; it < options.max_iterations; ++it) {
-    const MatrixX A = J.transpose() * J + lambda * MatrixX::Identity(m, m);
-    const VectorX delta = A.ldlt().solve(-J.transpose() * e);
-    VectorX x_new = x;
-    for (int a = 0; a < m; ++a) x_new[tip[a]] = std::clamp(x[tip[a]] + delta[a], lo[a], hi[a]);
-    const Vector6 e_old = e;
-    const double cost_new = evaluate(x_new, false);
-    if (cost_new < cost) {
-      const double moved = (x_new - x).cwiseAbs().maxCoeff();
-      x = x_new;
-      cost = evaluate(x, true);
-      lambda = std::max(lambda / 3, 1e-9);
-      if (moved < 1e-12 || cost < 1e-14) break;
-    } else {
-      e = e_old;
-      lambda *= 5;
-      if (lambda > 1e3) break;
-    }
+  m.offset_W = planner.X_WB(feed).translation() - planner.X_WB(0.0).translation();
+  m.with_penalty = m.options.with_clearance;
+  m.round_statics = m.options.statics;
+  m.round_statics.residual_tolerance = std::max(m.options.statics.residual_tolerance, kRoundResidual);
+  m.round_statics.constraint_tolerance = std::max(m.options.statics.constraint_tolerance, kRoundConstraint);
+  m.polish = m.round_statics.residual_tolerance > m.options.statics.residual_tolerance ||
+             m.round_statics.constraint_tolerance > m.options.statics.constraint_tolerance;
+  for (int s = first_section; s < model.section_count(); ++s) {
+    const auto& disk = model.sections()[s].disk;
+    m.disk_reach = std::max(m.disk_reach, std::hypot(0.5 * disk.outer_diameter, 0.5 * disk.thickness));
   }
-  evaluate(x, false);
-  r.X_WT = kin.X_WT;
-  r.X_WT.translation() += offset;
-  r.p_nozzle_W = r.X_WT.translation() + tool.nozzle_offset * r.X_WT.linear().col(2);
-  r.position_error = (r.p_nozzle_W - goal).norm();
-  r.angle_error = std::acos(std::clamp(-r.X_WT.linear().col(2).dot(n), -1.0, 1.0));
-  r.configuration = planner.configuration_of(x);
-  r.reached = r.position_error <= options.position_tolerance && r.angle_error <= options.angle_tolerance;
-  if (!r.reached)
-    r.message = fmt::format("out of reach: the nearest pose leaves the nozzle {:.1f} mm from its goal and {:.1f}° off the normal",
-                            units::m_to_mm(r.position_error), units::rad_to_deg(r.angle_error));
-  r.held = !options.with_statics;
-  if (options.with_statics && r.reached) {
+  m.frames.resize(model.joint_count() - m.first_joint + 1);
+  m.steps.resize(model.joint_count() - m.first_joint);
+  // The body's shape: its statics split under the tool's load (solved once), else the even split.
+  m.q_fixed = kinematics::joints_from_sections(model, body);
+  if (m.options.with_statics) {
     statics::Load load;
     load.payload_mass = tool.mass;
-    const auto st = statics::solve_inverse(model, r.configuration, load,
-                                           statics::uniform_directions(model, statics::FrictionDirection::Pulling),
-                                           options.statics);
-    r.held = st.status == statics::Status::Converged;
-    if (st.is_converged()) {
+    m.site = statics::solve_inverse(model, body, load,
+                                    statics::uniform_directions(model, statics::FrictionDirection::Pulling),
+                                    m.options.statics, nullptr, &m.workspace);
+    m.has_site = m.site.is_converged();
+    if (m.has_site) m.q_fixed.head(c0) = m.site.joint_angles.head(c0);
+  }
+  kinematics::KinematicsResult kin;
+  kinematics::forward(model, m.q_fixed, kin);
+  m.X_W_first = kin.X_WD[m.first_joint];
+  m.X_W_first.translation() += m.offset_W;
+}
+
+ReachSolver::~ReachSolver() = default;
+
+const statics::StaticsResult& ReachSolver::site_statics() const { return impl_->site; }
+
+ReachResult ReachSolver::solve(const ReachTarget& target, const ReachResult* near) const {
+  const Impl& m = *impl_;
+  const model::RobotModel& model = m.model;
+  const ReachOptions& o = m.options;
+  const Vector3 n = target.normal_W.normalized();
+  const Vector3 goal = target.point_W + m.tool.stand_off * n;
+  const Vector3 z_goal = -n;
+  statics::Load load;
+  load.payload_mass = m.tool.mass;
+  const auto directions = statics::uniform_directions(model, statics::FrictionDirection::Pulling);
+
+  // The best outcome so far: a success ends the search; else the highest status rank, then the least error.
+  ReachResult best;
+  int best_rank = -1;
+  double best_score = std::numeric_limits<double>::infinity();
+  auto rank_of = [](ReachStatus s) {
+    switch (s) {
+      case ReachStatus::Reached: return 3;
+      case ReachStatus::NotHeld: return 2;
+      case ReachStatus::Collision: return 1;
+      case ReachStatus::OutOfReach: return 0;
+    }
+    return 0;
+  };
+  int iterations = 0, solves = 0, statics_iterations = 0;
+  const std::vector<Vector6d> starts = m.starts(o.max_starts, near ? &near->configuration : nullptr);
+  const statics::StaticsResult* warm_default = near && near->has_statics && near->statics.is_converged()
+                                                   ? &near->statics
+                                                   : (m.has_site ? &m.site : nullptr);
+  int tried = 0;
+  for (int i = 0; i < static_cast<int>(starts.size()); ++i) {
+    ++tried;
+    ReachResult r;
+    const int tip_coordinates = model.coordinate_count() - model.joints()[m.first_joint].coordinate;
+    VectorX split = VectorX::Zero(tip_coordinates);
+    // From a loaded neighbour, its statics' split of the tip is the first guess of this one's.
+    if (i == 0 && near && near->has_statics && near->statics.is_converged() && o.with_statics)
+      split = near->statics.joint_angles.tail(tip_coordinates) -
+              m.coordinates(m.unknowns_of(near->configuration)).tail(tip_coordinates);
+    Impl::Search s = m.search(starts[i], goal, z_goal, &split);
+    iterations += s.iterations;
+    // The pose judged: the loaded one of the last round whose statics converged, else the search's.
+    Impl::Pose P;
+    m.pose(s.u, false, P, &split);
+    r.configuration = m.configuration_of(s.u);
+    Isometry3 X_WT = P.X_WT;
+    VectorX q_arm = m.coordinates(s.u, &split);
+    const statics::StaticsResult* warm = warm_default;
+    auto solve_statics = [&](const kinematics::SectionConfiguration& config, const statics::StaticsResult* start,
+                             const statics::Options& options) {
+      statics::StaticsResult st;
+      try {
+        // (A warm start that stalls falls back on the even split inside the solver.)
+        st = statics::solve_inverse(model, config, load, directions, options, start, &m.workspace);
+      } catch (const InvalidArgument& e) {
+        st = {};
+        st.status = statics::Status::Infeasible;
+        st.message = e.what();
+      }
+      ++solves;
+      statics_iterations += st.iterations;
+      return st;
+    };
+    for (int round = 0; o.with_statics && m.within(s.position_error, s.angle_error); ++round) {
+      const auto config = m.configuration_of(s.u);
+      statics::StaticsResult st = solve_statics(config, warm, m.round_statics);
+      bool last_round = false;
+      for (int pass = 0; pass < 2; ++pass) {
+        if (!st.is_converged()) {
+          // The first round's shape puts the even split on the goal: "reached, not held". A later
+          // round's (searched on a split) keeps the last loaded pose.
+          if (round == 0) r.statics = std::move(st), r.has_statics = true;
+          last_round = true;
+          break;
+        }
+        m.pose(s.u, false, P);
+        r.configuration = config;
+        r.statics = std::move(st);
+        r.has_statics = true;
+        warm = &r.statics;
+        X_WT = r.statics.X_WT;
+        X_WT.translation() += m.offset_W;
+        q_arm = r.statics.joint_angles;
+        const Vector3 z_s = X_WT.linear().col(2), z_k = P.X_WT.linear().col(2);
+        const Vector3 p_s = X_WT.translation() + m.tool.nozzle_offset * z_s;
+        const Vector3 p_k = P.X_WT.translation() + m.tool.nozzle_offset * z_k;
+        r.statics_offset = (p_s - p_k).norm();
+        if (pass == 1) break;  // the polished solution is the answer
+        // Done when well inside the tolerances (judged below against the full ones), or out of rounds.
+        const double pe = (p_s - goal).norm();
+        const double ae = std::acos(std::clamp(z_s.dot(z_goal), -1.0, 1.0));
+        if (!((pe <= 0.5 * o.position_tolerance && ae <= 0.5 * o.angle_tolerance) || round >= o.max_corrections)) break;
+        last_round = true;
+        if (!m.polish) break;
+        // The rounds solve the statics to kRoundResidual; the verdict's to the options' tolerances.
+        st = solve_statics(config, &r.statics, o.statics);
+      }
+      if (last_round) break;
+      // Search again on the statics' split of the tip (its deviation from the even split kept), so
+      // that the search's kinematics matches the loaded arm at this shape.
+      split = q_arm.tail(split.size()) - m.coordinates(s.u).tail(split.size());
+      s = m.search(s.u, goal, z_goal, &split);
+      iterations += s.iterations;
+    }
+    r.X_WT = X_WT;
+    r.p_nozzle_W = X_WT.translation() + m.tool.nozzle_offset * X_WT.linear().col(2);
+    r.position_error = (r.p_nozzle_W - goal).norm();
+    r.angle_error = std::acos(std::clamp(X_WT.linear().col(2).dot(z_goal), -1.0, 1.0));
+    const bool loaded = r.has_statics && r.statics.is_converged();
+    r.reached = m.within(r.position_error, r.angle_error);
+    if (r.has_statics && !loaded) r.reached = true;  // the even split on the goal, but no equilibrium
+    r.held = !o.with_statics || (loaded && r.statics.status == statics::Status::Converged);
+    if (loaded) {
       int kmax = 0;
-      st.tensions.maxCoeff(&kmax);
-      r.peak_tension = st.tensions[kmax];
+      r.statics.tensions.maxCoeff(&kmax);
+      r.peak_tension = r.statics.tensions[kmax];
       r.peak_cable = model.cables()[kmax].name;
     }
-    if (!r.held) r.message = fmt::format("reached, but not held: {}", st.brief_report());
+    r.clear = true;
+    if (o.with_clearance && r.reached) {
+      r.clearance = m.planner.checker().clearance(m.planner.disk_frames(m.feed, q_arm));
+      r.clear = r.clearance.distance >= o.min_clearance;
+    }
+    if (r.reached && r.held && r.clear) r.status = ReachStatus::Reached;
+    else if (r.reached && !r.held) r.status = ReachStatus::NotHeld;
+    else if (r.reached) r.status = ReachStatus::Collision;
+    else r.status = ReachStatus::OutOfReach;
+    const int rank = rank_of(r.status);
+    const double score = r.position_error + o.orientation_weight * r.angle_error;
+    if (rank > best_rank || (rank == best_rank && score < best_score)) {
+      best = std::move(r);
+      best_rank = rank;
+      best_score = score;
+    }
+    if (best_rank == 3) break;
   }
-  return r;
+  best.starts = tried;
+  best.iterations = iterations;
+  best.statics_solves = solves;
+  best.statics_iterations = statics_iterations;
+  const double mm = units::m_to_mm(1.0);
+  switch (best.status) {
+    case ReachStatus::Reached: break;
+    case ReachStatus::OutOfReach:
+      best.message = fmt::format("out of reach: the nearest pose ({} starts) leaves the nozzle {:.1f} mm from its goal "
+                                 "and {:.1f}° off the normal{}",
+                                 tried, mm * best.position_error, units::rad_to_deg(best.angle_error),
+                                 best.has_statics && best.statics.is_converged() ? " under load" : "");
+      break;
+    case ReachStatus::NotHeld:
+      best.message = fmt::format("reached, but not held: {}", best.statics.brief_report());
+      break;
+    case ReachStatus::Collision:
+      best.message = fmt::format("reached only through a collision: {} is {:.1f} mm {} the {}", best.clearance.robot_part(),
+                                 mm * std::abs(best.clearance.distance),
+                                 best.clearance.distance < 0 ? "into" : "from", best.clearance.surface);
+      break;
+  }
+  return best;
+}
+
+ReachResult reach(const InsertionPlanner& planner, double feed, const kinematics::SectionConfiguration& body,
+                  const ReachTarget& target, const ToolGeometry& tool, const ReachOptions& options) {
+  return ReachSolver(planner, feed, body, tool, options).solve(target);
 }
 
 std::vector<ReachTarget> liner_patch(const Scene& scene, const Vector3& p_W, double size, int n, double offset,

@@ -15,6 +15,7 @@
 #include "slender/planning/reach.hpp"
 #include "slender/planning/scene.hpp"
 #include "slender/planning/trajectory.hpp"
+#include "slender/statics/solvers.hpp"
 
 namespace slender::planning {
 namespace {
@@ -185,12 +186,21 @@ TEST(PlanningReach, ATargetTheTipSectionsCanReachIsReachedAndHeld) {
   const InsertionPlanner planner(robot(), s, path_from_scene(s, robot().total_length()), free, kinematic_options());
   const auto plan = planner.insert();
   const auto& last = plan.steps.back();
-  // Put the target where a known tip pose puts the nozzle: reachable by construction.
+  // Put the target where a known tip pose puts the nozzle *under the tool's load* (the inverse
+  // statics' joint split, which is where the reach judges the nozzle): reachable by construction.
   auto config = last.configuration;
-  config[10] = {units::deg_to_rad(20), units::deg_to_rad(90)};
-  config[11] = {units::deg_to_rad(30), units::deg_to_rad(90)};
-  config[12] = {units::deg_to_rad(30), units::deg_to_rad(90)};
-  const auto X = planner.disk_frames(last.feed, kinematics::joints_from_sections(planner.model(), config));
+  // An S in the bending plane that stays inside the annulus (the search keeps the tip off the
+  // liners whatever the checker; the verdict is the checker's, here free space).
+  config[10] = {units::deg_to_rad(20), units::deg_to_rad(270)};
+  config[11] = {units::deg_to_rad(20), units::deg_to_rad(90)};
+  config[12] = {units::deg_to_rad(40), units::deg_to_rad(90)};
+  statics::Load load;
+  load.payload_mass = s.tool.mass;
+  const auto st = statics::solve_inverse(planner.model(), config, load,
+                                         statics::uniform_directions(planner.model(), statics::FrictionDirection::Pulling));
+  ASSERT_TRUE(st.is_converged()) << st.message;
+  const auto X = planner.disk_frames(last.feed, st.joint_angles);
+  ASSERT_GT(SceneDistanceChecker(s, robot()).clearance(X).distance, 1e-3);
   const Isometry3 X_WT = X.back() * planner.model().X_LT();
   ReachTarget t;
   t.normal_W = -X_WT.linear().col(2);

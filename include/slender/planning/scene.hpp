@@ -49,8 +49,9 @@ struct ToolGeometry {
 struct RepairPatch {
   /// Arc along the outer liner from the point radially outward of the tool at full insertion to
   /// the patch centre, positive the way the arm heads there (from the port towards the tip) [m].
-  /// The default, 0, is model-notes §6: centred radially outward of the tool at full insertion.
-  double circumferential_offset = 0.0;
+  /// The default, −20 mm, centres the patch on the strip of the liner that the three tip sections
+  /// can face at the stand-off with the body at full insertion (docs/planning.md).
+  double circumferential_offset = -0.020;
 };
 
 enum class ObstacleKind { Cylinder, Plane, Box };
