@@ -2,6 +2,7 @@
 #include <chrono>
 #include <filesystem>
 #include <optional>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -22,6 +23,8 @@ struct MissionOptions {
 };
 
 int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
+  // The human summary; with --json the summary's JSON goes to stdout instead.
+  std::ostringstream text;
   const auto t0 = std::chrono::steady_clock::now();
   const auto s = make_planning(o.planning);
   const double offset = patch_offset(*s, o.patch_offset_mm);  // a bad flag fails before the planning
@@ -50,15 +53,15 @@ int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
   write_file(dir / "clearance.svg", io::plot_plan_svg(model, plan, "clearance"));
   write_file(dir / "tension.svg", io::plot_plan_svg(model, plan, "tension"));
   if (!plan.steps.empty()) write_file(dir / "shape.svg", io::plot_scene_svg(s->scene, *s->planner, plan.steps.back(), s->path));
-  out << "Mission: default insertion to full C-c with the " << fmt::format("{:.0f} g", units::kg_to_g(s->scene.tool.mass))
+  text << "Mission: default insertion to full C-c with the " << fmt::format("{:.0f} g", units::kg_to_g(s->scene.tool.mass))
       << " tool, then the tool over the repair patch\n\n";
-  out << io::plan_summary_text(model, plan, summary);
+  text << io::plan_summary_text(model, plan, summary);
   if (knots >= 2)
-    out << fmt::format("  trajectory       {:.1f} s at {:.1f} mm/s feed, {} stretches slowed by the {:.1f} mm/s cable limit, "
+    text << fmt::format("  trajectory       {:.1f} s at {:.1f} mm/s feed, {} stretches slowed by the {:.1f} mm/s cable limit, "
                        "peak cable speed {:.2f} mm/s\n",
                        traj.duration, o.planning.feed_speed_mm_s, traj.slowed_stretches, o.planning.max_cable_speed_mm_s,
                        units::m_to_mm(traj.peak_cable_speed));
-  out << fmt::format("  planning time    {:.2f} s\n\n", std::chrono::duration<double>(t1 - t0).count());
+  text << fmt::format("  planning time    {:.2f} s\n\n", std::chrono::duration<double>(t1 - t0).count());
   int code = kExitDone;
   if (!plan.is_complete()) {
     err << "slender: mission stopped during the insertion: " << plan.message << "\n";
@@ -68,7 +71,7 @@ int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
     const auto t2 = std::chrono::steady_clock::now();
     const auto map = map_patch(*s, site, units::mm_to_m(o.patch_size_mm), o.patch_points, offset);
     const auto t3 = std::chrono::steady_clock::now();
-    out << fmt::format("Tool placement over the repair patch (outer liner, centred {:.0f} mm along it from above the tool "
+    text << fmt::format("Tool placement over the repair patch (outer liner, centred {:.0f} mm along it from above the tool "
                        "at full insertion; docs/planning.md):\n",
                        units::m_to_mm(offset))
         << patch_table(map)
@@ -80,13 +83,20 @@ int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
     if (map.reachable == 0) {
       // The nearest pose for the patch centre says how far off it is.
       const auto& centre = map.points[map.points.size() / 2].result;
-      out << fmt::format("  nearest pose to the patch centre: nozzle {:.1f} mm from its goal, {:.1f}° off the normal\n",
+      text << fmt::format("  nearest pose to the patch centre: nozzle {:.1f} mm from its goal, {:.1f}° off the normal\n",
                          units::m_to_mm(centre.position_error), units::rad_to_deg(centre.angle_error));
     }
   }
   write_file(dir / "summary.json", j.dump(1) + "\n");
-  out << "\nWrote " << dir.string() << "/ (trajectory.csv/.json, insertion-steps.csv, reach-patch.csv, summary.json, "
+  j["out_dir"] = dir.string();
+  j["planning_time_s"] = std::chrono::duration<double>(t1 - t0).count();
+  text << "\nWrote " << dir.string() << "/ (trajectory.csv/.json, insertion-steps.csv, reach-patch.csv, summary.json, "
       << "deviation/clearance/tension/shape/reach-patch .svg)\n";
+  if (o.planning.robot.json) {
+    write_json(out, j);
+  } else {
+    out << text.str();
+  }
   return code;
 }
 
