@@ -29,7 +29,7 @@ const PlanningFixture& fixture() {
 }
 
 // The whole default insertion at 1 mm steps: configurations and clearances at every step, the
-// statics every `statics_every` steps (argument; 10 = the CLI's default --statics-every-mm 10).
+// statics every `statics_every` steps (argument; 1 = the CLI's default, 0 = no statics).
 void BM_PlanInsertion(benchmark::State& state) {
   const auto& f = fixture();
   planning::InsertionOptions o;
@@ -43,7 +43,7 @@ void BM_PlanInsertion(benchmark::State& state) {
     if (!plan.is_complete()) state.SkipWithError(plan.message.c_str());
   }
 }
-BENCHMARK(BM_PlanInsertion)->Arg(0)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_PlanInsertion)->Arg(0)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 const planning::InsertionPlanner& kinematic_planner() {
   const auto& f = fixture();
