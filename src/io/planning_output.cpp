@@ -58,6 +58,14 @@ nlohmann::json plan_summary_to_json(const model::RobotModel& model, const planni
   c["step"] = s.least_clearance_step;
   c["feed_m"] = least.feed;
   j["least_clearance"] = c;
+  if (s.least_loaded_clearance < 1e9) {
+    auto l = clearance_json(s.least_loaded_clearance_where);
+    l["step"] = s.least_loaded_clearance_step;
+    l["feed_m"] = plan.steps[s.least_loaded_clearance_step].feed;
+    l["steps_below_zero"] = s.loaded_collision_steps;
+    l["note"] = "the statics' joint split, not the even split planned on (docs/planning.md)";
+    j["least_loaded_clearance"] = l;
+  }
   j["peak_tensions"] = nlohmann::json::array();
   for (const auto& p : s.peaks)
     j["peak_tensions"].push_back({{"stage", p.stage}, {"tension_n", p.tension}, {"rated_load_n", p.rated_load},
@@ -183,6 +191,14 @@ std::string plan_summary_text(const model::RobotModel& model, const planning::In
   out += fmt::format("  least clearance  {:8.3f} mm at step {} (feed {:.1f} mm), {} to the {}\n", m_to_mm(s.least_clearance),
                      s.least_clearance_step, m_to_mm(c.feed), s.least_clearance_where.robot_part(),
                      s.least_clearance_where.surface);
+  if (s.least_loaded_clearance < 1e9) {
+    const auto& l = plan.steps[s.least_loaded_clearance_step];
+    out += fmt::format("  loaded arm       {:8.3f} mm at step {} (feed {:.1f} mm), {} to the {}; {} steps below zero "
+                       "(the statics' joint split, not planned on: docs/planning.md)\n",
+                       m_to_mm(s.least_loaded_clearance), s.least_loaded_clearance_step, m_to_mm(l.feed),
+                       s.least_loaded_clearance_where.robot_part(), s.least_loaded_clearance_where.surface,
+                       s.loaded_collision_steps);
+  }
   for (const auto& p : s.peaks)
     out += fmt::format("  peak tension {:<4} {:8.2f} N of {:.0f} N rated ({:.0f} %), cable {} at step {}\n", p.stage,
                        p.tension, p.rated_load, 100 * p.tension / p.rated_load, p.cable, p.step);

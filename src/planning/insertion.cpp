@@ -453,6 +453,7 @@ InsertionResult InsertionPlanner::insert() const {
         result.steps.push_back(std::move(step));
         return result;
       }
+      check_loaded(step);
       warm = solved;
       last_solved = k;
     }
@@ -460,6 +461,10 @@ InsertionResult InsertionPlanner::insert() const {
     if (options_.progress) options_.progress(k, count);
   }
   return result;
+}
+
+void InsertionPlanner::check_loaded(InsertionStep& step) const {
+  step.loaded_clearance = checker_.clearance(disk_frames(step.feed, step.statics_joint_angles));
 }
 
 InsertionResult InsertionPlanner::retract(const InsertionResult& insertion) const {
@@ -492,6 +497,7 @@ InsertionResult InsertionPlanner::retract(const InsertionResult& insertion) cons
           result.steps.push_back(std::move(step));
           return result;
         }
+        check_loaded(step);
         warm = solved;
       }
       last_solved = k;
@@ -519,6 +525,12 @@ PlanSummary summarize(const model::RobotModel& model, const InsertionResult& res
       s.least_clearance_where = st.clearance;
     }
     if (!st.has_statics) continue;
+    if (st.loaded_clearance.distance < s.least_loaded_clearance) {
+      s.least_loaded_clearance = st.loaded_clearance.distance;
+      s.least_loaded_clearance_step = st.index;
+      s.least_loaded_clearance_where = st.loaded_clearance;
+    }
+    s.loaded_collision_steps += st.loaded_clearance.distance < 0;
     for (int k = 0; k < model.cable_count(); ++k) {
       const model::Cable& cable = model.cables()[k];
       const std::string& stage = model.sections()[cable.section].stage;

@@ -242,6 +242,28 @@ TEST(PlanningStatics, InsertionAndRetractionTensionsDifferAsFrictionSays) {
   EXPECT_GT(checked, 0);
 }
 
+TEST(PlanningStatics, TheLoadedArmsClearanceIsReportedAtEveryStaticsStep) {
+  // While the arm is still straight in the port its loaded shape is the planned one to within the
+  // tip's sag, so the two clearances agree there; the summary keeps the least over the plan.
+  const Scene s = scene();
+  const SceneDistanceChecker checker(s, robot());
+  InsertionOptions o;
+  o.final_feed = 0.060;
+  const InsertionPlanner planner(robot(), s, path_from_scene(s, robot().total_length()), checker, o);
+  const auto plan = planner.insert();
+  ASSERT_TRUE(plan.is_complete()) << plan.message;
+  const auto summary = summarize(planner.model(), plan);
+  double least = 1e9;
+  for (const auto& st : plan.steps) {
+    ASSERT_TRUE(st.has_statics);
+    EXPECT_LT(st.loaded_clearance.distance, 1.0);
+    EXPECT_NEAR(st.loaded_clearance.distance, st.clearance.distance, 0.2e-3) << "feed " << st.feed;
+    least = std::min(least, st.loaded_clearance.distance);
+  }
+  EXPECT_DOUBLE_EQ(summary.least_loaded_clearance, least);
+  EXPECT_EQ(summary.loaded_collision_steps, 0);
+}
+
 TEST(PlanningTrajectory, RespectsTheCableSpeedLimit) {
   const Scene s = scene();
   FreeSpace free;

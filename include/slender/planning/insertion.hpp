@@ -65,6 +65,9 @@ struct InsertionStep {
   VectorX tensions;                                ///< [N]
   VectorX displacements;                           ///< [m], + pulling in
   VectorX statics_joint_angles;                    ///< the statics' real split [rad]
+  /// Least clearance of the loaded arm: the statics' joint split rather than the even split the
+  /// tip-following optimises (reported, not yet planned on; docs/planning.md, known limit).
+  Clearance loaded_clearance;
   std::vector<statics::FrictionDirection> directions;
   int statics_iterations = 0;
   /// The statics found no equilibrium with the friction directions of this step's displacement rates,
@@ -98,6 +101,11 @@ struct PlanSummary {
   double least_clearance = 1e9;
   int least_clearance_step = 0;
   Clearance least_clearance_where;
+  /// The same for the loaded arm over the steps with statics (1e9 when none).
+  double least_loaded_clearance = 1e9;
+  int least_loaded_clearance_step = 0;
+  Clearance least_loaded_clearance_where;
+  int loaded_collision_steps = 0;  ///< steps whose loaded arm is below zero clearance
   struct StagePeak {
     std::string stage;
     double tension = 0.0;  ///< [N]
@@ -155,6 +163,7 @@ class InsertionPlanner {
   std::vector<int> var_section_;
 
   void evaluate(double feed, const VectorX& x, InsertionStep& step) const;
+  void check_loaded(InsertionStep& step) const;
 };
 
 }  // namespace slender::planning
