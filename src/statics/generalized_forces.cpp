@@ -142,13 +142,9 @@ void evaluate_cable_derivatives(const model::RobotModel& model, const VectorX& q
 }
 
 // Suffix sums over the points distal of each joint j (every disk after it and the tool): force
-// F_j, Σ p×f and Σ p·fᵀ.
-struct DistalLoads {
-  std::vector<Vector3> F, N;
-  std::vector<Matrix3> S;
-};
-
-void distal_loads(const model::RobotModel& model, const ConfigurationTerms& t, const Load& load, DistalLoads& d) {
+// F_j, Σ p×f and Σ p·fᵀ, kept in the terms for the derivatives at the same q.
+void distal_loads(const model::RobotModel& model, const Load& load, ConfigurationTerms& t) {
+  auto& d = t.distal;
   const int n = model.joint_count();
   const auto& X_WD = t.kinematics.X_WD;
   const Vector3& g = model.gravity_W();
@@ -173,8 +169,8 @@ void distal_loads(const model::RobotModel& model, const ConfigurationTerms& t, c
 
 // Values: gravity, external load and elasticity.
 void evaluate_passive(const model::RobotModel& model, const VectorX& q, const Load& load, ConfigurationTerms& t) {
-  DistalLoads d;
-  distal_loads(model, t, load, d);
+  distal_loads(model, load, t);
+  const auto& d = t.distal;
   const auto& X_WD = t.kinematics.X_WD;
   const auto& w = t.twists.w_W;
   const auto& v = t.twists.v_W;
@@ -195,8 +191,7 @@ void evaluate_passive(const model::RobotModel& model, const VectorX& q, const Lo
 void evaluate_passive_derivatives(const model::RobotModel& model, const VectorX& q, const Load& load,
                                   ConfigurationTerms& t) {
   const int n = model.joint_count(), nq = model.coordinate_count();
-  DistalLoads distal_sums;
-  distal_loads(model, t, load, distal_sums);
+  const auto& distal_sums = t.distal;  // from the values at this q
   const auto& X_WD = t.kinematics.X_WD;
   const auto& w = t.twists.w_W;
   const auto& v = t.twists.v_W;

@@ -29,6 +29,11 @@ struct ConfigurationTerms {
   bool has_derivatives = false;
   MatrixX dQ_passive;      ///< ∂Q_passive/∂q (coordinates × coordinates)
   MatrixX dQ_passive_scratch;  ///< a buffer of its evaluation
+  /// Per joint, over the points distal of it: force F, Σ p×f, Σ p·fᵀ (values; the derivatives reuse them).
+  struct DistalLoads {
+    std::vector<Vector3> F, N;
+    std::vector<Matrix3> S;
+  } distal;
   MatrixX H_L_diagonal;    ///< ∂²L_{k,j(c)}/∂q_c² (cables × coordinates)
   MatrixX H_L_cross;       ///< ∂²L/∂q_c∂q_{c+1} at the first coordinate c of a 2-DoF joint, else 0
   /// Per friction direction (index = FrictionDirection): the cumulative tension factor of the
