@@ -382,6 +382,27 @@ VectorX newton_step(const System& sys, int nq, ReducedSystem& r) {
   return delta;
 }
 
+// ∂q/∂(section-sum targets) at a solution: F(q, T; target) = 0 gives J·∂(q, T)/∂target_r = e_{nq+r}
+// (the sum row is Σq − target), on the same reduced system as the Newton step.
+MatrixX sum_sensitivity(const System& sys, int nq, int sum_rows, ReducedSystem& r) {
+  MatrixX S = MatrixX::Zero(nq, sum_rows);
+  VectorX delta;
+  if (!reduce(sys, nq, r, delta) || r.n == 0) return S;
+  Eigen::Ref<MatrixX> J = r.J();
+  const Eigen::PartialPivLU<Eigen::Ref<MatrixX>> lu(J);
+  VectorX rhs = VectorX::Zero(r.n);
+  for (int a = 0; a < r.n; ++a) {
+    const int row = r.rows[a] - nq;
+    if (row < 0 || row >= sum_rows) continue;
+    rhs.setZero();
+    rhs[a] = 1.0;
+    const VectorX x = lu.solve(rhs);
+    for (int b = 0; b < r.n; ++b)
+      if (r.columns[b] < nq) S(r.columns[b], row) = x[b];
+  }
+  return S;
+}
+
 // Levenberg–Marquardt steps of the same reduced system for growing damping λ: try(step) says
 // whether to stop. Returns whether a step was accepted.
 template <typename Try>
@@ -648,6 +669,10 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   }
   result.status = Status::Converged;
   if (options.stability != StabilityCheck::None) linearize(s, e, sys);
+  if (options.sum_sensitivity && p.mode == Mode::Inverse) {
+    linearize(s, e, sys);
+    result.sum_sensitivity = sum_sensitivity(sys, nq, static_cast<int>(p.rows.size()), b.reduced);
+  }
   if (p.mode == Mode::Tension) {
     check_stability(options, s, e.dQ_dq, "tension", result);
   } else if (options.stability != StabilityCheck::None) {

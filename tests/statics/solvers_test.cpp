@@ -307,6 +307,62 @@ TEST(StaticsInverse, WarmStartFromANearbySolutionConverges) {
   EXPECT_LT((warm.joint_angles - cold.joint_angles).cwiseAbs().maxCoeff(), 1e-8);
 }
 
+TEST(StaticsInverse, SumSensitivityMatchesCentralDifferences) {
+  // ∂q/∂(section sums) at the C-c shape with the tool against central differences of warm solves,
+  // for every sum whose ± solves keep the solution's active set (the derivative is that set's).
+  const auto& model = default_robot();
+  Load load;
+  load.payload_mass = 0.125;
+  const auto dirs = uniform_directions(model, FrictionDirection::Pulling);
+  const auto c = kinematics::cc_configuration(model, 0.56414);
+  Options options;
+  options.sum_sensitivity = true;
+  const auto base = solve_inverse(model, c, load, dirs, options);
+  ASSERT_EQ(base.status, Status::Converged) << base.brief_report();
+  ASSERT_EQ(base.sum_sensitivity.rows(), model.coordinate_count());
+  ASSERT_EQ(base.sum_sensitivity.cols(), model.dof());
+  int column = 0, checked = 0;
+  constexpr double h = 1e-5;
+  for (int s = 0; s < model.section_count(); ++s) {
+    const auto& sec = model.sections()[s];
+    for (int d = 0; d < sec.dof; ++d, ++column) {
+      auto shifted = [&](double delta) {
+        SectionConfiguration cc = c;
+        if (sec.dof == 1) {
+          cc[s].theta += delta;
+        } else {
+          double tx = cc[s].theta * std::cos(cc[s].phi), ty = cc[s].theta * std::sin(cc[s].phi);
+          (d == 0 ? tx : ty) += delta;
+          cc[s].theta = std::hypot(tx, ty);
+          cc[s].phi = std::atan2(ty, tx);
+          if (cc[s].phi < 0) cc[s].phi += 2 * units::kPi;
+        }
+        return solve_inverse(model, cc, load, dirs, {}, &base);
+      };
+      // The sums are linear constraints: this column moves its own sum by 1 and every other by 0.
+      for (int s2 = 0; s2 < model.section_count(); ++s2) {
+        const auto sums = kinematics::section_sums(model, base.sum_sensitivity.col(column), s2);
+        const bool own = s2 == s;
+        const double towards_y = own && (sec.dof == 1 || d == 1) ? 1.0 : 0.0;
+        const double towards_x = own && sec.dof == 2 && d == 0 ? 1.0 : 0.0;
+        EXPECT_NEAR(sums.towards_y, towards_y, 1e-9) << "column " << column << ", section " << s2 + 1;
+        EXPECT_NEAR(sums.towards_x, towards_x, 1e-9) << "column " << column << ", section " << s2 + 1;
+      }
+      // Section 1 holds the c-turn on its interlocks: no two-sided difference there.
+      if (s == 0) continue;
+      const auto plus = shifted(h), minus = shifted(-h);
+      ASSERT_TRUE(plus.is_converged() && minus.is_converged()) << "section " << s + 1;
+      if (plus.at_limit != base.at_limit || minus.at_limit != base.at_limit) continue;
+      const VectorX fd = (plus.joint_angles - minus.joint_angles) / (2 * h);
+      EXPECT_LT((fd - base.sum_sensitivity.col(column)).cwiseAbs().maxCoeff(), 2e-3) << "section " << s + 1 << " sum " << d;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, model.dof() / 2);
+  // Without the option there is none.
+  EXPECT_EQ(solve_inverse(model, c, load, dirs).sum_sensitivity.size(), 0);
+}
+
 // The C-c shape with the tool and a warm start from its solution 1° away in every section, as a
 // control loop would call the forward solves.
 struct NearbyCase {

@@ -38,6 +38,8 @@ struct Options {
   int max_iterations = 200;           ///< Newton steps, all active-set changes included
   double max_step = 0.2;              ///< largest change of one joint coordinate per step [rad]
   StabilityCheck stability = StabilityCheck::Eigenvalue;
+  /// (inverse) Also return StaticsResult::sum_sensitivity, ∂q/∂(section sums) at the solution.
+  bool sum_sensitivity = false;
   /// Progress: called after every Newton step with (iteration, residual [N·m]).
   std::function<void(int, double)> progress;
   /// @throws InvalidArgument for a non-positive tolerance or iteration count.
@@ -72,6 +74,11 @@ struct StaticsResult {
   bool stable = false;
   double min_stiffness_eigenvalue = 0.0;  ///< when StabilityCheck::Eigenvalue [N·m/rad]
   std::string control_mode;     ///< "tension" or "displacement": the mode the stability refers to
+  /// (inverse, when Options::sum_sensitivity) ∂q/∂(section sums) at the solution, one column per
+  /// sum: per section in order, its bend towards x (2-DoF sections) then towards y — the order of
+  /// the configuration's numbers (θ; θ·cos φ, θ·sin φ). The implicit-function derivative on the
+  /// solution's active set: joints on an interlock stay there, spare cables at pretension.
+  MatrixX sum_sensitivity;
 
   bool is_converged() const { return status == Status::Converged || status == Status::RatedLoadExceeded; }
   /// One line: status, iterations, residual, stability.
