@@ -25,6 +25,7 @@ struct PlanningOptions {
   double step_mm = 1.0;
   double statics_every_mm = 1.0;  // every step (the whole default insertion: about 4 s)
   bool no_statics = false;
+  std::string follow = "even";  ///< the shape planned on: "even" (split) or "loaded" (the statics')
   double feed_speed_mm_s = 5.0;
   double max_cable_speed_mm_s = 5.0;
   double rate_hz = 1000.0;
@@ -39,6 +40,10 @@ inline void add_planning_options(CLI::App& app, PlanningOptions& o) {
                  "Solve the tensions every this many mm of feed (and at the end); the trajectory interpolates between")
       ->check(CLI::PositiveNumber);
   app.add_flag("--no-statics", o.no_statics, "Shapes and clearances only");
+  app.add_option("--follow", o.follow,
+                 "The shape the path is followed with: even (the kinematics' even split; the loaded arm is "
+                 "reported beside it) or loaded (the statics' shape; experimental, docs/planning.md)")
+      ->check(CLI::IsMember({"even", "loaded"}));
   app.add_option("--feed-speed-mm-s", o.feed_speed_mm_s, "Nominal feed speed [mm/s]")->check(CLI::PositiveNumber);
   app.add_option("--max-cable-speed-mm-s", o.max_cable_speed_mm_s, "Motor speed limit of every cable [mm/s]")
       ->check(CLI::PositiveNumber);
@@ -65,6 +70,9 @@ inline std::unique_ptr<PlanningSetup> make_planning(const PlanningOptions& o) {
   io.step = units::mm_to_m(o.step_mm);
   io.payload_mass = s->scene.tool.mass;
   io.with_statics = !o.no_statics;
+  io.follow_loaded_shape = o.follow == "loaded";
+  if (io.follow_loaded_shape && o.no_statics)
+    throw InvalidArgument("--follow loaded needs the statics: drop --no-statics");
   io.statics_every = std::max(1, static_cast<int>(std::lround(o.statics_every_mm / o.step_mm)));
   s->planner = std::make_unique<planning::InsertionPlanner>(s->robot, s->scene, s->path, *s->checker, io);
   return s;

@@ -63,9 +63,12 @@ nlohmann::json plan_summary_to_json(const model::RobotModel& model, const planni
     l["step"] = s.least_loaded_clearance_step;
     l["feed_m"] = plan.steps[s.least_loaded_clearance_step].feed;
     l["steps_below_zero"] = s.loaded_collision_steps;
-    l["note"] = "the statics' joint split, not the even split planned on (docs/planning.md)";
+    if (s.loaded_steps == 0) l["note"] = "the statics' joint split, not the even split planned on (docs/planning.md)";
     j["least_loaded_clearance"] = l;
   }
+  // Which shape the plan followed (docs/planning.md, "the shape planned on").
+  j["followed_shape"] = s.loaded_steps + s.predicted_steps > 0 ? "loaded" : "even split";
+  j["shape_rounds"] = s.shape_rounds;
   j["peak_tensions"] = nlohmann::json::array();
   for (const auto& p : s.peaks)
     j["peak_tensions"].push_back({{"stage", p.stage}, {"tension_n", p.tension}, {"rated_load_n", p.rated_load},
@@ -91,6 +94,7 @@ nlohmann::json plan_steps_to_json(const model::RobotModel& model, const planning
     j["deviation_disk"] = st.deviation_disk;
     j["deviation_section"] = st.deviation_section + 1;
     j["clearance"] = clearance_json(st.clearance);
+    j["shape"] = planning::to_string(st.shape);
     if (st.has_statics) {
       nlohmann::json cables = nlohmann::json::array();
       for (int k = 0; k < model.cable_count(); ++k)
@@ -193,11 +197,12 @@ std::string plan_summary_text(const model::RobotModel& model, const planning::In
                      s.least_clearance_where.surface);
   if (s.least_loaded_clearance < 1e9) {
     const auto& l = plan.steps[s.least_loaded_clearance_step];
-    out += fmt::format("  loaded arm       {:8.3f} mm at step {} (feed {:.1f} mm), {} to the {}; {} steps below zero "
-                       "(the statics' joint split, not planned on: docs/planning.md)\n",
+    out += fmt::format("  loaded arm       {:8.3f} mm at step {} (feed {:.1f} mm), {} to the {}; {} steps below zero{}\n",
                        m_to_mm(s.least_loaded_clearance), s.least_loaded_clearance_step, m_to_mm(l.feed),
                        s.least_loaded_clearance_where.robot_part(), s.least_loaded_clearance_where.surface,
-                       s.loaded_collision_steps);
+                       s.loaded_collision_steps,
+                       s.loaded_steps > 0 ? fmt::format(" (planned on: {} extra rounds)", s.shape_rounds)
+                                          : " (the statics' joint split, not planned on: docs/planning.md)");
   }
   for (const auto& p : s.peaks)
     out += fmt::format("  peak tension {:<4} {:8.2f} N of {:.0f} N rated ({:.0f} %), cable {} at step {}\n", p.stage,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include <Eigen/Cholesky>
 #include <fmt/format.h>
@@ -36,6 +37,8 @@ Vector3 first_turn_direction(const Path& path, const Vector3& z) {
   return n.normalized();
 }
 
+/// A round of the loaded-shape iteration with less clearance than this counts as colliding [m].
+constexpr double kRoundMargin = 0.0001;
 /// Penalty weight and margin of the port clearance in the tip-following objective.
 constexpr double kPortWeight = 1000.0;
 constexpr double kPortMargin = 0.00015;  // [m], for the disks' tilt and the tube between them
@@ -55,12 +58,23 @@ const char* to_string(PlanStatus status) {
   return "?";
 }
 
+const char* to_string(InsertionStep::Shape shape) {
+  switch (shape) {
+    case InsertionStep::Shape::EvenSplit: return "even split";
+    case InsertionStep::Shape::Predicted: return "predicted";
+    case InsertionStep::Shape::Loaded: return "loaded";
+  }
+  return "?";
+}
+
 void InsertionOptions::validate() const {
   if (!(step > 0.0) || step > 0.05) throw InvalidArgument("insertion: the feed step must be in (0, 50] mm");
   if (!(payload_mass >= 0.0)) throw InvalidArgument("insertion: the payload must not be negative");
   if (max_iterations < 1) throw InvalidArgument("insertion: max_iterations must be at least 1");
   if (statics_every < 1) throw InvalidArgument("insertion: statics_every must be at least 1");
   if (!(step_tolerance > 0.0)) throw InvalidArgument("insertion: step_tolerance must be positive");
+  if (!(shape_tolerance > 0.0)) throw InvalidArgument("insertion: shape_tolerance must be positive");
+  if (shape_rounds < 0) throw InvalidArgument("insertion: shape_rounds must not be negative");
   statics.validate();
 }
 
@@ -68,6 +82,10 @@ InsertionPlanner::InsertionPlanner(const model::RobotModel& robot, const Scene& 
                                    const DistanceChecker& checker, InsertionOptions options)
     : model_(robot), scene_(scene), path_(std::move(path)), checker_(checker), options_(std::move(options)) {
   options_.validate();
+  if (options_.follow_loaded_shape && !options_.with_statics)
+    throw InvalidArgument("insertion: following the loaded shape needs the statics");
+  // The joint model of the loaded shape (see the header).
+  options_.statics.sum_sensitivity = options_.follow_loaded_shape;
   check_robot_fits(scene_, robot);
   // Base on the feed: at path(0), z along the port axis, y towards the first turn.
   const Vector3 z = path_.tangent(0.0);
@@ -167,45 +185,90 @@ std::vector<Isometry3> InsertionPlanner::disk_frames(double feed, const VectorX&
   return kin.X_WD;
 }
 
-double InsertionPlanner::follow(double feed, VectorX& x) const {
-  const int n = model_.joint_count();  // disks 1..n are free
-  const int m = model_.dof();
-  std::vector<Vector3> targets(n + 1);
-  for (int i = 0; i <= n; ++i) targets[i] = path_.point(feed + disk_arc_[i]) - feed * feed_direction_W_;
-  kinematics::KinematicsResult kin;
-  kinematics::JointTwists tw;
+JointModel InsertionPlanner::even_split() const {
+  JointModel m;
+  m.q0 = VectorX::Zero(model_.coordinate_count());
+  m.x0 = VectorX::Zero(model_.dof());
+  m.S = MatrixX::Zero(model_.coordinate_count(), model_.dof());
+  for (int c = 0; c < model_.coordinate_count(); ++c) m.S(c, var_[c]) = factor_[c];
+  return m;
+}
+
+JointModel InsertionPlanner::loaded_model(const VectorX& x, const statics::StaticsResult& statics) const {
+  if (statics.sum_sensitivity.rows() != model_.coordinate_count() || statics.sum_sensitivity.cols() != model_.dof())
+    throw InvalidArgument("insertion: the statics result carries no section-sum sensitivity");
+  return {statics.joint_angles, x, statics.sum_sensitivity};
+}
+
+VectorX InsertionPlanner::joints(const JointModel& m, const VectorX& x) const {
+  return m.q0 + m.S * (x - m.x0);
+}
+
+InsertionPlanner::FollowObjective::FollowObjective(const InsertionPlanner& planner, double feed) : planner(planner) {
+  const model::RobotModel& model = planner.model_;
+  const int n = model.joint_count();
+  targets.resize(n + 1);
+  for (int i = 0; i <= n; ++i)
+    targets[i] = planner.path_.point(feed + planner.disk_arc_[i]) - feed * planner.feed_direction_W_;
+  const Port& port = planner.scene_.port;
+  entry = port.entry_W - feed * planner.feed_direction_W_;  // in the feed-0 frame of the kinematics
+  rho_allow = 0.5 * port.diameter - 0.5 * model.outer_diameter() - kPortMargin;
+  half_thickness = 0.5 * model.sections().back().disk.thickness;
+  for (const model::Joint& j : model.joints()) past_mouth = std::max(past_mouth, j.segment_length);
+}
+
+double InsertionPlanner::FollowObjective::port_excess(const Isometry3& X, Vector3& e_rho) const {
   // The port's clearance as a penalty: a disk centre inside the channel more than rho_allow off
   // its axis adds w·(ρ − rho_allow) along the radial direction (zero while it keeps clear).
-  const Port& port = scene_.port;
-  const Vector3 entry = port.entry_W - feed * feed_direction_W_;  // in the feed-0 frame of the kinematics
-  const double rho_allow = 0.5 * port.diameter - 0.5 * model_.outer_diameter() - kPortMargin;
-  const double half_thickness = 0.5 * model_.sections().back().disk.thickness;
-  double past_mouth = 0.0;
-  for (const model::Joint& j : model_.joints()) past_mouth = std::max(past_mouth, j.segment_length);
-  auto port_excess = [&](const Isometry3& X, Vector3& e_rho) {
-    const Vector3 w = X.translation() - entry;
-    const double t_axial = w.dot(port.direction_W);
-    // Also one segment past the mouth: the tube from there to the last disk inside passes the edge.
-    if (t_axial < -half_thickness || t_axial > port.length + past_mouth) return 0.0;
-    const Vector3 radial_W = w - t_axial * port.direction_W;
-    // The rim of a tilted disk reaches h·sin(tilt) further out.
-    const double rho = radial_W.norm() + half_thickness * X.linear().col(2).cross(port.direction_W).norm();
-    if (rho <= rho_allow || radial_W.norm() < 1e-12) return 0.0;
-    e_rho = radial_W / radial_W.norm();
-    return rho - rho_allow;
-  };
+  const Port& port = planner.scene_.port;
+  const Vector3 w = X.translation() - entry;
+  const double t_axial = w.dot(port.direction_W);
+  // Also one segment past the mouth: the tube from there to the last disk inside passes the edge.
+  if (t_axial < -half_thickness || t_axial > port.length + past_mouth) return 0.0;
+  const Vector3 radial_W = w - t_axial * port.direction_W;
+  // The rim of a tilted disk reaches h·sin(tilt) further out.
+  const double rho = radial_W.norm() + half_thickness * X.linear().col(2).cross(port.direction_W).norm();
+  if (rho <= rho_allow || radial_W.norm() < 1e-12) return 0.0;
+  e_rho = radial_W / radial_W.norm();
+  return rho - rho_allow;
+}
+
+double InsertionPlanner::FollowObjective::cost(const std::vector<Isometry3>& X_WD) const {
+  double c = 0;
+  Vector3 e;
+  for (size_t i = 1; i < X_WD.size(); ++i) {
+    c += (X_WD[i].translation() - targets[i]).squaredNorm();
+    const double ex = port_excess(X_WD[i], e);
+    c += kPortWeight * kPortWeight * ex * ex;
+  }
+  return c;
+}
+
+double InsertionPlanner::shape_cost(double feed, const VectorX& q) const {
+  return FollowObjective(*this, feed).cost(disk_frames(0.0, q));
+}
+
+double InsertionPlanner::follow(double feed, VectorX& x, const JointModel* joint_model, double trust_radius) const {
+  const int n = model_.joint_count();  // disks 1..n are free
+  const JointModel even = joint_model ? JointModel{} : even_split();
+  const JointModel& jm = joint_model ? *joint_model : even;
+  const int m = model_.dof();
+  const FollowObjective objective(*this, feed);
+  const std::vector<Vector3>& targets = objective.targets;
+  kinematics::KinematicsResult kin;
+  kinematics::JointTwists tw;
+  auto port_excess = [&](const Isometry3& X, Vector3& e_rho) { return objective.port_excess(X, e_rho); };
   auto cost_of = [&](const VectorX& xx) {
-    kinematics::forward(model_, joints_of(xx), kin);
-    double c = 0;
-    Vector3 e;
-    for (int i = 1; i <= n; ++i) {
-      c += (kin.X_WD[i].translation() - targets[i]).squaredNorm();
-      const double ex = port_excess(kin.X_WD[i], e);
-      c += kPortWeight * kPortWeight * ex * ex;
-    }
-    return c;
+    kinematics::forward(model_, joints(jm, xx), kin);
+    return objective.cost(kin.X_WD);
   };
-  x = x.cwiseMax(lower_).cwiseMin(upper_);
+  // Within the trust region around the model's own point (the loaded model is linear there).
+  VectorX lower = lower_, upper = upper_;
+  if (joint_model && trust_radius > 0.0) {
+    lower = lower.cwiseMax((jm.x0.array() - trust_radius).matrix());
+    upper = upper.cwiseMin((jm.x0.array() + trust_radius).matrix());
+  }
+  x = x.cwiseMax(lower).cwiseMin(upper);
   double cost = cost_of(x);
   double lambda = 1e-3;
   MatrixX JtJ(m, m);
@@ -213,7 +276,7 @@ double InsertionPlanner::follow(double feed, VectorX& x) const {
   // Prefix sums per configuration number, walking out from the base.
   Eigen::Matrix<double, 3, Eigen::Dynamic> V(3, m), W(3, m), Z(3, m);
   for (int it = 0; it < options_.max_iterations; ++it) {
-    const VectorX q = joints_of(x);
+    const VectorX q = joints(jm, x);
     kinematics::forward(model_, q, kin);
     kinematics::joint_twists(model_, q, kin, tw);
     JtJ.setZero();
@@ -222,24 +285,24 @@ double InsertionPlanner::follow(double feed, VectorX& x) const {
     W.setZero();
     Z.setZero();
     Eigen::Matrix<double, 3, Eigen::Dynamic> J(3, m);
+    int last = 0;  // the numbers that move disk i: 0 … last − 1
     for (int i = 1; i <= n; ++i) {
       // Coordinates of joint i−1 move disk i and everything distal.
       const model::Joint& j = model_.joints()[i - 1];
       const Vector3 o = kin.X_WD[i].translation();
       for (int d = 0; d < j.dof; ++d) {
         const int c = j.coordinate + d;
-        const double f = factor_[c];
-        const int v = var_[c];
-        V.col(v) += f * tw.v_W.col(c);
-        W.col(v) += f * tw.w_W.col(c);
-        Z.col(v) += f * tw.w_W.col(c).cross(o);
+        const Vector3 wo = tw.w_W.col(c).cross(o);
+        for (int v = 0; v < m; ++v) {
+          const double f = jm.S(c, v);
+          if (f == 0.0) continue;
+          V.col(v) += f * tw.v_W.col(c);
+          W.col(v) += f * tw.w_W.col(c);
+          Z.col(v) += f * wo;
+          last = std::max(last, v + 1);
+        }
       }
       const Vector3 r = o - targets[i];
-      const int last = model_.sections()[j.section].dof + [&] {
-        int k0 = 0;
-        for (int s = 0; s < j.section; ++s) k0 += model_.sections()[s].dof;
-        return k0;
-      }();
       for (int v = 0; v < last; ++v) J.col(v) = V.col(v) + W.col(v).cross(o) - Z.col(v);
       JtJ.topLeftCorner(last, last).noalias() += J.leftCols(last).transpose() * J.leftCols(last);
       Jtr.head(last).noalias() += J.leftCols(last).transpose() * r;
@@ -253,8 +316,8 @@ double InsertionPlanner::follow(double feed, VectorX& x) const {
     // Active bounds: numbers on a limit whose descent direction points out.
     std::vector<int> free;
     for (int v = 0; v < m; ++v) {
-      const bool at_lo = x[v] <= lower_[v] + 1e-12 && Jtr[v] > 0;
-      const bool at_hi = x[v] >= upper_[v] - 1e-12 && Jtr[v] < 0;
+      const bool at_lo = x[v] <= lower[v] + 1e-12 && Jtr[v] > 0;
+      const bool at_hi = x[v] >= upper[v] - 1e-12 && Jtr[v] < 0;
       if (!(at_lo || at_hi)) free.push_back(v);
     }
     if (free.empty()) break;
@@ -272,7 +335,7 @@ double InsertionPlanner::follow(double feed, VectorX& x) const {
       const VectorX delta = A.ldlt().solve(b);
       VectorX x_new = x;
       for (int a = 0; a < nf; ++a) x_new[free[a]] += delta[a];
-      x_new = x_new.cwiseMax(lower_).cwiseMin(upper_);
+      x_new = x_new.cwiseMax(lower).cwiseMin(upper);
       max_step = (x_new - x).cwiseAbs().maxCoeff();
       const double cost_new = cost_of(x_new);
       if (cost_new <= cost) {
@@ -290,15 +353,18 @@ double InsertionPlanner::follow(double feed, VectorX& x) const {
   return cost;
 }
 
-void InsertionPlanner::evaluate(double feed, const VectorX& x, InsertionStep& step) const {
+void InsertionPlanner::set_configuration(double feed, const VectorX& x, InsertionStep& step) const {
   step.feed = feed;
+  step.numbers = x;
   step.configuration = configuration_of(x);
   step.joint_angles = joints_of(x);
-  const auto X_WD = disk_frames(feed, step.joint_angles);
+}
+
+void InsertionPlanner::measure(const std::vector<Isometry3>& X_WD, InsertionStep& step) const {
   step.max_deviation = -1;
   double sum = 0;
   for (size_t i = 0; i < X_WD.size(); ++i) {
-    const double d = path_.distance(X_WD[i].translation(), feed + disk_arc_[i], 0.08);
+    const double d = path_.distance(X_WD[i].translation(), step.feed + disk_arc_[i], 0.08);
     sum += d * d;
     if (d > step.max_deviation) {
       step.max_deviation = d;
@@ -309,6 +375,28 @@ void InsertionPlanner::evaluate(double feed, const VectorX& x, InsertionStep& st
   step.rms_deviation = std::sqrt(sum / static_cast<double>(X_WD.size()));
   step.p_WT = (X_WD.back() * model_.X_LT()).translation();
   step.clearance = checker_.clearance(X_WD);
+}
+
+bool InsertionPlanner::measure_and_check(InsertionStep& step, const VectorX& x, const JointModel* predicted,
+                                         InsertionResult& result) const {
+  if (step.has_statics) step.loaded_clearance = checker_.clearance(disk_frames(step.feed, step.statics_joint_angles));
+  if (step.has_statics && options_.follow_loaded_shape) {
+    step.shape = InsertionStep::Shape::Loaded;
+    measure(disk_frames(step.feed, step.statics_joint_angles), step);
+  } else if (predicted && options_.follow_loaded_shape) {
+    step.shape = InsertionStep::Shape::Predicted;
+    measure(disk_frames(step.feed, joints(*predicted, x)), step);
+  } else {
+    step.shape = InsertionStep::Shape::EvenSplit;
+    measure(disk_frames(step.feed, step.joint_angles), step);
+  }
+  if (step.clearance.distance >= options_.collision_clearance) return true;
+  result.status = PlanStatus::Collision;
+  result.message = fmt::format("step {} (feed {}){}: collision of the {} with the {}: clearance {:.3f} mm", step.index,
+                               mm(step.feed), result.retraction ? " of the retraction" : "",
+                               step.clearance.robot_part(), step.clearance.surface,
+                               units::m_to_mm(step.clearance.distance));
+  return false;
 }
 
 namespace {
@@ -421,6 +509,20 @@ std::string step_label(const InsertionStep& s) {
 
 }  // namespace
 
+namespace {
+
+/// The largest distance between the disks of two sets of joint angles [m].
+double largest_disk_distance(const model::RobotModel& model, const VectorX& qa, const VectorX& qb) {
+  kinematics::KinematicsResult a, b;
+  kinematics::forward(model, qa, a);
+  kinematics::forward(model, qb, b);
+  double d = 0.0;
+  for (size_t i = 0; i < a.X_WD.size(); ++i) d = std::max(d, (a.X_WD[i].translation() - b.X_WD[i].translation()).norm());
+  return d;
+}
+
+}  // namespace
+
 InsertionResult InsertionPlanner::insert() const {
   InsertionResult result;
   result.full_feed = full_feed_;
@@ -430,41 +532,73 @@ InsertionResult InsertionPlanner::insert() const {
   int last_solved = -1;
   statics::StaticsResult warm, solved;
   statics::Workspace workspace;
+  std::optional<JointModel> loaded;  // of the latest statics solve
   for (int k = 0; k < count; ++k) {
     const double feed = std::min(k * options_.step, end);
-    follow(feed, x);
+    follow(feed, x, loaded ? &*loaded : nullptr);
     InsertionStep step;
     step.index = k;
-    evaluate(feed, x, step);
-    const std::string where = step_label(step);
-    if (step.clearance.distance < options_.collision_clearance) {
-      result.status = PlanStatus::Collision;
-      result.message = fmt::format("{}: collision of the {} with the {}: clearance {:.3f} mm", where,
-                                   step.clearance.robot_part(), step.clearance.surface,
-                                   units::m_to_mm(step.clearance.distance));
-      result.steps.push_back(std::move(step));
-      return result;
-    }
+    set_configuration(feed, x, step);
     if (options_.with_statics && (k % options_.statics_every == 0 || k == count - 1)) {
       const InsertionStep* previous = last_solved >= 0 ? &result.steps[last_solved] : nullptr;
-      const bool ok = solve_step_statics(model_, options_.statics, options_.payload_mass, step, previous,
-                                         previous ? &warm : nullptr, solved, result, where, workspace);
-      if (!ok) {
+      auto solve_at = [&](InsertionStep& st, statics::StaticsResult& out, InsertionResult& into) {
+        return solve_step_statics(model_, options_.statics, options_.payload_mass, st, previous,
+                                  previous ? &warm : nullptr, out, into, step_label(st), workspace);
+      };
+      if (!solve_at(step, solved, result)) {
         result.steps.push_back(std::move(step));
         return result;
       }
-      check_loaded(step);
+      if (options_.follow_loaded_shape) {
+        // How far the loaded disks are from where the model followed put them.
+        double error = largest_disk_distance(model_, loaded ? joints(*loaded, x) : step.joint_angles,
+                                             step.statics_joint_angles);
+        loaded = loaded_model(x, solved);
+        // A round's merit: collision-free first, then the tip-following cost of its loaded shape.
+        auto merit = [&](const InsertionStep& st) {
+          const double clearance = checker_.clearance(disk_frames(feed, st.statics_joint_angles)).distance;
+          return shape_cost(feed, st.statics_joint_angles) +
+                 (clearance < kRoundMargin ? 1.0 + (kRoundMargin - clearance) : 0.0);
+        };
+        double best = error > options_.shape_tolerance ? merit(step) : 0.0;
+        double radius = options_.shape_trust_radius;
+        for (int round = 0; round < options_.shape_rounds && error > options_.shape_tolerance; ++round) {
+          // The loaded arm is not where the model said: follow the path again with the new model,
+          // within its trust region; keep the round if its loaded shape follows the path better.
+          ++step.shape_rounds;
+          VectorX x_try = x;
+          follow(feed, x_try, &*loaded, radius);
+          InsertionStep trial = step;
+          set_configuration(feed, x_try, trial);
+          statics::StaticsResult trial_solved;
+          InsertionResult discarded;  // a round that fails is not the plan's failure: the best round stands
+          discarded.retraction = result.retraction;
+          if (!solve_at(trial, trial_solved, discarded)) {
+            radius /= 4;
+            continue;
+          }
+          error = largest_disk_distance(model_, joints(*loaded, x_try), trial.statics_joint_angles);
+          const double trial_merit = merit(trial);
+          if (trial_merit < best) {
+            x = x_try;
+            step = std::move(trial);
+            solved = std::move(trial_solved);
+            best = trial_merit;
+            loaded = loaded_model(x, solved);
+          } else {
+            radius /= 4;
+          }
+        }
+      }
       warm = solved;
       last_solved = k;
     }
+    const bool clear = measure_and_check(step, x, loaded ? &*loaded : nullptr, result);
     result.steps.push_back(std::move(step));
+    if (!clear) return result;
     if (options_.progress) options_.progress(k, count);
   }
   return result;
-}
-
-void InsertionPlanner::check_loaded(InsertionStep& step) const {
-  step.loaded_clearance = checker_.clearance(disk_frames(step.feed, step.statics_joint_angles));
 }
 
 InsertionResult InsertionPlanner::retract(const InsertionResult& insertion) const {
@@ -473,11 +607,13 @@ InsertionResult InsertionPlanner::retract(const InsertionResult& insertion) cons
   result.full_feed = full_feed_;
   statics::StaticsResult warm, solved;
   statics::Workspace workspace;
+  std::optional<JointModel> loaded;
   int last_solved = -1;
   const int count = static_cast<int>(insertion.steps.size());
   for (int k = 0; k < count; ++k) {
     InsertionStep step = insertion.steps[count - 1 - k];
     step.index = k;
+    step.shape_rounds = 0;
     const bool solve = step.has_statics;
     step.has_statics = false;
     if (options_.with_statics && solve) {
@@ -485,6 +621,7 @@ InsertionResult InsertionPlanner::retract(const InsertionResult& insertion) cons
         // The first retraction step is the last insertion step as it stands: same friction state.
         step = insertion.steps[count - 1];
         step.index = 0;
+        step.shape_rounds = 0;
         statics::Load load;
         load.payload_mass = options_.payload_mass;
         warm = statics::solve_inverse(model_, step.configuration, load, step.directions, options_.statics, nullptr,
@@ -497,12 +634,14 @@ InsertionResult InsertionPlanner::retract(const InsertionResult& insertion) cons
           result.steps.push_back(std::move(step));
           return result;
         }
-        check_loaded(step);
         warm = solved;
       }
+      if (options_.follow_loaded_shape) loaded = loaded_model(step.numbers, warm);
       last_solved = k;
     }
+    const bool clear = measure_and_check(step, step.numbers, loaded ? &*loaded : nullptr, result);
     result.steps.push_back(std::move(step));
+    if (!clear) return result;
     if (options_.progress) options_.progress(k, count);
   }
   return result;
@@ -524,6 +663,9 @@ PlanSummary summarize(const model::RobotModel& model, const InsertionResult& res
       s.least_clearance_step = st.index;
       s.least_clearance_where = st.clearance;
     }
+    s.loaded_steps += st.shape == InsertionStep::Shape::Loaded;
+    s.predicted_steps += st.shape == InsertionStep::Shape::Predicted;
+    s.shape_rounds += st.shape_rounds;
     if (!st.has_statics) continue;
     if (st.loaded_clearance.distance < s.least_loaded_clearance) {
       s.least_loaded_clearance = st.loaded_clearance.distance;

@@ -79,6 +79,12 @@ TEST(Cli, MalformedRequestsExitTwoWithAMessage) {
   r = run_cli("statics inverse --shape cc --tool-force-n 1,2", true);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("--tool-force-n"));
+  r = run_cli("navigate --follow loaded --no-statics", true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("--follow loaded needs the statics"));
+  r = run_cli("navigate --follow sideways", true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("--follow"));
   const auto bad_config = write_temp("bad-config.yaml", "sections_deg: [1, 2]\n");
   r = run_cli("fk --config " + bad_config, true);
   EXPECT_EQ(r.exit_code, 2);
@@ -94,6 +100,7 @@ TEST(Cli, MissionJsonIsTheSummaryOnStdout) {
   EXPECT_EQ(j["schema"], "slender.mission/1");
   EXPECT_EQ(j["insertion"]["complete"], true);
   EXPECT_EQ(j["insertion"]["steps"], 770);
+  EXPECT_EQ(j["insertion"]["followed_shape"], "even split");
   EXPECT_TRUE(j.contains("reach"));
   EXPECT_TRUE(std::filesystem::exists(dir / "summary.json"));
   EXPECT_TRUE(std::filesystem::exists(dir / "trajectory.csv"));

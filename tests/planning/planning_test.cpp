@@ -264,6 +264,55 @@ TEST(PlanningStatics, TheLoadedArmsClearanceIsReportedAtEveryStaticsStep) {
   EXPECT_EQ(summary.loaded_collision_steps, 0);
 }
 
+TEST(PlanningStatics, FollowingTheLoadedShapeBringsTheLoadedArmCloserToThePath) {
+  // Into the c-turn: the plan that follows the statics' shape measures itself on that shape, and
+  // its loaded arm follows the path better than the even-split plan's. While the tip section
+  // straddles the port's mouth (feed 60–90 mm) the port's clearance, not the split, limits both;
+  // from 95 mm on (the tip in the turn) the loaded plan's cost is less than half.
+  const Scene s = scene();
+  const SceneDistanceChecker checker(s, robot());
+  InsertionOptions o;
+  o.final_feed = 0.110;
+  const Path path = path_from_scene(s, robot().total_length());
+  const InsertionPlanner even(robot(), s, path, checker, o);
+  o.follow_loaded_shape = true;
+  const InsertionPlanner loaded(robot(), s, path, checker, o);
+  const auto a = even.insert(), b = loaded.insert();
+  ASSERT_TRUE(a.is_complete()) << a.message;
+  ASSERT_TRUE(b.is_complete()) << b.message;
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  double cost_even = 0, cost_loaded = 0, turn_even = 0, turn_loaded = 0;
+  for (size_t k = 0; k < a.steps.size(); ++k) {
+    ASSERT_EQ(b.steps[k].shape, InsertionStep::Shape::Loaded);
+    ASSERT_EQ(a.steps[k].shape, InsertionStep::Shape::EvenSplit);
+    EXPECT_DOUBLE_EQ(b.steps[k].clearance.distance, b.steps[k].loaded_clearance.distance);
+    cost_even += even.shape_cost(a.steps[k].feed, a.steps[k].statics_joint_angles);
+    cost_loaded += loaded.shape_cost(b.steps[k].feed, b.steps[k].statics_joint_angles);
+    if (a.steps[k].feed < 0.095) continue;
+    turn_even += even.shape_cost(a.steps[k].feed, a.steps[k].statics_joint_angles);
+    turn_loaded += loaded.shape_cost(b.steps[k].feed, b.steps[k].statics_joint_angles);
+  }
+  EXPECT_LT(cost_loaded, cost_even);
+  EXPECT_LT(turn_loaded, 0.5 * turn_even);
+  const auto summary = summarize(loaded.model(), b);
+  EXPECT_EQ(summary.loaded_steps, static_cast<int>(b.steps.size()));
+  EXPECT_EQ(summary.loaded_collision_steps, 0);
+}
+
+TEST(PlanningStatics, FollowingTheLoadedShapeNeedsTheStatics) {
+  const Scene s = scene();
+  FreeSpace free;
+  InsertionOptions o;
+  o.with_statics = false;
+  o.follow_loaded_shape = true;
+  try {
+    InsertionPlanner(robot(), s, path_from_scene(s, robot().total_length()), free, o);
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("following the loaded shape needs the statics"), std::string::npos) << e.what();
+  }
+}
+
 TEST(PlanningTrajectory, RespectsTheCableSpeedLimit) {
   const Scene s = scene();
   FreeSpace free;

@@ -7,12 +7,24 @@
 /// 16-number section configuration x (θ of each body section; the y- and x-bending sums
 /// θ·cos φ, θ·sin φ of each tip section) minimises
 ///   Σ_i |p_i(x) − path(s + ℓ_i)|²
-/// over every disk i (ℓ_i its arc length from the base), with the joints split evenly in each
-/// section (kinematics::joints_from_sections), within the joint limits (a box on x): projected
-/// Levenberg–Marquardt on the analytic disk Jacobians, warm-started from the previous step.
-/// Then the clearance to the scene (an injected DistanceChecker) and, through
-/// statics::solve_inverse with the tool's payload, the 29 tensions and motor displacements,
-/// each cable's friction direction following the sign of its displacement rate (model-notes §3).
+/// over every disk i (ℓ_i its arc length from the base), within the joint limits (a box on x),
+/// with the disks inside the port kept within its clearance: projected Levenberg–Marquardt on the
+/// analytic disk Jacobians, warm-started from the previous step.
+///
+/// The shape planned on. By default the even split: the kinematics' shape, with the statics'
+/// shape (loaded_clearance) reported beside it. With InsertionOptions::follow_loaded_shape the
+/// loaded arm's (experimental: docs/planning.md). The kinematics split each section's angle evenly
+/// over its joints; under the cables' tensions, gravity and the tool the statics split it
+/// otherwise (most body joints on an interlock, the tip sagging), which moves the disks by up to
+/// centimetres. So the joint angles followed are an affine model of x (JointModel) taken from the
+/// latest statics solve, its derivative ∂q/∂x the statics' own (the implicit-function
+/// derivative on the solve's active set: statics::Options::sum_sensitivity). Per step: follow with the last model, solve the statics
+/// (statics::solve_inverse with the tool's payload and each cable's friction direction from the
+/// sign of its displacement rate, model-notes §3), and if a loaded disk lands more than
+/// InsertionOptions::shape_tolerance from where the model put it, follow again with the new model
+/// (at most shape_rounds times). Deviation and clearance are those of the statics' shape itself;
+/// steps between statics solves use the last model (a prediction, flagged). Without statics the
+/// plan is of the even split.
 /// A collision, a rated load exceeded, a joint beyond its interlock or a statics solve that does
 /// not converge stops the plan with a status naming step, feed, section and surface; the steps
 /// up to there are kept (a partial result).
@@ -37,7 +49,17 @@ struct InsertionOptions {
   /// carry the shape and clearance only; the trajectory interpolates the displacements between.
   int statics_every = 1;
   int max_iterations = 50;      ///< Levenberg–Marquardt iterations per step
+  /// Follow again with the new statics model when a loaded disk lands farther than this from
+  /// where the last model put it [m] ...
+  double shape_tolerance = 0.0002;
+  /// ... at most this many times per step (0: one statics solve per step, the model lags a step).
+  int shape_rounds = 6;
+  /// How far a round may move each number from where the statics were solved [rad]: the loaded
+  /// model is linear on one active set only. Halved after a round that made the loaded shape worse.
+  double shape_trust_radius = 0.02;
   double step_tolerance = 1e-10;  ///< stop when no configuration number moves more than this [rad]
+  /// Plan on the statics' (loaded) shape instead of the even split (see the header; needs statics).
+  bool follow_loaded_shape = false;
   double collision_clearance = 0.0;  ///< a clearance below this is a collision [m]
   /// Where the feed stops; NaN: full insertion (tip at the path's end).
   double final_feed = std::numeric_limits<double>::quiet_NaN();
@@ -54,26 +76,34 @@ struct InsertionStep {
   int index = 0;
   double feed = 0.0;                               ///< [m]
   kinematics::SectionConfiguration configuration;  ///< the 16 numbers
+  VectorX numbers;  ///< the configuration as the optimiser's numbers x (see the header) [rad]
   VectorX joint_angles;                            ///< even split of the configuration [rad]
+  /// What deviation and clearance are measured on: the statics' own shape (Loaded), the last
+  /// statics' joint model (Predicted, steps between statics solves), or the even split
+  /// (EvenSplit, a plan without statics).
+  enum class Shape { EvenSplit, Predicted, Loaded } shape = Shape::EvenSplit;
   double max_deviation = 0.0;                      ///< largest disk distance from the path [m]
   int deviation_disk = 0;                          ///< where (disk index, 0 the base)
   int deviation_section = 0;                       ///< 0-based
   double rms_deviation = 0.0;                      ///< [m]
-  Clearance clearance;                             ///< least clearance to the scene
-  Vector3 p_WT = Vector3::Zero();                  ///< tool position (kinematic) [m]
+  Clearance clearance;                             ///< least clearance to the scene (of `shape`)
+  Vector3 p_WT = Vector3::Zero();                  ///< tool position (of `shape`) [m]
   bool has_statics = false;
   VectorX tensions;                                ///< [N]
   VectorX displacements;                           ///< [m], + pulling in
   VectorX statics_joint_angles;                    ///< the statics' real split [rad]
-  /// Least clearance of the loaded arm: the statics' joint split rather than the even split the
-  /// tip-following optimises (reported, not yet planned on; docs/planning.md, known limit).
+  /// Least clearance of the loaded arm: the statics' joint split (the same as `clearance` when
+  /// the plan follows the loaded shape; docs/planning.md, known limit).
   Clearance loaded_clearance;
+  int shape_rounds = 0;  ///< extra follow + statics rounds this step took (follow_loaded_shape)
   std::vector<statics::FrictionDirection> directions;
   int statics_iterations = 0;
   /// The statics found no equilibrium with the friction directions of this step's displacement rates,
   /// so the cables that would reverse kept the last step's direction (docs/planning.md).
   bool deferred_flips = false;
 };
+
+const char* to_string(InsertionStep::Shape shape);
 
 enum class PlanStatus {
   Complete,
@@ -106,6 +136,8 @@ struct PlanSummary {
   int least_loaded_clearance_step = 0;
   Clearance least_loaded_clearance_where;
   int loaded_collision_steps = 0;  ///< steps whose loaded arm is below zero clearance
+  int loaded_steps = 0, predicted_steps = 0;  ///< steps measured on the statics' shape / predicted
+  int shape_rounds = 0;                       ///< extra follow + statics rounds over the plan
   struct StagePeak {
     std::string stage;
     double tension = 0.0;  ///< [N]
@@ -116,6 +148,13 @@ struct PlanSummary {
   std::vector<StagePeak> peaks;  ///< per stage ("body", "tip"), when statics were solved
 };
 PlanSummary summarize(const model::RobotModel& model, const InsertionResult& result);
+
+/// Joint angles as an affine function of the configuration numbers x (see the header):
+/// q = q0 + S·(x − x0).
+struct JointModel {
+  VectorX q0, x0;
+  MatrixX S;  ///< ∂q/∂x (coordinates × numbers)
+};
 
 class InsertionPlanner {
  public:
@@ -142,7 +181,18 @@ class InsertionPlanner {
   /// Disk frames in W at feed s and joint angles q.
   std::vector<Isometry3> disk_frames(double feed, const VectorX& q) const;
   /// Tip-following at one feed: improves x (16 numbers, see the header) in place; returns the cost Σ|r|² [m²].
-  double follow(double feed, VectorX& x) const;
+  /// @param joints the joint model followed; nullptr: the even split.
+  /// @param trust_radius with a joint model, how far each number may move from the model's x0 [rad]
+  ///        (0: no limit).
+  double follow(double feed, VectorX& x, const JointModel* joints = nullptr, double trust_radius = 0.0) const;
+  /// The tip-following cost Σ|r|² (deviation and port penalty) of the joint angles q at a feed [m²].
+  double shape_cost(double feed, const VectorX& q) const;
+  /// The even split as a joint model.
+  JointModel even_split() const;
+  /// The statics' shape, solved at x, as a joint model (see the header).
+  JointModel loaded_model(const VectorX& x, const statics::StaticsResult& statics) const;
+  /// The joint angles of x under a joint model.
+  VectorX joints(const JointModel& model, const VectorX& x) const;
   /// x → section configuration, and → joint angles (even split).
   kinematics::SectionConfiguration configuration_of(const VectorX& x) const;
   VectorX joints_of(const VectorX& x) const;
@@ -162,8 +212,25 @@ class InsertionPlanner {
   VectorX lower_, upper_;
   std::vector<int> var_section_;
 
-  void evaluate(double feed, const VectorX& x, InsertionStep& step) const;
-  void check_loaded(InsertionStep& step) const;
+  /// What follow() minimises at one feed: the disks' targets on the path and the port's clearance.
+  struct FollowObjective {
+    FollowObjective(const InsertionPlanner& planner, double feed);
+    const InsertionPlanner& planner;
+    std::vector<Vector3> targets;  ///< per disk, in the feed-0 frame
+    Vector3 entry;
+    double rho_allow = 0.0, half_thickness = 0.0, past_mouth = 0.0;
+    /// How far the disk X reaches beyond the port's allowed radius (0 when clear), and along e_rho.
+    double port_excess(const Isometry3& X, Vector3& e_rho) const;
+    double cost(const std::vector<Isometry3>& X_WD) const;
+  };
+  /// Configuration and even split of x.
+  void set_configuration(double feed, const VectorX& x, InsertionStep& step) const;
+  /// Deviation, tool position and clearance of the disk frames X_WD (at the step's feed).
+  void measure(const std::vector<Isometry3>& X_WD, InsertionStep& step) const;
+  /// Measures the step on its loaded shape, or else on x under `predicted` (nullptr: the even
+  /// split); false and the result's status set when the shape collides.
+  bool measure_and_check(InsertionStep& step, const VectorX& x, const JointModel* predicted,
+                         InsertionResult& result) const;
 };
 
 }  // namespace slender::planning
