@@ -45,6 +45,23 @@ void BM_PlanInsertion(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanInsertion)->Arg(0)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// Following the loaded shape (statics every step) into the c-turn, feed 0–110 mm: as far as the
+// test PlanningStatics.FollowingTheLoadedShape… goes (it stops at 181 mm; docs/planning.md).
+void BM_PlanInsertionLoaded110mm(benchmark::State& state) {
+  const auto& f = fixture();
+  planning::InsertionOptions o;
+  o.follow_loaded_shape = true;
+  o.final_feed = 0.110;
+  const planning::InsertionPlanner planner(bench::default_robot(), f.scene, f.path, *f.checker, o);
+  for (auto _ : state) {
+    auto plan = planner.insert();
+    benchmark::DoNotOptimize(plan);
+    if (!plan.is_complete()) state.SkipWithError(plan.message.c_str());
+    state.counters["extra_rounds"] = planning::summarize(planner.model(), plan).shape_rounds;
+  }
+}
+BENCHMARK(BM_PlanInsertionLoaded110mm)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 const planning::InsertionPlanner& kinematic_planner() {
   const auto& f = fixture();
   planning::InsertionOptions o;

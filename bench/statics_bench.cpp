@@ -63,6 +63,17 @@ void BM_InverseStatics_Warm(benchmark::State& state) {
 }
 BENCHMARK(BM_InverseStatics_Warm)->Unit(benchmark::kMicrosecond);
 
+// The same with ∂q/∂(section sums) at the solution (what the planner's --follow loaded asks for).
+void BM_InverseStatics_WarmWithSensitivity(benchmark::State& state) {
+  const auto& c = statics_case();
+  statics::Options o = c.options;
+  o.sum_sensitivity = true;
+  statics::StaticsResult r;
+  for (auto _ : state) r = statics::solve_inverse(default_robot(), c.target, c.load, c.directions, o, &c.at_nearby, &workspace());
+  report(state, r);
+}
+BENCHMARK(BM_InverseStatics_WarmWithSensitivity)->Unit(benchmark::kMicrosecond);
+
 void BM_ForwardStatics_Tension_Cold(benchmark::State& state) {
   const auto& c = statics_case();
   const VectorX straight = VectorX::Zero(default_robot().coordinate_count());
