@@ -63,6 +63,9 @@ nlohmann::json plan_summary_to_json(const model::RobotModel& model, const planni
     l["step"] = s.least_loaded_clearance_step;
     l["feed_m"] = plan.steps[s.least_loaded_clearance_step].feed;
     l["steps_below_zero"] = s.loaded_collision_steps;
+    l["worst_deviation"] = {{"deviation_m", s.worst_loaded_deviation}, {"step", s.worst_loaded_deviation_step},
+                            {"feed_m", plan.steps[s.worst_loaded_deviation_step].feed},
+                            {"disk", s.worst_loaded_deviation_disk}};
     if (s.loaded_steps == 0) l["note"] = "the statics' joint split, not the even split planned on (docs/planning.md)";
     j["least_loaded_clearance"] = l;
   }
@@ -203,6 +206,10 @@ std::string plan_summary_text(const model::RobotModel& model, const planning::In
                        s.loaded_collision_steps,
                        s.loaded_steps > 0 ? fmt::format(" (planned on: {} extra rounds)", s.shape_rounds)
                                           : " (the statics' joint split, not planned on: docs/planning.md)");
+    const auto& d = plan.steps[s.worst_loaded_deviation_step];
+    out += fmt::format("  loaded deviation {:8.3f} mm at step {} (feed {:.1f} mm), disk {}\n",
+                       m_to_mm(s.worst_loaded_deviation), s.worst_loaded_deviation_step, m_to_mm(d.feed),
+                       s.worst_loaded_deviation_disk);
   }
   for (const auto& p : s.peaks)
     out += fmt::format("  peak tension {:<4} {:8.2f} N of {:.0f} N rated ({:.0f} %), cable {} at step {}\n", p.stage,
@@ -227,6 +234,21 @@ nlohmann::json reach_to_json(const planning::ReachResult& r) {
   return j;
 }
 
+namespace {
+
+/// A quantity of the loaded arm (the statics' shape) over the steps with statics, in mm.
+template <typename Value>
+PlotSeries loaded_series(const planning::InsertionResult& plan, Value value) {
+  PlotSeries s;
+  s.label = "loaded arm (statics)";
+  s.points = false, s.line = true, s.dashed = true;
+  for (const auto& st : plan.steps)
+    if (st.has_statics) s.x.push_back(m_to_mm(st.feed)), s.y.push_back(m_to_mm(value(st)));
+  return s;
+}
+
+}  // namespace
+
 std::string plot_plan_svg(const model::RobotModel& model, const planning::InsertionResult& plan, const std::string& what) {
   Plot p;
   p.x = {"feed", "mm"};
@@ -235,15 +257,20 @@ std::string plot_plan_svg(const model::RobotModel& model, const planning::Insert
     p.y = {"max deviation", "mm"};
     PlotSeries s;
     s.points = false, s.line = true;
+    s.label = "as planned";
     for (const auto& st : plan.steps) s.x.push_back(m_to_mm(st.feed)), s.y.push_back(m_to_mm(st.max_deviation));
     p.series.push_back(s);
+    p.series.push_back(loaded_series(plan, [](const planning::InsertionStep& st) { return st.loaded_deviation; }));
   } else if (what == "clearance") {
     p.title = "Least clearance to the scene";
     p.y = {"clearance", "mm"};
     PlotSeries s;
     s.points = false, s.line = true;
+    s.label = "as planned";
     for (const auto& st : plan.steps) s.x.push_back(m_to_mm(st.feed)), s.y.push_back(m_to_mm(st.clearance.distance));
     p.series.push_back(s);
+    p.series.push_back(
+        loaded_series(plan, [](const planning::InsertionStep& st) { return st.loaded_clearance.distance; }));
   } else {
     p.title = "Peak cable tension per stage";
     p.y = {"tension", "N"};
@@ -331,6 +358,16 @@ std::string plot_scene_svg(const planning::Scene& scene, const planning::Inserti
     arm.y.push_back(m_to_mm(X.translation().z()));
   }
   p.series.push_back(arm);
+  if (step.has_statics) {
+    PlotSeries loaded;
+    loaded.label = "loaded arm (statics)", loaded.points = true, loaded.line = true, loaded.color = "#22aa44";
+    loaded.marker_radius = 1.5;
+    for (const auto& X : planner.disk_frames(step.feed, step.statics_joint_angles)) {
+      loaded.x.push_back(m_to_mm(X.translation().y()));
+      loaded.y.push_back(m_to_mm(X.translation().z()));
+    }
+    p.series.push_back(loaded);
+  }
   p.width = 800, p.height = 800;
   return render_svg(p);
 }

@@ -360,26 +360,41 @@ void InsertionPlanner::set_configuration(double feed, const VectorX& x, Insertio
   step.joint_angles = joints_of(x);
 }
 
-void InsertionPlanner::measure(const std::vector<Isometry3>& X_WD, InsertionStep& step) const {
-  step.max_deviation = -1;
+InsertionPlanner::Deviation InsertionPlanner::deviation_of(const std::vector<Isometry3>& X_WD, double feed) const {
+  Deviation dev;
   double sum = 0;
   for (size_t i = 0; i < X_WD.size(); ++i) {
-    const double d = path_.distance(X_WD[i].translation(), step.feed + disk_arc_[i], 0.08);
+    const double d = path_.distance(X_WD[i].translation(), feed + disk_arc_[i], 0.08);
     sum += d * d;
-    if (d > step.max_deviation) {
-      step.max_deviation = d;
-      step.deviation_disk = static_cast<int>(i);
-      step.deviation_section = i == 0 ? 0 : model_.joints()[i - 1].section;
+    if (d > dev.max) {
+      dev.max = d;
+      dev.disk = static_cast<int>(i);
+      dev.section = i == 0 ? 0 : model_.joints()[i - 1].section;
     }
   }
-  step.rms_deviation = std::sqrt(sum / static_cast<double>(X_WD.size()));
+  dev.rms = std::sqrt(sum / static_cast<double>(X_WD.size()));
+  return dev;
+}
+
+void InsertionPlanner::measure(const std::vector<Isometry3>& X_WD, InsertionStep& step) const {
+  const Deviation dev = deviation_of(X_WD, step.feed);
+  step.max_deviation = dev.max;
+  step.deviation_disk = dev.disk;
+  step.deviation_section = dev.section;
+  step.rms_deviation = dev.rms;
   step.p_WT = (X_WD.back() * model_.X_LT()).translation();
   step.clearance = checker_.clearance(X_WD);
 }
 
 bool InsertionPlanner::measure_and_check(InsertionStep& step, const VectorX& x, const JointModel* predicted,
                                          InsertionResult& result) const {
-  if (step.has_statics) step.loaded_clearance = checker_.clearance(disk_frames(step.feed, step.statics_joint_angles));
+  if (step.has_statics) {
+    const auto loaded_frames = disk_frames(step.feed, step.statics_joint_angles);
+    step.loaded_clearance = checker_.clearance(loaded_frames);
+    const Deviation dev = deviation_of(loaded_frames, step.feed);
+    step.loaded_deviation = dev.max;
+    step.loaded_deviation_disk = dev.disk;
+  }
   if (step.has_statics && options_.follow_loaded_shape) {
     step.shape = InsertionStep::Shape::Loaded;
     measure(disk_frames(step.feed, step.statics_joint_angles), step);
@@ -673,6 +688,11 @@ PlanSummary summarize(const model::RobotModel& model, const InsertionResult& res
       s.least_loaded_clearance_where = st.loaded_clearance;
     }
     s.loaded_collision_steps += st.loaded_clearance.distance < 0;
+    if (st.loaded_deviation > s.worst_loaded_deviation) {
+      s.worst_loaded_deviation = st.loaded_deviation;
+      s.worst_loaded_deviation_step = st.index;
+      s.worst_loaded_deviation_disk = st.loaded_deviation_disk;
+    }
     for (int k = 0; k < model.cable_count(); ++k) {
       const model::Cable& cable = model.cables()[k];
       const std::string& stage = model.sections()[cable.section].stage;

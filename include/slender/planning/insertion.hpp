@@ -95,6 +95,8 @@ struct InsertionStep {
   /// Least clearance of the loaded arm: the statics' joint split (the same as `clearance` when
   /// the plan follows the loaded shape; docs/planning.md, known limit).
   Clearance loaded_clearance;
+  double loaded_deviation = 0.0;   ///< the loaded arm's largest disk distance from the path [m]
+  int loaded_deviation_disk = 0;   ///< where
   int shape_rounds = 0;  ///< extra follow + statics rounds this step took (follow_loaded_shape)
   std::vector<statics::FrictionDirection> directions;
   int statics_iterations = 0;
@@ -136,6 +138,8 @@ struct PlanSummary {
   int least_loaded_clearance_step = 0;
   Clearance least_loaded_clearance_where;
   int loaded_collision_steps = 0;  ///< steps whose loaded arm is below zero clearance
+  double worst_loaded_deviation = 0.0;  ///< the loaded arm's worst deviation over the statics steps [m]
+  int worst_loaded_deviation_step = 0, worst_loaded_deviation_disk = 0;
   int loaded_steps = 0, predicted_steps = 0;  ///< steps measured on the statics' shape / predicted
   int shape_rounds = 0;                       ///< extra follow + statics rounds over the plan
   struct StagePeak {
@@ -223,6 +227,12 @@ class InsertionPlanner {
     double port_excess(const Isometry3& X, Vector3& e_rho) const;
     double cost(const std::vector<Isometry3>& X_WD) const;
   };
+  struct Deviation {
+    double max = -1.0, rms = 0.0;
+    int disk = 0, section = 0;
+  };
+  /// How far the disks X_WD (at a feed) are from the path.
+  Deviation deviation_of(const std::vector<Isometry3>& X_WD, double feed) const;
   /// Configuration and even split of x.
   void set_configuration(double feed, const VectorX& x, InsertionStep& step) const;
   /// Deviation, tool position and clearance of the disk frames X_WD (at the step's feed).
