@@ -204,7 +204,7 @@ VectorX InsertionPlanner::joints(const JointModel& m, const VectorX& x) const {
   return m.q0 + m.S * (x - m.x0);
 }
 
-InsertionPlanner::FollowObjective::FollowObjective(const InsertionPlanner& planner, double feed) : planner(planner) {
+InsertionPlanner::FollowObjective::FollowObjective(const InsertionPlanner& owner, double feed) : planner(owner) {
   const model::RobotModel& model = planner.model_;
   const int n = model.joint_count();
   targets.resize(n + 1);

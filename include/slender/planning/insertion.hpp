@@ -218,7 +218,7 @@ class InsertionPlanner {
 
   /// What follow() minimises at one feed: the disks' targets on the path and the port's clearance.
   struct FollowObjective {
-    FollowObjective(const InsertionPlanner& planner, double feed);
+    FollowObjective(const InsertionPlanner& owner, double feed);
     const InsertionPlanner& planner;
     std::vector<Vector3> targets;  ///< per disk, in the feed-0 frame
     Vector3 entry;
