@@ -185,15 +185,6 @@ std::vector<Isometry3> InsertionPlanner::disk_frames(double feed, const VectorX&
   return kin.X_WD;
 }
 
-JointModel InsertionPlanner::even_split() const {
-  JointModel m;
-  m.q0 = VectorX::Zero(model_.coordinate_count());
-  m.x0 = VectorX::Zero(model_.dof());
-  m.S = MatrixX::Zero(model_.coordinate_count(), model_.dof());
-  for (int c = 0; c < model_.coordinate_count(); ++c) m.S(c, var_[c]) = factor_[c];
-  return m;
-}
-
 JointModel InsertionPlanner::loaded_model(const VectorX& x, const statics::StaticsResult& statics) const {
   if (statics.sum_sensitivity.rows() != model_.coordinate_count() || statics.sum_sensitivity.cols() != model_.dof())
     throw InvalidArgument("insertion: the statics result carries no section-sum sensitivity");
@@ -250,8 +241,8 @@ double InsertionPlanner::shape_cost(double feed, const VectorX& q) const {
 
 double InsertionPlanner::follow(double feed, VectorX& x, const JointModel* joint_model, double trust_radius) const {
   const int n = model_.joint_count();  // disks 1..n are free
-  const JointModel even = joint_model ? JointModel{} : even_split();
-  const JointModel& jm = joint_model ? *joint_model : even;
+  // The even split's joints each depend on one number (var_, factor_); a joint model's on any.
+  auto joints_at = [&](const VectorX& xx) { return joint_model ? joints(*joint_model, xx) : joints_of(xx); };
   const int m = model_.dof();
   const FollowObjective objective(*this, feed);
   const std::vector<Vector3>& targets = objective.targets;
@@ -259,14 +250,14 @@ double InsertionPlanner::follow(double feed, VectorX& x, const JointModel* joint
   kinematics::JointTwists tw;
   auto port_excess = [&](const Isometry3& X, Vector3& e_rho) { return objective.port_excess(X, e_rho); };
   auto cost_of = [&](const VectorX& xx) {
-    kinematics::forward(model_, joints(jm, xx), kin);
+    kinematics::forward(model_, joints_at(xx), kin);
     return objective.cost(kin.X_WD);
   };
   // Within the trust region around the model's own point (the loaded model is linear there).
   VectorX lower = lower_, upper = upper_;
   if (joint_model && trust_radius > 0.0) {
-    lower = lower.cwiseMax((jm.x0.array() - trust_radius).matrix());
-    upper = upper.cwiseMin((jm.x0.array() + trust_radius).matrix());
+    lower = lower.cwiseMax((joint_model->x0.array() - trust_radius).matrix());
+    upper = upper.cwiseMin((joint_model->x0.array() + trust_radius).matrix());
   }
   x = x.cwiseMax(lower).cwiseMin(upper);
   double cost = cost_of(x);
@@ -276,7 +267,7 @@ double InsertionPlanner::follow(double feed, VectorX& x, const JointModel* joint
   // Prefix sums per configuration number, walking out from the base.
   Eigen::Matrix<double, 3, Eigen::Dynamic> V(3, m), W(3, m), Z(3, m);
   for (int it = 0; it < options_.max_iterations; ++it) {
-    const VectorX q = joints(jm, x);
+    const VectorX q = joints_at(x);
     kinematics::forward(model_, q, kin);
     kinematics::joint_twists(model_, q, kin, tw);
     JtJ.setZero();
@@ -293,14 +284,18 @@ double InsertionPlanner::follow(double feed, VectorX& x, const JointModel* joint
       for (int d = 0; d < j.dof; ++d) {
         const int c = j.coordinate + d;
         const Vector3 wo = tw.w_W.col(c).cross(o);
-        for (int v = 0; v < m; ++v) {
-          const double f = jm.S(c, v);
-          if (f == 0.0) continue;
+        auto add = [&](int v, double f) {
           V.col(v) += f * tw.v_W.col(c);
           W.col(v) += f * tw.w_W.col(c);
           Z.col(v) += f * wo;
           last = std::max(last, v + 1);
+        };
+        if (!joint_model) {
+          add(var_[c], factor_[c]);
+          continue;
         }
+        for (int v = 0; v < m; ++v)
+          if (const double f = joint_model->S(c, v); f != 0.0) add(v, f);
       }
       const Vector3 r = o - targets[i];
       for (int v = 0; v < last; ++v) J.col(v) = V.col(v) + W.col(v).cross(o) - Z.col(v);

@@ -191,8 +191,6 @@ class InsertionPlanner {
   double follow(double feed, VectorX& x, const JointModel* joints = nullptr, double trust_radius = 0.0) const;
   /// The tip-following cost Σ|r|² (deviation and port penalty) of the joint angles q at a feed [m²].
   double shape_cost(double feed, const VectorX& q) const;
-  /// The even split as a joint model.
-  JointModel even_split() const;
   /// The statics' shape, solved at x, as a joint model (see the header).
   JointModel loaded_model(const VectorX& x, const statics::StaticsResult& statics) const;
   /// The joint angles of x under a joint model.
