@@ -242,7 +242,7 @@ TEST(PlanningStatics, InsertionAndRetractionTensionsDifferAsFrictionSays) {
   EXPECT_GT(checked, 0);
 }
 
-TEST(PlanningStatics, TheLoadedArmsClearanceIsReportedAtEveryStaticsStep) {
+TEST(PlanningStatics, TheLoadedArmsClearanceAndDeviationAreReportedAtEveryStaticsStep) {
   // While the arm is still straight in the port its loaded shape is the planned one to within the
   // tip's sag, so the two clearances agree there; the summary keeps the least over the plan.
   const Scene s = scene();
@@ -253,14 +253,18 @@ TEST(PlanningStatics, TheLoadedArmsClearanceIsReportedAtEveryStaticsStep) {
   const auto plan = planner.insert();
   ASSERT_TRUE(plan.is_complete()) << plan.message;
   const auto summary = summarize(planner.model(), plan);
-  double least = 1e9;
+  double least = 1e9, worst = 0.0;
   for (const auto& st : plan.steps) {
     ASSERT_TRUE(st.has_statics);
     EXPECT_LT(st.loaded_clearance.distance, 1.0);
     EXPECT_NEAR(st.loaded_clearance.distance, st.clearance.distance, 0.2e-3) << "feed " << st.feed;
     least = std::min(least, st.loaded_clearance.distance);
+    // Straight in the port the loaded arm lies on the path to within the tip's sag.
+    EXPECT_NEAR(st.loaded_deviation, st.max_deviation, 0.2e-3) << "feed " << st.feed;
+    worst = std::max(worst, st.loaded_deviation);
   }
   EXPECT_DOUBLE_EQ(summary.least_loaded_clearance, least);
+  EXPECT_DOUBLE_EQ(summary.worst_loaded_deviation, worst);
   EXPECT_EQ(summary.loaded_collision_steps, 0);
 }
 
