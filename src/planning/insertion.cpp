@@ -383,22 +383,29 @@ void InsertionPlanner::measure(const std::vector<Isometry3>& X_WD, InsertionStep
 
 bool InsertionPlanner::measure_and_check(InsertionStep& step, const VectorX& x, const JointModel* predicted,
                                          InsertionResult& result) const {
-  if (step.has_statics) {
-    const auto loaded_frames = disk_frames(step.feed, step.statics_joint_angles);
-    step.loaded_clearance = checker_.clearance(loaded_frames);
-    const Deviation dev = deviation_of(loaded_frames, step.feed);
-    step.loaded_deviation = dev.max;
-    step.loaded_deviation_disk = dev.disk;
-  }
+  std::vector<Isometry3> loaded_frames;
+  if (step.has_statics) loaded_frames = disk_frames(step.feed, step.statics_joint_angles);
   if (step.has_statics && options_.follow_loaded_shape) {
+    // The shape followed is the loaded one: one measurement serves both.
     step.shape = InsertionStep::Shape::Loaded;
-    measure(disk_frames(step.feed, step.statics_joint_angles), step);
-  } else if (predicted && options_.follow_loaded_shape) {
-    step.shape = InsertionStep::Shape::Predicted;
-    measure(disk_frames(step.feed, joints(*predicted, x)), step);
+    measure(loaded_frames, step);
+    step.loaded_clearance = step.clearance;
+    step.loaded_deviation = step.max_deviation;
+    step.loaded_deviation_disk = step.deviation_disk;
   } else {
-    step.shape = InsertionStep::Shape::EvenSplit;
-    measure(disk_frames(step.feed, step.joint_angles), step);
+    if (predicted && options_.follow_loaded_shape) {
+      step.shape = InsertionStep::Shape::Predicted;
+      measure(disk_frames(step.feed, joints(*predicted, x)), step);
+    } else {
+      step.shape = InsertionStep::Shape::EvenSplit;
+      measure(disk_frames(step.feed, step.joint_angles), step);
+    }
+    if (step.has_statics) {
+      step.loaded_clearance = checker_.clearance(loaded_frames);
+      const Deviation dev = deviation_of(loaded_frames, step.feed);
+      step.loaded_deviation = dev.max;
+      step.loaded_deviation_disk = dev.disk;
+    }
   }
   if (step.clearance.distance >= options_.collision_clearance) return true;
   result.status = PlanStatus::Collision;
@@ -565,10 +572,14 @@ InsertionResult InsertionPlanner::insert() const {
                                              step.statics_joint_angles);
         loaded = loaded_model(x, solved);
         // A round's merit: collision-free first, then the tip-following cost of its loaded shape.
+        // One kinematics per round: the objective takes the feed-0 frames, the checker the fed ones.
+        const FollowObjective objective(*this, feed);
         auto merit = [&](const InsertionStep& st) {
-          const double clearance = checker_.clearance(disk_frames(feed, st.statics_joint_angles)).distance;
-          return shape_cost(feed, st.statics_joint_angles) +
-                 (clearance < kRoundMargin ? 1.0 + (kRoundMargin - clearance) : 0.0);
+          auto frames = disk_frames(0.0, st.statics_joint_angles);
+          const double cost = objective.cost(frames);
+          for (Isometry3& X : frames) X.translation() += feed * feed_direction_W_;
+          const double clearance = checker_.clearance(frames).distance;
+          return cost + (clearance < kRoundMargin ? 1.0 + (kRoundMargin - clearance) : 0.0);
         };
         double best = error > options_.shape_tolerance ? merit(step) : 0.0;
         double radius = options_.shape_trust_radius;

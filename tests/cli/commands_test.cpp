@@ -55,40 +55,26 @@ TEST(Cli, CheckFailsWithExitOneForAShortRobot) {
   EXPECT_THAT(r.output, HasSubstr("FAIL"));
 }
 
+// A malformed request: exit 2 and a message holding `text`.
+void expect_refused(const std::string& args, const std::string& text) {
+  const auto r = run_cli(args, true);
+  EXPECT_EQ(r.exit_code, 2) << args;
+  EXPECT_THAT(r.output, HasSubstr(text)) << args;
+}
+
 TEST(Cli, MalformedRequestsExitTwoWithAMessage) {
-  auto r = run_cli("fk --sections-deg 95,0,0,0,0,0,0,0,0,0,0:0,0:0,0:0", true);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("section 1, joint 1"));
-  r = run_cli("fk --sections-deg 1,2,x", true);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("expected 13 values"));
-  r = run_cli("cables --joints-deg 1,2,3", true);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("expected 110 joint angles"));
-  r = run_cli("fk --no-such-flag", true);
-  EXPECT_EQ(r.exit_code, 2);
-  r = run_cli("check --robot /no/such/robot.yaml", true);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("/no/such/robot.yaml"));
-  r = run_cli("statics forward", true);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("exactly one of --tensions-n or --displacements-mm"));
-  r = run_cli("statics inverse --shape cc --friction s99=pull", true);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("no cable 's99'"));
-  r = run_cli("statics inverse --shape cc --tool-force-n 1,2", true);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("--tool-force-n"));
-  r = run_cli("navigate --follow loaded --no-statics", true);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("--follow loaded needs the statics"));
-  r = run_cli("navigate --follow sideways", true);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("--follow"));
+  expect_refused("fk --sections-deg 95,0,0,0,0,0,0,0,0,0,0:0,0:0,0:0", "section 1, joint 1");
+  expect_refused("fk --sections-deg 1,2,x", "expected 13 values");
+  expect_refused("cables --joints-deg 1,2,3", "expected 110 joint angles");
+  EXPECT_EQ(run_cli("fk --no-such-flag", true).exit_code, 2);
+  expect_refused("check --robot /no/such/robot.yaml", "/no/such/robot.yaml");
+  expect_refused("statics forward", "exactly one of --tensions-n or --displacements-mm");
+  expect_refused("statics inverse --shape cc --friction s99=pull", "no cable 's99'");
+  expect_refused("statics inverse --shape cc --tool-force-n 1,2", "--tool-force-n");
+  expect_refused("navigate --follow loaded --no-statics", "--follow loaded needs the statics");
+  expect_refused("navigate --follow sideways", "--follow");
   const auto bad_config = write_temp("bad-config.yaml", "sections_deg: [1, 2]\n");
-  r = run_cli("fk --config " + bad_config, true);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr(":1"));
+  expect_refused("fk --config " + bad_config, ":1");
 }
 
 TEST(Cli, MissionJsonIsTheSummaryOnStdout) {
