@@ -25,6 +25,7 @@ struct PlanningOptions {
   double step_mm = 1.0;
   double statics_every_mm = 1.0;  // every step (the whole default insertion: about 4 s)
   bool no_statics = false;
+  bool port_contact = false;  ///< the port's wall carries the loaded arm in the statics
   std::string follow = "even";  ///< the shape planned on: "even" (split) or "loaded" (the statics')
   double feed_speed_mm_s = 5.0;
   double max_cable_speed_mm_s = 5.0;
@@ -40,6 +41,9 @@ inline void add_planning_options(CLI::App& app, PlanningOptions& o) {
                  "Solve the tensions every this many mm of feed (and at the end); the trajectory interpolates between")
       ->check(CLI::PositiveNumber);
   app.add_flag("--no-statics", o.no_statics, "Shapes and clearances only");
+  app.add_flag("--port-contact", o.port_contact,
+               "The port's wall carries the loaded arm in the statics: a disk pressing on it is pushed back instead of "
+               "passing through (experimental, docs/planning.md)");
   app.add_option("--follow", o.follow,
                  "The shape the path is followed with: even (the kinematics' even split; the loaded arm is "
                  "reported beside it) or loaded (the statics' shape; experimental, docs/planning.md)")
@@ -71,6 +75,8 @@ inline std::unique_ptr<PlanningSetup> make_planning(const PlanningOptions& o) {
   io.payload_mass = s->scene.tool.mass;
   io.with_statics = !o.no_statics;
   io.follow_loaded_shape = o.follow == "loaded";
+  io.port_contact = o.port_contact;
+  if (o.port_contact && o.no_statics) throw InvalidArgument("--port-contact needs the statics: drop --no-statics");
   if (io.follow_loaded_shape && o.no_statics)
     throw InvalidArgument("--follow loaded needs the statics: drop --no-statics");
   io.statics_every = std::max(1, static_cast<int>(std::lround(o.statics_every_mm / o.step_mm)));

@@ -42,6 +42,11 @@ constexpr double kRoundMargin = 0.0001;
 /// Penalty weight and margin of the port clearance in the tip-following objective.
 constexpr double kPortWeight = 1000.0;
 constexpr double kPortMargin = 0.00015;  // [m], for the disks' tilt and the tube between them
+/// The port wall in the statics (InsertionOptions::port_contact): its penalty stiffness [N/m] and
+/// how far inside the measured clearance it starts to push [m] (20 N before a disk's centre
+/// reaches the clearance the checker measures).
+constexpr double kPortWallStiffness = 1e5;
+constexpr double kPortContactAllowance = 0.0002;
 
 std::string mm(double m) { return fmt::format("{:.1f} mm", units::m_to_mm(m)); }
 
@@ -75,6 +80,7 @@ void InsertionOptions::validate() const {
   if (!(step_tolerance > 0.0)) throw InvalidArgument("insertion: step_tolerance must be positive");
   if (!(shape_tolerance > 0.0)) throw InvalidArgument("insertion: shape_tolerance must be positive");
   if (shape_rounds < 0) throw InvalidArgument("insertion: shape_rounds must not be negative");
+  if (port_contact && !with_statics) throw InvalidArgument("insertion: the port's wall in the statics needs the statics");
   statics.validate();
 }
 
@@ -233,6 +239,27 @@ double InsertionPlanner::FollowObjective::cost(const std::vector<Isometry3>& X_W
     c += kPortWeight * kPortWeight * ex * ex;
   }
   return c;
+}
+
+statics::Load InsertionPlanner::step_load(double feed) const {
+  statics::Load load;
+  load.payload_mass = options_.payload_mass;
+  if (!options_.port_contact) return load;
+  // The port's wall carries the arm: a disk centre pressing on it is pushed back (in the feed-0
+  // frame of the kinematics, as the follow objective sees the port). It pushes from a little
+  // inside the clearance the checker measures, so that a disk held by up to
+  // kPortWallStiffness·kPortContactAllowance stays clear of the wall; past the mouth the push
+  // fades over one segment, the edge carrying the backbone there.
+  const Port& port = scene_.port;
+  statics::Channel wall;
+  wall.entry_W = port.entry_W - feed * feed_direction_W_;
+  wall.direction_W = port.direction_W;
+  wall.length = port.length;
+  wall.free_radius = std::max(0.0, 0.5 * port.diameter - 0.5 * model_.outer_diameter() - kPortContactAllowance);
+  wall.stiffness = kPortWallStiffness;
+  for (const model::Joint& j : model_.joints()) wall.mouth_taper = std::max(wall.mouth_taper, j.segment_length);
+  load.channels.push_back(wall);
+  return load;
 }
 
 double InsertionPlanner::shape_cost(double feed, const VectorX& q) const {
@@ -436,12 +463,10 @@ std::vector<statics::FrictionDirection> directions_from_rate(const VectorX& du,
 }
 
 /// Statics of one step; returns false and fills the result's status on failure.
-bool solve_step_statics(const model::RobotModel& model, const statics::Options& options, double payload,
+bool solve_step_statics(const model::RobotModel& model, const statics::Options& options, const statics::Load& load,
                         InsertionStep& step, const InsertionStep* previous, const statics::StaticsResult* warm,
                         statics::StaticsResult& out, InsertionResult& result, const std::string& where,
                         statics::Workspace& workspace) {
-  statics::Load load;
-  load.payload_mass = payload;
   // One solve from `start`: the last step's solution, or this step's with other directions (the
   // solver falls back on the even split and a continuation from straight by itself).
   auto attempt = [&](const std::vector<statics::FrictionDirection>& d, const statics::StaticsResult* start) {
@@ -473,6 +498,13 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
           dirs = geometric;
         }
       }
+    }
+    if (!out.is_converged() && out.status != statics::Status::Infeasible && warm && !load.channels.empty()) {
+      // A warm start can stall where a disk comes onto the port wall (its push is a kink in the
+      // residual): once more from the even split with the full iteration budget.
+      auto cold = attempt(dirs, nullptr);
+      if (cold.is_converged() || cold.status == statics::Status::Infeasible || cold.residual < out.residual)
+        out = std::move(cold);
     }
     if (previous && out.is_converged()) {
       const auto checked = directions_from_rate(out.displacements - previous->displacements, dirs);
@@ -559,7 +591,7 @@ InsertionResult InsertionPlanner::insert() const {
     if (options_.with_statics && (k % options_.statics_every == 0 || k == count - 1)) {
       const InsertionStep* previous = last_solved >= 0 ? &result.steps[last_solved] : nullptr;
       auto solve_at = [&](InsertionStep& st, statics::StaticsResult& out, InsertionResult& into) {
-        return solve_step_statics(model_, options_.statics, options_.payload_mass, st, previous,
+        return solve_step_statics(model_, options_.statics, step_load(st.feed), st, previous,
                                   previous ? &warm : nullptr, out, into, step_label(st), workspace);
       };
       if (!solve_at(step, solved, result)) {
@@ -643,12 +675,10 @@ InsertionResult InsertionPlanner::retract(const InsertionResult& insertion) cons
         step = insertion.steps[count - 1];
         step.index = 0;
         step.shape_rounds = 0;
-        statics::Load load;
-        load.payload_mass = options_.payload_mass;
-        warm = statics::solve_inverse(model_, step.configuration, load, step.directions, options_.statics, nullptr,
+        warm = statics::solve_inverse(model_, step.configuration, step_load(step.feed), step.directions, options_.statics, nullptr,
                                       &workspace);
       } else {
-        const bool ok = solve_step_statics(model_, options_.statics, options_.payload_mass, step,
+        const bool ok = solve_step_statics(model_, options_.statics, step_load(step.feed), step,
                                            &result.steps[last_solved], &warm, solved, result,
                                            step_label(step) + " of the retraction", workspace);
         if (!ok) {

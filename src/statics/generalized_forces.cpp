@@ -155,9 +155,18 @@ void distal_loads(const model::RobotModel& model, const Load& load, Configuratio
   const Vector3 p_T = t.kinematics.X_WT.translation();
   Vector3 N_sum = p_T.cross(F_sum);
   Matrix3 S_sum = p_T * F_sum.transpose();
+  t.wall_contacts.clear();
   for (int j = n - 1; j >= 0; --j) {
-    const Vector3 f = model.joints()[j].disk_mass * g;
     const Vector3& p = X_WD[j + 1].translation();
+    Vector3 f = model.joints()[j].disk_mass * g;
+    for (const Channel& channel : load.channels) {
+      ConfigurationTerms::WallContact contact;
+      contact.force = channel.force_on(p, &contact.df_dp);
+      if (contact.force.isZero(0.0)) continue;
+      contact.disk = j + 1;
+      f += contact.force;
+      t.wall_contacts.push_back(contact);
+    }
     F_sum += f;
     N_sum += p.cross(f);
     S_sum += p * f.transpose();
@@ -229,6 +238,18 @@ void evaluate_passive_derivatives(const model::RobotModel& model, const VectorX&
         if (c == d) h -= j.stiffness;
         t.dQ_passive(c, d) = h;
       }
+  }
+  // A wall's push depends on where its disk is: + (∂p/∂q_c)ᵀ·∂f/∂p·(∂p/∂q_d) over the coordinates
+  // proximal of the disk, ∂p/∂q_c = v_c + w_c × (p − o_j(c)) (the constant-force part is above).
+  std::vector<int> joint_of(nq);
+  for (const model::Joint& j : model.joints())
+    for (int k = 0; k < j.dof; ++k) joint_of[j.coordinate + k] = static_cast<int>(&j - model.joints().data());
+  for (const auto& contact : t.wall_contacts) {
+    const Vector3& p = X_WD[contact.disk].translation();
+    const int moved = model.joints()[contact.disk - 1].coordinate + model.joints()[contact.disk - 1].dof;
+    Eigen::Matrix<double, 3, Eigen::Dynamic> J(3, moved);
+    for (int c = 0; c < moved; ++c) J.col(c) = v.col(c) + w.col(c).cross(p - X_WD[joint_of[c] + 1].translation());
+    t.dQ_passive.topLeftCorner(moved, moved).noalias() += J.transpose() * contact.df_dp * J;
   }
 }
 

@@ -61,6 +61,23 @@ void validate_load(const Load& load) {
     throw InvalidArgument(fmt::format("payload must be zero or positive, got {} kg", load.payload_mass));
   if (!load.tool_force_W.allFinite()) throw InvalidArgument("tool force must be finite");
   if (!load.tool_moment_W.allFinite()) throw InvalidArgument("tool moment must be finite");
+  for (size_t i = 0; i < load.channels.size(); ++i) {
+    const Channel& c = load.channels[i];
+    const std::string which = fmt::format("channel {}", i + 1);
+    if (!c.entry_W.allFinite()) throw InvalidArgument(which + ": its entry must be finite");
+    if (!c.direction_W.allFinite() || std::abs(c.direction_W.norm() - 1.0) > 1e-9)
+      throw InvalidArgument(fmt::format("{}: its direction must be a unit vector, got length {}", which, c.direction_W.norm()));
+    if (!(c.length > 0) || !std::isfinite(c.length))
+      throw InvalidArgument(fmt::format("{}: its length must be positive, got {} m", which, c.length));
+    if (!(c.free_radius >= 0) || !std::isfinite(c.free_radius))
+      throw InvalidArgument(fmt::format("{}: its free radius must be zero or positive, got {} m", which, c.free_radius));
+    if (!(c.saturation > 0) || !std::isfinite(c.saturation))
+      throw InvalidArgument(fmt::format("{}: its saturation depth must be positive, got {} m", which, c.saturation));
+    if (!(c.mouth_taper >= 0) || !std::isfinite(c.mouth_taper))
+      throw InvalidArgument(fmt::format("{}: its mouth taper must be zero or positive, got {} m", which, c.mouth_taper));
+    if (!(c.stiffness > 0) || !std::isfinite(c.stiffness))
+      throw InvalidArgument(fmt::format("{}: its wall stiffness must be positive, got {} N/m", which, c.stiffness));
+  }
 }
 
 void validate_directions(const model::RobotModel& model, const std::vector<FrictionDirection>& directions) {

@@ -73,6 +73,7 @@ TEST(Cli, MalformedRequestsExitTwoWithAMessage) {
   expect_refused("statics inverse --shape cc --tool-force-n 1,2", "--tool-force-n");
   expect_refused("navigate --follow loaded --no-statics", "--follow loaded needs the statics");
   expect_refused("navigate --follow sideways", "--follow");
+  expect_refused("navigate --port-contact --no-statics", "--port-contact needs the statics");
   const auto bad_config = write_temp("bad-config.yaml", "sections_deg: [1, 2]\n");
   expect_refused("fk --config " + bad_config, ":1");
 }

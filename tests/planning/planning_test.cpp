@@ -303,6 +303,35 @@ TEST(PlanningStatics, FollowingTheLoadedShapeBringsTheLoadedArmCloserToThePath) 
   EXPECT_EQ(summary.loaded_collision_steps, 0);
 }
 
+TEST(PlanningStatics, ThePortWallCarriesTheLoadedArmThatWouldOtherwisePassThroughIt) {
+  // Into the C (feed 185–200 mm) the loaded arm of the even plan presses sideways on the port:
+  // without the wall in the statics it is reported a fraction of a millimetre inside the wall;
+  // with it, it is held clear (the wall pushes from 0.2 mm inside the measured clearance).
+  const Scene s = scene();
+  const SceneDistanceChecker checker(s, robot());
+  InsertionOptions o;
+  o.final_feed = 0.200;
+  const Path path = path_from_scene(s, robot().total_length());
+  const auto open = InsertionPlanner(robot(), s, path, checker, o).insert();
+  o.port_contact = true;
+  const auto walled = InsertionPlanner(robot(), s, path, checker, o).insert();
+  ASSERT_TRUE(open.is_complete()) << open.message;
+  ASSERT_TRUE(walled.is_complete()) << walled.message;
+  int through = 0;
+  for (const auto& st : open.steps)
+    if (st.loaded_clearance.distance < 0) {
+      ++through;
+      EXPECT_EQ(st.loaded_clearance.surface, "port wall") << "feed " << st.feed;
+    }
+  EXPECT_GT(through, 0) << "the test needs steps whose loaded arm passes through the wall";
+  for (const auto& st : walled.steps) EXPECT_GE(st.loaded_clearance.distance, 0.0) << "feed " << st.feed;
+  // The plans are the same: the wall changes the loaded arm, not the even split followed.
+  ASSERT_EQ(open.steps.size(), walled.steps.size());
+  EXPECT_EQ(open.steps.back().numbers, walled.steps.back().numbers);
+  o.with_statics = false;
+  EXPECT_THROW(InsertionPlanner(robot(), s, path, checker, o), InvalidArgument);
+}
+
 TEST(PlanningStatics, FollowingTheLoadedShapeNeedsTheStatics) {
   const Scene s = scene();
   FreeSpace free;

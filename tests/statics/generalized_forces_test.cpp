@@ -82,6 +82,66 @@ TEST(GeneralizedForces, JacobiansMatchFiniteDifferencesOnTheDefaultRobot) {
   for (int trial = 0; trial < 2; ++trial) expect_jacobians_match(default_robot(), random_inside(default_robot(), rng), load);
 }
 
+/// A channel along the base's axis, narrow enough that bent disks press on its wall.
+Channel base_channel(const model::RobotModel& model, double length, double free_radius) {
+  Channel c;
+  c.entry_W = model.X_WB().translation() - 0.01 * model.X_WB().linear().col(2);
+  c.direction_W = model.X_WB().linear().col(2);
+  c.length = length;
+  c.free_radius = free_radius;
+  c.stiffness = 2e3;
+  c.mouth_taper = 0.1;  // reaches over the disks past the mouth, so the fade's derivative is checked too
+  return c;
+}
+
+TEST(GeneralizedForces, JacobiansMatchFiniteDifferencesWithDisksPressingOnAChannelWall) {
+  std::mt19937 rng(7);
+  const auto& model = default_robot();
+  Load load;
+  load.payload_mass = 0.125;
+  load.channels.push_back(base_channel(model, 0.3, 0.002));
+  for (int trial = 0; trial < 2; ++trial) {
+    const VectorX q = random_inside(model, rng, 0.3);
+    ConfigurationTerms t;
+    evaluate_terms(model, q, load, direction_mask(mixed_directions(model)), false, t);
+    ASSERT_GE(t.wall_contacts.size(), 3u) << "the test needs disks on the wall";
+    expect_jacobians_match(model, q, load);
+  }
+}
+
+TEST(GeneralizedForces, AChannelWallPushesADiskBackAlongItsRadiusWithItsStiffness) {
+  Channel c;
+  c.entry_W = Vector3(0, 0, 1);
+  c.direction_W = Vector3(0, 0, -1);
+  c.length = 0.04;
+  c.free_radius = 0.001;
+  c.stiffness = 1e4;
+  c.saturation = 100.0;  // linear over these millimetres
+  Matrix3 K;
+  // 3 mm off the axis at 20 mm depth along +x: 2 mm into the wall, pushed back along −x by k·2 mm.
+  const Vector3 f = c.force_on(Vector3(0.003, 0, 0.98), &K);
+  EXPECT_NEAR(f.x(), -20.0, 1e-5);
+  EXPECT_NEAR(f.y(), 0.0, 1e-12);
+  EXPECT_NEAR(f.z(), 0.0, 1e-12);
+  // Radially the full stiffness, tangentially the rotation of the push (k·depth/ρ), axially none.
+  EXPECT_NEAR(K(0, 0), -1e4, 1e-2);
+  EXPECT_NEAR(K(1, 1), -1e4 * 2.0 / 3.0, 1e-2);
+  EXPECT_NEAR(K(2, 2), 0.0, 1e-9);
+  // Largest at δ_s, and let go far out (not in the channel at all).
+  c.saturation = 0.001;
+  EXPECT_NEAR(c.force_on(Vector3(0.002, 0, 0.98)).x(), -10.0 * std::exp(-0.5), 1e-9);
+  EXPECT_LT(c.force_on(Vector3(0.2, 0, 0.98)).norm(), 1e-9);
+  c.saturation = 100.0;
+  // Clear of the wall, before the entry or past the mouth: no force.
+  EXPECT_TRUE(c.force_on(Vector3(0.0005, 0, 0.98)).isZero());
+  EXPECT_TRUE(c.force_on(Vector3(0.003, 0, 1.001)).isZero());
+  EXPECT_TRUE(c.force_on(Vector3(0.003, 0, 0.95)).isZero());
+  // With a taper, half way through it half the push (the smoothstep's midpoint).
+  c.mouth_taper = 0.01;
+  EXPECT_NEAR(c.force_on(Vector3(0.003, 0, 0.955)).x(), -10.0, 1e-5);
+  EXPECT_TRUE(c.force_on(Vector3(0.003, 0, 0.949)).isZero());
+}
+
 TEST(GeneralizedForces, JacobiansMatchFiniteDifferencesOnTheContinuousRobot) {
   std::mt19937 rng(6);
   Load load;

@@ -281,6 +281,47 @@ TEST(StaticsInputs, BadInputsAreRefusedWithMessages) {
               testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("iteration limit")));
 }
 
+TEST(StaticsInverse, AChannelWallCarriesTheArmItGuides) {
+  // The straight arm in a tight tube, a sideways force at the tool: without the tube the cables
+  // hold the arm straight against it; in the tube the wall takes the force, every disk stays
+  // within the tube's free radius plus its push over the wall's stiffness, and the cables need less.
+  const auto& model = default_robot();
+  const SectionConfiguration straight = kinematics::straight_configuration(model);
+  const Isometry3& X_WB = model.X_WB();
+  Load load;
+  load.tool_force_W = 1.0 * X_WB.linear().col(0);
+  const auto dirs = uniform_directions(model, FrictionDirection::Pulling);
+  const auto free = solve_inverse(model, straight, load, dirs);
+  ASSERT_TRUE(free.is_converged()) << free.brief_report();
+  Channel tube;
+  tube.entry_W = X_WB.translation() - 0.01 * X_WB.linear().col(2);
+  tube.direction_W = X_WB.linear().col(2);
+  tube.length = model.total_length() + 0.02;
+  tube.free_radius = 0.0001;
+  load.channels.push_back(tube);
+  const auto guided = solve_inverse(model, straight, load, dirs);
+  ASSERT_TRUE(guided.is_converged()) << guided.brief_report();
+  kinematics::KinematicsResult kin;
+  kinematics::forward(model, guided.joint_angles, kin);
+  double worst_offset = 0.0;
+  for (const Isometry3& X : kin.X_WD) {
+    const Vector3 w = X.translation() - tube.entry_W;
+    worst_offset = std::max(worst_offset, (w - w.dot(tube.direction_W) * tube.direction_W).norm());
+  }
+  EXPECT_LT(worst_offset, tube.free_radius + 1.0 / tube.stiffness);
+  EXPECT_GT(worst_offset, tube.free_radius) << "the wall carries some of the force";
+  EXPECT_LT(guided.tensions.maxCoeff(), free.tensions.maxCoeff());
+  // Bad channels are named.
+  Load bad = load;
+  bad.channels[0].direction_W = Vector3(0, 0, 2);
+  EXPECT_THAT([&] { solve_inverse(model, straight, bad, dirs); },
+              testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("channel 1: its direction must be a unit vector")));
+  bad = load;
+  bad.channels[0].length = -1;
+  EXPECT_THAT([&] { solve_inverse(model, straight, bad, dirs); },
+              testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("channel 1: its length must be positive")));
+}
+
 TEST(StaticsInverse, NonConvergenceIsAStatusNotAResult) {
   const auto& model = default_robot();
   Options o;

@@ -61,6 +61,10 @@ struct InsertionOptions {
   /// Plan on the statics' (loaded) shape instead of the even split (see the header; needs statics).
   bool follow_loaded_shape = false;
   double collision_clearance = 0.0;  ///< a clearance below this is a collision [m]
+  /// The port's wall carries the loaded arm in the statics (statics::Channel): a disk pressing on
+  /// it is pushed back rather than passing through (experimental: docs/planning.md). Off: the
+  /// statics sees no wall, and the loaded arm may be reported inside it.
+  bool port_contact = false;
   /// Where the feed stops; NaN: full insertion (tip at the path's end).
   double final_feed = std::numeric_limits<double>::quiet_NaN();
   statics::Options statics;     ///< defaults: stability not checked (a plan solves hundreds of shapes)
@@ -235,6 +239,8 @@ class InsertionPlanner {
   void set_configuration(double feed, const VectorX& x, InsertionStep& step) const;
   /// Deviation, tool position and clearance of the disk frames X_WD (at the step's feed).
   void measure(const std::vector<Isometry3>& X_WD, InsertionStep& step) const;
+  /// The statics' load at a feed: the tool's payload, and the port's wall (port_contact).
+  statics::Load step_load(double feed) const;
   /// Measures the step on its loaded shape, or else on x under `predicted` (nullptr: the even
   /// split); false and the result's status set when the shape collides.
   bool measure_and_check(InsertionStep& step, const VectorX& x, const JointModel* predicted,

@@ -6,7 +6,8 @@
 /// for every joint coordinate c of joint j = j(c), where
 ///   Q_c^cable    = −Σ_k T_k·Π_{i≤j} x_i^{δ_k} · ∂L_{k,j}/∂q_c      (friction ratios x, friction.hpp)
 ///   Q_c^gravity  + Q_c^external = Σ_{points distal of j} f·∂p/∂q_c + M·ω_c,
-///                  the points being every disk (f = m·g) and the tool (f = (m_tool + payload)·g + F)
+///                  the points being every disk (f = m·g, plus the push of a channel's wall,
+///                  Channel) and the tool (f = (m_tool + payload)·g + F)
 ///   K_c          = E·I/Δℓ (eq. 19).
 /// This file evaluates Q and its exact Jacobians ∂Q/∂q and ∂Q/∂T, which the solvers use.
 #include <array>
@@ -34,6 +35,13 @@ struct ConfigurationTerms {
     std::vector<Vector3> F, N;
     std::vector<Matrix3> S;
   } distal;
+  /// The disks a channel's wall pushes: disk index, force [N] and ∂f/∂p [N/m].
+  struct WallContact {
+    int disk = 0;
+    Vector3 force = Vector3::Zero();
+    Matrix3 df_dp = Matrix3::Zero();
+  };
+  std::vector<WallContact> wall_contacts;
   MatrixX H_L_diagonal;    ///< ∂²L_{k,j(c)}/∂q_c² (cables × coordinates)
   MatrixX H_L_cross;       ///< ∂²L/∂q_c∂q_{c+1} at the first coordinate c of a 2-DoF joint, else 0
   /// Per friction direction (index = FrictionDirection): the cumulative tension factor of the

@@ -18,11 +18,34 @@ enum class FrictionDirection {
 
 const char* to_string(FrictionDirection direction);
 
+/// A straight guide the arm slides in (a borescope port). Its wall is a unilateral contact: a disk
+/// centre inside the channel (0 ≤ axial position ≤ length + mouth_taper) that is more than free_radius off the
+/// axis is pushed back towards it by a stiff spring, f = −k·h(ρ − free_radius)·e_ρ with
+/// h(δ) = δ·exp(−δ²/2δ_s²): a penalty, linear for a disk pressing on the wall (δ ≪ δ_s: the disk
+/// stays f/k beyond free_radius), largest at δ_s (0.61·k·δ_s) and fading beyond, so that a disk a
+/// solver's trial step throws far out, or an arm that is not in the channel at all, is let go
+/// (a shape that really needs more push ends through the wall: a collision a clearance check
+/// sees); docs/statics.md.
+struct Channel {
+  Vector3 entry_W = Vector3::Zero();       ///< where the axis enters the channel, in W [m]
+  Vector3 direction_W = Vector3::UnitZ();  ///< unit axis, pointing in
+  double length = 0.0;                     ///< [m]
+  double free_radius = 0.0;                ///< how far a disk centre moves off the axis before the wall pushes [m]
+  double stiffness = 1e5;                  ///< the wall's penalty stiffness [N/m]
+  double saturation = 0.001;               ///< δ_s: where the push is largest [m]
+  /// Past the mouth the push fades out smoothly over this length (the mouth's edge carries the
+  /// backbone between the last disk inside and the first outside; 0: it stops at the mouth) [m].
+  double mouth_taper = 0.0;
+  /// The wall's force on a disk centre at p_W (zero when clear) [N]; its derivative ∂f/∂p when asked.
+  Vector3 force_on(const Vector3& p_W, Matrix3* df_dp = nullptr) const;
+};
+
 /// Loads beyond the robot's own weight.
 struct Load {
   double payload_mass = 0.0;                    ///< [kg] at the tool frame origin (adds to the tool's own mass)
   Vector3 tool_force_W = Vector3::Zero();       ///< external force at the tool origin, in W [N]
   Vector3 tool_moment_W = Vector3::Zero();      ///< external moment on the tool, in W [N·m]
+  std::vector<Channel> channels;                ///< guides whose walls push on the disks
 };
 
 /// How much to say about stability.
