@@ -6,6 +6,7 @@
 #include "bench_fixture.hpp"
 #include "slender/core/units.hpp"
 #include "slender/kinematics/configuration.hpp"
+#include "slender/statics/reversal.hpp"
 #include "slender/statics/solvers.hpp"
 
 namespace slender::bench {
@@ -73,6 +74,15 @@ void BM_InverseStatics_WarmWithSensitivity(benchmark::State& state) {
   report(state, r);
 }
 BENCHMARK(BM_InverseStatics_WarmWithSensitivity)->Unit(benchmark::kMicrosecond);
+
+// Every cable's friction reversed alone and all at once at C-c: 31 inverse solves, 30 warm.
+void BM_FrictionReversals(benchmark::State& state) {
+  const auto& c = statics_case();
+  statics::ReversalReport r;
+  for (auto _ : state) r = statics::friction_reversals(default_robot(), c.target, c.load, c.directions, c.options);
+  state.counters["converged"] = r.base.is_converged() && r.all.is_converged() ? 1 : 0;
+}
+BENCHMARK(BM_FrictionReversals)->Unit(benchmark::kMillisecond);
 
 void BM_ForwardStatics_Tension_Cold(benchmark::State& state) {
   const auto& c = statics_case();

@@ -1,5 +1,6 @@
 #include "cli.hpp"
 
+#include <fstream>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -71,6 +72,15 @@ std::vector<statics::FrictionDirection> resolve_friction(const model::RobotModel
 }
 
 void write_json(std::ostream& out, const nlohmann::json& j) { out << j.dump(2) << "\n"; }
+
+void write_text_file(const std::filesystem::path& path, const std::string& text) {
+  std::error_code ec;
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+  std::ofstream file(path, std::ios::binary);
+  file << text;
+  file.close();
+  if (!file) throw InvalidArgument(fmt::format("cannot write '{}'", path.string()));
+}
 
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CLI::App app{"slender: models, plans and controls extra-slender tendon-driven continuum robots.\n"

@@ -1,4 +1,5 @@
 #pragma once
+#include <filesystem>
 // The slender command line: shared options, input resolution and exit-code discipline.
 // Exit codes: 0 done; 1 the computation ran and the answer is no; 2 the request is malformed.
 #include <functional>
@@ -60,6 +61,9 @@ std::vector<statics::FrictionDirection> resolve_friction(const model::RobotModel
 
 /// Writes JSON with a trailing newline.
 void write_json(std::ostream& out, const nlohmann::json& j);
+/// Writes a whole file, creating its directory.
+/// @throws InvalidArgument naming the path when it cannot be written.
+void write_text_file(const std::filesystem::path& path, const std::string& text);
 
 /// Registers every subcommand. Each sets `action` when it is chosen.
 void register_robot_command(CLI::App& app, Action& action);

@@ -56,15 +56,6 @@ fs::path prepare_out_dir(const std::string& dir) {
   return fs::path(dir);
 }
 
-void write_text_file(const fs::path& path, const std::string& text) {
-  std::error_code ec;
-  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
-  std::ofstream file(path, std::ios::binary);
-  file << text;
-  file.close();
-  if (!file) throw Error(fmt::format("cannot write '{}'", path.string()));
-}
-
 std::string default_data_path(const std::string& name) {
   return (fs::path(io::data_directory()) / "data" / name).string();
 }

@@ -170,7 +170,7 @@ int run_fit(const FitRequest& o, std::ostream& out, std::ostream& err) {
   if (!o.write_robot.empty()) {
     const std::string yaml = io::format_robot_yaml(fit.fitted);
     (void)io::parse_robot(yaml, o.write_robot);  // what is written must load back
-    experiment::write_text_file(o.write_robot, yaml);
+    write_text_file(o.write_robot, yaml);
     err << "slender: wrote " << o.write_robot << " (" << robot_path << " with the identifiable fitted parameters)\n";
     text << "Robot with the fitted (identifiable) parameters: " << o.write_robot << "\n";
   }

@@ -34,7 +34,7 @@ int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
   const auto summary = planning::summarize(model, plan);
   const auto t1 = std::chrono::steady_clock::now();
   // Trajectory, tables and plots (also for a partial plan).
-  write_file(dir / "insertion-steps.csv", io::plan_steps_csv(model, plan));
+  write_text_file(dir / "insertion-steps.csv", io::plan_steps_csv(model, plan));
   nlohmann::json j;
   j["schema"] = "slender.mission/1";
   j["insertion"] = io::plan_summary_to_json(model, plan, summary);
@@ -44,15 +44,15 @@ int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
   for (const auto& st : plan.steps) knots += st.has_statics;
   if (knots >= 2) {
     traj = planning::time_parametrise(plan, topt);
-    write_file(dir / "trajectory.csv", io::trajectory_csv(model, traj));
-    write_file(dir / "trajectory.json", io::trajectory_to_json(model, plan, traj, topt).dump(1) + "\n");
+    write_text_file(dir / "trajectory.csv", io::trajectory_csv(model, traj));
+    write_text_file(dir / "trajectory.json", io::trajectory_to_json(model, plan, traj, topt).dump(1) + "\n");
     j["trajectory"] = {{"duration_s", traj.duration}, {"slowed_stretches", traj.slowed_stretches},
                        {"peak_cable_speed_m_s", traj.peak_cable_speed}, {"samples", traj.time.size()}};
   }
-  write_file(dir / "deviation.svg", io::plot_plan_svg(model, plan, "deviation"));
-  write_file(dir / "clearance.svg", io::plot_plan_svg(model, plan, "clearance"));
-  write_file(dir / "tension.svg", io::plot_plan_svg(model, plan, "tension"));
-  if (!plan.steps.empty()) write_file(dir / "shape.svg", io::plot_scene_svg(s->scene, *s->planner, plan.steps.back(), s->path));
+  write_text_file(dir / "deviation.svg", io::plot_plan_svg(model, plan, "deviation"));
+  write_text_file(dir / "clearance.svg", io::plot_plan_svg(model, plan, "clearance"));
+  write_text_file(dir / "tension.svg", io::plot_plan_svg(model, plan, "tension"));
+  if (!plan.steps.empty()) write_text_file(dir / "shape.svg", io::plot_scene_svg(s->scene, *s->planner, plan.steps.back(), s->path));
   text << "Mission: default insertion to full C-c with the " << fmt::format("{:.0f} g", units::kg_to_g(s->scene.tool.mass))
       << " tool, then the tool over the repair patch\n\n";
   text << io::plan_summary_text(model, plan, summary);
@@ -77,8 +77,8 @@ int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
         << patch_table(map)
         << fmt::format("  placement time   {:.2f} s for {} targets\n", std::chrono::duration<double>(t3 - t2).count(),
                        map.points.size());
-    write_file(dir / "reach-patch.csv", patch_csv(map));
-    write_file(dir / "reach-patch.svg", patch_svg(map));
+    write_text_file(dir / "reach-patch.csv", patch_csv(map));
+    write_text_file(dir / "reach-patch.svg", patch_svg(map));
     j["reach"] = patch_to_json(map);
     if (map.reachable == 0) {
       // The nearest pose for the patch centre says how far off it is.
@@ -87,7 +87,7 @@ int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
                          units::m_to_mm(centre.position_error), units::rad_to_deg(centre.angle_error));
     }
   }
-  write_file(dir / "summary.json", j.dump(1) + "\n");
+  write_text_file(dir / "summary.json", j.dump(1) + "\n");
   j["out_dir"] = dir.string();
   j["planning_time_s"] = std::chrono::duration<double>(t1 - t0).count();
   text << "\nWrote " << dir.string() << "/ (trajectory.csv/.json, insertion-steps.csv, reach-patch.csv, summary.json, "

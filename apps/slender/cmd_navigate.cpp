@@ -38,17 +38,17 @@ std::string steps_table(const model::RobotModel& model, const planning::Insertio
 void write_outputs(const std::filesystem::path& dir, const std::string& name, const PlanningSetup& s,
                    const planning::InsertionResult& plan, const planning::PlanSummary& summary, const PlanningOptions& o) {
   const auto& model = s.planner->model();
-  write_file(dir / (name + "-steps.csv"), io::plan_steps_csv(model, plan));
+  write_text_file(dir / (name + "-steps.csv"), io::plan_steps_csv(model, plan));
   nlohmann::json j = io::plan_summary_to_json(model, plan, summary);
   j["step_details"] = io::plan_steps_to_json(model, plan);
-  write_file(dir / (name + ".json"), j.dump(1) + "\n");
+  write_text_file(dir / (name + ".json"), j.dump(1) + "\n");
   int knots = 0;
   for (const auto& st : plan.steps) knots += st.has_statics;
   if (knots >= 2) {
     const auto topt = trajectory_options(o);
     const auto traj = planning::time_parametrise(plan, topt);
-    write_file(dir / (name + "-trajectory.csv"), io::trajectory_csv(model, traj));
-    write_file(dir / (name + "-trajectory.json"), io::trajectory_to_json(model, plan, traj, topt).dump(1) + "\n");
+    write_text_file(dir / (name + "-trajectory.csv"), io::trajectory_csv(model, traj));
+    write_text_file(dir / (name + "-trajectory.json"), io::trajectory_to_json(model, plan, traj, topt).dump(1) + "\n");
   }
 }
 

@@ -38,8 +38,8 @@ int reach_command(const ReachCommandOptions& o, std::ostream& out, std::ostream&
       out << patch_table(map);
     }
     if (!o.out_dir.empty()) {
-      write_file(std::filesystem::path(o.out_dir) / "reach-patch.svg", patch_svg(map));
-      write_file(std::filesystem::path(o.out_dir) / "reach-patch.csv", patch_csv(map));
+      write_text_file(std::filesystem::path(o.out_dir) / "reach-patch.svg", patch_svg(map));
+      write_text_file(std::filesystem::path(o.out_dir) / "reach-patch.csv", patch_csv(map));
     }
     return map.reachable > 0 ? kExitDone : kExitAnswerNo;
   }

@@ -1,4 +1,5 @@
-// slender statics inverse | forward: the static model's three solves (model-notes §3).
+// slender statics inverse | forward | reversal: the static model's solves (model-notes §3), and what
+// reversing one cable's friction does to the loaded arm.
 #include <fmt/format.h>
 
 #include "cli.hpp"
@@ -7,6 +8,7 @@
 #include "slender/io/statics_input.hpp"
 #include "slender/io/statics_output.hpp"
 #include "slender/kinematics/configuration.hpp"
+#include "slender/statics/reversal.hpp"
 #include "slender/statics/solvers.hpp"
 
 namespace slender::cli {
@@ -19,6 +21,7 @@ struct StaticsOptions {
   LoadOptions load;
   std::string tensions_n;
   std::string displacements_mm;
+  std::string plot;  ///< reversal: the bar chart's SVG file
   int max_iterations = 200;
 };
 
@@ -72,6 +75,32 @@ int statics_forward(const StaticsOptions& o, std::ostream& out, std::ostream& er
   return report(model, r, directions, o.robot.json, out, err);
 }
 
+int statics_reversal(const StaticsOptions& o, std::ostream& out, std::ostream& err) {
+  const auto model = load_model(o.robot);
+  const VectorX q = resolve_configuration(model, o.configuration);
+  const auto configuration = kinematics::sections_from_joints(model, q);
+  const auto directions = resolve_friction(model, o.load);
+  statics::Options options;
+  options.max_iterations = o.max_iterations;
+  options.stability = statics::StabilityCheck::None;
+  err << fmt::format("slender: {} inverse solves (the base, each cable reversed, all reversed)\n",
+                     model.cable_count() + 2);
+  const auto report = statics::friction_reversals(model, configuration, resolve_load(o.load), directions, options);
+  if (o.robot.json)
+    write_json(out, io::reversal_to_json(model, report, directions));
+  else
+    out << io::reversal_to_text(model, report, directions);
+  if (!report.base.is_converged()) {
+    err << "slender: NOT A RESULT: the inverse at the given directions: " << report.base.brief_report() << "\n";
+    return kExitAnswerNo;
+  }
+  if (!o.plot.empty()) {
+    write_text_file(o.plot, io::reversal_to_svg(model, report));
+    err << "slender: wrote " << o.plot << "\n";
+  }
+  return kExitDone;
+}
+
 void add_common(CLI::App& cmd, StaticsOptions& o) {
   add_robot_options(cmd, o.robot);
   add_load_options(cmd, o.load);
@@ -104,6 +133,18 @@ void register_statics_command(CLI::App& app, Action& action) {
                       "Motor displacement of every cable [mm], + pulling in, in the robot file's order");
   forward->callback([&action, fwd] {
     action = [fwd](std::ostream& out, std::ostream& err) { return statics_forward(*fwd, out, err); };
+  });
+  auto rev = std::make_shared<StaticsOptions>();
+  auto* reversal = statics->add_subcommand(
+      "reversal", "How far the loaded arm moves when one cable's friction reverses: the inverse at the configuration "
+                  "with the given directions, then once per cable with that cable alone reversed and once with "
+                  "every cable reversed (the section sums held); per cable the tool's and the disks' displacement "
+                  "and the cable's tension. Exit 1 when the base solve does not converge");
+  add_common(*reversal, *rev);
+  add_configuration_options(*reversal, rev->configuration);
+  reversal->add_option("--plot", rev->plot, "Also write a bar chart of the tool's displacement per cable (SVG)");
+  reversal->callback([&action, rev] {
+    action = [rev](std::ostream& out, std::ostream& err) { return statics_reversal(*rev, out, err); };
   });
 }
 

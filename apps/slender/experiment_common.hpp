@@ -49,8 +49,6 @@ std::string base_text(const CommonOptions& options);
 
 /// Creates a directory. @throws Error when it cannot be created.
 fs::path prepare_out_dir(const std::string& dir);
-/// Writes text to a file, creating its directory. @throws Error when it cannot be written.
-void write_text_file(const fs::path& path, const std::string& text);
 /// data/<name> in slender's data directory.
 std::string default_data_path(const std::string& name);
 

@@ -92,11 +92,4 @@ inline planning::TrajectoryOptions trajectory_options(const PlanningOptions& o) 
   return t;
 }
 
-inline void write_file(const std::filesystem::path& p, const std::string& text) {
-  std::filesystem::create_directories(p.parent_path());
-  std::ofstream f(p);
-  if (!f) throw InvalidArgument("cannot write " + p.string());
-  f << text;
-}
-
 }  // namespace slender::cli

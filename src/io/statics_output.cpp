@@ -6,6 +6,7 @@
 
 #include "slender/core/units.hpp"
 #include "slender/io/json_output.hpp"
+#include "slender/io/svg_plot.hpp"
 #include "slender/io/text_table.hpp"
 #include "slender/kinematics/configuration.hpp"
 
@@ -86,6 +87,113 @@ std::string statics_to_text(const model::RobotModel& model, const statics::Stati
   out += fmt::format("Tool in W: position [{}, {}, {}] mm, z axis [{:.4f}, {:.4f}, {:.4f}]\n", fixed(p.x(), 3),
                      fixed(p.y(), 3), fixed(p.z(), 3), z.x() + 0.0, z.y() + 0.0, z.z() + 0.0);
   return out;
+}
+
+}  // namespace slender::io
+
+namespace slender::io {
+
+namespace {
+
+nlohmann::json reversal_entry(const model::RobotModel& model, const statics::Reversal& r,
+                              const std::vector<statics::FrictionDirection>& directions) {
+  nlohmann::json e = {{"status", statics::to_string(r.status)}, {"converged", r.is_converged()}};
+  if (r.cable >= 0) {
+    e["cable"] = model.cables()[r.cable].name;
+    e["section"] = model.cables()[r.cable].section + 1;
+    e["friction_from"] = statics::to_string(directions[r.cable]);
+    e["tension_before_n"] = r.tension_before;
+  }
+  if (!r.is_converged()) {
+    e["message"] = r.message;
+    return e;
+  }
+  if (r.cable >= 0) e["tension_after_n"] = r.tension_after;
+  e["tool_displacement_m"] = r.tool_displacement;
+  e["tool_rotation_rad"] = r.tool_rotation;
+  e["largest_disk_displacement_m"] = r.largest_disk_displacement;
+  e["largest_disk"] = r.largest_disk;
+  return e;
+}
+
+}  // namespace
+
+nlohmann::json reversal_to_json(const model::RobotModel& model, const statics::ReversalReport& report,
+                                const std::vector<statics::FrictionDirection>& directions) {
+  nlohmann::json j;
+  j["schema"] = "slender.statics-reversal/1";
+  j["base"] = statics_to_json(model, report.base, directions);
+  if (!report.base.is_converged()) return j;
+  j["reversals"] = nlohmann::json::array();
+  for (const auto& r : report.cables) j["reversals"].push_back(reversal_entry(model, r, directions));
+  j["all_reversed"] = reversal_entry(model, report.all, directions);
+  if (const int k = report.largest(); k >= 0) j["largest"] = model.cables()[report.cables[k].cable].name;
+  return j;
+}
+
+std::string reversal_to_text(const model::RobotModel& model, const statics::ReversalReport& report,
+                             const std::vector<statics::FrictionDirection>& directions) {
+  if (!report.base.is_converged())
+    return fmt::format("The inverse at the given friction directions: {}\n", report.base.brief_report());
+  std::string out = fmt::format(
+      "Each cable's friction reversed alone (pulling <-> releasing), the section sums held; the base solve: {}\n\n",
+      report.base.brief_report());
+  TextTable table({"cable", "from", "T before N", "T after N", "tool moves mm", "tool turns °", "largest disk mm",
+                   "disk"});
+  auto row = [&](const std::string& name, const std::string& from, const statics::Reversal& r) {
+    const bool one = r.cable >= 0;
+    if (!r.is_converged()) {
+      table.add_row({name, from, one ? fixed(r.tension_before, 2) : "", "", statics::to_string(r.status), "", "", ""});
+      return;
+    }
+    table.add_row({name, from, one ? fixed(r.tension_before, 2) : "", one ? fixed(r.tension_after, 2) : "",
+                   fixed(units::m_to_mm(r.tool_displacement), 3), fixed(units::rad_to_deg(r.tool_rotation), 2),
+                   fixed(units::m_to_mm(r.largest_disk_displacement), 3),
+                   r.largest_disk_displacement < 5e-7 ? "-" : std::to_string(r.largest_disk)});
+  };
+  for (const auto& r : report.cables) row(model.cables()[r.cable].name, statics::to_string(directions[r.cable]), r);
+  row("(all)", "", report.all);
+  out += table.render();
+  if (const int k = report.largest(); k >= 0)
+    out += fmt::format("\nLargest single reversal: {} moves the tool {:.3f} mm; every cable reversed at once: {}\n",
+                       model.cables()[report.cables[k].cable].name,
+                       units::m_to_mm(report.cables[k].tool_displacement),
+                       report.all.is_converged() ? fmt::format("{:.3f} mm", units::m_to_mm(report.all.tool_displacement))
+                                                 : statics::to_string(report.all.status));
+  return out;
+}
+
+std::string reversal_to_svg(const model::RobotModel& model, const statics::ReversalReport& report) {
+  // One stem per cable, in cable order, at x = its index (the names are in the table and JSON).
+  Plot plot;
+  plot.title = "Tool displacement when one cable's friction reverses (section sums held)";
+  plot.x = {"cable (robot file order, 1 = " + model.cables().front().name + ")", "", 0.0,
+            static_cast<double>(model.cable_count() + 1)};
+  plot.y = {"tool displacement", "mm", 0.0, std::numeric_limits<double>::quiet_NaN()};
+  plot.legend = false;
+  PlotSeries tops;
+  tops.color = palette_colour(0);
+  double most = 0.0;
+  for (const auto& r : report.cables)
+    if (r.is_converged()) most = std::max(most, r.tool_displacement);
+  for (const auto& r : report.cables) {
+    if (!r.is_converged()) continue;
+    const double x = r.cable + 1.0, y = units::m_to_mm(r.tool_displacement);
+    PlotSeries stem;
+    stem.x = {x, x};
+    stem.y = {0.0, y};
+    stem.points = false;
+    stem.line = true;
+    stem.line_width = 4.0;
+    stem.color = tops.color;
+    plot.series.push_back(stem);
+    tops.x.push_back(x);
+    tops.y.push_back(y);
+    // Names on the stems that matter; every value is in the table and the JSON.
+    if (most > 0.0 && r.tool_displacement >= 0.25 * most) plot.notes.push_back({x, y, model.cables()[r.cable].name});
+  }
+  plot.series.push_back(tops);
+  return render_svg(plot);
 }
 
 }  // namespace slender::io

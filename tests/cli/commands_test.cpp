@@ -78,6 +78,23 @@ TEST(Cli, MalformedRequestsExitTwoWithAMessage) {
   expect_refused("fk --config " + bad_config, ":1");
 }
 
+TEST(Cli, StaticsReversalReportsEveryCableAndWritesItsPlot) {
+  const auto svg = std::filesystem::temp_directory_path() / ("slender-reversal-" + std::to_string(::getpid()) + ".svg");
+  const auto r = run_cli("statics reversal --shape cc --payload-g 125 --json --plot '" + svg.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["schema"], "slender.statics-reversal/1");
+  EXPECT_EQ(j["reversals"].size(), 29u);
+  EXPECT_TRUE(j["all_reversed"]["converged"].get<bool>());
+  EXPECT_EQ(j["largest"].get<std::string>().rfind("s1", 0), 0u) << "a tip cable (s11–s13)";
+  std::ifstream plot(svg);
+  const std::string text((std::istreambuf_iterator<char>(plot)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_NE(text.find(j["largest"].get<std::string>()), std::string::npos) << "the largest stem is named";
+  std::filesystem::remove(svg);
+  expect_refused("statics reversal --shape cc --friction sideways", "sideways");
+}
+
 TEST(Cli, MissionJsonIsTheSummaryOnStdout) {
   // The main job with --json: the summary as JSON on stdout (no table), the files still written.
   const auto dir = std::filesystem::temp_directory_path() / ("slender-mission-" + std::to_string(::getpid()));

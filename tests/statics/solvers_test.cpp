@@ -12,6 +12,7 @@
 #include "slender/kinematics/configuration.hpp"
 #include "slender/kinematics/forward_kinematics.hpp"
 #include "slender/statics/friction.hpp"
+#include "slender/statics/reversal.hpp"
 #include "statics_test_support.hpp"
 
 namespace slender::statics {
@@ -320,6 +321,57 @@ TEST(StaticsInverse, AChannelWallCarriesTheArmItGuides) {
   bad.channels[0].length = -1;
   EXPECT_THAT([&] { solve_inverse(model, straight, bad, dirs); },
               testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("channel 1: its length must be positive")));
+}
+
+TEST(StaticsReversal, WithoutFrictionAReversalChangesNothing) {
+  const auto model = test::variant(test::no_friction);
+  const auto cc = kinematics::cc_configuration(model, 0.56414);
+  Load load;
+  load.payload_mass = 0.125;
+  const auto report = friction_reversals(model, cc, load, uniform_directions(model, FrictionDirection::Pulling));
+  ASSERT_TRUE(report.base.is_converged()) << report.base.brief_report();
+  ASSERT_EQ(static_cast<int>(report.cables.size()), model.cable_count());
+  for (const auto& r : report.cables) {
+    ASSERT_TRUE(r.is_converged()) << model.cables()[r.cable].name << ": " << r.message;
+    EXPECT_LT(r.tool_displacement, 1e-9) << model.cables()[r.cable].name;
+    EXPECT_NEAR(r.tension_after, r.tension_before, 1e-7) << model.cables()[r.cable].name;
+  }
+  EXPECT_LT(report.all.tool_displacement, 1e-9);
+}
+
+TEST(StaticsReversal, EachReversalIsTheInverseWithThatCableReversedAndTipCablesMoveTheToolMost) {
+  // Against independent cold solves; at C-c with the tool the body joints rest on their
+  // interlocks, so a body cable's reversal moves nothing, while a tip cable's moves the tool by
+  // up to millimetres (docs/planning.md); a pulled driver needs less tension paid out.
+  const auto& model = default_robot();
+  const auto cc = kinematics::cc_configuration(model, 0.56414);
+  Load load;
+  load.payload_mass = 0.125;
+  const auto dirs = uniform_directions(model, FrictionDirection::Pulling);
+  const auto report = friction_reversals(model, cc, load, dirs);
+  ASSERT_TRUE(report.base.is_converged()) << report.base.brief_report();
+  kinematics::KinematicsResult base, kin;
+  kinematics::forward(model, report.base.joint_angles, base);
+  double body_most = 0.0, tip_most = 0.0;
+  for (const auto& r : report.cables) {
+    const auto& cable = model.cables()[r.cable];
+    ASSERT_TRUE(r.is_converged()) << cable.name << ": " << r.message;
+    auto d = dirs;
+    d[r.cable] = FrictionDirection::Releasing;
+    const auto alone = solve_inverse(model, cc, load, d);
+    ASSERT_TRUE(alone.is_converged()) << alone.brief_report();
+    kinematics::forward(model, alone.joint_angles, kin);
+    EXPECT_NEAR(r.tool_displacement, (kin.X_WT.translation() - base.X_WT.translation()).norm(), 1e-7) << cable.name;
+    EXPECT_NEAR(r.tension_after, alone.tensions[r.cable], 1e-6) << cable.name;
+    if (r.tension_before > cable.pretension + 1.0) {
+      EXPECT_LT(r.tension_after, r.tension_before) << cable.name;
+    }
+    double& most = model.sections()[cable.section].dof == 1 ? body_most : tip_most;
+    most = std::max(most, r.tool_displacement);
+  }
+  EXPECT_GT(tip_most, 0.5e-3);
+  EXPECT_GT(tip_most, 10 * body_most);
+  EXPECT_EQ(model.sections()[model.cables()[report.cables[report.largest()].cable].section].dof, 2);
 }
 
 TEST(StaticsInverse, NonConvergenceIsAStatusNotAResult) {

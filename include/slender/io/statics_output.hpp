@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "slender/model/robot_model.hpp"
+#include "slender/statics/reversal.hpp"
 #include "slender/statics/statics_types.hpp"
 
 namespace slender::io {
@@ -19,5 +20,13 @@ nlohmann::json statics_to_json(const model::RobotModel& model, const statics::St
 /// A human summary: status line, per-cable table, per-section table, tool pose.
 std::string statics_to_text(const model::RobotModel& model, const statics::StaticsResult& result,
                             const std::vector<statics::FrictionDirection>& directions);
+
+/// friction_reversals() as JSON (schema slender.statics-reversal/1), a table, and a bar chart of
+/// the tool's displacement per reversed cable.
+nlohmann::json reversal_to_json(const model::RobotModel& model, const statics::ReversalReport& report,
+                                const std::vector<statics::FrictionDirection>& directions);
+std::string reversal_to_text(const model::RobotModel& model, const statics::ReversalReport& report,
+                             const std::vector<statics::FrictionDirection>& directions);
+std::string reversal_to_svg(const model::RobotModel& model, const statics::ReversalReport& report);
 
 }  // namespace slender::io

@@ -1,0 +1,48 @@
+#pragma once
+/// What reversing a cable's friction does to the loaded arm at one configuration.
+///
+/// The inverse statics holds the 16 section sums, but how a section's angle splits over its
+/// joints depends on the friction along every cable, and so on which way each cable last slid
+/// (model-notes §3). friction_reversals() solves the inverse once with the given directions, then
+/// once per cable with that cable alone reversed (pulling ↔ releasing; a frictionless cable has
+/// nothing to reverse), and once with every cable reversed, each warm-started from the first,
+/// and reports how far the tool and the disks move and how the cable's input tension changes.
+/// It measures the spread an open-loop plan cannot control (docs/planning.md: on the default
+/// insertion a single tip cable moves the tool by up to 11 mm).
+#include <string>
+#include <vector>
+
+#include "slender/kinematics/configuration.hpp"
+#include "slender/model/robot_model.hpp"
+#include "slender/statics/statics_types.hpp"
+
+namespace slender::statics {
+
+/// The effect of one reversal against the base solve.
+struct Reversal {
+  int cable = -1;  ///< the cable reversed; −1: every cable
+  Status status = Status::Converged;
+  std::string message;          ///< the solver's, when it did not converge
+  double tension_before = 0.0;  ///< the cable's input tension in the base solve [N] (cable ≥ 0)
+  double tension_after = 0.0;   ///< ... reversed [N]
+  double tool_displacement = 0.0;  ///< |Δp| of the tool frame's origin [m]
+  double tool_rotation = 0.0;      ///< angle between the tool frames [rad]
+  double largest_disk_displacement = 0.0;  ///< [m]
+  int largest_disk = 0;                    ///< where (disk index, 0 the base)
+  bool is_converged() const { return status == Status::Converged || status == Status::RatedLoadExceeded; }
+};
+
+struct ReversalReport {
+  StaticsResult base;               ///< the inverse with the given directions
+  std::vector<Reversal> cables;     ///< one per cable with friction to reverse, in cable order
+  Reversal all;                     ///< every cable reversed
+  /// The reversal among `cables` that moves the tool most (−1 when none converged).
+  int largest() const;
+};
+
+/// @throws InvalidArgument for a bad configuration, load or directions (as solve_inverse).
+ReversalReport friction_reversals(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,
+                                  const Load& load, const std::vector<FrictionDirection>& directions,
+                                  const Options& options = {});
+
+}  // namespace slender::statics

@@ -1,0 +1,77 @@
+#include "slender/statics/reversal.hpp"
+
+#include <cmath>
+
+#include "slender/kinematics/forward_kinematics.hpp"
+#include "slender/statics/solvers.hpp"
+
+namespace slender::statics {
+
+namespace {
+
+FrictionDirection reversed(FrictionDirection d) {
+  switch (d) {
+    case FrictionDirection::Pulling: return FrictionDirection::Releasing;
+    case FrictionDirection::Releasing: return FrictionDirection::Pulling;
+    case FrictionDirection::None: return FrictionDirection::None;
+  }
+  return d;
+}
+
+/// How far the arm of `solved` is from the base's.
+void compare(const model::RobotModel& model, const kinematics::KinematicsResult& base, const StaticsResult& solved,
+             Reversal& r) {
+  r.status = solved.status;
+  r.message = solved.message;
+  if (!r.is_converged()) return;
+  kinematics::KinematicsResult kin;
+  kinematics::forward(model, solved.joint_angles, kin);
+  r.tool_displacement = (kin.X_WT.translation() - base.X_WT.translation()).norm();
+  const Eigen::AngleAxisd turn(base.X_WT.linear().transpose() * kin.X_WT.linear());
+  r.tool_rotation = std::abs(turn.angle());
+  for (size_t i = 0; i < kin.X_WD.size(); ++i) {
+    const double d = (kin.X_WD[i].translation() - base.X_WD[i].translation()).norm();
+    if (d > r.largest_disk_displacement) {
+      r.largest_disk_displacement = d;
+      r.largest_disk = static_cast<int>(i);
+    }
+  }
+}
+
+}  // namespace
+
+int ReversalReport::largest() const {
+  int best = -1;
+  for (size_t i = 0; i < cables.size(); ++i)
+    if (cables[i].is_converged() && (best < 0 || cables[i].tool_displacement > cables[best].tool_displacement))
+      best = static_cast<int>(i);
+  return best;
+}
+
+ReversalReport friction_reversals(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,
+                                  const Load& load, const std::vector<FrictionDirection>& directions,
+                                  const Options& options) {
+  ReversalReport report;
+  Workspace workspace;
+  report.base = solve_inverse(model, configuration, load, directions, options, nullptr, &workspace);
+  if (!report.base.is_converged()) return report;
+  kinematics::KinematicsResult base;
+  kinematics::forward(model, report.base.joint_angles, base);
+  for (int k = 0; k < model.cable_count(); ++k) {
+    if (directions[k] == FrictionDirection::None) continue;
+    std::vector<FrictionDirection> d = directions;
+    d[k] = reversed(d[k]);
+    const StaticsResult solved = solve_inverse(model, configuration, load, d, options, &report.base, &workspace);
+    Reversal& r = report.cables.emplace_back();
+    r.cable = k;
+    r.tension_before = report.base.tensions[k];
+    r.tension_after = solved.is_converged() ? solved.tensions[k] : 0.0;
+    compare(model, base, solved, r);
+  }
+  std::vector<FrictionDirection> all = directions;
+  for (auto& d : all) d = reversed(d);
+  compare(model, base, solve_inverse(model, configuration, load, all, options, &report.base, &workspace), report.all);
+  return report;
+}
+
+}  // namespace slender::statics
