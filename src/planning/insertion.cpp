@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <optional>
 
@@ -262,6 +263,48 @@ statics::Load InsertionPlanner::step_load(double feed) const {
   return load;
 }
 
+std::optional<statics::StaticsResult> InsertionPlanner::statics_continuation(
+    const InsertionStep& from, const statics::StaticsResult& from_solution, const InsertionStep& to,
+    const std::vector<statics::FrictionDirection>& directions, statics::Workspace& workspace) const {
+  // Where a disk comes onto the port's wall the residual has a kink, and Newton from the last
+  // step's solution can stall although the equilibrium is there: walk to it from the last step
+  // in sub-steps of feed and configuration, each warm-started from the one before.
+  auto solve_at = [&](double l, const statics::StaticsResult& start) {
+    const VectorX x = from.numbers + l * (to.numbers - from.numbers);
+    return statics::solve_inverse(model_, configuration_of(x), step_load(from.feed + l * (to.feed - from.feed)),
+                                  directions, options_.statics, &start, &workspace);
+  };
+  // Which walk gets there differs from step to step (the split among a section's joints is
+  // ill-conditioned, docs/statics.md): even quarters first, then sixteenths, then strides that
+  // halve where a sub-step fails.
+  for (const int parts : {4, 16}) {
+    statics::StaticsResult current = from_solution;
+    bool ok = true;
+    for (int i = 1; i <= parts && ok; ++i) {
+      statics::StaticsResult next = solve_at(static_cast<double>(i) / parts, current);
+      ok = next.is_converged();
+      current = std::move(next);
+    }
+    if (ok) return current;
+  }
+  constexpr double kSmallest = 1.0 / 64;
+  statics::StaticsResult current = from_solution;
+  double at = 0.0, stride = 0.25;
+  while (at < 1.0) {
+    const double next = std::min(1.0, at + stride);
+    statics::StaticsResult solved = solve_at(next, current);
+    if (!solved.is_converged()) {
+      if (stride <= kSmallest) return std::nullopt;
+      stride /= 2;
+      continue;
+    }
+    current = std::move(solved);
+    at = next;
+    stride = std::min(0.25, 2 * stride);
+  }
+  return current;
+}
+
 double InsertionPlanner::shape_cost(double feed, const VectorX& q) const {
   return FollowObjective(*this, feed).cost(disk_frames(0.0, q));
 }
@@ -462,11 +505,16 @@ std::vector<statics::FrictionDirection> directions_from_rate(const VectorX& du,
   return d;
 }
 
+/// A last resort for a step's statics that did not converge: another way to the same equilibrium
+/// with these friction directions, or nothing.
+using StaticsFallback =
+    std::function<std::optional<statics::StaticsResult>(const std::vector<statics::FrictionDirection>&)>;
+
 /// Statics of one step; returns false and fills the result's status on failure.
 bool solve_step_statics(const model::RobotModel& model, const statics::Options& options, const statics::Load& load,
                         InsertionStep& step, const InsertionStep* previous, const statics::StaticsResult* warm,
                         statics::StaticsResult& out, InsertionResult& result, const std::string& where,
-                        statics::Workspace& workspace) {
+                        statics::Workspace& workspace, const StaticsFallback& fallback = {}) {
   // One solve from `start`: the last step's solution, or this step's with other directions (the
   // solver falls back on the even split and a continuation from straight by itself).
   auto attempt = [&](const std::vector<statics::FrictionDirection>& d, const statics::StaticsResult* start) {
@@ -499,12 +547,10 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
         }
       }
     }
-    if (!out.is_converged() && out.status != statics::Status::Infeasible && warm && !load.channels.empty()) {
-      // A warm start can stall where a disk comes onto the port wall (its push is a kink in the
-      // residual): once more from the even split with the full iteration budget.
-      auto cold = attempt(dirs, nullptr);
-      if (cold.is_converged() || cold.status == statics::Status::Infeasible || cold.residual < out.residual)
-        out = std::move(cold);
+    // Any failure, an infeasible one included: where the solve stopped need not be where the
+    // equilibrium is, and an equilibrium the fallback reaches is as good as any.
+    if (!out.is_converged() && fallback) {
+      if (auto continued = fallback(dirs)) out = std::move(*continued);
     }
     if (previous && out.is_converged()) {
       const auto checked = directions_from_rate(out.displacements - previous->displacements, dirs);
@@ -591,8 +637,13 @@ InsertionResult InsertionPlanner::insert() const {
     if (options_.with_statics && (k % options_.statics_every == 0 || k == count - 1)) {
       const InsertionStep* previous = last_solved >= 0 ? &result.steps[last_solved] : nullptr;
       auto solve_at = [&](InsertionStep& st, statics::StaticsResult& out, InsertionResult& into) {
+        StaticsFallback fallback;
+        if (previous && options_.port_contact)
+          fallback = [&](const std::vector<statics::FrictionDirection>& d) {
+            return statics_continuation(*previous, warm, st, d, workspace);
+          };
         return solve_step_statics(model_, options_.statics, step_load(st.feed), st, previous,
-                                  previous ? &warm : nullptr, out, into, step_label(st), workspace);
+                                  previous ? &warm : nullptr, out, into, step_label(st), workspace, fallback);
       };
       if (!solve_at(step, solved, result)) {
         result.steps.push_back(std::move(step));
@@ -678,9 +729,15 @@ InsertionResult InsertionPlanner::retract(const InsertionResult& insertion) cons
         warm = statics::solve_inverse(model_, step.configuration, step_load(step.feed), step.directions, options_.statics, nullptr,
                                       &workspace);
       } else {
-        const bool ok = solve_step_statics(model_, options_.statics, step_load(step.feed), step,
-                                           &result.steps[last_solved], &warm, solved, result,
-                                           step_label(step) + " of the retraction", workspace);
+        const InsertionStep& previous = result.steps[last_solved];
+        StaticsFallback fallback;
+        if (options_.port_contact)
+          fallback = [&](const std::vector<statics::FrictionDirection>& d) {
+            return statics_continuation(previous, warm, step, d, workspace);
+          };
+        const bool ok = solve_step_statics(model_, options_.statics, step_load(step.feed), step, &previous, &warm,
+                                           solved, result, step_label(step) + " of the retraction", workspace,
+                                           fallback);
         if (!ok) {
           result.steps.push_back(std::move(step));
           return result;

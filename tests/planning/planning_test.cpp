@@ -304,13 +304,15 @@ TEST(PlanningStatics, FollowingTheLoadedShapeBringsTheLoadedArmCloserToThePath) 
 }
 
 TEST(PlanningStatics, ThePortWallCarriesTheLoadedArmThatWouldOtherwisePassThroughIt) {
-  // Into the C (feed 185–200 mm) the loaded arm of the even plan presses sideways on the port:
+  // Into the C (feed 185–230 mm) the loaded arm of the even plan presses sideways on the port:
   // without the wall in the statics it is reported a fraction of a millimetre inside the wall;
-  // with it, it is held clear (the wall pushes from 0.2 mm inside the measured clearance).
+  // with it, it is held clear (the wall pushes from 0.2 mm inside the measured clearance). At
+  // 226–228 mm the warm solve stalls where a disk comes onto the wall, and the planner walks to the
+  // equilibrium from the step before (InsertionPlanner::statics_continuation).
   const Scene s = scene();
   const SceneDistanceChecker checker(s, robot());
   InsertionOptions o;
-  o.final_feed = 0.200;
+  o.final_feed = 0.230;
   const Path path = path_from_scene(s, robot().total_length());
   const auto open = InsertionPlanner(robot(), s, path, checker, o).insert();
   o.port_contact = true;

@@ -29,6 +29,7 @@
 /// not converge stops the plan with a status naming step, feed, section and surface; the steps
 /// up to there are kept (a partial result).
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,7 @@
 #include "slender/planning/distance.hpp"
 #include "slender/planning/path.hpp"
 #include "slender/planning/scene.hpp"
+#include "slender/statics/solvers.hpp"
 #include "slender/statics/statics_types.hpp"
 
 namespace slender::planning {
@@ -241,6 +243,13 @@ class InsertionPlanner {
   void measure(const std::vector<Isometry3>& X_WD, InsertionStep& step) const;
   /// The statics' load at a feed: the tool's payload, and the port's wall (port_contact).
   statics::Load step_load(double feed) const;
+  /// The statics at `to` reached from `from`'s solution in sub-steps of feed and configuration
+  /// (when a warm solve stalls where a disk meets the port wall); nothing when that fails too.
+  std::optional<statics::StaticsResult> statics_continuation(const InsertionStep& from,
+                                                             const statics::StaticsResult& from_solution,
+                                                             const InsertionStep& to,
+                                                             const std::vector<statics::FrictionDirection>& directions,
+                                                             statics::Workspace& workspace) const;
   /// Measures the step on its loaded shape, or else on x under `predicted` (nullptr: the even
   /// split); false and the result's status set when the shape collides.
   bool measure_and_check(InsertionStep& step, const VectorX& x, const JointModel* predicted,
