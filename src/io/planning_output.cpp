@@ -68,6 +68,10 @@ nlohmann::json plan_summary_to_json(const model::RobotModel& model, const planni
                             {"disk", s.worst_loaded_deviation_disk}};
     if (s.loaded_steps == 0) l["note"] = "the statics' joint split, not the even split planned on (docs/planning.md)";
     j["least_loaded_clearance"] = l;
+    if (s.wall_steps > 0)
+      j["port_wall"] = {{"peak_force_n", s.peak_wall_force}, {"step", s.peak_wall_force_step},
+                        {"feed_m", plan.steps[s.peak_wall_force_step].feed}, {"disk", s.peak_wall_force_disk},
+                        {"steps_pushed", s.wall_steps}};
   }
   // Which shape the plan followed (docs/planning.md, "the shape planned on").
   j["followed_shape"] = s.loaded_steps + s.predicted_steps > 0 ? "loaded" : "even split";
@@ -210,6 +214,10 @@ std::string plan_summary_text(const model::RobotModel& model, const planning::In
     out += fmt::format("  loaded deviation {:8.3f} mm at step {} (feed {:.1f} mm), disk {}\n",
                        m_to_mm(s.worst_loaded_deviation), s.worst_loaded_deviation_step, m_to_mm(d.feed),
                        s.worst_loaded_deviation_disk);
+    if (s.wall_steps > 0)
+      out += fmt::format("  port wall push   {:8.2f} N at step {} (feed {:.1f} mm), disk {}; it pushes on {} steps\n",
+                         s.peak_wall_force, s.peak_wall_force_step, m_to_mm(plan.steps[s.peak_wall_force_step].feed),
+                         s.peak_wall_force_disk, s.wall_steps);
   }
   for (const auto& p : s.peaks)
     out += fmt::format("  peak tension {:<4} {:8.2f} N of {:.0f} N rated ({:.0f} %), cable {} at step {}\n", p.stage,

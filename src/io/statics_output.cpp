@@ -58,6 +58,8 @@ nlohmann::json statics_to_json(const model::RobotModel& model, const statics::St
   j["contact_moments_nm"] = vector_to_json(r.contact_moments);
   j["X_WT"] = transform_to_json(r.X_WT);
   j["slack_cables"] = r.slack_cables;
+  j["wall_forces"] = nlohmann::json::array();
+  for (const auto& w : r.wall_forces) j["wall_forces"].push_back({{"disk", w.disk}, {"force_n", vector_to_json(w.force_W)}});
   return j;
 }
 

@@ -595,6 +595,12 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
   step.statics_joint_angles = out.joint_angles;
   step.directions = dirs;
   step.statics_iterations = out.iterations;
+  step.wall_force = 0.0;
+  for (const auto& w : out.wall_forces)
+    if (w.force_W.norm() > step.wall_force) {
+      step.wall_force = w.force_W.norm();
+      step.wall_force_disk = w.disk;
+    }
   return true;
 }
 
@@ -781,6 +787,12 @@ PlanSummary summarize(const model::RobotModel& model, const InsertionResult& res
       s.least_loaded_clearance_where = st.loaded_clearance;
     }
     s.loaded_collision_steps += st.loaded_clearance.distance < 0;
+    s.wall_steps += st.wall_force > 0.0;
+    if (st.wall_force > s.peak_wall_force) {
+      s.peak_wall_force = st.wall_force;
+      s.peak_wall_force_step = st.index;
+      s.peak_wall_force_disk = st.wall_force_disk;
+    }
     if (st.loaded_deviation > s.worst_loaded_deviation) {
       s.worst_loaded_deviation = st.loaded_deviation;
       s.worst_loaded_deviation_step = st.index;

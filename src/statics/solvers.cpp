@@ -676,6 +676,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     result.contact_moments[c] = -e.Q[c];
   }
   result.X_WT = e.terms.kinematics.X_WT;
+  for (const auto& contact : e.terms.wall_contacts) result.wall_forces.push_back({contact.disk, contact.force});
   for (int k = 0; k < m; ++k)
     if (e.slack[k]) result.slack_cables.push_back(model.cables()[k].name);
 

@@ -327,6 +327,11 @@ TEST(PlanningStatics, ThePortWallCarriesTheLoadedArmThatWouldOtherwisePassThroug
     }
   EXPECT_GT(through, 0) << "the test needs steps whose loaded arm passes through the wall";
   for (const auto& st : walled.steps) EXPECT_GE(st.loaded_clearance.distance, 0.0) << "feed " << st.feed;
+  const auto summary = summarize(robot(), walled);
+  EXPECT_GT(summary.wall_steps, 0);
+  EXPECT_GT(summary.peak_wall_force, 0.0);
+  EXPECT_LT(summary.peak_wall_force, 20.0) << "within the allowance, so the disks stay clear";
+  EXPECT_EQ(summarize(robot(), open).wall_steps, 0);
   // The plans are the same: the wall changes the loaded arm, not the even split followed.
   ASSERT_EQ(open.steps.size(), walled.steps.size());
   EXPECT_EQ(open.steps.back().numbers, walled.steps.back().numbers);

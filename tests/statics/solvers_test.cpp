@@ -312,6 +312,13 @@ TEST(StaticsInverse, AChannelWallCarriesTheArmItGuides) {
   EXPECT_LT(worst_offset, tube.free_radius + 1.0 / tube.stiffness);
   EXPECT_GT(worst_offset, tube.free_radius) << "the wall carries some of the force";
   EXPECT_LT(guided.tensions.maxCoeff(), free.tensions.maxCoeff());
+  // The wall's pushes are reported, across the tube's axis, against the tool's force.
+  ASSERT_FALSE(guided.wall_forces.empty());
+  EXPECT_TRUE(free.wall_forces.empty());
+  for (const auto& w : guided.wall_forces) {
+    EXPECT_NEAR(w.force_W.dot(tube.direction_W), 0.0, 1e-12) << "disk " << w.disk;
+    EXPECT_LE(w.force_W.dot(load.tool_force_W), 1e-12) << "disk " << w.disk;
+  }
   // Bad channels are named.
   Load bad = load;
   bad.channels[0].direction_W = Vector3(0, 0, 2);

@@ -104,6 +104,9 @@ struct InsertionStep {
   double loaded_deviation = 0.0;   ///< the loaded arm's largest disk distance from the path [m]
   int loaded_deviation_disk = 0;   ///< where
   int shape_rounds = 0;  ///< extra follow + statics rounds this step took (follow_loaded_shape)
+  /// (port_contact) the largest push of the port's wall on one disk [N], and which disk.
+  double wall_force = 0.0;
+  int wall_force_disk = 0;
   std::vector<statics::FrictionDirection> directions;
   int statics_iterations = 0;
   /// The statics found no equilibrium with the friction directions of this step's displacement rates,
@@ -147,6 +150,10 @@ struct PlanSummary {
   double worst_loaded_deviation = 0.0;  ///< the loaded arm's worst deviation over the statics steps [m]
   int worst_loaded_deviation_step = 0, worst_loaded_deviation_disk = 0;
   int loaded_steps = 0, predicted_steps = 0;  ///< steps measured on the statics' shape / predicted
+  /// (port_contact) the largest push of the port's wall on one disk over the plan [N], and where.
+  double peak_wall_force = 0.0;
+  int peak_wall_force_step = 0, peak_wall_force_disk = 0;
+  int wall_steps = 0;  ///< steps at which the wall pushes
   int shape_rounds = 0;                       ///< extra follow + statics rounds over the plan
   struct StagePeak {
     std::string stage;

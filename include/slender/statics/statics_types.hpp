@@ -93,6 +93,13 @@ struct StaticsResult {
   std::vector<bool> at_limit;   ///< per coordinate: resting on an interlock
   std::vector<std::string> slack_cables;  ///< (displacement control) cables that went slack
   Isometry3 X_WT = Isometry3::Identity();  ///< tool pose in W
+  /// The push of a channel's wall (Load::channels) on each disk it carries: disk index (0 the
+  /// base) and force in W [N].
+  struct WallForce {
+    int disk = 0;
+    Vector3 force_W = Vector3::Zero();
+  };
+  std::vector<WallForce> wall_forces;
   bool stability_checked = false;
   bool stable = false;
   double min_stiffness_eigenvalue = 0.0;  ///< when StabilityCheck::Eigenvalue [N·m/rad]
