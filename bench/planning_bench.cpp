@@ -62,6 +62,25 @@ void BM_PlanInsertionLoaded110mm(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanInsertionLoaded110mm)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// The insertion with the port's wall in the statics (--port-contact), statics every step, feed
+// 0–230 mm (through the steps that need the walk from the step before): against the same without
+// the wall, the cost of the contact. (On this scene, built in code, the whole insertion stops at
+// 234 mm; from scenes/combustor.yaml it completes: docs/planning.md.)
+void BM_PlanInsertionPortContact230mm(benchmark::State& state) {
+  const auto& f = fixture();
+  planning::InsertionOptions o;
+  o.port_contact = state.range(0) == 1;
+  o.final_feed = 0.230;
+  const planning::InsertionPlanner planner(bench::default_robot(), f.scene, f.path, *f.checker, o);
+  for (auto _ : state) {
+    auto plan = planner.insert();
+    benchmark::DoNotOptimize(plan);
+    if (!plan.is_complete()) state.SkipWithError(plan.message.c_str());
+    state.counters["wall_steps"] = planning::summarize(planner.model(), plan).wall_steps;
+  }
+}
+BENCHMARK(BM_PlanInsertionPortContact230mm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 const planning::InsertionPlanner& kinematic_planner() {
   const auto& f = fixture();
   planning::InsertionOptions o;
