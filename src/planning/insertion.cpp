@@ -113,7 +113,10 @@ InsertionPlanner::InsertionPlanner(const model::RobotModel& robot, const Scene& 
                                       "straight piece is only {} long", mm(full_feed_), mm(path_.pieces().front().length)));
   // Arc length of every disk from the base.
   disk_arc_.assign(model_.joint_count() + 1, 0.0);
-  for (int j = 0; j < model_.joint_count(); ++j) disk_arc_[j + 1] = disk_arc_[j] + model_.joints()[j].segment_length;
+  for (int j = 0; j < model_.joint_count(); ++j) {
+    disk_arc_[j + 1] = disk_arc_[j] + model_.joints()[j].segment_length;
+    longest_segment_ = std::max(longest_segment_, model_.joints()[j].segment_length);
+  }
   // Configuration numbers and the even split.
   var_.assign(model_.coordinate_count(), 0);
   factor_.assign(model_.coordinate_count(), 0.0);
@@ -212,7 +215,7 @@ InsertionPlanner::FollowObjective::FollowObjective(const InsertionPlanner& owner
   entry = port.entry_W - feed * planner.feed_direction_W_;  // in the feed-0 frame of the kinematics
   rho_allow = 0.5 * port.diameter - 0.5 * model.outer_diameter() - kPortMargin;
   half_thickness = 0.5 * model.sections().back().disk.thickness;
-  for (const model::Joint& j : model.joints()) past_mouth = std::max(past_mouth, j.segment_length);
+  past_mouth = planner.longest_segment_;
 }
 
 double InsertionPlanner::FollowObjective::port_excess(const Isometry3& X, Vector3& e_rho) const {
@@ -258,7 +261,7 @@ statics::Load InsertionPlanner::step_load(double feed) const {
   wall.length = port.length;
   wall.free_radius = std::max(0.0, 0.5 * port.diameter - 0.5 * model_.outer_diameter() - kPortContactAllowance);
   wall.stiffness = kPortWallStiffness;
-  for (const model::Joint& j : model_.joints()) wall.mouth_taper = std::max(wall.mouth_taper, j.segment_length);
+  wall.mouth_taper = longest_segment_;
   load.channels.push_back(wall);
   return load;
 }
@@ -303,6 +306,16 @@ std::optional<statics::StaticsResult> InsertionPlanner::statics_continuation(
     stride = std::min(0.25, 2 * stride);
   }
   return current;
+}
+
+InsertionPlanner::StaticsFallback InsertionPlanner::walk_from(const InsertionStep* from,
+                                                              const statics::StaticsResult& from_solution,
+                                                              const InsertionStep& to,
+                                                              statics::Workspace& workspace) const {
+  if (!from || !options_.port_contact) return {};
+  return [this, from, &from_solution, &to, &workspace](const std::vector<statics::FrictionDirection>& d) {
+    return statics_continuation(*from, from_solution, to, d, workspace);
+  };
 }
 
 double InsertionPlanner::shape_cost(double feed, const VectorX& q) const {
@@ -505,16 +518,11 @@ std::vector<statics::FrictionDirection> directions_from_rate(const VectorX& du,
   return d;
 }
 
-/// A last resort for a step's statics that did not converge: another way to the same equilibrium
-/// with these friction directions, or nothing.
-using StaticsFallback =
-    std::function<std::optional<statics::StaticsResult>(const std::vector<statics::FrictionDirection>&)>;
-
 /// Statics of one step; returns false and fills the result's status on failure.
 bool solve_step_statics(const model::RobotModel& model, const statics::Options& options, const statics::Load& load,
                         InsertionStep& step, const InsertionStep* previous, const statics::StaticsResult* warm,
                         statics::StaticsResult& out, InsertionResult& result, const std::string& where,
-                        statics::Workspace& workspace, const StaticsFallback& fallback = {}) {
+                        statics::Workspace& workspace, const InsertionPlanner::StaticsFallback& fallback) {
   // One solve from `start`: the last step's solution, or this step's with other directions (the
   // solver falls back on the even split and a continuation from straight by itself).
   auto attempt = [&](const std::vector<statics::FrictionDirection>& d, const statics::StaticsResult* start) {
@@ -643,13 +651,9 @@ InsertionResult InsertionPlanner::insert() const {
     if (options_.with_statics && (k % options_.statics_every == 0 || k == count - 1)) {
       const InsertionStep* previous = last_solved >= 0 ? &result.steps[last_solved] : nullptr;
       auto solve_at = [&](InsertionStep& st, statics::StaticsResult& out, InsertionResult& into) {
-        StaticsFallback fallback;
-        if (previous && options_.port_contact)
-          fallback = [&](const std::vector<statics::FrictionDirection>& d) {
-            return statics_continuation(*previous, warm, st, d, workspace);
-          };
         return solve_step_statics(model_, options_.statics, step_load(st.feed), st, previous,
-                                  previous ? &warm : nullptr, out, into, step_label(st), workspace, fallback);
+                                  previous ? &warm : nullptr, out, into, step_label(st), workspace,
+                                  walk_from(previous, warm, st, workspace));
       };
       if (!solve_at(step, solved, result)) {
         result.steps.push_back(std::move(step));
@@ -736,14 +740,9 @@ InsertionResult InsertionPlanner::retract(const InsertionResult& insertion) cons
                                       &workspace);
       } else {
         const InsertionStep& previous = result.steps[last_solved];
-        StaticsFallback fallback;
-        if (options_.port_contact)
-          fallback = [&](const std::vector<statics::FrictionDirection>& d) {
-            return statics_continuation(previous, warm, step, d, workspace);
-          };
         const bool ok = solve_step_statics(model_, options_.statics, step_load(step.feed), step, &previous, &warm,
                                            solved, result, step_label(step) + " of the retraction", workspace,
-                                           fallback);
+                                           walk_from(&previous, warm, step, workspace));
         if (!ok) {
           result.steps.push_back(std::move(step));
           return result;

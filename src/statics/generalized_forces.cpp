@@ -241,14 +241,15 @@ void evaluate_passive_derivatives(const model::RobotModel& model, const VectorX&
   }
   // A wall's push depends on where its disk is: + (∂p/∂q_c)ᵀ·∂f/∂p·(∂p/∂q_d) over the coordinates
   // proximal of the disk, ∂p/∂q_c = v_c + w_c × (p − o_j(c)) (the constant-force part is above).
-  std::vector<int> joint_of(nq);
-  for (const model::Joint& j : model.joints())
-    for (int k = 0; k < j.dof; ++k) joint_of[j.coordinate + k] = static_cast<int>(&j - model.joints().data());
   for (const auto& contact : t.wall_contacts) {
     const Vector3& p = X_WD[contact.disk].translation();
     const int moved = model.joints()[contact.disk - 1].coordinate + model.joints()[contact.disk - 1].dof;
     Eigen::Matrix<double, 3, Eigen::Dynamic> J(3, moved);
-    for (int c = 0; c < moved; ++c) J.col(c) = v.col(c) + w.col(c).cross(p - X_WD[joint_of[c] + 1].translation());
+    for (int ji = 0; ji < contact.disk; ++ji) {
+      const model::Joint& j = model.joints()[ji];
+      const Vector3 lever = p - X_WD[ji + 1].translation();
+      for (int c = j.coordinate; c < j.coordinate + j.dof; ++c) J.col(c) = v.col(c) + w.col(c).cross(lever);
+    }
     t.dQ_passive.topLeftCorner(moved, moved).noalias() += J.transpose() * contact.df_dp * J;
   }
 }

@@ -175,6 +175,11 @@ struct JointModel {
 
 class InsertionPlanner {
  public:
+  /// Another way to a step's equilibrium with the friction directions given, or nothing (the
+  /// planner's last resort when a step's statics does not converge).
+  using StaticsFallback =
+      std::function<std::optional<statics::StaticsResult>(const std::vector<statics::FrictionDirection>&)>;
+
   /// @param model the robot (its file's base is replaced by the feed's).
   /// @param checker kept by reference; must outlive the planner.
   /// @throws InvalidArgument when the robot does not fit the scene or the options are bad.
@@ -221,6 +226,7 @@ class InsertionPlanner {
   double full_feed_ = 0.0;
   Vector3 feed_direction_W_ = Vector3::UnitZ();
   std::vector<double> disk_arc_;  ///< ℓ_i of every disk [m]
+  double longest_segment_ = 0.0;  ///< the longest joint segment [m]: how far past the port's mouth it reaches
   // Configuration numbers → coordinates: q_c = x[var_[c]] * factor_[c].
   std::vector<int> var_;
   std::vector<double> factor_;
@@ -257,6 +263,10 @@ class InsertionPlanner {
                                                              const InsertionStep& to,
                                                              const std::vector<statics::FrictionDirection>& directions,
                                                              statics::Workspace& workspace) const;
+  /// A last resort for a step's statics that did not converge: statics_continuation from `from`
+  /// with the friction directions given (empty without a port wall or a step before).
+  StaticsFallback walk_from(const InsertionStep* from, const statics::StaticsResult& from_solution,
+                            const InsertionStep& to, statics::Workspace& workspace) const;
   /// Measures the step on its loaded shape, or else on x under `predicted` (nullptr: the even
   /// split); false and the result's status set when the shape collides.
   bool measure_and_check(InsertionStep& step, const VectorX& x, const JointModel* predicted,
