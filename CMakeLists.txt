@@ -35,7 +35,8 @@ slender_add_module(kinematics DEPS slender::model)
 slender_add_module(statics    DEPS slender::kinematics)
 slender_add_module(calibration DEPS slender::statics)
 slender_add_module(planning   DEPS slender::statics)
-slender_add_module(io         DEPS slender::statics slender::calibration slender::planning nlohmann_json::nlohmann_json PRIVATE_DEPS yaml-cpp)
+slender_add_module(control    DEPS slender::planning)
+slender_add_module(io         DEPS slender::statics slender::calibration slender::planning slender::control nlohmann_json::nlohmann_json PRIVATE_DEPS yaml-cpp)
 
 # Where a build from this tree finds robots/, scenes/ and data/ before it is installed.
 target_compile_definitions(slender_io PRIVATE SLENDER_SOURCE_DIR_FALLBACK="${PROJECT_SOURCE_DIR}")

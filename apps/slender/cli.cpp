@@ -100,6 +100,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   register_navigate_command(app, action);
   register_reach_command(app, action);
   register_mission_command(app, action);
+  register_control_command(app, action);
   register_fit_command(app, action);
   try {
     app.parse(argc, argv);

@@ -76,6 +76,7 @@ void register_experiment_command(CLI::App& app, Action& action);
 void register_navigate_command(CLI::App& app, Action& action);
 void register_reach_command(CLI::App& app, Action& action);
 void register_mission_command(CLI::App& app, Action& action);
+void register_control_command(CLI::App& app, Action& action);
 void register_fit_command(CLI::App& app, Action& action);
 
 }  // namespace slender::cli

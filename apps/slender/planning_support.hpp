@@ -1,11 +1,15 @@
 #pragma once
 // Shared set-up of the planning commands (navigate, reach, mission): scene, path, planner options.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "cli.hpp"
 #include "slender/core/error.hpp"
@@ -30,6 +34,8 @@ struct PlanningOptions {
   double feed_speed_mm_s = 5.0;
   double max_cable_speed_mm_s = 5.0;
   double rate_hz = 1000.0;
+  double to_feed_mm = std::numeric_limits<double>::quiet_NaN();  ///< NaN: full insertion
+  std::function<void(int, int)> progress;  ///< the planner's, when set by the command
 };
 
 inline void add_planning_options(CLI::App& app, PlanningOptions& o) {
@@ -52,6 +58,8 @@ inline void add_planning_options(CLI::App& app, PlanningOptions& o) {
   app.add_option("--max-cable-speed-mm-s", o.max_cable_speed_mm_s, "Motor speed limit of every cable [mm/s]")
       ->check(CLI::PositiveNumber);
   app.add_option("--rate-hz", o.rate_hz, "Trajectory sample rate [Hz]")->check(CLI::PositiveNumber);
+  app.add_option("--to-feed-mm", o.to_feed_mm, "Stop the insertion at this feed [mm] (default: full insertion)")
+      ->check(CLI::PositiveNumber);
 }
 
 /// Everything a planning command needs, built once.
@@ -80,7 +88,12 @@ inline std::unique_ptr<PlanningSetup> make_planning(const PlanningOptions& o) {
   if (io.follow_loaded_shape && o.no_statics)
     throw InvalidArgument("--follow loaded needs the statics: drop --no-statics");
   io.statics_every = std::max(1, static_cast<int>(std::lround(o.statics_every_mm / o.step_mm)));
+  io.final_feed = units::mm_to_m(o.to_feed_mm);
+  io.progress = o.progress;
   s->planner = std::make_unique<planning::InsertionPlanner>(s->robot, s->scene, s->path, *s->checker, io);
+  if (!std::isnan(o.to_feed_mm) && units::mm_to_m(o.to_feed_mm) > s->planner->full_feed() + 1e-9)
+    throw InvalidArgument(fmt::format("--to-feed-mm {:.1f} is beyond the full insertion at {:.1f} mm", o.to_feed_mm,
+                                      units::m_to_mm(s->planner->full_feed())));
   return s;
 }
 

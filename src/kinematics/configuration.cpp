@@ -142,4 +142,84 @@ SectionConfiguration sections_from_joints(const model::RobotModel& model, const 
   return c;
 }
 
+VectorX EvenSplitMap::joints(const VectorX& x) const {
+  VectorX q(static_cast<Eigen::Index>(number.size()));
+  for (Eigen::Index c = 0; c < q.size(); ++c) q[c] = x[number[c]] * factor[c];
+  return q;
+}
+
+EvenSplitMap even_split_map(const model::RobotModel& model) {
+  EvenSplitMap m;
+  m.number.assign(model.coordinate_count(), 0);
+  m.factor.assign(model.coordinate_count(), 0.0);
+  m.lower = VectorX::Constant(model.dof(), -1e9);
+  m.upper = VectorX::Constant(model.dof(), 1e9);
+  m.section.assign(model.dof(), 0);
+  int k = 0;
+  for (int s = 0; s < model.section_count(); ++s) {
+    const model::Section& sec = model.sections()[s];
+    int count_x = 0, count_y = 0;  // coordinates bending towards x / towards y
+    for (int i = 0; i < sec.joint_count; ++i) {
+      const model::Joint& j = model.joints()[sec.first_joint + i];
+      if (j.axis == model::JointAxis::Y) ++count_x;
+      if (j.axis == model::JointAxis::X) ++count_y;
+      if (j.axis == model::JointAxis::XY) ++count_x, ++count_y;
+    }
+    // A 1-DoF section has one number, its θ (the X joints' sum); a 2-DoF section two.
+    const int kx = k, ky = sec.dof == 1 ? k : k + 1;
+    for (int i = 0; i < sec.joint_count; ++i) {
+      const model::Joint& j = model.joints()[sec.first_joint + i];
+      auto assign = [&](int coordinate, int var, int count) {
+        m.number[coordinate] = var;
+        m.factor[coordinate] = 1.0 / count;
+        m.lower[var] = std::max(m.lower[var], j.lower * count);
+        m.upper[var] = std::min(m.upper[var], j.upper * count);
+      };
+      switch (j.axis) {
+        case model::JointAxis::X: assign(j.coordinate, ky, count_y); break;
+        case model::JointAxis::Y: assign(j.coordinate, kx, count_x); break;
+        case model::JointAxis::XY:
+          assign(j.coordinate, kx, count_x);
+          assign(j.coordinate + 1, ky, count_y);
+          break;
+      }
+    }
+    for (int d = 0; d < sec.dof; ++d) m.section[k + d] = s;
+    k += sec.dof;
+  }
+  return m;
+}
+
+VectorX configuration_numbers(const model::RobotModel& model, const SectionConfiguration& configuration) {
+  SLENDER_DEMAND(static_cast<int>(configuration.size()) == model.section_count(), "configuration has the wrong size");
+  VectorX x(model.dof());
+  int k = 0;
+  for (int s = 0; s < model.section_count(); ++s) {
+    if (model.sections()[s].dof == 1) {
+      x[k++] = configuration[s].theta;
+    } else {
+      x[k++] = configuration[s].theta * std::cos(configuration[s].phi);
+      x[k++] = configuration[s].theta * std::sin(configuration[s].phi);
+    }
+  }
+  return x;
+}
+
+SectionConfiguration configuration_from_numbers(const model::RobotModel& model, const VectorX& numbers) {
+  SLENDER_DEMAND(numbers.size() == model.dof(), "configuration numbers have the wrong size");
+  SectionConfiguration c(model.section_count());
+  int k = 0;
+  for (int s = 0; s < model.section_count(); ++s) {
+    if (model.sections()[s].dof == 1) {
+      c[s].theta = numbers[k++];
+    } else {
+      const double towards_x = numbers[k], towards_y = numbers[k + 1];
+      k += 2;
+      c[s].theta = std::hypot(towards_x, towards_y);
+      c[s].phi = c[s].theta > 0 ? wrap_phase(std::atan2(towards_y, towards_x)) : 0.0;
+    }
+  }
+  return c;
+}
+
 }  // namespace slender::kinematics

@@ -117,45 +117,7 @@ InsertionPlanner::InsertionPlanner(const model::RobotModel& robot, const Scene& 
     disk_arc_[j + 1] = disk_arc_[j] + model_.joints()[j].segment_length;
     longest_segment_ = std::max(longest_segment_, model_.joints()[j].segment_length);
   }
-  // Configuration numbers and the even split.
-  var_.assign(model_.coordinate_count(), 0);
-  factor_.assign(model_.coordinate_count(), 0.0);
-  lower_.resize(model_.dof());
-  upper_.resize(model_.dof());
-  lower_.setConstant(-1e9);
-  upper_.setConstant(1e9);
-  var_section_.assign(model_.dof(), 0);
-  int k = 0;
-  for (int s = 0; s < model_.section_count(); ++s) {
-    const model::Section& sec = model_.sections()[s];
-    int count_x = 0, count_y = 0;  // coordinates bending towards x / towards y
-    for (int i = 0; i < sec.joint_count; ++i) {
-      const model::Joint& j = model_.joints()[sec.first_joint + i];
-      if (j.axis == model::JointAxis::Y) ++count_x;
-      if (j.axis == model::JointAxis::X) ++count_y;
-      if (j.axis == model::JointAxis::XY) ++count_x, ++count_y;
-    }
-    const int kx = sec.dof == 1 ? k : k, ky = sec.dof == 1 ? k : k + 1;
-    for (int i = 0; i < sec.joint_count; ++i) {
-      const model::Joint& j = model_.joints()[sec.first_joint + i];
-      auto assign = [&](int coordinate, int var, int count) {
-        var_[coordinate] = var;
-        factor_[coordinate] = 1.0 / count;
-        lower_[var] = std::max(lower_[var], j.lower * count);
-        upper_[var] = std::min(upper_[var], j.upper * count);
-      };
-      switch (j.axis) {
-        case model::JointAxis::X: assign(j.coordinate, ky, count_y); break;
-        case model::JointAxis::Y: assign(j.coordinate, kx, count_x); break;
-        case model::JointAxis::XY:
-          assign(j.coordinate, kx, count_x);
-          assign(j.coordinate + 1, ky, count_y);
-          break;
-      }
-    }
-    for (int d = 0; d < sec.dof; ++d) var_section_[k + d] = s;
-    k += sec.dof;
-  }
+  split_ = kinematics::even_split_map(model_);
 }
 
 Isometry3 InsertionPlanner::X_WB(double feed) const {
@@ -165,27 +127,11 @@ Isometry3 InsertionPlanner::X_WB(double feed) const {
 }
 
 VectorX InsertionPlanner::joints_of(const VectorX& x) const {
-  VectorX q(model_.coordinate_count());
-  for (int c = 0; c < q.size(); ++c) q[c] = x[var_[c]] * factor_[c];
-  return q;
+  return split_.joints(x);
 }
 
 kinematics::SectionConfiguration InsertionPlanner::configuration_of(const VectorX& x) const {
-  kinematics::SectionConfiguration config(model_.section_count());
-  int k = 0;
-  for (int s = 0; s < model_.section_count(); ++s) {
-    if (model_.sections()[s].dof == 1) {
-      config[s].theta = x[k++];
-    } else {
-      const double tx = x[k], ty = x[k + 1];
-      k += 2;
-      config[s].theta = std::hypot(tx, ty);
-      double phi = config[s].theta > 0 ? std::atan2(ty, tx) : 0.0;
-      if (phi < 0) phi += 2 * std::numbers::pi;
-      config[s].phi = phi;
-    }
-  }
-  return config;
+  return kinematics::configuration_from_numbers(model_, x);
 }
 
 std::vector<Isometry3> InsertionPlanner::disk_frames(double feed, const VectorX& q) const {
@@ -324,7 +270,7 @@ double InsertionPlanner::shape_cost(double feed, const VectorX& q) const {
 
 double InsertionPlanner::follow(double feed, VectorX& x, const JointModel* joint_model, double trust_radius) const {
   const int n = model_.joint_count();  // disks 1..n are free
-  // The even split's joints each depend on one number (var_, factor_); a joint model's on any.
+  // The even split's joints each depend on one number (split_); a joint model's on any.
   auto joints_at = [&](const VectorX& xx) { return joint_model ? joints(*joint_model, xx) : joints_of(xx); };
   const int m = model_.dof();
   const FollowObjective objective(*this, feed);
@@ -337,7 +283,7 @@ double InsertionPlanner::follow(double feed, VectorX& x, const JointModel* joint
     return objective.cost(kin.X_WD);
   };
   // Within the trust region around the model's own point (the loaded model is linear there).
-  VectorX lower = lower_, upper = upper_;
+  VectorX lower = split_.lower, upper = split_.upper;
   if (joint_model && trust_radius > 0.0) {
     lower = lower.cwiseMax((joint_model->x0.array() - trust_radius).matrix());
     upper = upper.cwiseMin((joint_model->x0.array() + trust_radius).matrix());
@@ -374,7 +320,7 @@ double InsertionPlanner::follow(double feed, VectorX& x, const JointModel* joint
           last = std::max(last, v + 1);
         };
         if (!joint_model) {
-          add(var_[c], factor_[c]);
+          add(split_.number[c], split_.factor[c]);
           continue;
         }
         for (int v = 0; v < m; ++v)

@@ -170,13 +170,9 @@ struct ReachSolver::Impl {
   }
 
   Vector6d unknowns_of(const kinematics::SectionConfiguration& config) const {
+    const VectorX x = kinematics::configuration_numbers(model, config);
     Vector6d u;
-    int a = 0;
-    for (int s = 0; s < model.section_count(); ++s) {
-      if (model.sections()[s].dof != 2) continue;
-      u[a++] = config[s].theta * std::cos(config[s].phi);
-      u[a++] = config[s].theta * std::sin(config[s].phi);
-    }
+    for (int a = 0; a < 6; ++a) u[a] = x[tip[a]];
     return u.cwiseMax(lo).cwiseMin(hi);
   }
 
@@ -362,14 +358,12 @@ ReachSolver::ReachSolver(const InsertionPlanner& planner, double feed, const kin
     throw InvalidArgument(fmt::format("reach: the body configuration has {} sections, the robot {}", body.size(),
                                       model.section_count()));
   // The configuration numbers of `body`; the 2-DoF sections' are the unknowns.
-  m.x_body.resize(model.dof());
+  m.x_body = kinematics::configuration_numbers(model, body);
   int k = 0, first_section = -1;
   for (int s = 0; s < model.section_count(); ++s) {
     if (model.sections()[s].dof == 1) {
-      m.x_body[k++] = body[s].theta;
+      ++k;
     } else {
-      m.x_body[k] = body[s].theta * std::cos(body[s].phi);
-      m.x_body[k + 1] = body[s].theta * std::sin(body[s].phi);
       m.tip.push_back(k);
       m.tip.push_back(k + 1);
       if (first_section < 0) first_section = s;

@@ -2,12 +2,14 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "slender/kinematics/forward_kinematics.hpp"
+#include "slender/core/error.hpp"
+#include "slender/statics/generalized_forces.hpp"
 #include "slender/statics/solvers.hpp"
 
 namespace slender::statics {
-
-namespace {
 
 FrictionDirection reversed(FrictionDirection d) {
   switch (d) {
@@ -17,6 +19,24 @@ FrictionDirection reversed(FrictionDirection d) {
   }
   return d;
 }
+
+double reversal_travel(const model::RobotModel& model, const VectorX& q, const VectorX& tensions, int cable,
+                       FrictionDirection from) {
+  if (cable < 0 || cable >= model.cable_count())
+    throw InvalidArgument(fmt::format("reversal travel: cable {} is not the robot's (0…{})", cable, model.cable_count() - 1));
+  if (q.size() != model.coordinate_count() || tensions.size() != model.cable_count())
+    throw InvalidArgument("reversal travel: joint angles or tensions do not fit the robot");
+  if (from == FrictionDirection::None) return 0.0;
+  const FrictionDirection to = reversed(from);
+  ConfigurationTerms terms;
+  evaluate_terms(model, q, Load{}, DirectionMask{true, true, false}, false, terms);
+  const int anchor = model.cables()[cable].anchor_joint;
+  const double T = tensions[cable];
+  const double T_new = T * terms.factor[static_cast<int>(from)][anchor] / terms.factor[static_cast<int>(to)][anchor];
+  return std::abs(T * stretch_compliance(model, terms, cable, from) - T_new * stretch_compliance(model, terms, cable, to));
+}
+
+namespace {
 
 /// How far the arm of `solved` is from the base's.
 void compare(const model::RobotModel& model, const kinematics::KinematicsResult& base, const StaticsResult& solved,

@@ -486,6 +486,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   bool converged = false;
   int iteration = 0;
   int watchdog_budget = 5;  // non-monotone full steps allowed per solve
+  int limit_retries = 3;    // convergences past an interlock handed back to the active set
   std::string failure;
   Status failure_status = Status::MaxIterations;
 
@@ -526,8 +527,9 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     free_least_pressing(p, joint_of, s, e.Q);
     build_residual(p, s, e, joint_of, sys);
   }
+  bool force_step = false;  // a Newton step even though the residual is small (a joint past its limit)
   while (true) {
-    if (is_small(sys)) {
+    if (!force_step && is_small(sys)) {
       // Converged on this active set. The inverse's spare cables: the driver furthest below its
       // pretension becomes a spare, a spare of its section drives.
       bool changed = false;
@@ -572,13 +574,22 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
       }
       if (!changed) {
         // An equilibrium with a joint past its interlock is no answer (a section sum can hold a
-        // coordinate there when its row's active set is wrong): say so rather than return it.
-        for (int c = 0; c < nq && failure.empty(); ++c) {
+        // coordinate there when its row's active set is wrong). At a loose residual tolerance a
+        // free joint can also have converged a hair past its limit before the active set caught
+        // it: let the active set take it and go on, a few times, before saying so.
+        int past = -1;
+        for (int c = 0; c < nq && past < 0; ++c) {
           const auto& j = model.joints()[joint_of[c]];
-          if (s.q[c] > j.upper + 1e-9 || s.q[c] < j.lower - 1e-9)
-            failure = fmt::format("the equilibrium found puts {} at {:.4f}°, beyond its interlock",
-                                  kinematics::joint_label(model, joint_of[c]), units::rad_to_deg(s.q[c]));
+          if (s.q[c] > j.upper + 1e-9 || s.q[c] < j.lower - 1e-9) past = c;
         }
+        if (past >= 0 && limit_retries > 0 && iteration < options.max_iterations) {
+          --limit_retries;
+          force_step = true;
+          continue;
+        }
+        if (past >= 0)
+          failure = fmt::format("the equilibrium found puts {} at {:.4f}°, beyond its interlock",
+                                kinematics::joint_label(model, joint_of[past]), units::rad_to_deg(s.q[past]));
         converged = failure.empty();
         break;
       }
@@ -588,6 +599,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     }
     if (iteration >= options.max_iterations) break;
     ++iteration;
+    force_step = false;
     linearize(s, e, sys);
     if (sys.J.rows() != sys.J.cols()) {
       failure = fmt::format("internal: {} equations for {} unknowns", sys.J.rows(), sys.J.cols());

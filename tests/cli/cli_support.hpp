@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <string>
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 namespace slender::test {
 
 struct CliRun {
@@ -26,6 +29,13 @@ inline CliRun run_cli(const std::string& args, bool merge_stderr = false) {
   const int status = pclose(pipe);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
+}
+
+/// A malformed request: exit 2, and the message (stdout and stderr) says `text`.
+inline void expect_refused(const std::string& args, const std::string& text) {
+  const auto r = run_cli(args, true);
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+  EXPECT_THAT(r.output, ::testing::HasSubstr(text)) << args;
 }
 
 }  // namespace slender::test

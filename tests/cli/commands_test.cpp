@@ -14,6 +14,7 @@ namespace slender {
 namespace {
 
 using ::testing::HasSubstr;
+using test::expect_refused;
 using test::run_cli;
 
 const std::string kCcSections = "90,-5.586,-5.586,-5.586,-5.586,-5.586,-5.586,-5.586,-5.586,-5.586,5.586:270,5.586:270,5.586:270";
@@ -56,12 +57,6 @@ TEST(Cli, CheckFailsWithExitOneForAShortRobot) {
 }
 
 // A malformed request: exit 2 and a message holding `text`.
-void expect_refused(const std::string& args, const std::string& text) {
-  const auto r = run_cli(args, true);
-  EXPECT_EQ(r.exit_code, 2) << args;
-  EXPECT_THAT(r.output, HasSubstr(text)) << args;
-}
-
 TEST(Cli, MalformedRequestsExitTwoWithAMessage) {
   expect_refused("fk --sections-deg 95,0,0,0,0,0,0,0,0,0,0:0,0:0,0:0", "section 1, joint 1");
   expect_refused("fk --sections-deg 1,2,x", "expected 13 values");

@@ -40,6 +40,28 @@ SectionConfiguration cc_configuration(const model::RobotModel& model, double rad
 VectorX joints_from_sections(const model::RobotModel& model, const SectionConfiguration& configuration,
                              bool clamp = false);
 
+/// The configuration as its model.dof() numbers, in section order: θ of a 1-DoF section; the
+/// bending sums towards x and towards y (θ·cos φ, θ·sin φ) of a 2-DoF section. Unlike (θ, φ) they
+/// are smooth through the straight shape, which is why optimisers and controllers work on them.
+VectorX configuration_numbers(const model::RobotModel& model, const SectionConfiguration& configuration);
+
+/// The configuration of model.dof() numbers (the inverse of configuration_numbers).
+SectionConfiguration configuration_from_numbers(const model::RobotModel& model, const VectorX& numbers);
+
+/// The even split as a map from the configuration numbers (configuration_numbers) to the joint
+/// coordinates, q_c = x[number[c]]·factor[c], with the box on the numbers inside which every
+/// joint stays within its limits.
+struct EvenSplitMap {
+  std::vector<int> number;     ///< per coordinate: the configuration number it follows
+  std::vector<double> factor;  ///< per coordinate: its share of that number
+  VectorX lower, upper;        ///< per number [rad]
+  std::vector<int> section;    ///< per number: its section (0-based)
+  /// The even split's joint coordinates of the numbers x.
+  VectorX joints(const VectorX& x) const;
+};
+
+EvenSplitMap even_split_map(const model::RobotModel& model);
+
 /// Sums the joints of each section back into its configuration (θ, φ); φ is 0 when θ = 0.
 SectionConfiguration sections_from_joints(const model::RobotModel& model, const VectorX& q);
 

@@ -216,6 +216,17 @@ class InsertionPlanner {
   /// x → section configuration, and → joint angles (even split).
   kinematics::SectionConfiguration configuration_of(const VectorX& x) const;
   VectorX joints_of(const VectorX& x) const;
+  /// How far a shape is from the path: the largest disk distance, where, and the rms.
+  struct Deviation {
+    double max = -1.0, rms = 0.0;
+    int disk = 0, section = 0;
+  };
+  /// How far the disks X_WD (at a feed) are from the path.
+  Deviation deviation_of(const std::vector<Isometry3>& X_WD, double feed) const;
+  /// The statics' load at a feed, in the feed-0 frame of the kinematics: the tool's payload, and the
+  /// port's wall (port_contact).
+  statics::Load step_load(double feed) const;
+  const InsertionOptions& options() const { return options_; }
 
  private:
   model::RobotModel model_;
@@ -227,11 +238,7 @@ class InsertionPlanner {
   Vector3 feed_direction_W_ = Vector3::UnitZ();
   std::vector<double> disk_arc_;  ///< ℓ_i of every disk [m]
   double longest_segment_ = 0.0;  ///< the longest joint segment [m]: how far past the port's mouth it reaches
-  // Configuration numbers → coordinates: q_c = x[var_[c]] * factor_[c].
-  std::vector<int> var_;
-  std::vector<double> factor_;
-  VectorX lower_, upper_;
-  std::vector<int> var_section_;
+  kinematics::EvenSplitMap split_;  ///< configuration numbers → coordinates, and their box
 
   /// What follow() minimises at one feed: the disks' targets on the path and the port's clearance.
   struct FollowObjective {
@@ -244,18 +251,10 @@ class InsertionPlanner {
     double port_excess(const Isometry3& X, Vector3& e_rho) const;
     double cost(const std::vector<Isometry3>& X_WD) const;
   };
-  struct Deviation {
-    double max = -1.0, rms = 0.0;
-    int disk = 0, section = 0;
-  };
-  /// How far the disks X_WD (at a feed) are from the path.
-  Deviation deviation_of(const std::vector<Isometry3>& X_WD, double feed) const;
   /// Configuration and even split of x.
   void set_configuration(double feed, const VectorX& x, InsertionStep& step) const;
   /// Deviation, tool position and clearance of the disk frames X_WD (at the step's feed).
   void measure(const std::vector<Isometry3>& X_WD, InsertionStep& step) const;
-  /// The statics' load at a feed: the tool's payload, and the port's wall (port_contact).
-  statics::Load step_load(double feed) const;
   /// The statics at `to` reached from `from`'s solution in sub-steps of feed and configuration
   /// (when a warm solve stalls where a disk meets the port wall); nothing when that fails too.
   std::optional<statics::StaticsResult> statics_continuation(const InsertionStep& from,

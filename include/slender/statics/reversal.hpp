@@ -18,6 +18,21 @@
 
 namespace slender::statics {
 
+/// Pulling ↔ Releasing (None stays None).
+FrictionDirection reversed(FrictionDirection direction);
+
+/// The motor travel a cable's reversal takes before the cable slides the other way (its stick
+/// phase, the backlash of a tendon in its holes). While the motor turns back, static friction
+/// holds the cable in the holes; it slides again once its tension profile has turned from the old
+/// direction's to the new one's with the same tension at the anchor, and the motor has by then
+/// taken up the difference in stretch: w = T·c_old − T'·c_new, T' = T·F_old/F_new (F the
+/// cumulative friction factor to the anchor, c the stretch compliance,
+/// generalized_forces.hpp), at joint angles q and input tension T [m]. Zero for a frictionless
+/// cable.
+/// @throws InvalidArgument for a cable index or sizes that do not fit the model.
+double reversal_travel(const model::RobotModel& model, const VectorX& q, const VectorX& tensions, int cable,
+                       FrictionDirection from);
+
 /// The effect of one reversal against the base solve.
 struct Reversal {
   int cable = -1;  ///< the cable reversed; −1: every cable

@@ -1,0 +1,211 @@
+// slender control hold | insert: the simulated arm in closed loop (docs/control.md).
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "planning_support.hpp"
+#include "slender/control/closed_loop.hpp"
+#include "slender/io/control_output.hpp"
+#include "slender/io/planning_output.hpp"
+#include "slender/io/text_table.hpp"
+#include "slender/kinematics/configuration.hpp"
+
+namespace slender::cli {
+
+namespace {
+
+/// The loop's settings as the user gives them.
+struct LoopOptions {
+  std::string measure = "tool";  ///< tool | tip | section-ends
+  std::string correct = "all";   ///< all | tip
+  int cycles = 8;
+  double tolerance_mm = 0.5;
+  double gain = 0.8;
+  double posture_gain = 0.2;
+  double tension_floor = 0.5;
+};
+
+void add_loop_options(CLI::App& app, LoopOptions& o, int default_cycles) {
+  o.cycles = default_cycles;
+  app.add_option("--measure", o.measure,
+                 "What the loop measures: tool (a tracked tool: the last disk's centre and a point 50 mm ahead on "
+                 "its axis), tip (the last disk's centre) or section-ends (the last disk of every tip section, a "
+                 "shape sensor)")
+      ->check(CLI::IsMember({"tool", "tip", "section-ends"}))
+      ->capture_default_str();
+  app.add_option("--correct", o.correct,
+                 "Which sections' commands the loop corrects: all, or tip (the 2-DoF sections only; the body's sag "
+                 "then has to be made up by the tip)")
+      ->check(CLI::IsMember({"all", "tip"}))
+      ->capture_default_str();
+  app.add_option("--cycles", o.cycles, "Plant moves per command, the feedforward move included")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.add_option("--tolerance-mm", o.tolerance_mm, "A command is met when every measured disk is this close [mm]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--gain", o.gain, "Share of the least-squares correction applied per cycle (0…1]")
+      ->check(CLI::Range(1e-6, 1.0))
+      ->capture_default_str();
+  app.add_option("--posture-gain", o.posture_gain,
+                 "Share of the correction's part the measurement does not need, taken back per cycle (0…1)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--tension-floor", o.tension_floor,
+                 "Keep every corrected section's cables at or above this share of their pretension (0: off)")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+}
+
+control::ClosedLoopOptions loop_options(const model::RobotModel& model, const LoopOptions& o) {
+  control::ClosedLoopOptions c;
+  c.controller.max_cycles = o.cycles;
+  c.controller.tolerance = units::mm_to_m(o.tolerance_mm);
+  c.controller.gain = o.gain;
+  c.controller.posture_gain = o.posture_gain;
+  c.controller.tension_floor = o.tension_floor;
+  if (o.correct == "all")
+    for (int s = 0; s < model.section_count(); ++s) c.controller.sections.push_back(s);
+  if (o.measure == "section-ends") {
+    for (const model::Section& s : model.sections())
+      if (s.dof == 2) c.controller.markers.push_back({s.first_joint + s.joint_count, 0.0});
+  } else if (o.measure == "tip") {
+    c.controller.markers = {{model.joint_count(), 0.0}};
+  } else {
+    c.controller.markers = control::tool_markers(model);
+  }
+  return c;
+}
+
+struct HoldOptions {
+  RobotOptions robot;
+  ConfigurationOptions configuration;
+  LoadOptions load;
+  LoopOptions loop;
+  std::string plot;
+};
+
+int control_hold(const HoldOptions& o, std::ostream& out, std::ostream& err) {
+  const auto model = load_model(o.robot);
+  ConfigurationOptions configuration = o.configuration;
+  if (configuration.sections_deg.empty() && configuration.joints_deg.empty() && configuration.config_file.empty() &&
+      configuration.shape.empty())
+    configuration.shape = "cc";
+  const VectorX q = resolve_configuration(model, configuration);
+  const auto hold = control::hold_shape(model, kinematics::sections_from_joints(model, q), resolve_load(o.load),
+                                        resolve_friction(model, o.load), loop_options(model, o.loop));
+  if (o.robot.json)
+    write_json(out, io::hold_to_json(model, hold));
+  else
+    out << io::hold_to_text(model, hold);
+  if (!o.plot.empty() && hold.tracking.cycles > 0) {
+    write_text_file(o.plot, io::hold_to_svg(hold));
+    if (!o.robot.json) out << "Wrote " << o.plot << "\n";
+  }
+  if (hold.is_met()) return kExitDone;
+  err << "slender: the loop did not hold the shape: " << hold.tracking.message << "\n";
+  return kExitAnswerNo;
+}
+
+struct InsertOptions {
+  PlanningOptions planning;
+  LoopOptions loop;
+  std::string out_dir;
+  double table_every_mm = 50.0;
+};
+
+std::string steps_table(const control::ClosedLoopResult& r, double every_mm) {
+  io::TextTable t({"step", "feed mm", "first-move err mm", "err mm", "cycles", "reversals", "deviation mm",
+                   "clearance mm", "closest"});
+  double next = 0.0;
+  for (size_t i = 0; i < r.steps.size(); ++i) {
+    const auto& st = r.steps[i];
+    if (i + 1 != r.steps.size() && st.feed + 1e-9 < next) continue;
+    next = st.feed + units::mm_to_m(every_mm);
+    if (st.tracking.cycles == 0) {  // the arm found no equilibrium at this step's first move
+      t.add_row({std::to_string(st.index), io::fixed(units::m_to_mm(st.feed), 1), "-", "-", "0", "-", "-", "-",
+                 "no equilibrium"});
+      continue;
+    }
+    t.add_row({std::to_string(st.index), io::fixed(units::m_to_mm(st.feed), 1),
+               io::fixed(units::m_to_mm(st.tracking.first_error), 3), io::fixed(units::m_to_mm(st.tracking.error), 3),
+               std::to_string(st.tracking.cycles), std::to_string(st.reversals),
+               io::fixed(units::m_to_mm(st.deviation), 3), io::fixed(units::m_to_mm(st.clearance.distance), 3),
+               st.clearance.surface});
+  }
+  return t.render();
+}
+
+int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& err) {
+  InsertOptions o = o_in;
+  if (o.planning.no_statics) throw InvalidArgument("control insert needs the statics' feedforward: drop --no-statics");
+  if (std::abs(o.planning.statics_every_mm - o.planning.step_mm) > 1e-9)
+    throw InvalidArgument("control insert needs the statics at every step: leave --statics-every-mm at --step-mm");
+  o.planning.progress = [&err](int step, int count) {
+    if (step % 100 == 0 && step > 0) err << fmt::format("slender: planning, step {} of {}\n", step, count);
+  };
+  const auto s = make_planning(o.planning);
+  const auto& model = s->planner->model();
+  const planning::InsertionResult plan = s->planner->insert();
+  const planning::PlanSummary open_loop = planning::summarize(model, plan);
+  auto options = loop_options(model, o.loop);
+  options.progress = [&err](int step, int count) {
+    if (step % 100 == 0 && step > 0 && step < count) err << fmt::format("slender: closed loop, step {} of {}\n", step, count);
+  };
+  const control::ClosedLoopResult result = control::run_closed_loop(*s->planner, plan, options);
+  const control::ClosedLoopSummary summary = control::summarize(model, result);
+  if (o.planning.robot.json) {
+    nlohmann::json j = io::closed_loop_to_json(model, plan, open_loop, result, summary);
+    write_json(out, j);
+  } else {
+    if (!plan.is_complete()) out << "The open-loop plan stopped early: " << plan.message << "\n";
+    out << io::closed_loop_text(plan, open_loop, result, summary) << "\n" << steps_table(result, o.table_every_mm);
+  }
+  if (!o.out_dir.empty()) {
+    const std::filesystem::path dir = o.out_dir;
+    write_text_file(dir / "closed-loop-steps.csv", io::closed_loop_steps_csv(model, plan, result));
+    write_text_file(dir / "closed-loop.json", io::closed_loop_to_json(model, plan, open_loop, result, summary).dump(1) + "\n");
+    write_text_file(dir / "closed-loop-deviation.svg", io::closed_loop_svg(plan, result, "deviation"));
+    write_text_file(dir / "closed-loop-clearance.svg", io::closed_loop_svg(plan, result, "clearance"));
+    if (!o.planning.robot.json) out << "Wrote " << o.out_dir << "/\n";
+  }
+  if (result.is_complete()) return kExitDone;
+  err << "slender: closed-loop insertion stopped: " << result.message << "\n";
+  return kExitAnswerNo;
+}
+
+}  // namespace
+
+void register_control_command(CLI::App& app, Action& action) {
+  auto* control = app.add_subcommand(
+      "control", "The simulated arm in closed loop: the motors commanded from the statics' feedforward and corrected "
+                 "from measured disks (docs/control.md)");
+  control->require_subcommand(1);
+
+  auto h = std::make_shared<HoldOptions>();
+  h->load.payload_g = 125.0;
+  auto* hold = control->add_subcommand(
+      "hold", "Hold a shape under a load in closed loop: the open-loop arm (the inverse statics' displacements), then "
+              "control cycles until the measured disks are on the shape; exit 1 when the loop does not get there");
+  add_robot_options(*hold, h->robot);
+  add_configuration_options(*hold, h->configuration);
+  add_load_options(*hold, h->load);
+  add_loop_options(*hold, h->loop, 30);
+  hold->add_option("--plot", h->plot, "Write the error against the control cycle as SVG here");
+  hold->callback([&action, h] { action = [h](std::ostream& out, std::ostream& err) { return control_hold(*h, out, err); }; });
+
+  auto i = std::make_shared<InsertOptions>();
+  auto* insert = control->add_subcommand(
+      "insert", "Plan the insertion (as navigate) and play it on the simulated arm in closed loop, every step's "
+                "feedforward corrected from the measured disks; exit 1 on a collision, a rated load exceeded or an arm "
+                "that finds no equilibrium (the steps up to there are still written)");
+  add_planning_options(*insert, i->planning);
+  add_loop_options(*insert, i->loop, 8);
+  insert->add_option("--out", i->out_dir, "Write the closed loop's steps CSV, summary JSON and SVG plots here");
+  insert->add_option("--table-every-mm", i->table_every_mm, "Rows of the step table every this many mm")
+      ->check(CLI::PositiveNumber);
+  insert->callback([&action, i] { action = [i](std::ostream& out, std::ostream& err) { return control_insert(*i, out, err); }; });
+}
+
+}  // namespace slender::cli

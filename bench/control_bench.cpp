@@ -1,0 +1,60 @@
+// Closed-loop benchmarks: a shape held under the tool, one plant move, a planned insertion in loop.
+#include <benchmark/benchmark.h>
+
+#include "bench_fixture.hpp"
+#include "slender/control/closed_loop.hpp"
+#include "slender/kinematics/configuration.hpp"
+#include "slender/planning/distance.hpp"
+#include "slender/planning/insertion.hpp"
+#include "slender/planning/path.hpp"
+#include "slender/statics/solvers.hpp"
+
+namespace {
+
+using namespace slender;
+
+control::ClosedLoopOptions every_section() {
+  control::ClosedLoopOptions o;
+  for (int s = 0; s < bench::default_robot().section_count(); ++s) o.controller.sections.push_back(s);
+  return o;
+}
+
+// C-c with the 125 g tool, the tool tracked: the open-loop sag (31 mm) to within 0.5 mm. The
+// counter is the time per control cycle (one plant move, the marker Jacobian, the correction).
+void BM_ControlHoldCc(benchmark::State& state) {
+  const auto& robot = bench::default_robot();
+  const auto cc = kinematics::cc_configuration(robot, 0.564);
+  statics::Load load;
+  load.payload_mass = 0.125;
+  const auto directions = statics::uniform_directions(robot, statics::FrictionDirection::Pulling);
+  int cycles = 0;
+  for (auto _ : state) {
+    const auto r = control::hold_shape(robot, cc, load, directions, every_section());
+    if (!r.is_met()) state.SkipWithError(r.tracking.message.c_str());
+    cycles += r.tracking.cycles;
+  }
+  state.counters["cycles"] = benchmark::Counter(cycles, benchmark::Counter::kAvgIterations);
+  state.counters["s_per_cycle"] = benchmark::Counter(cycles, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ControlHoldCc)->Unit(benchmark::kMillisecond);
+
+// The plan to 90 mm (into the c-turn) played in closed loop, planning not timed.
+void BM_ClosedLoopInsertion90mm(benchmark::State& state) {
+  const auto& robot = bench::default_robot();
+  const auto scene = planning::default_scene(robot.sections()[0].length);
+  const planning::SceneDistanceChecker checker(scene, robot);
+  planning::InsertionOptions o;
+  o.final_feed = 0.090;
+  const planning::InsertionPlanner planner(robot, scene, planning::path_from_scene(scene, robot.total_length()), checker, o);
+  const auto plan = planner.insert();
+  int cycles = 0;
+  for (auto _ : state) {
+    const auto r = control::run_closed_loop(planner, plan, every_section());
+    if (!r.is_complete()) state.SkipWithError(r.message.c_str());
+    for (const auto& st : r.steps) cycles += st.tracking.cycles;
+  }
+  state.counters["s_per_cycle"] = benchmark::Counter(cycles, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ClosedLoopInsertion90mm)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace

@@ -1,0 +1,105 @@
+#include "slender/control/arm_plant.hpp"
+
+#include <cmath>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "slender/core/error.hpp"
+#include "slender/statics/reversal.hpp"
+
+namespace slender::control {
+
+void PlantOptions::validate() const {
+  if (!(reversal_threshold >= 0.0) || !std::isfinite(reversal_threshold))
+    throw InvalidArgument(fmt::format("plant: reversal threshold must be ≥ 0 m, got {}", reversal_threshold));
+  if (max_bisections < 0 || max_bisections > 12)
+    throw InvalidArgument(fmt::format("plant: bisections must be 0…12, got {}", max_bisections));
+  statics.validate();
+}
+
+ArmPlant::ArmPlant(const model::RobotModel& model, statics::StaticsResult start,
+                   std::vector<statics::FrictionDirection> directions, PlantOptions options)
+    : model_(model), state_(std::move(start)), directions_(std::move(directions)), options_(std::move(options)) {
+  options_.validate();
+  if (!state_.is_converged())
+    throw InvalidArgument("plant: the start is not an equilibrium (" + state_.message + ")");
+  if (state_.joint_angles.size() != model_.coordinate_count() || state_.displacements.size() != model_.cable_count() ||
+      state_.tensions.size() != model_.cable_count())
+    throw InvalidArgument("plant: the start does not fit the robot (joint angles, tensions or displacements)");
+  if (static_cast<int>(directions_.size()) != model_.cable_count())
+    throw InvalidArgument(fmt::format("plant: {} friction directions for {} cables", directions_.size(),
+                                      model_.cable_count()));
+  motors_ = state_.displacements;
+  cables_.assign(model_.cable_count(), CableState{});
+}
+
+int ArmPlant::stuck_cables() const {
+  int n = 0;
+  for (const CableState& c : cables_) n += c.stuck;
+  return n;
+}
+
+bool ArmPlant::settle(const statics::StaticsResult& from, const VectorX& to, const statics::Load& load,
+                      const std::vector<statics::FrictionDirection>& directions, int depth,
+                      statics::StaticsResult& out) {
+  ++solves_;
+  out = statics::solve_forward_displacement(model_, to, load, directions, from, options_.statics, &workspace_);
+  if (out.is_converged()) return true;
+  if (depth >= options_.max_bisections) return false;
+  // The arm moves continuously with its motors: reach the midpoint first, then go on from there.
+  const VectorX mid = 0.5 * (from.displacements + to);
+  statics::StaticsResult half;
+  if (!settle(from, mid, load, directions, depth + 1, half)) {
+    out = std::move(half);
+    return false;
+  }
+  return settle(half, to, load, directions, depth + 1, out);
+}
+
+bool ArmPlant::move_to(const VectorX& displacements, const statics::Load& load) {
+  if (displacements.size() != model_.cable_count())
+    throw InvalidArgument(fmt::format("plant: {} displacements for {} cables", displacements.size(),
+                                      model_.cable_count()));
+  if (!displacements.allFinite()) throw InvalidArgument("plant: a displacement is not finite");
+  std::vector<statics::FrictionDirection> directions = directions_;
+  std::vector<CableState> cables = cables_;
+  VectorX seen = displacements;  // what the arm sees of each cable
+  int flips = 0;
+  for (int k = 0; k < model_.cable_count(); ++k) {
+    if (directions[k] == statics::FrictionDirection::None) continue;
+    CableState& c = cables[k];
+    const double sign = directions[k] == statics::FrictionDirection::Pulling ? 1.0 : -1.0;
+    if (!c.stuck && sign * (displacements[k] - motors_[k]) < -options_.reversal_threshold) {
+      // The motor turns back: the cable sticks until the motor has taken up its stretch difference.
+      c.stuck = true;
+      c.turn_point = motors_[k];
+      c.travel = statics::reversal_travel(model_, state_.joint_angles, state_.tensions, k, directions[k]);
+    }
+    if (!c.stuck) continue;
+    const double back = sign * (c.turn_point - displacements[k]);  // travel back from the turn
+    if (back <= 0.0) {
+      c.stuck = false;  // returned past the turn point: slides on the old way
+    } else if (back >= c.travel) {
+      c.stuck = false;  // the stick phase is over: it slides the other way
+      directions[k] = statics::reversed(directions[k]);
+      ++flips;
+    } else {
+      seen[k] = c.turn_point;
+    }
+  }
+  statics::StaticsResult next;
+  if (!settle(state_, seen, load, directions, 0, next)) {
+    message_ = "the arm found no equilibrium at the commanded displacements: " + next.message;
+    return false;
+  }
+  state_ = std::move(next);
+  motors_ = displacements;
+  cables_ = std::move(cables);
+  directions_ = std::move(directions);
+  reversals_ += flips;
+  message_.clear();
+  return true;
+}
+
+}  // namespace slender::control

@@ -1,0 +1,169 @@
+#include "slender/control/closed_loop.hpp"
+
+#include <fmt/format.h>
+
+#include "slender/core/error.hpp"
+#include "slender/core/units.hpp"
+
+namespace slender::control {
+
+namespace {
+std::string mm(double m) { return fmt::format("{:.1f} mm", units::m_to_mm(m)); }
+}  // namespace
+
+const char* to_string(ClosedLoopStatus status) {
+  switch (status) {
+    case ClosedLoopStatus::Complete: return "complete";
+    case ClosedLoopStatus::Collision: return "collision";
+    case ClosedLoopStatus::RatedLoadExceeded: return "rated load exceeded";
+    case ClosedLoopStatus::PlantFailed: return "no equilibrium";
+  }
+  return "?";
+}
+
+ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, const planning::InsertionResult& plan,
+                                 ClosedLoopOptions options) {
+  const model::RobotModel& model = planner.model();
+  if (plan.steps.empty()) throw InvalidArgument("closed loop: the plan has no steps");
+  for (const planning::InsertionStep& st : plan.steps)
+    if (!st.has_statics)
+      throw InvalidArgument(fmt::format("closed loop: plan step {} (feed {}) has no statics; the loop needs the "
+                                        "feedforward of every step (solve the statics every 1 mm)",
+                                        st.index, mm(st.feed)));
+  if (options.controller.markers.empty()) options.controller.markers = tool_markers(model);
+  ShapeController controller(model, options.controller);
+
+  // The arm starts at rest in the first step's equilibrium, solved on its own motor displacements.
+  const planning::InsertionStep& first = plan.steps.front();
+  statics::StaticsResult start;
+  start.joint_angles = first.statics_joint_angles;
+  start.tensions = first.tensions;
+  start = statics::solve_forward_displacement(model, first.displacements, planner.step_load(first.feed),
+                                              first.directions, start, options.plant.statics);
+  if (!start.is_converged())
+    throw InvalidArgument("closed loop: the plan's first step is not an equilibrium of the arm: " + start.message);
+  ArmPlant plant(model, start, first.directions, options.plant);
+
+  // A section is corrected once its distal end is past the port's inner end: one still above the
+  // port must enter it as planned, and bending it to move the tool would push it into the wall.
+  const planning::Path& path = planner.path();
+  const double port_arc = (planner.scene().port.inner_end_W() - path.point(0.0)).dot(path.tangent(0.0));
+  std::vector<double> section_end_arc(model.section_count(), 0.0);
+  {
+    double arc = 0.0;
+    for (const model::Joint& joint : model.joints()) section_end_arc[joint.section] = arc += joint.segment_length;
+  }
+
+  ClosedLoopResult result;
+  result.markers = controller.markers();
+  const int count = static_cast<int>(plan.steps.size());
+  for (int i = 0; i < count; ++i) {
+    const planning::InsertionStep& st = plan.steps[i];
+    if (options.progress) options.progress(i, count);
+    const statics::Load load = planner.step_load(st.feed);
+    ClosedLoopStep out;
+    out.index = st.index;
+    out.feed = st.feed;
+    const int reversals_before = plant.reversals();
+    // Every move is motion of the real arm: its least clearance over the step is the step's.
+    auto check = [&](const statics::StaticsResult& state) {
+      const planning::Clearance c = planner.checker().clearance(planner.disk_frames(st.feed, state.joint_angles));
+      if (c.distance < out.clearance.distance) out.clearance = c;
+    };
+    std::vector<bool> movable(model.section_count());
+    for (int sec = 0; sec < model.section_count(); ++sec) movable[sec] = st.feed + section_end_arc[sec] >= port_arc;
+    out.tracking = controller.track(plant, st.numbers, st.displacements, load, {}, check, movable);
+    out.reversals = plant.reversals() - reversals_before;
+    const statics::StaticsResult& arm = plant.state();
+    out.displacements = plant.motors();
+    out.tensions = arm.tensions;
+    out.joint_angles = arm.joint_angles;
+    const auto frames = planner.disk_frames(st.feed, arm.joint_angles);
+    const planning::InsertionPlanner::Deviation dev = planner.deviation_of(frames, st.feed);
+    out.deviation = dev.max;
+    out.deviation_disk = dev.disk;
+    out.p_WT = (frames.back() * model.X_LT()).translation();
+    result.steps.push_back(std::move(out));
+    const ClosedLoopStep& done = result.steps.back();
+    const std::string where = fmt::format("step {} (feed {})", done.index, mm(done.feed));
+    if (done.tracking.plant_failed) {
+      result.status = ClosedLoopStatus::PlantFailed;
+      result.message = fmt::format("{}: {}", where, done.tracking.message);
+      break;
+    }
+    if (done.clearance.distance < options.collision_clearance) {
+      result.status = ClosedLoopStatus::Collision;
+      result.message = fmt::format("{}: collision of the {} with the {}: clearance {:.3f} mm", where,
+                                   done.clearance.robot_part(), done.clearance.surface,
+                                   units::m_to_mm(done.clearance.distance));
+      break;
+    }
+    if (arm.status == statics::Status::RatedLoadExceeded) {
+      result.status = ClosedLoopStatus::RatedLoadExceeded;
+      result.message = fmt::format("{}: {}", where, arm.message);
+      break;
+    }
+  }
+  if (options.progress) options.progress(count, count);
+  return result;
+}
+
+HoldResult hold_shape(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,
+                      const statics::Load& load, const std::vector<statics::FrictionDirection>& directions,
+                      ClosedLoopOptions options) {
+  if (options.controller.markers.empty()) options.controller.markers = tool_markers(model);
+  ShapeController controller(model, options.controller);
+  HoldResult r;
+  r.configuration = configuration;
+  r.markers = controller.markers();
+  r.open_loop = statics::solve_inverse(model, configuration, load, directions, options.plant.statics);
+  const VectorX x = kinematics::configuration_numbers(model, configuration);
+  r.targets = controller.targets_of(x);
+  if (!r.open_loop.is_converged()) {
+    r.tracking.plant_failed = true;
+    r.tracking.message = "the open loop's inverse statics: " + r.open_loop.message;
+    return r;
+  }
+  ArmPlant plant(model, r.open_loop, directions, options.plant);
+  r.tracking = controller.track(plant, x, r.open_loop.displacements, load, r.targets);
+  r.arm = plant.state();
+  r.motors = plant.motors();
+  r.reversals = plant.reversals();
+  return r;
+}
+
+ClosedLoopSummary summarize(const model::RobotModel& model, const ClosedLoopResult& result) {
+  ClosedLoopSummary s;
+  s.steps = static_cast<int>(result.steps.size());
+  for (const ClosedLoopStep& st : result.steps) {
+    const TrackingResult& t = st.tracking;
+    if (t.error > s.worst_tracking_error) {
+      s.worst_tracking_error = t.error;
+      s.worst_tracking_step = st.index;
+    }
+    s.worst_first_move_error = std::max(s.worst_first_move_error, t.first_error);
+    s.steps_not_met += !t.met;
+    s.saturated_steps += t.saturated;
+    s.cycles += t.cycles;
+    s.reversals += st.reversals;
+    if (st.deviation > s.worst_deviation) {
+      s.worst_deviation = st.deviation;
+      s.worst_deviation_step = st.index;
+      s.worst_deviation_disk = st.deviation_disk;
+    }
+    if (st.clearance.distance < s.least_clearance) {
+      s.least_clearance = st.clearance.distance;
+      s.least_clearance_step = st.index;
+      s.least_clearance_where = st.clearance;
+    }
+    for (int k = 0; k < st.tensions.size(); ++k)
+      if (st.tensions[k] > s.peak_tension) {
+        s.peak_tension = st.tensions[k];
+        s.peak_tension_step = st.index;
+        s.peak_tension_cable = model.cables()[k].name;
+      }
+  }
+  return s;
+}
+
+}  // namespace slender::control

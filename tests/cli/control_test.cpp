@@ -1,0 +1,78 @@
+// slender control hold | insert from the command line: exit codes, JSON, files, refusals.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+
+namespace slender {
+namespace {
+
+using ::testing::HasSubstr;
+using test::expect_refused;
+using test::run_cli;
+
+TEST(CliControl, HoldBringsTheSaggingToolBackAndSaysSoInJson) {
+  const auto svg = std::filesystem::temp_directory_path() / ("slender-hold-" + std::to_string(::getpid()) + ".svg");
+  const auto r = run_cli("control hold --json --plot '" + svg.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["schema"], "slender.control-hold/1");
+  EXPECT_TRUE(j["met"].get<bool>());
+  EXPECT_EQ(j["markers"].size(), 2u);  // the tracked tool: its disk and a point ahead on its axis
+  EXPECT_GT(j["tracking"]["open_loop_error_m"].get<double>(), 0.02);
+  EXPECT_LE(j["tracking"]["error_m"].get<double>(), 0.5e-3);
+  EXPECT_EQ(j["arm"]["tensions_n"].size(), 29u);
+  EXPECT_TRUE(std::filesystem::exists(svg));
+  std::filesystem::remove(svg);
+  const auto text = run_cli("control hold --measure section-ends");
+  EXPECT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_THAT(text.output, HasSubstr("Closed-loop hold: met"));
+  EXPECT_THAT(text.output, HasSubstr("disk 90, disk 100, disk 110"));
+}
+
+TEST(CliControl, AHoldTheLoopCannotMeetIsAnAnswerNo) {
+  // One cycle is the open loop alone: the tool sags by centimetres.
+  const auto r = run_cli("control hold --cycles 1", true);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("did not hold the shape"));
+}
+
+TEST(CliControl, InsertWritesItsStepsAndComparesWithThePlan) {
+  const auto dir = std::filesystem::temp_directory_path() / ("slender-control-" + std::to_string(::getpid()));
+  const auto r = run_cli("control insert --to-feed-mm 60 --json --out '" + dir.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["schema"], "slender.control-insert/1");
+  EXPECT_EQ(j["status"], "complete");
+  EXPECT_FALSE(j["partial"].get<bool>());
+  EXPECT_EQ(j["closed_loop"]["steps"], 61);
+  EXPECT_NEAR(j["closed_loop"]["feed_reached_m"].get<double>(), 0.060, 1e-9);
+  for (const char* f : {"closed-loop-steps.csv", "closed-loop.json", "closed-loop-deviation.svg", "closed-loop-clearance.svg"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  std::ifstream csv(dir / "closed-loop-steps.csv");
+  std::string first, header;
+  std::getline(csv, first);
+  std::getline(csv, header);
+  EXPECT_THAT(first, HasSubstr("status: complete"));
+  EXPECT_THAT(header, HasSubstr("step,feed_mm,first_move_error_mm,error_mm"));
+  EXPECT_THAT(header, HasSubstr("s13c2_n"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliControl, BadRequestsAreRefusedWithExitTwo) {
+  expect_refused("control hold --gain 2", "--gain");
+  expect_refused("control hold --measure elbow", "--measure");
+  expect_refused("control hold --shape cc --payload-g -5", "payload");
+  expect_refused("control insert --no-statics", "drop --no-statics");
+  expect_refused("control insert --statics-every-mm 5", "statics at every step");
+  expect_refused("control insert --to-feed-mm 5000", "beyond the full insertion");
+  expect_refused("control", "");
+}
+
+}  // namespace
+}  // namespace slender
