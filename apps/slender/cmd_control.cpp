@@ -111,6 +111,7 @@ int control_hold(const HoldOptions& o, std::ostream& out, std::ostream& err) {
 struct InsertOptions {
   PlanningOptions planning;
   LoopOptions loop;
+  double from_feed_mm = 0.0;
   std::string out_dir;
   double table_every_mm = 50.0;
 };
@@ -150,6 +151,7 @@ int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& e
   const planning::InsertionResult plan = s->planner->insert();
   const planning::PlanSummary open_loop = planning::summarize(model, plan);
   auto options = loop_options(model, o.loop);
+  options.from_feed = units::mm_to_m(o.from_feed_mm);
   options.progress = [&err](int step, int count) {
     if (step % 100 == 0 && step > 0 && step < count) err << fmt::format("slender: closed loop, step {} of {}\n", step, count);
   };
@@ -202,6 +204,10 @@ void register_control_command(CLI::App& app, Action& action) {
                 "that finds no equilibrium (the steps up to there are still written)");
   add_planning_options(*insert, i->planning);
   add_loop_options(*insert, i->loop, 8);
+  insert->add_option("--from-feed-mm", i->from_feed_mm,
+                     "Start the loop at this feed [mm], the arm at rest in the plan's open-loop equilibrium there (the "
+                     "plan is still made from 0)")
+      ->check(CLI::NonNegativeNumber);
   insert->add_option("--out", i->out_dir, "Write the closed loop's steps CSV, summary JSON and SVG plots here");
   insert->add_option("--table-every-mm", i->table_every_mm, "Rows of the step table every this many mm")
       ->check(CLI::PositiveNumber);

@@ -33,8 +33,13 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
   if (options.controller.markers.empty()) options.controller.markers = tool_markers(model);
   ShapeController controller(model, options.controller);
 
+  if (!(options.from_feed >= 0.0) || options.from_feed > plan.steps.back().feed + 1e-9)
+    throw InvalidArgument(fmt::format("closed loop: the start feed {} is not within the plan (0 … {})",
+                                      mm(options.from_feed), mm(plan.steps.back().feed)));
+  size_t begin = 0;
+  while (plan.steps[begin].feed < options.from_feed - 1e-9) ++begin;
   // The arm starts at rest in the first step's equilibrium, solved on its own motor displacements.
-  const planning::InsertionStep& first = plan.steps.front();
+  const planning::InsertionStep& first = plan.steps[begin];
   statics::StaticsResult start;
   start.joint_angles = first.statics_joint_angles;
   start.tensions = first.tensions;
@@ -46,6 +51,8 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
 
   // A section is corrected once its distal end is past the port's inner end: one still above the
   // port must enter it as planned, and bending it to move the tool would push it into the wall.
+  // (Only once all of it is past, measured on the default scene: the loop then has almost nothing
+  // to correct with in the c-turn and the C, docs/control.md.)
   const planning::Path& path = planner.path();
   const double port_arc = (planner.scene().port.inner_end_W() - path.point(0.0)).dot(path.tangent(0.0));
   std::vector<double> section_end_arc(model.section_count(), 0.0);
@@ -57,7 +64,7 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
   ClosedLoopResult result;
   result.markers = controller.markers();
   const int count = static_cast<int>(plan.steps.size());
-  for (int i = 0; i < count; ++i) {
+  for (int i = static_cast<int>(begin); i < count; ++i) {
     const planning::InsertionStep& st = plan.steps[i];
     if (options.progress) options.progress(i, count);
     const statics::Load load = planner.step_load(st.feed);

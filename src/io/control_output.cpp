@@ -172,11 +172,13 @@ std::string closed_loop_text(const planning::InsertionResult& plan, const planni
                      "not within tolerance, {} cycles, {} friction reversals\n",
                      m_to_mm(s.worst_tracking_error), s.worst_tracking_step, m_to_mm(s.worst_first_move_error),
                      s.steps_not_met, s.cycles, s.reversals);
-  const auto& d = result.steps[s.worst_deviation_step];
+  // The summary names plan steps; the run may have started past the plan's first.
+  const auto at = [&](int index) -> const control::ClosedLoopStep& { return result.steps[index - result.steps.front().index]; };
+  const auto& d = at(s.worst_deviation_step);
   out += fmt::format("  arm deviation    {:8.3f} mm at step {} (feed {:.1f} mm), disk {}  [the plan's loaded arm: {:.3f} mm]\n",
                      m_to_mm(s.worst_deviation), s.worst_deviation_step, m_to_mm(d.feed), s.worst_deviation_disk,
                      m_to_mm(open_loop.worst_loaded_deviation));
-  const auto& c = result.steps[s.least_clearance_step];
+  const auto& c = at(s.least_clearance_step);
   out += fmt::format("  least clearance  {:8.3f} mm at step {} (feed {:.1f} mm), {} to the {}  [the plan's loaded arm: "
                      "{:.3f} mm, {} steps below zero]\n",
                      m_to_mm(s.least_clearance), s.least_clearance_step, m_to_mm(c.feed),
@@ -199,7 +201,7 @@ std::string closed_loop_steps_csv(const model::RobotModel& model, const planning
   out += "\n";
   for (size_t i = 0; i < result.steps.size(); ++i) {
     const control::ClosedLoopStep& st = result.steps[i];
-    const planning::InsertionStep& open = plan.steps[i];
+    const planning::InsertionStep& open = plan.steps[st.index];
     out += fmt::format("{},{:.3f},{:.4f},{:.4f},{},{},{},{:.4f},{},{:.4f},{},{:.4f},{:.4f}", st.index, m_to_mm(st.feed),
                        m_to_mm(st.tracking.first_error), m_to_mm(st.tracking.error), st.tracking.met ? 1 : 0,
                        st.tracking.cycles, st.reversals, m_to_mm(st.deviation), st.deviation_disk,
@@ -227,7 +229,7 @@ std::string closed_loop_svg(const planning::InsertionResult& plan, const control
   open.dashed = true;
   for (size_t i = 0; i < result.steps.size() && i < plan.steps.size(); ++i) {
     const auto& st = result.steps[i];
-    const auto& ps = plan.steps[i];
+    const auto& ps = plan.steps[st.index];
     open.x.push_back(m_to_mm(ps.feed));
     open.y.push_back(m_to_mm(deviation ? ps.loaded_deviation : ps.loaded_clearance.distance));
     closed.x.push_back(m_to_mm(st.feed));

@@ -275,6 +275,32 @@ TEST_F(ClosedLoopInsertion, TheLoopBringsTheToolCloserToThePlanThanTheFeedforwar
   EXPECT_LT(s.worst_tracking_error, 0.8 * open_worst);
 }
 
+TEST_F(ClosedLoopInsertion, ALoopStartedPartWayBeginsAtRestInThatStepsOpenLoopArm) {
+  const auto p = planner(0.090);
+  const auto plan = p->insert();
+  ASSERT_TRUE(plan.is_complete()) << plan.message;
+  ClosedLoopOptions o = all_sections();
+  o.from_feed = 0.080;
+  const ClosedLoopResult r = run_closed_loop(*p, plan, o);
+  ASSERT_TRUE(r.is_complete()) << r.message;
+  ASSERT_EQ(r.steps.size(), 11u);
+  EXPECT_EQ(r.steps.front().index, 80);
+  EXPECT_NEAR(r.steps.front().feed, 0.080, 1e-12);
+  // At rest in the plan's open-loop equilibrium: the first move, the same feedforward, moves nothing.
+  ClosedLoopOptions open = o;
+  open.controller.max_cycles = 1;
+  const ClosedLoopResult r1 = run_closed_loop(*p, plan, open);
+  ASSERT_FALSE(r1.steps.empty());
+  EXPECT_LT((r1.steps.front().joint_angles - plan.steps[80].statics_joint_angles).cwiseAbs().maxCoeff(), 1e-5);
+  o.from_feed = 0.200;
+  try {
+    run_closed_loop(*p, plan, o);
+    FAIL() << "accepted a start past the plan";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("not within the plan"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(ClosedLoopInsertion, APlanWithoutTheStaticsAtEveryStepIsRefused) {
   const auto p = planner(0.020, 5);
   const auto plan = p->insert();

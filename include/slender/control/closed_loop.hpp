@@ -36,6 +36,10 @@ struct ClosedLoopOptions {
   PlantOptions plant;
   /// A clearance below this is a collision [m].
   double collision_clearance = 0.0;
+  /// Start the loop at the first plan step at or past this feed [m], the arm at rest in that step's
+  /// open-loop equilibrium (0: from the plan's first step). To study a stretch of the insertion —
+  /// the C along the liner, say — without the c-turn before it.
+  double from_feed = 0.0;
   /// Progress: (step, step count).
   std::function<void(int, int)> progress;
 };
