@@ -172,6 +172,10 @@ int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& e
     write_text_file(dir / "closed-loop-clearance.svg", io::closed_loop_svg(plan, result, "clearance"));
     if (!o.planning.robot.json) out << "Wrote " << o.out_dir << "/\n";
   }
+  if (!plan.is_complete()) {
+    err << "slender: the plan stopped early, the loop played it to there: " << plan.message << "\n";
+    return kExitAnswerNo;
+  }
   if (result.is_complete()) return kExitDone;
   err << "slender: closed-loop insertion stopped: " << result.message << "\n";
   return kExitAnswerNo;

@@ -25,17 +25,20 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
                                  ClosedLoopOptions options) {
   const model::RobotModel& model = planner.model();
   if (plan.steps.empty()) throw InvalidArgument("closed loop: the plan has no steps");
-  for (const planning::InsertionStep& st : plan.steps)
-    if (!st.has_statics)
+  // A plan that stopped early may end in a step whose statics failed: the loop plays up to it.
+  const size_t playable = !plan.is_complete() && !plan.steps.back().has_statics ? plan.steps.size() - 1 : plan.steps.size();
+  if (playable == 0) throw InvalidArgument("closed loop: the plan's only step has no statics (" + plan.message + ")");
+  for (size_t i = 0; i < playable; ++i)
+    if (const planning::InsertionStep& st = plan.steps[i]; !st.has_statics)
       throw InvalidArgument(fmt::format("closed loop: plan step {} (feed {}) has no statics; the loop needs the "
                                         "feedforward of every step (solve the statics every 1 mm)",
                                         st.index, mm(st.feed)));
   if (options.controller.markers.empty()) options.controller.markers = tool_markers(model);
   ShapeController controller(model, options.controller);
 
-  if (!(options.from_feed >= 0.0) || options.from_feed > plan.steps.back().feed + 1e-9)
+  if (!(options.from_feed >= 0.0) || options.from_feed > plan.steps[playable - 1].feed + 1e-9)
     throw InvalidArgument(fmt::format("closed loop: the start feed {} is not within the plan (0 … {})",
-                                      mm(options.from_feed), mm(plan.steps.back().feed)));
+                                      mm(options.from_feed), mm(plan.steps[playable - 1].feed)));
   size_t begin = 0;
   while (plan.steps[begin].feed < options.from_feed - 1e-9) ++begin;
   // The arm starts at rest in the first step's equilibrium, solved on its own motor displacements.
@@ -63,7 +66,7 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
 
   ClosedLoopResult result;
   result.markers = controller.markers();
-  const int count = static_cast<int>(plan.steps.size());
+  const int count = static_cast<int>(playable);
   for (int i = static_cast<int>(begin); i < count; ++i) {
     const planning::InsertionStep& st = plan.steps[i];
     if (options.progress) options.progress(i, count);

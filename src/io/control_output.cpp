@@ -128,7 +128,7 @@ nlohmann::json closed_loop_to_json(const model::RobotModel& model, const plannin
   nlohmann::json j;
   j["schema"] = "slender.control-insert/1";
   j["status"] = control::to_string(result.status);
-  j["partial"] = !result.is_complete();
+  j["partial"] = !result.is_complete() || !plan.is_complete();
   j["message"] = result.message;
   j["markers"] = markers_json(result.markers);
   j["plan"] = {{"status", planning::to_string(plan.status)},
