@@ -1,5 +1,6 @@
 #include "slender/control/arm_plant.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -40,21 +41,48 @@ int ArmPlant::stuck_cables() const {
   return n;
 }
 
-bool ArmPlant::settle(const statics::StaticsResult& from, const VectorX& to, const statics::Load& load,
-                      const std::vector<statics::FrictionDirection>& directions, int depth,
+namespace {
+
+/// The load a fraction t of the way from a to b: a channel's entry moves with the feed.
+statics::Load between(const statics::Load& a, const statics::Load& b, double t) {
+  statics::Load l = b;
+  if (a.channels.size() == b.channels.size())
+    for (size_t i = 0; i < l.channels.size(); ++i)
+      l.channels[i].entry_W = a.channels[i].entry_W + t * (b.channels[i].entry_W - a.channels[i].entry_W);
+  return l;
+}
+
+}  // namespace
+
+bool ArmPlant::settle(const statics::StaticsResult& from, const statics::Load& from_load, const VectorX& to,
+                      const statics::Load& load, const std::vector<statics::FrictionDirection>& directions, int depth,
                       statics::StaticsResult& out) {
   ++solves_;
   out = statics::solve_forward_displacement(model_, to, load, directions, from, options_.statics, &workspace_);
   if (out.is_converged()) return true;
+  // Where a disk comes onto a wall the force has a kink at the contact's onset, and Newton from the
+  // last equilibrium can stall on it although the equilibrium is there: start again from the
+  // joint angles alone (the tensions from the stretch), then with short steps.
+  ++solves_;
+  out = statics::solve_forward_displacement(model_, to, load, directions, from.joint_angles, options_.statics, &workspace_);
+  if (out.is_converged()) return true;
+  ++solves_;
+  statics::Options careful = options_.statics;
+  careful.max_step = std::min(careful.max_step, 0.01);
+  careful.max_iterations = std::max(careful.max_iterations, 1000);
+  out = statics::solve_forward_displacement(model_, to, load, directions, from, careful, &workspace_);
+  if (out.is_converged()) return true;
   if (depth >= options_.max_bisections) return false;
-  // The arm moves continuously with its motors: reach the midpoint first, then go on from there.
+  // The arm moves continuously with its motors and the feed: reach the midpoint of both first (a
+  // wall's mouth that moves with the feed can sweep over a disk), then go on from there.
   const VectorX mid = 0.5 * (from.displacements + to);
+  const statics::Load mid_load = between(from_load, load, 0.5);
   statics::StaticsResult half;
-  if (!settle(from, mid, load, directions, depth + 1, half)) {
+  if (!settle(from, from_load, mid, mid_load, directions, depth + 1, half)) {
     out = std::move(half);
     return false;
   }
-  return settle(half, to, load, directions, depth + 1, out);
+  return settle(half, mid_load, to, load, directions, depth + 1, out);
 }
 
 bool ArmPlant::move_to(const VectorX& displacements, const statics::Load& load) {
@@ -89,11 +117,13 @@ bool ArmPlant::move_to(const VectorX& displacements, const statics::Load& load) 
     }
   }
   statics::StaticsResult next;
-  if (!settle(state_, seen, load, directions, 0, next)) {
+  if (!settle(state_, has_load_ ? last_load_ : load, seen, load, directions, 0, next)) {
     message_ = "the arm found no equilibrium at the commanded displacements: " + next.message;
     return false;
   }
   state_ = std::move(next);
+  last_load_ = load;
+  has_load_ = true;
   motors_ = displacements;
   cables_ = std::move(cables);
   directions_ = std::move(directions);

@@ -19,7 +19,9 @@
 /// control loop's small corrections from doing that. While a cable is stuck the plant still lets
 /// it slide with its old friction as other cables move the arm (an approximation: a stuck cable
 /// would hold its pieces' lengths too). Each move is solved from the last equilibrium; one that
-/// does not converge is made again in halves.
+/// does not converge is tried again from the last joint angles alone and with short Newton steps
+/// (the kink of a wall contact's onset stalls a full step), then made in halves of the motors'
+/// move and of the load's (a channel's entry moves with the feed).
 #include <string>
 #include <vector>
 
@@ -93,7 +95,9 @@ class ArmPlant {
   int solves_ = 0;
   std::string message_;
   /// The equilibrium at `to` from `from`, through midpoints when a direct solve fails.
-  bool settle(const statics::StaticsResult& from, const VectorX& to, const statics::Load& load,
+  statics::Load last_load_;  ///< the load state_ is the equilibrium under
+  bool has_load_ = false;
+  bool settle(const statics::StaticsResult& from, const statics::Load& from_load, const VectorX& to, const statics::Load& load,
               const std::vector<statics::FrictionDirection>& directions, int depth, statics::StaticsResult& out);
 };
 
