@@ -28,4 +28,12 @@ tool:
 # centre is moved this arc along the outer liner, back towards the port, onto the strip they can.
 repair_patch:
   circumferential_offset_mm: -20
+# The C offset outwards against the tool's sag (docs/planning.md, "The C offset against the tool's
+# sag"): model-notes §6 puts it on the mid-line, where the 125 g tool's loaded arm sags 30–60 mm
+# into the inner liner; 25 mm out, ramped in over 200 mm of arc from 50 mm after the c-turn, the
+# loaded arm stays clear of both liners over the whole insertion.
+c_path:
+  offset_mm: 25
+  start_mm: 50
+  ramp_mm: 200
 obstacles: []

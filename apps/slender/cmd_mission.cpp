@@ -104,6 +104,8 @@ int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
 
 void register_mission_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<MissionOptions>();
+  // The main job models the arm as it is: pressing on the port's wall, which carries it.
+  o->planning.port_contact = true;
   auto* cmd = app.add_subcommand(
       "mission", "The main job: the default insertion to full C-c with the 125 g tool, then the tool placed over the "
                  "default repair patch; prints a summary and writes out/mission/; exit 1 when the insertion stops");

@@ -47,9 +47,10 @@ inline void add_planning_options(CLI::App& app, PlanningOptions& o) {
                  "Solve the tensions every this many mm of feed (and at the end); the trajectory interpolates between")
       ->check(CLI::PositiveNumber);
   app.add_flag("--no-statics", o.no_statics, "Shapes and clearances only");
-  app.add_flag("--port-contact", o.port_contact,
+  app.add_flag("--port-contact,!--no-port-contact", o.port_contact,
                "The port's wall carries the loaded arm in the statics: a disk pressing on it is pushed back instead of "
-               "passing through (experimental, docs/planning.md)");
+               "passing through (docs/planning.md); --no-port-contact: the statics sees no wall")
+      ->capture_default_str();
   app.add_option("--follow", o.follow,
                  "The shape the path is followed with: even (the kinematics' even split; the loaded arm is "
                  "reported beside it) or loaded (the statics' shape; experimental, docs/planning.md)")

@@ -102,7 +102,7 @@ planning::Scene parse_scene(const std::string& yaml_text, const std::string& fil
   std::map<std::string, int> lines;
   const Reader r(file_name, lines);
   constexpr double mm = 1e-3;
-  const auto top = r.map(root, "", 1, {"format_version", "name", "combustor", "port", "feed", "tool", "repair_patch", "obstacles"});
+  const auto top = r.map(root, "", 1, {"format_version", "name", "combustor", "port", "feed", "tool", "repair_patch", "c_path", "obstacles"});
   const auto& version = r.require(top, "format_version", "", 1);
   if (!version.first.IsScalar() || version.first.Scalar() != std::to_string(kFormatVersion))
     r.fail(version.second, "format_version", fmt::format("this build reads scene format {} only", kFormatVersion));
@@ -148,6 +148,15 @@ planning::Scene parse_scene(const std::string& yaml_text, const std::string& fil
     if (rp.count("circumferential_offset_mm"))
       s.repair_patch.circumferential_offset =
           r.number(rp.at("circumferential_offset_mm"), "repair_patch.circumferential_offset_mm", mm, false);
+  }
+  if (const auto it = top.find("c_path"); it != top.end()) {
+    const auto cp = r.map(it->second.first, "c_path", it->second.second, {"offset_mm", "start_mm", "ramp_mm"});
+    if (cp.count("offset_mm")) s.c_path.offset = r.number(cp.at("offset_mm"), "c_path.offset_mm", mm, false);
+    if (cp.count("start_mm")) {
+      s.c_path.start = r.number(cp.at("start_mm"), "c_path.start_mm", mm, false);
+      if (s.c_path.start < 0) r.fail(cp.at("start_mm").second, "c_path.start_mm", "must not be negative");
+    }
+    if (cp.count("ramp_mm")) s.c_path.ramp = r.number(cp.at("ramp_mm"), "c_path.ramp_mm", mm, true);
   }
   if (const auto it = top.find("obstacles"); it != top.end()) {
     if (!it->second.first.IsSequence()) r.fail(it->second.second, "obstacles", "expected a list of obstacles");

@@ -143,14 +143,52 @@ Path path_from_scene(const Scene& scene, double arm_length) {
   turn.radius = r_c;
   turn.length = c_turn;
   pieces.push_back(turn);
-  PathPiece arc;
-  arc.name = "mid-line C";
-  arc.origin_W = centre - R_m * d;
-  arc.tangent_W = e_n;
-  arc.normal_W = d;
-  arc.radius = R_m;
-  arc.length = c_length;
-  pieces.push_back(arc);
+  // The C around the engine axis: a point at angle φ from the top on a circle of radius R is
+  // centre + R·(−d·cos φ + e_n·sin φ), its tangent d·sin φ + e_n·cos φ.
+  const auto on_circle = [&](double R, double phi) { return Vector3(centre + R * (-d * std::cos(phi) + e_n * std::sin(phi))); };
+  const auto circle_arc = [&](const std::string& name, double R, double phi, double length) {
+    PathPiece arc;
+    arc.name = name;
+    arc.origin_W = on_circle(R, phi);
+    arc.tangent_W = d * std::sin(phi) + e_n * std::cos(phi);
+    arc.normal_W = d * std::cos(phi) - e_n * std::sin(phi);
+    arc.radius = R;
+    arc.length = length;
+    return arc;
+  };
+  const CPath& cp = scene.c_path;
+  if (cp.offset == 0.0) {
+    pieces.push_back(circle_arc("mid-line C", R_m, 0.0, c_length));
+  } else {
+    // On the mid-line for `start`, then the radius ramps to R_m + offset (a smoothstep over `ramp`
+    // of mid-line arc, as 1 mm chords), then the offset circle for the rest of the C's length.
+    if (cp.start + cp.ramp >= c_length)
+      throw InvalidArgument(fmt::format("path: the C's offset ramp ends {:.1f} mm along the C (c_path.start_mm + ramp_mm), "
+                                        "past its end ({:.1f} mm)",
+                                        units::m_to_mm(cp.start + cp.ramp), units::m_to_mm(c_length)));
+    double used = 0.0;
+    if (cp.start > 0.0) {
+      pieces.push_back(circle_arc("mid-line C", R_m, 0.0, cp.start));
+      used = cp.start;
+    }
+    const auto radius_at = [&](double t) { return R_m + cp.offset * t * t * (3 - 2 * t); };
+    const double phi0 = cp.start / R_m, phi1 = (cp.start + cp.ramp) / R_m;
+    const int chords = std::max(8, static_cast<int>(std::ceil(cp.ramp / 0.001)));
+    Vector3 from = on_circle(R_m, phi0);
+    for (int i = 1; i <= chords; ++i) {
+      const double t = static_cast<double>(i) / chords;
+      const Vector3 to = on_circle(radius_at(t), phi0 + t * (phi1 - phi0));
+      PathPiece chord;
+      chord.name = "C offset ramp";
+      chord.origin_W = from;
+      chord.tangent_W = (to - from).normalized();
+      chord.length = (to - from).norm();
+      used += chord.length;
+      pieces.push_back(chord);
+      from = to;
+    }
+    pieces.push_back(circle_arc("offset C", R_m + cp.offset, phi1, c_length - used));
+  }
   Path path(std::move(pieces));
   const double full = path.length() - arm_length;
   if (full > scene.feed.travel)

@@ -88,6 +88,16 @@ void validate_scene(Scene& scene) {
                                       "half the outer liner's circumference (±{:.1f} mm)",
                                       units::m_to_mm(scene.repair_patch.circumferential_offset),
                                       units::m_to_mm(half_round)));
+  // The offset C must stay inside the annulus with room for the arm's radius (checked against the
+  // robot in check_robot_fits); here: finite, and less than half the annulus.
+  const CPath& cp = scene.c_path;
+  if (!std::isfinite(cp.offset) || std::abs(cp.offset) >= 0.5 * c.annulus_height)
+    throw InvalidArgument(fmt::format("scene: c_path.offset_mm ({:.1f}) must lie within the annulus (|offset| < {:.1f} mm)",
+                                      units::m_to_mm(cp.offset), units::m_to_mm(0.5 * c.annulus_height)));
+  if (!(cp.start >= 0.0) || !std::isfinite(cp.start))
+    throw InvalidArgument(fmt::format("scene: c_path.start_mm ({:.1f}) must be ≥ 0", units::m_to_mm(cp.start)));
+  if (!(cp.ramp > 0.0) || !std::isfinite(cp.ramp))
+    throw InvalidArgument(fmt::format("scene: c_path.ramp_mm ({:.1f}) must be > 0", units::m_to_mm(cp.ramp)));
   for (size_t i = 0; i < scene.obstacles.size(); ++i) {
     Obstacle& o = scene.obstacles[i];
     const std::string field = fmt::format("obstacles[{}] ('{}')", i, o.name);

@@ -36,29 +36,38 @@ struct Site {
   std::unique_ptr<ReachSolver> solver;
 };
 
-/// The default robot and scene file, the body at full insertion, one solver for the work site.
+/// The default robot and a scene file, the body at full insertion, one solver for the work site.
+Site make_site(double c_offset) {
+  Site w;
+  w.robot = io::load_robot(std::string(SLENDER_SOURCE_DIR) + "/robots/aeroengine-16dof.yaml");
+  w.scene = io::load_scene(std::string(SLENDER_SOURCE_DIR) + "/scenes/combustor.yaml");
+  if (!std::isnan(c_offset)) w.scene.c_path.offset = c_offset;
+  w.path = path_from_scene(w.scene, w.robot.total_length());
+  w.checker = std::make_unique<SceneDistanceChecker>(w.scene, w.robot);
+  InsertionOptions o;
+  o.with_statics = false;
+  w.planner = std::make_unique<InsertionPlanner>(w.robot, w.scene, w.path, *w.checker, o);
+  const auto plan = w.planner->insert();
+  EXPECT_TRUE(plan.is_complete()) << plan.message;
+  w.full = plan.steps.back();
+  w.solver = std::make_unique<ReachSolver>(*w.planner, w.full.feed, w.full.configuration, w.scene.tool);
+  return w;
+}
+
+/// The scene file as it is (its C offset outwards against the tool's sag).
 const Site& site() {
-  static const Site s = [] {
-    Site w;
-    w.robot = io::load_robot(std::string(SLENDER_SOURCE_DIR) + "/robots/aeroengine-16dof.yaml");
-    w.scene = io::load_scene(std::string(SLENDER_SOURCE_DIR) + "/scenes/combustor.yaml");
-    w.path = path_from_scene(w.scene, w.robot.total_length());
-    w.checker = std::make_unique<SceneDistanceChecker>(w.scene, w.robot);
-    InsertionOptions o;
-    o.with_statics = false;
-    w.planner = std::make_unique<InsertionPlanner>(w.robot, w.scene, w.path, *w.checker, o);
-    const auto plan = w.planner->insert();
-    EXPECT_TRUE(plan.is_complete()) << plan.message;
-    w.full = plan.steps.back();
-    w.solver = std::make_unique<ReachSolver>(*w.planner, w.full.feed, w.full.configuration, w.scene.tool);
-    return w;
-  }();
+  static const Site s = make_site(std::nan(""));
+  return s;
+}
+
+/// The same with the C on the liner mid-line (model-notes §6).
+const Site& midline_site() {
+  static const Site s = make_site(0.0);
   return s;
 }
 
 /// The patch's targets, its centre `offset` along the outer liner from above the tool at full insertion.
-std::vector<ReachTarget> patch(double size, int n, double offset) {
-  const Site& s = site();
+std::vector<ReachTarget> patch(double size, int n, double offset, const Site& s = site()) {
   return liner_patch(s.scene, s.full.p_WT, size, n, offset, s.path.tangent(s.path.length()));
 }
 
@@ -140,9 +149,9 @@ TEST(ReachPatch, ATargetAcrossTheEngineIsOutOfReachWithItsNearestPoseAndDistance
 }
 
 TEST(ReachPatch, CoverageOfTheDefaultPatchIsWhatTheDocsState) {
-  // docs/planning.md: 15 of 25 — the three middle columns (10, 20 and 30 mm of arc back from above
-  // the tool) in every axial row; the column 40 mm back needs an S that dips into the inner liner,
-  // the one above the tool a last tip section past its interlock.
+  // docs/planning.md: 18 of 25 with the scene file's C offset 25 mm outwards — the three columns
+  // 40, 30 and 20 mm of arc back from above the tool in every axial row, the one 10 mm back in the
+  // three middle rows; the one above the tool needs a last tip section past its interlock.
   const auto targets = patch(0.040, 5, site().scene.repair_patch.circumferential_offset);
   ASSERT_EQ(targets.size(), 25u);
   std::vector<ReachResult> results;
@@ -153,11 +162,11 @@ TEST(ReachPatch, CoverageOfTheDefaultPatchIsWhatTheDocsState) {
     else if (i >= 5 && results[i - 5].is_success()) near = &results[i - 5];
     results.push_back(site().solver->solve(targets[i], near));
     reached += results.back().is_success();
-    const int column = static_cast<int>(i % 5);
-    EXPECT_EQ(results.back().is_success(), column >= 1 && column <= 3)
-        << "axial row " << i / 5 << ", column " << column << ": " << results.back().message;
+    const int row = static_cast<int>(i / 5), column = static_cast<int>(i % 5);
+    EXPECT_EQ(results.back().is_success(), column <= 2 || (column == 3 && row >= 1 && row <= 3))
+        << "axial row " << row << ", column " << column << ": " << results.back().message;
   }
-  EXPECT_EQ(reached, 15);
+  EXPECT_EQ(reached, 18);
   expect_loaded_pose_on_goal(results[6], targets[6]);
   expect_loaded_pose_on_goal(results[18], targets[18]);
 }
@@ -177,18 +186,20 @@ TEST(ReachPatch, MoreStartsReachWhatTheFirstAloneDoesNot) {
 }
 
 TEST(ReachPatch, WithoutItsClearanceTermTheSearchReachesTheBackColumnThroughTheInnerLiner) {
-  // 40 mm back along the liner the tip can face the liner only through an S that dips into the inner liner.
-  const auto t = patch(0.0, 1, -0.040).front();
+  // With the C on the mid-line, 40 mm back along the liner the tip can face the liner only through
+  // an S that dips into the inner liner.
+  const Site& m = midline_site();
+  const auto t = patch(0.0, 1, -0.040, m).front();
   ReachOptions blind;
   blind.with_clearance = false;
-  const ReachSolver solver(*site().planner, site().full.feed, site().full.configuration, site().scene.tool, blind);
+  const ReachSolver solver(*m.planner, m.full.feed, m.full.configuration, m.scene.tool, blind);
   const ReachResult r = solver.solve(t);
   ASSERT_TRUE(r.reached && r.held) << r.message;
-  const auto c = site().checker->clearance(site().planner->disk_frames(site().full.feed, r.statics.joint_angles));
+  const auto c = m.checker->clearance(m.planner->disk_frames(m.full.feed, r.statics.joint_angles));
   EXPECT_LT(c.distance, 0.0);
   EXPECT_EQ(c.surface, "inner liner");
   // With it (the default), nothing is counted there.
-  EXPECT_FALSE(site().solver->solve(t).is_success());
+  EXPECT_FALSE(m.solver->solve(t).is_success());
 }
 
 TEST(ReachPatch, TheSolverRejectsBadOptions) {

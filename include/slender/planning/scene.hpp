@@ -54,6 +54,18 @@ struct RepairPatch {
   double circumferential_offset = -0.020;
 };
 
+/// Where the path's C runs in the annulus (docs/planning.md, "The C offset against the tool's sag").
+/// Model-notes §6 puts it on the liner mid-line. Under the 125 g tool the arm's tip sections sag
+/// towards the engine axis by 30–60 mm, so that a plan on the mid-line puts the loaded arm into
+/// the inner liner; a C offset outwards by about that much keeps the loaded arm in the annulus.
+/// The offset ramps in (a smoothstep in the radius) over `ramp` of arc, starting `start` of arc
+/// after the c-turn, and holds from there.
+struct CPath {
+  double offset = 0.0;  ///< radial offset of the C from the mid-line, + outwards [m]
+  double start = 0.050; ///< arc after the c-turn where the ramp begins [m]
+  double ramp = 0.200;  ///< arc over which the offset ramps in [m]
+};
+
 enum class ObstacleKind { Cylinder, Plane, Box };
 
 /// A solid obstacle. Cylinder: axis from `point_W` to `point2_W`, `radius`. Plane: the half-space
@@ -77,6 +89,7 @@ struct Scene {
   FeedStage feed;
   ToolGeometry tool;
   RepairPatch repair_patch;
+  CPath c_path;
   std::vector<Obstacle> obstacles;
 };
 
