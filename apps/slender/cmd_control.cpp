@@ -68,8 +68,7 @@ control::ClosedLoopOptions loop_options(const model::RobotModel& model, const Lo
   if (o.correct == "all")
     for (int s = 0; s < model.section_count(); ++s) c.controller.sections.push_back(s);
   if (o.measure == "section-ends") {
-    for (const model::Section& s : model.sections())
-      if (s.dof == 2) c.controller.markers.push_back({s.first_joint + s.joint_count, 0.0});
+    c.controller.markers = control::section_end_markers(model);
   } else if (o.measure == "tip") {
     c.controller.markers = {{model.joint_count(), 0.0}};
   } else {

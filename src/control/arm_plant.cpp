@@ -33,6 +33,7 @@ ArmPlant::ArmPlant(const model::RobotModel& model, statics::StaticsResult start,
                                       model_.cable_count()));
   motors_ = state_.displacements;
   cables_.assign(model_.cable_count(), CableState{});
+  for (int k = 0; k < model_.cable_count(); ++k) cables_[k].extreme = motors_[k];
 }
 
 int ArmPlant::stuck_cables() const {
@@ -98,18 +99,24 @@ bool ArmPlant::move_to(const VectorX& displacements, const statics::Load& load) 
     if (directions[k] == statics::FrictionDirection::None) continue;
     CableState& c = cables[k];
     const double sign = directions[k] == statics::FrictionDirection::Pulling ? 1.0 : -1.0;
-    if (!c.stuck && sign * (displacements[k] - motors_[k]) < -options_.reversal_threshold) {
+    if (!c.stuck) {
+      if (sign * (displacements[k] - c.extreme) >= 0.0) {
+        c.extreme = displacements[k];  // moving on the way it slides
+        continue;
+      }
+      if (sign * (displacements[k] - c.extreme) >= -options_.reversal_threshold) continue;
       // The motor turns back: the cable sticks until the motor has taken up its stretch difference.
       c.stuck = true;
-      c.turn_point = motors_[k];
+      c.turn_point = c.extreme;
       c.travel = statics::reversal_travel(model_, state_.joint_angles, state_.tensions, k, directions[k]);
     }
-    if (!c.stuck) continue;
     const double back = sign * (c.turn_point - displacements[k]);  // travel back from the turn
     if (back <= 0.0) {
       c.stuck = false;  // returned past the turn point: slides on the old way
+      c.extreme = displacements[k];
     } else if (back >= c.travel) {
       c.stuck = false;  // the stick phase is over: it slides the other way
+      c.extreme = displacements[k];
       directions[k] = statics::reversed(directions[k]);
       ++flips;
     } else {

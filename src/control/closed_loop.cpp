@@ -33,7 +33,6 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
       throw InvalidArgument(fmt::format("closed loop: plan step {} (feed {}) has no statics; the loop needs the "
                                         "feedforward of every step (solve the statics every 1 mm)",
                                         st.index, mm(st.feed)));
-  if (options.controller.markers.empty()) options.controller.markers = tool_markers(model);
   ShapeController controller(model, options.controller);
 
   if (!(options.from_feed >= 0.0) || options.from_feed > plan.steps[playable - 1].feed + 1e-9)
@@ -48,8 +47,14 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
   start.tensions = first.tensions;
   start = statics::solve_forward_displacement(model, first.displacements, planner.step_load(first.feed),
                                               first.directions, start, options.plant.statics);
-  if (!start.is_converged())
-    throw InvalidArgument("closed loop: the plan's first step is not an equilibrium of the arm: " + start.message);
+  ClosedLoopResult result;
+  result.markers = controller.markers();
+  if (!start.is_converged()) {
+    result.status = ClosedLoopStatus::PlantFailed;
+    result.message = fmt::format("step {} (feed {}): the arm finds no equilibrium at the plan's displacements: {}",
+                                 first.index, mm(first.feed), start.message);
+    return result;
+  }
   ArmPlant plant(model, start, first.directions, options.plant);
 
   // A section is corrected once its distal end is past the port's inner end: one still above the
@@ -64,8 +69,6 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
     for (const model::Joint& joint : model.joints()) section_end_arc[joint.section] = arc += joint.segment_length;
   }
 
-  ClosedLoopResult result;
-  result.markers = controller.markers();
   const int count = static_cast<int>(playable);
   for (int i = static_cast<int>(begin); i < count; ++i) {
     const planning::InsertionStep& st = plan.steps[i];
@@ -75,14 +78,25 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
     out.index = st.index;
     out.feed = st.feed;
     const int reversals_before = plant.reversals();
-    // Every move is motion of the real arm: its least clearance over the step is the step's.
+    // Every move is motion of the real arm: its least clearance over the step is the step's, and
+    // a cable over its rating at any move is one.
+    std::string over_rating;
     auto check = [&](const statics::StaticsResult& state) {
       const planning::Clearance c = planner.checker().clearance(planner.disk_frames(st.feed, state.joint_angles));
       if (c.distance < out.clearance.distance) out.clearance = c;
+      if (state.status == statics::Status::RatedLoadExceeded && over_rating.empty()) over_rating = state.message;
     };
     std::vector<bool> movable(model.section_count());
     for (int sec = 0; sec < model.section_count(); ++sec) movable[sec] = st.feed + section_end_arc[sec] >= port_arc;
     out.tracking = controller.track(plant, st.numbers, st.displacements, load, {}, check, movable);
+    const std::string where = fmt::format("step {} (feed {})", out.index, mm(out.feed));
+    if (out.tracking.cycles == 0) {
+      // Not one move of this step found an equilibrium: the arm is still where the last step left
+      // it, and there is no step to record.
+      result.status = ClosedLoopStatus::PlantFailed;
+      result.message = fmt::format("{}: {}", where, out.tracking.message);
+      break;
+    }
     out.reversals = plant.reversals() - reversals_before;
     const statics::StaticsResult& arm = plant.state();
     out.displacements = plant.motors();
@@ -95,7 +109,6 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
     out.p_WT = (frames.back() * model.X_LT()).translation();
     result.steps.push_back(std::move(out));
     const ClosedLoopStep& done = result.steps.back();
-    const std::string where = fmt::format("step {} (feed {})", done.index, mm(done.feed));
     if (done.tracking.plant_failed) {
       result.status = ClosedLoopStatus::PlantFailed;
       result.message = fmt::format("{}: {}", where, done.tracking.message);
@@ -108,9 +121,9 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
                                    units::m_to_mm(done.clearance.distance));
       break;
     }
-    if (arm.status == statics::Status::RatedLoadExceeded) {
+    if (!over_rating.empty()) {
       result.status = ClosedLoopStatus::RatedLoadExceeded;
-      result.message = fmt::format("{}: {}", where, arm.message);
+      result.message = fmt::format("{}: {}", where, over_rating);
       break;
     }
   }
@@ -121,7 +134,6 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
 HoldResult hold_shape(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,
                       const statics::Load& load, const std::vector<statics::FrictionDirection>& directions,
                       ClosedLoopOptions options) {
-  if (options.controller.markers.empty()) options.controller.markers = tool_markers(model);
   ShapeController controller(model, options.controller);
   HoldResult r;
   r.configuration = configuration;

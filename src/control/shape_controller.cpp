@@ -22,6 +22,13 @@ std::vector<Marker> tool_markers(const model::RobotModel& model, double lever) {
   return {{model.joint_count(), 0.0}, {model.joint_count(), lever}};
 }
 
+std::vector<Marker> section_end_markers(const model::RobotModel& model) {
+  std::vector<Marker> markers;
+  for (const model::Section& s : model.sections())
+    if (s.dof == 2) markers.push_back({s.first_joint + s.joint_count, 0.0});
+  return markers;
+}
+
 void ControllerOptions::validate() const {
   auto positive = [](double v, const char* what) {
     if (!(v > 0.0) || !std::isfinite(v)) throw InvalidArgument(fmt::format("controller: {} must be > 0, got {}", what, v));
@@ -54,12 +61,7 @@ ShapeController::ShapeController(const model::RobotModel& model, ControllerOptio
                                         model_.section_count()));
   for (int k = 0; k < model_.dof(); ++k)
     if (std::find(sections.begin(), sections.end(), split_.section[k]) != sections.end()) numbers_.push_back(k);
-  markers_ = options_.markers;
-  if (markers_.empty())
-    for (const int s : sections) {
-      const model::Section& sec = model_.sections()[s];
-      markers_.push_back({sec.first_joint + sec.joint_count, 0.0});
-    }
+  markers_ = options_.markers.empty() ? tool_markers(model_) : options_.markers;
   for (const Marker& m : markers_) {
     if (m.disk < 1 || m.disk > model_.joint_count())
       throw InvalidArgument(fmt::format("controller: disk {} is not a moving disk of the robot (1…{})", m.disk,
@@ -225,7 +227,7 @@ TrackingResult ShapeController::track(ArmPlant& plant, const VectorX& x_ref, con
     std::vector<bool> held(n, false);
     if (!movable.empty())
       for (int a = 0; a < n; ++a) held[a] = !movable[split_.section[numbers_[a]]];
-    for (int pass = 0; pass < 3; ++pass) {
+    for (int pass = 0; pass <= n; ++pass) {  // until no more number is newly held
       Eigen::MatrixXd Jf = J;
       for (int a = 0; a < n; ++a)
         if (held[a]) Jf.col(a).setZero();

@@ -21,6 +21,15 @@ nlohmann::json markers_json(const std::vector<control::Marker>& markers) {
   return j;
 }
 
+/// The plan's least loaded clearance, null when it solved no statics.
+nlohmann::json loaded_clearance_json(const planning::PlanSummary& open_loop) {
+  return open_loop.least_loaded_clearance < 1e9 ? nlohmann::json(open_loop.least_loaded_clearance) : nlohmann::json();
+}
+
+std::string loaded_clearance_text(const planning::PlanSummary& open_loop) {
+  return open_loop.least_loaded_clearance < 1e9 ? fmt::format("{:.3f} mm", m_to_mm(open_loop.least_loaded_clearance)) : "-";
+}
+
 std::string markers_text(const std::vector<control::Marker>& markers) {
   std::string out;
   for (const auto& m : markers)
@@ -134,7 +143,7 @@ nlohmann::json closed_loop_to_json(const model::RobotModel& model, const plannin
   j["plan"] = {{"status", planning::to_string(plan.status)},
                {"steps", plan.steps.size()},
                {"loaded_worst_deviation_m", open_loop.worst_loaded_deviation},
-               {"loaded_least_clearance_m", open_loop.least_loaded_clearance < 1e9 ? open_loop.least_loaded_clearance : 0.0},
+               {"loaded_least_clearance_m", loaded_clearance_json(open_loop)},
                {"loaded_collision_steps", open_loop.loaded_collision_steps}};
   const double feed = result.steps.empty() ? 0.0 : result.steps.back().feed;
   j["closed_loop"] = {{"steps", s.steps},
@@ -149,7 +158,7 @@ nlohmann::json closed_loop_to_json(const model::RobotModel& model, const plannin
                       {"worst_deviation_m", s.worst_deviation},
                       {"worst_deviation_step", s.worst_deviation_step},
                       {"worst_deviation_disk", s.worst_deviation_disk},
-                      {"least_clearance_m", s.steps > 0 ? s.least_clearance : 0.0},
+                      {"least_clearance_m", s.steps > 0 ? nlohmann::json(s.least_clearance) : nlohmann::json()},
                       {"least_clearance_step", s.least_clearance_step},
                       {"least_clearance_part", s.least_clearance_where.robot_part()},
                       {"least_clearance_surface", s.least_clearance_where.surface},
@@ -180,11 +189,10 @@ std::string closed_loop_text(const planning::InsertionResult& plan, const planni
                      m_to_mm(open_loop.worst_loaded_deviation));
   const auto& c = at(s.least_clearance_step);
   out += fmt::format("  least clearance  {:8.3f} mm at step {} (feed {:.1f} mm), {} to the {}  [the plan's loaded arm: "
-                     "{:.3f} mm, {} steps below zero]\n",
+                     "{}, {} steps below zero]\n",
                      m_to_mm(s.least_clearance), s.least_clearance_step, m_to_mm(c.feed),
                      s.least_clearance_where.robot_part(), s.least_clearance_where.surface,
-                     m_to_mm(open_loop.least_loaded_clearance < 1e9 ? open_loop.least_loaded_clearance : 0.0),
-                     open_loop.loaded_collision_steps);
+                     loaded_clearance_text(open_loop), open_loop.loaded_collision_steps);
   out += fmt::format("  peak tension     {:8.2f} N, cable {} at step {}\n", s.peak_tension, s.peak_tension_cable,
                      s.peak_tension_step);
   return out;

@@ -56,7 +56,6 @@ TEST(Cli, CheckFailsWithExitOneForAShortRobot) {
   EXPECT_THAT(r.output, HasSubstr("FAIL"));
 }
 
-// A malformed request: exit 2 and a message holding `text`.
 TEST(Cli, MalformedRequestsExitTwoWithAMessage) {
   expect_refused("fk --sections-deg 95,0,0,0,0,0,0,0,0,0,0:0,0:0,0:0", "section 1, joint 1");
   expect_refused("fk --sections-deg 1,2,x", "expected 13 values");

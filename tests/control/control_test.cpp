@@ -61,6 +61,18 @@ TEST(ArmPlant, TheInversesOwnDisplacementsLeaveTheArmWhereTheInversePutIt) {
   EXPECT_EQ(plant.reversals(), 0);
 }
 
+TEST(ArmPlant, AMotorCreepingBackIsATurnOnceItHasCreptPastTheThreshold) {
+  const auto inverse = cc_inverse(pulling());
+  ArmPlant plant(robot(), inverse, pulling());
+  const int k = cable_index("s11c1");
+  VectorX u = inverse.displacements;
+  for (int i = 1; i <= 3; ++i) {  // back by 0.6 µm a move: each below the 1 µm threshold
+    u[k] -= 0.6e-6;
+    ASSERT_TRUE(plant.move_to(u, tool_load())) << plant.message();
+  }
+  EXPECT_EQ(plant.stuck_cables(), 1);  // 1.8 µm back from the furthest it went
+}
+
 TEST(ArmPlant, AMotorTurnedBackLessThanItsStickTravelDoesNotMoveTheArm) {
   const auto inverse = cc_inverse(pulling());
   ArmPlant plant(robot(), inverse, pulling());
@@ -81,7 +93,7 @@ TEST(ArmPlant, AMotorTurnedBackLessThanItsStickTravelDoesNotMoveTheArm) {
   EXPECT_EQ(plant.reversals(), 0);
 }
 
-TEST(ArmPlant, PastItsStickTravelACableSlidesTheOtherWayAndTheArmDoesNotJump) {
+TEST(ArmPlant, PastItsStickTravelACableSlidesTheOtherWayFromWhereTheArmWas) {
   const auto inverse = cc_inverse(pulling());
   const int k = cable_index("s11c1");
   const double travel = statics::reversal_travel(robot(), inverse.joint_angles, inverse.tensions, k, FrictionDirection::Pulling);
@@ -102,10 +114,13 @@ TEST(ArmPlant, PastItsStickTravelACableSlidesTheOtherWayAndTheArmDoesNotJump) {
   const auto tool = [](const VectorX& q) -> Vector3 { return kinematics::forward(robot(), q).X_WT.translation(); };
   const double after_stick = (tool(plant.state().joint_angles) - tool(inverse.joint_angles)).norm();
   const double instant_jump = (tool(at_turn.joint_angles) - tool(inverse.joint_angles)).norm();
+  // The switch at the end of the stick phase still moves the tool (the cable's profile inside its
+  // own section turns, 1.0 mm here; docs/control.md), by about as much as an instant flip at the
+  // turn would (0.5 mm) — not by the centimetres of a flip with the section sums held.
   EXPECT_LT(after_stick, 2e-3);
+  EXPECT_LT(after_stick, 3.0 * instant_jump);
   EXPECT_GT(plant.state().tensions[k], 0.0);
   EXPECT_LT(plant.state().tensions[k], inverse.tensions[k]);  // paid out: friction now holds against the motor
-  (void)instant_jump;  // reported in docs/control.md; the stick phase's point is the continuity above
 }
 
 TEST(ArmPlant, TheStickTravelIsTheStretchBetweenTheTwoTensionProfilesWithTheSameAnchorTension) {
@@ -214,7 +229,8 @@ TEST(HoldShape, WithoutFrictionTheLoopBringsTheSaggingToolBackOntoTheShape) {
   EXPECT_GT(r.tracking.first_error, 0.020);  // the open-loop arm sags by centimetres (paper test iv: < 32 mm)
   EXPECT_TRUE(r.is_met()) << r.tracking.message;
   EXPECT_LE(r.tracking.error, 0.5e-3);
-  EXPECT_EQ(r.reversals, 0);
+  ASSERT_GE(r.tracking.errors.size(), 4u);
+  for (int i = 1; i < 4; ++i) EXPECT_LT(r.tracking.errors[i], 0.5 * r.tracking.errors[i - 1]) << "cycle " << i;
 }
 
 TEST(HoldShape, WithFrictionEveryMarkerSetConvergesAndNoCorrectedCableGoesSlack) {
@@ -225,7 +241,7 @@ TEST(HoldShape, WithFrictionEveryMarkerSetConvergesAndNoCorrectedCableGoesSlack)
     if (measure == "section-ends") o.controller.markers = {{90, 0.0}, {100, 0.0}, {110, 0.0}};
     const HoldResult r = hold_shape(robot(), cc(), tool_load(), pulling(), o);
     EXPECT_TRUE(r.is_met()) << measure << ": " << r.tracking.message;
-    EXPECT_LE(r.tracking.cycles, 12) << measure;
+    EXPECT_LE(r.tracking.cycles, 10) << measure;
     for (int k = 0; k < robot().cable_count(); ++k)
       EXPECT_GE(r.arm.tensions[k], 0.98 * 0.5 * robot().cables()[k].pretension) << measure << ", " << robot().cables()[k].name;
     // The errors fall: the loop's last is a small fraction of the open loop's.

@@ -7,8 +7,9 @@
 /// puts it (statics::solve_forward_displacement: cables as springs, friction, gravity, payload, any
 /// channel walls of the load). What friction does depends on which way each cable last slid
 /// (model-notes §3), so the plant keeps every cable's state:
-/// - sliding one way: its motor moving on that way (or by less than
-///   PlantOptions::reversal_threshold back) moves the cable with it;
+/// - sliding one way: its motor moving on that way (or back by less than
+///   PlantOptions::reversal_threshold from the furthest it went, so that a slow creep back is a
+///   turn too) moves the cable with it;
 /// - stuck: its motor has turned back. Static friction holds the cable in its holes until the motor
 ///   has taken up the difference in stretch between the two directions' tension profiles
 ///   (statics::reversal_travel, 0.01–0.25 mm on the default robot); meanwhile the arm sees the
@@ -84,8 +85,9 @@ class ArmPlant {
   /// its motor turned and how far it must travel back before the cable slides [m].
   struct CableState {
     bool stuck = false;
-    double turn_point = 0.0;
-    double travel = 0.0;
+    double extreme = 0.0;     ///< (sliding) the motor's furthest position the way the cable slides [m]
+    double turn_point = 0.0;  ///< (stuck) where the motor turned [m]
+    double travel = 0.0;      ///< (stuck) how far back it must go before the cable slides [m]
   };
   std::vector<CableState> cables_;
   std::vector<statics::FrictionDirection> directions_;

@@ -8,8 +8,8 @@
 /// the arm then holds x_ref's section sums but splits them over its joints as the statics does
 /// (the tip sags under the tool: docs/planning.md), and where it ends up also depends on which way
 /// each cable last slid. The loop measures markers on the arm (a point on a disk's axis: by default
-/// the last disk of every corrected section, as a shape sensor would give; tool_markers() is a
-/// tracked tool, its position and its axis), compares them with where x_ref's even split puts them,
+/// the tracked tool, its position and its axis, tool_markers(); section_end_markers() is what a
+/// shape sensor would give), compares them with where x_ref's even split puts them,
 /// and corrects the numbers of the corrected sections (by default the 2-DoF tip sections) by
 /// damped least squares:
 ///   Δx = g·J⁺e − k·(I − J⁺J)·c,  J⁺ = (JᵀJ + λ²I)⁻¹Jᵀ,  J = ∂p/∂x at the measured joint angles
@@ -46,10 +46,13 @@ struct Marker {
 /// the roll about the axis is the one thing it does not see).
 std::vector<Marker> tool_markers(const model::RobotModel& model, double lever = 0.05);
 
+/// A shape sensor's points: the centre of the last disk of every 2-DoF (tip) section.
+std::vector<Marker> section_end_markers(const model::RobotModel& model);
+
 struct ControllerOptions {
   /// The sections whose numbers the loop corrects (0-based); empty: every 2-DoF section.
   std::vector<int> sections;
-  /// The markers measured; empty: the centre of the last disk of every corrected section.
+  /// The markers measured; empty: the tracked tool (tool_markers).
   std::vector<Marker> markers;
   double gain = 0.8;          ///< share of the least-squares correction applied per cycle
   double damping = 0.002;     ///< λ of the damped least squares [m]
