@@ -111,6 +111,7 @@ struct InsertOptions {
   PlanningOptions planning;
   LoopOptions loop;
   double from_feed_mm = 0.0;
+  bool keep_c_offset = false;
   std::string out_dir;
   double table_every_mm = 50.0;
 };
@@ -142,6 +143,9 @@ int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& e
   if (o.planning.no_statics) throw InvalidArgument("control insert needs the statics' feedforward: drop --no-statics");
   if (std::abs(o.planning.statics_every_mm - o.planning.step_mm) > 1e-9)
     throw InvalidArgument("control insert needs the statics at every step: leave --statics-every-mm at --step-mm");
+  // The scene's C offset is the open loop's answer to the tool's sag; the loop's targets are the
+  // plan's shape, so with the offset it would lift the arm onto the offset C instead of the line.
+  o.planning.midline_c = !o.keep_c_offset;
   o.planning.progress = [&err](int step, int count) {
     if (step % 100 == 0 && step > 0) err << fmt::format("slender: planning, step {} of {}\n", step, count);
   };
@@ -211,6 +215,9 @@ void register_control_command(CLI::App& app, Action& action) {
                      "Start the loop at this feed [mm], the arm at rest in the plan's open-loop equilibrium there (the "
                      "plan is still made from 0)")
       ->check(CLI::NonNegativeNumber);
+  insert->add_flag("--keep-c-offset", i->keep_c_offset,
+                   "Plan on the scene's C offset (c_path) rather than on the liner mid-line; the loop then holds the "
+                   "arm on the offset C");
   insert->add_option("--out", i->out_dir, "Write the closed loop's steps CSV, summary JSON and SVG plots here");
   insert->add_option("--table-every-mm", i->table_every_mm, "Rows of the step table every this many mm")
       ->check(CLI::PositiveNumber);

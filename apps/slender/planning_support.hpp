@@ -36,6 +36,7 @@ struct PlanningOptions {
   double rate_hz = 1000.0;
   double to_feed_mm = std::numeric_limits<double>::quiet_NaN();  ///< NaN: full insertion
   std::function<void(int, int)> progress;  ///< the planner's, when set by the command
+  bool midline_c = false;  ///< plan the C on the liner mid-line whatever the scene's c_path offset
 };
 
 inline void add_planning_options(CLI::App& app, PlanningOptions& o) {
@@ -75,6 +76,7 @@ struct PlanningSetup {
 inline std::unique_ptr<PlanningSetup> make_planning(const PlanningOptions& o) {
   auto s = std::make_unique<PlanningSetup>(PlanningSetup{load_model(o.robot), {}, {}, nullptr, nullptr});
   s->scene = io::load_scene(o.scene_path.empty() ? io::default_scene_path() : o.scene_path);
+  if (o.midline_c) s->scene.c_path.offset = 0.0;
   planning::check_robot_fits(s->scene, s->robot);
   s->path = o.path_csv.empty() ? planning::path_from_scene(s->scene, s->robot.total_length())
                                : io::load_waypoint_path(o.path_csv);

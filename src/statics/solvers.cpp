@@ -487,6 +487,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   int iteration = 0;
   int watchdog_budget = 5;  // non-monotone full steps allowed per solve
   int limit_retries = 3;    // convergences past an interlock handed back to the active set
+  std::string past_limit;   // the last of them, said if the solve then fails
   std::string failure;
   Status failure_status = Status::MaxIterations;
 
@@ -585,6 +586,9 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
         if (past >= 0 && limit_retries > 0 && iteration < options.max_iterations) {
           --limit_retries;
           force_step = true;
+          // Should the steps that follow fail, this is what to say.
+          past_limit = fmt::format("the equilibrium found puts {} at {:.4f}°, beyond its interlock",
+                                   kinematics::joint_label(model, joint_of[past]), units::rad_to_deg(s.q[past]));
           continue;
         }
         if (past >= 0)
@@ -695,6 +699,8 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   if (!converged) {
     result.status = failure.empty() ? Status::MaxIterations : failure_status;
     result.message = failure.empty() ? fmt::format("no equilibrium within {} iterations", options.max_iterations) : failure;
+    if (!past_limit.empty() && result.message.find("beyond its interlock") == std::string::npos)
+      result.message = past_limit + "; the steps after it: " + result.message;
     return result;
   }
   result.status = Status::Converged;
