@@ -87,7 +87,8 @@ inline std::unique_ptr<PlanningSetup> make_planning(const PlanningOptions& o) {
   io.with_statics = !o.no_statics;
   io.follow_loaded_shape = o.follow == "loaded";
   io.port_contact = o.port_contact;
-  if (o.port_contact && o.no_statics) throw InvalidArgument("--port-contact needs the statics: drop --no-statics");
+  if (o.port_contact && o.no_statics)
+    throw InvalidArgument("--port-contact needs the statics: drop --no-statics, or give --no-port-contact (on by default for mission)");
   if (io.follow_loaded_shape && o.no_statics)
     throw InvalidArgument("--follow loaded needs the statics: drop --no-statics");
   io.statics_every = std::max(1, static_cast<int>(std::lround(o.statics_every_mm / o.step_mm)));
