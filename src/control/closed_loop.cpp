@@ -64,9 +64,9 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
   const planning::Path& path = planner.path();
   const double port_arc = (planner.scene().port.inner_end_W() - path.point(0.0)).dot(path.tangent(0.0));
   std::vector<double> section_end_arc(model.section_count(), 0.0);
-  {
-    double arc = 0.0;
-    for (const model::Joint& joint : model.joints()) section_end_arc[joint.section] = arc += joint.segment_length;
+  for (int sec = 0; sec < model.section_count(); ++sec) {
+    const model::Section& section = model.sections()[sec];
+    section_end_arc[sec] = planner.disk_arcs()[section.first_joint + section.joint_count];
   }
 
   const int count = static_cast<int>(playable);

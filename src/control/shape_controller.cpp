@@ -120,11 +120,9 @@ std::vector<Vector3> ShapeController::targets_of(const VectorX& x_ref) const {
   return measure(split_.joints(x_ref));
 }
 
-VectorX ShapeController::command_displacements(const VectorX& x, const VectorX& x_ref, const VectorX& u_ff) const {
+VectorX ShapeController::command_displacements(const VectorX& x, const VectorX& base) const {
   // A cable whose path through the arm grows by ΔL must be paid out by as much (u + pulls in).
-  return u_ff + common_pull_ -
-         (kinematics::cable_length_changes(model_, split_.joints(x)) -
-          kinematics::cable_length_changes(model_, split_.joints(x_ref)));
+  return base + common_pull_ - kinematics::cable_length_changes(model_, split_.joints(x));
 }
 
 MatrixX ShapeController::marker_jacobian(const VectorX& q) const {
@@ -185,8 +183,9 @@ TrackingResult ShapeController::track(ArmPlant& plant, const VectorX& x_ref, con
   };
   VectorX x = x_ref + correction_;
   r.saturated = clamp_into_box(x);
+  const VectorX base = u_ff + kinematics::cable_length_changes(model_, split_.joints(x_ref));
   for (int cycle = 0; cycle < options_.max_cycles; ++cycle) {
-    if (!plant.move_to(command_displacements(x, x_ref, u_ff), load)) {
+    if (!plant.move_to(command_displacements(x, base), load)) {
       r.plant_failed = true;
       r.message = plant.message();
       break;

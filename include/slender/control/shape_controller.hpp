@@ -135,7 +135,8 @@ class ShapeController {
   /// The markers' positions at joint angles q.
   std::vector<Vector3> measure(const VectorX& q) const;
   /// Motor displacements for the numbers x: u_ff moved by the cable-length change from x_ref.
-  VectorX command_displacements(const VectorX& x, const VectorX& x_ref, const VectorX& u_ff) const;
+  /// `base` = u_ff + ΔL(x_ref), taken once per command.
+  VectorX command_displacements(const VectorX& x, const VectorX& base) const;
 };
 
 }  // namespace slender::control

@@ -227,6 +227,8 @@ class InsertionPlanner {
   /// port's wall (port_contact).
   statics::Load step_load(double feed) const;
   const InsertionOptions& options() const { return options_; }
+  /// Arc length of every disk from the base, ℓ_i (0 the base disk) [m].
+  const std::vector<double>& disk_arcs() const { return disk_arc_; }
 
  private:
   model::RobotModel model_;
