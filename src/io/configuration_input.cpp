@@ -1,13 +1,13 @@
 #include "slender/io/configuration_input.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
+#include "io/detail/yaml_reader.hpp"
 #include "slender/core/error.hpp"
 #include "slender/core/units.hpp"
 
@@ -40,14 +40,15 @@ std::vector<std::string> split(const std::string& text, char sep) {
   return out;
 }
 
-kinematics::SectionBend section_bend_deg(const model::RobotModel& model, int s, double theta_deg, double phi_deg,
-                                         bool has_phi, const std::string& what) {
+/// One section's bend [rad], checked against its DoF.
+kinematics::SectionBend section_bend(const model::RobotModel& model, int s, double theta, double phi, bool has_phi,
+                                     const std::string& what) {
   const model::Section& sec = model.sections()[s];
   if (sec.dof == 1 && has_phi)
     throw InvalidArgument(fmt::format("{}: section {} has 1 DoF: give one angle, not bend:direction", what, s + 1));
   if (sec.dof == 2 && !has_phi)
     throw InvalidArgument(fmt::format("{}: section {} has 2 DoF: give bend:direction in degrees (e.g. 30:45)", what, s + 1));
-  return {units::deg_to_rad(theta_deg), units::deg_to_rad(phi_deg)};
+  return {theta, phi};
 }
 
 }  // namespace
@@ -72,7 +73,7 @@ kinematics::SectionConfiguration parse_sections_deg(const model::RobotModel& mod
     if (parts.size() > 2) throw InvalidArgument(fmt::format("{}: item {} '{}' has more than one ':'", what, s + 1, items[s]));
     const double theta = parse_number(parts[0], what, s);
     const double phi = parts.size() == 2 ? parse_number(parts[1], what, s) : 0.0;
-    c[s] = section_bend_deg(model, s, theta, phi, parts.size() == 2, what);
+    c[s] = section_bend(model, s, units::deg_to_rad(theta), units::deg_to_rad(phi), parts.size() == 2, what);
   }
   return c;
 }
@@ -88,71 +89,58 @@ VectorX parse_joints_deg(const model::RobotModel& model, const std::string& text
 }
 
 VectorX load_configuration_file(const model::RobotModel& model, const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ParseError(path, 0, "", "cannot open the configuration file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw ParseError(path, e.mark.line + 1, "", e.msg);
-  }
-  auto line_of = [](const YAML::Node& n) { return n.Mark().line + 1; };
-  if (!root.IsMap()) throw ParseError(path, line_of(root), "", "expected a map with sections_deg or joints_deg");
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    if (key != "sections_deg" && key != "joints_deg")
-      throw ParseError(path, line_of(kv.first), key, "unknown key; expected sections_deg or joints_deg");
-  }
-  if (root["sections_deg"] && root["joints_deg"])
-    throw ParseError(path, line_of(root), "", "give sections_deg or joints_deg, not both");
-  auto number = [&](const YAML::Node& n, const std::string& key) {
-    try {
-      const double v = n.as<double>();
-      if (!std::isfinite(v)) throw YAML::Exception(n.Mark(), "");
-      return v;
-    } catch (const YAML::Exception&) {
-      throw ParseError(path, line_of(n), key, "expected a number");
-    }
-  };
-  if (const YAML::Node list = root["sections_deg"]) {
-    if (!list.IsSequence() || static_cast<int>(list.size()) != model.section_count())
-      throw ParseError(path, line_of(list), "sections_deg", fmt::format("expected a list of {} entries", model.section_count()));
-    kinematics::SectionConfiguration c(model.section_count());
+  using namespace detail;
+  // A joint or section angle beyond a full turn is no configuration of a continuum arm.
+  constexpr Range kAngle = Range::symmetric(2.0 * units::kPi);
+  const Context c(path);
+  const YAML::Node root = load_document(c, read_text_file(path, "configuration file"), "a configuration file");
+  if (!root.IsDefined() || root.IsNull()) c.fail(1, "", "the file holds no configuration; give sections_deg or joints_deg");
+  const MapView m(c, root, "", 1, {"sections_deg", "joints_deg"}, "a configuration file");
+  m.check_unknown();
+  const Entry* sections = m.find("sections_deg");
+  const Entry* joints = m.find("joints_deg");
+  if (sections && joints) c.fail(std::max(sections->line, joints->line), "", "give sections_deg or joints_deg, not both");
+  if (sections) {
+    const YAML::Node& list = require_list(c, *sections, "section angles");
+    if (static_cast<int>(list.size()) != model.section_count())
+      c.fail(sections->line, sections->path, fmt::format("expected a list of {} entries", model.section_count()));
+    kinematics::SectionConfiguration q(model.section_count());
     for (int s = 0; s < model.section_count(); ++s) {
-      const YAML::Node item = list[s];
-      const std::string key = fmt::format("sections_deg[{}]", s);
+      const Entry item{"", list[s], line_of(list[s], sections->line), fmt::format("sections_deg[{}]", s)};
       try {
-        if (item.IsSequence()) {
-          if (item.size() != 2) throw ParseError(path, line_of(item), key, "expected [bend, direction]");
-          c[s] = section_bend_deg(model, s, number(item[0], key), number(item[1], key), true, "sections_deg");
+        if (item.value.IsSequence()) {
+          if (item.value.size() != 2) c.fail(item.line, item.path, "expected [bend, direction]");
+          const auto bend = read_numbers(c, item, 2, kDeg, kAngle);
+          q[s] = section_bend(model, s, bend[0], bend[1], true, "sections_deg");
         } else {
-          c[s] = section_bend_deg(model, s, number(item, key), 0.0, false, "sections_deg");
+          q[s] = section_bend(model, s, read_number(c, item, kDeg, kAngle), 0.0, false, "sections_deg");
         }
       } catch (const ParseError&) {
         throw;
       } catch (const InvalidArgument& e) {
-        throw ParseError(path, line_of(item), key, e.what());
+        c.fail(item.line, item.path, e.what());
       }
     }
     try {
-      return kinematics::joints_from_sections(model, c);
+      return kinematics::joints_from_sections(model, q);
     } catch (const InvalidArgument& e) {
-      throw ParseError(path, line_of(list), "sections_deg", e.what());
+      c.fail(sections->line, sections->path, e.what());
     }
   }
-  if (const YAML::Node list = root["joints_deg"]) {
-    if (!list.IsSequence() || static_cast<int>(list.size()) != model.coordinate_count())
-      throw ParseError(path, line_of(list), "joints_deg", fmt::format("expected a list of {} angles", model.coordinate_count()));
-    VectorX q(model.coordinate_count());
-    for (int i = 0; i < q.size(); ++i) q[i] = units::deg_to_rad(number(list[i], fmt::format("joints_deg[{}]", i)));
+  if (joints) {
+    const YAML::Node& list = require_list(c, *joints, "joint angles");
+    if (static_cast<int>(list.size()) != model.coordinate_count())
+      c.fail(joints->line, joints->path, fmt::format("expected a list of {} angles", model.coordinate_count()));
+    const auto values = read_numbers(c, *joints, list.size(), kDeg, kAngle);
+    VectorX q = Eigen::Map<const VectorX>(values.data(), static_cast<Eigen::Index>(values.size()));
     try {
       kinematics::check_joint_limits(model, q);
     } catch (const InvalidArgument& e) {
-      throw ParseError(path, line_of(list), "joints_deg", e.what());
+      c.fail(joints->line, joints->path, e.what());
     }
     return q;
   }
-  throw ParseError(path, line_of(root), "", "expected sections_deg or joints_deg");
+  c.fail(1, "", "expected sections_deg or joints_deg");
 }
 
 }  // namespace slender::io

@@ -1,14 +1,10 @@
 #include "slender/io/scene_file.hpp"
 
-#include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <sstream>
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
+#include "io/detail/yaml_reader.hpp"
 #include "slender/core/error.hpp"
 #include "slender/core/units.hpp"
 #include "slender/io/csv.hpp"
@@ -18,70 +14,49 @@ namespace slender::io {
 
 namespace {
 
+using namespace detail;
+
 constexpr int kFormatVersion = 1;
 
-int line_of(const YAML::Node& node, int fallback) {
-  const YAML::Mark mark = node.Mark();
-  return mark.is_null() || mark.line < 0 ? fallback : mark.line + 1;
-}
+// Physical ranges of the scene's numbers, in SI: an engine and its tools are smaller than 10 m.
+constexpr double kMaxLength = 10.0;
+constexpr Range kLength = Range::open(0.0, kMaxLength);
+constexpr Range kLengthOrZero = Range::closed_open(0.0, kMaxLength);
+constexpr Range kOffset = Range::open(-kMaxLength, kMaxLength);
+constexpr Range kPosition = Range::open(-kMaxLength, kMaxLength);
+constexpr Range kDirection = Range::symmetric(1e3);  ///< unit-free, normalised on reading
+constexpr Range kAngle = Range::symmetric(2.0 * units::kPi);
+constexpr Range kMass = Range::closed_open(0.0, 10.0);
 
-/// Reads one YAML map with known keys; records every key's line for later messages.
-class Reader {
+/// The scene's maps through the common reader; records every key's line for the checks of
+/// planning::validate_scene(), whose messages name keys.
+class SceneReader {
  public:
-  Reader(std::string file, std::map<std::string, int>& lines) : file_(std::move(file)), lines_(lines) {}
-  [[noreturn]] void fail(int line, const std::string& key, const std::string& what) const {
-    throw ParseError(file_, line, key, what);
+  SceneReader(const Context& c, OriginMap& origins) : c_(c), origins_(origins) {}
+
+  /// The map at e, its keys checked against known. Names itself by its path in messages.
+  MapView map(const Entry& e, std::vector<std::string> known) const { return map(e.value, e.path, e.line, std::move(known)); }
+  MapView map(const YAML::Node& node, const std::string& path, int line, std::vector<std::string> known) const {
+    MapView m(c_, node, path, line, std::move(known), path.empty() ? "a scene" : path);
+    m.check_unknown();
+    m.record(origins_);
+    return m;
   }
-  /// Checks node is a map whose keys are all in `known`; returns key → (value, line).
-  std::map<std::string, std::pair<YAML::Node, int>> map(const YAML::Node& node, const std::string& path, int line,
-                                                        const std::vector<std::string>& known) const {
-    if (!node.IsMap()) fail(line, path, "expected a map of keys");
-    std::map<std::string, std::pair<YAML::Node, int>> out;
-    for (const auto& kv : node) {
-      const std::string key = kv.first.Scalar();
-      const int key_line = line_of(kv.first, line);
-      const std::string full = path.empty() ? key : path + "." + key;
-      if (std::find(known.begin(), known.end(), key) == known.end()) {
-        std::string list;
-        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-        fail(key_line, full, fmt::format("unknown key '{}'; {} takes: {}", key, path.empty() ? "a scene" : path, list));
-      }
-      if (out.count(key)) fail(key_line, full, fmt::format("duplicate key; it is already given on line {}", out[key].second));
-      out[key] = {kv.second, key_line};
-      lines_[full] = key_line;
-    }
-    return out;
+  /// Reads key into target when the map gives it; a required key must be given.
+  void number(const MapView& m, const char* key, double& target, const Unit& unit, const Range& range,
+              bool required = true) const {
+    if (const Entry* e = entry(m, key, required)) target = read_number(c_, *e, unit, range);
   }
-  double number(const std::pair<YAML::Node, int>& v, const std::string& key, double scale, bool positive) const {
-    if (!v.first.IsScalar()) fail(v.second, key, "expected a number");
-    double x = 0;
-    try {
-      size_t used = 0;
-      x = std::stod(v.first.Scalar(), &used);
-      if (used != v.first.Scalar().size()) throw std::invalid_argument("trailing");
-    } catch (const std::exception&) {
-      fail(v.second, key, fmt::format("expected a number, got '{}'", v.first.Scalar()));
-    }
-    if (!std::isfinite(x)) fail(v.second, key, "expected a finite number");
-    if (positive && !(x > 0)) fail(v.second, key, fmt::format("must be greater than zero, got {}", v.first.Scalar()));
-    return x * scale;
+  void vector3(const MapView& m, const char* key, Vector3& target, const Unit& unit, const Range& range,
+               bool required = true) const {
+    if (const Entry* e = entry(m, key, required)) target = read_vector3(c_, *e, unit, range);
   }
-  Vector3 vector3(const std::pair<YAML::Node, int>& v, const std::string& key, double scale) const {
-    if (!v.first.IsSequence() || v.first.size() != 3) fail(v.second, key, "expected a list of 3 numbers like [0, 0, 1]");
-    Vector3 out;
-    for (int i = 0; i < 3; ++i) out[i] = number({v.first[i], v.second}, fmt::format("{}[{}]", key, i), scale, false);
-    return out;
-  }
-  template <class M>
-  const std::pair<YAML::Node, int>& require(const M& m, const std::string& key, const std::string& path, int line) const {
-    const auto it = m.find(key);
-    if (it == m.end()) fail(line, path.empty() ? key : path + "." + key, fmt::format("missing key '{}'", key));
-    return it->second;
-  }
+  const Entry* entry(const MapView& m, const char* key, bool required) const { return required ? &m.require(key) : m.find(key); }
+  const Context& context() const { return c_; }
 
  private:
-  std::string file_;
-  std::map<std::string, int>& lines_;
+  const Context& c_;
+  OriginMap& origins_;
 };
 
 Matrix3 rotation_xyz(const Vector3& angles) {
@@ -90,109 +65,102 @@ Matrix3 rotation_xyz(const Vector3& angles) {
       .toRotationMatrix();
 }
 
+planning::Obstacle parse_obstacle(const SceneReader& r, const YAML::Node& node, std::size_t index, int list_line) {
+  const std::string path = fmt::format("obstacles[{}]", index);
+  const int line = line_of(node, list_line);
+  const MapView o = r.map(node, path, line, {"name", "cylinder", "plane", "box"});
+  planning::Obstacle ob;
+  ob.name = o.find("name") ? read_text(r.context(), *o.find("name")) : fmt::format("obstacle {}", index + 1);
+  const int kinds = (o.find("cylinder") ? 1 : 0) + (o.find("plane") ? 1 : 0) + (o.find("box") ? 1 : 0);
+  if (kinds != 1) r.context().fail(line, path, "an obstacle needs exactly one of cylinder, plane or box");
+  if (const Entry* e = o.find("cylinder")) {
+    const MapView m = r.map(*e, {"from_mm", "to_mm", "radius_mm"});
+    ob.kind = planning::ObstacleKind::Cylinder;
+    r.vector3(m, "from_mm", ob.point_W, kMm, kPosition);
+    r.vector3(m, "to_mm", ob.point2_W, kMm, kPosition);
+    r.number(m, "radius_mm", ob.radius, kMm, kLength);
+  } else if (const Entry* p = o.find("plane")) {
+    const MapView m = r.map(*p, {"point_mm", "normal"});
+    ob.kind = planning::ObstacleKind::Plane;
+    r.vector3(m, "point_mm", ob.point_W, kMm, kPosition);
+    r.vector3(m, "normal", ob.normal_W, kPlain, kDirection);
+  } else {
+    const MapView m = r.map(*o.find("box"), {"center_mm", "size_mm", "rotation_deg"});
+    ob.kind = planning::ObstacleKind::Box;
+    r.vector3(m, "center_mm", ob.point_W, kMm, kPosition);
+    Vector3 size = Vector3::Zero();
+    r.vector3(m, "size_mm", size, kMm, kLength);
+    ob.half_extents = 0.5 * size;
+    Vector3 rotation = Vector3::Zero();
+    r.vector3(m, "rotation_deg", rotation, kDeg, kAngle, false);
+    ob.R_WB = rotation_xyz(rotation);
+  }
+  return ob;
+}
+
 }  // namespace
 
 planning::Scene parse_scene(const std::string& yaml_text, const std::string& file_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ParseError(file_name, e.mark.line + 1, "", fmt::format("not valid YAML: {}", e.msg));
-  }
-  std::map<std::string, int> lines;
-  const Reader r(file_name, lines);
-  constexpr double mm = 1e-3;
-  const auto top = r.map(root, "", 1, {"format_version", "name", "combustor", "port", "feed", "tool", "repair_patch", "c_path", "obstacles"});
-  const auto& version = r.require(top, "format_version", "", 1);
-  if (!version.first.IsScalar() || version.first.Scalar() != std::to_string(kFormatVersion))
-    r.fail(version.second, "format_version", fmt::format("this build reads scene format {} only", kFormatVersion));
+  const Context c(file_name, Context::Wording::PlainNumber);
+  const YAML::Node root = load_document(c, yaml_text, "a scene file");
+  if (!root.IsDefined() || root.IsNull()) c.fail(1, "", "the file holds no scene; it should start with 'format_version: 1'");
+  OriginMap origins;
+  const SceneReader r(c, origins);
+  const MapView top(c, root, "", 1,
+                    {"format_version", "name", "combustor", "port", "feed", "tool", "repair_patch", "c_path", "obstacles"},
+                    "a scene");
+  // The version first: a newer file's keys are not errors of this version.
+  const Entry& version = top.require("format_version");
+  if (!version.value.IsScalar() || version.value.Scalar() != std::to_string(kFormatVersion))
+    c.fail(version.line, "format_version", fmt::format("this build reads scene format {} only", kFormatVersion));
+  top.check_unknown();
+  top.record(origins);
+
   planning::Scene s;
-  if (const auto it = top.find("name"); it != top.end()) s.name = it->second.first.Scalar();
+  if (const Entry* e = top.find("name")) s.name = read_text(c, *e);
 
-  const auto& cb = r.require(top, "combustor", "", 1);
-  const auto c = r.map(cb.first, "combustor", cb.second,
-                       {"engine_axis", "midline_radius_mm", "annulus_height_mm", "axial_depth_mm"});
-  if (const auto it = c.find("engine_axis"); it != c.end()) {
-    const auto ax = r.map(it->second.first, "combustor.engine_axis", it->second.second, {"point_mm", "direction"});
-    if (ax.count("point_mm")) s.combustor.axis_point_W = r.vector3(ax.at("point_mm"), "combustor.engine_axis.point_mm", mm);
-    if (ax.count("direction"))
-      s.combustor.axis_direction_W = r.vector3(ax.at("direction"), "combustor.engine_axis.direction", 1.0);
+  const MapView cb = r.map(top.require("combustor"), {"engine_axis", "midline_radius_mm", "annulus_height_mm", "axial_depth_mm"});
+  if (const Entry* e = cb.find("engine_axis")) {
+    const MapView ax = r.map(*e, {"point_mm", "direction"});
+    r.vector3(ax, "point_mm", s.combustor.axis_point_W, kMm, kPosition, false);
+    r.vector3(ax, "direction", s.combustor.axis_direction_W, kPlain, kDirection, false);
   }
-  s.combustor.midline_radius = r.number(r.require(c, "midline_radius_mm", "combustor", cb.second), "combustor.midline_radius_mm", mm, true);
-  s.combustor.annulus_height = r.number(r.require(c, "annulus_height_mm", "combustor", cb.second), "combustor.annulus_height_mm", mm, true);
-  s.combustor.axial_depth = r.number(r.require(c, "axial_depth_mm", "combustor", cb.second), "combustor.axial_depth_mm", mm, true);
+  r.number(cb, "midline_radius_mm", s.combustor.midline_radius, kMm, kLength);
+  r.number(cb, "annulus_height_mm", s.combustor.annulus_height, kMm, kLength);
+  r.number(cb, "axial_depth_mm", s.combustor.axial_depth, kMm, kLength);
 
-  const auto& pt = r.require(top, "port", "", 1);
-  const auto p = r.map(pt.first, "port", pt.second, {"entry_mm", "direction", "diameter_mm", "length_mm"});
-  s.port.entry_W = r.vector3(r.require(p, "entry_mm", "port", pt.second), "port.entry_mm", mm);
-  s.port.direction_W = r.vector3(r.require(p, "direction", "port", pt.second), "port.direction", 1.0);
-  s.port.diameter = r.number(r.require(p, "diameter_mm", "port", pt.second), "port.diameter_mm", mm, true);
-  s.port.length = r.number(r.require(p, "length_mm", "port", pt.second), "port.length_mm", mm, true);
+  const MapView port = r.map(top.require("port"), {"entry_mm", "direction", "diameter_mm", "length_mm"});
+  r.vector3(port, "entry_mm", s.port.entry_W, kMm, kPosition);
+  r.vector3(port, "direction", s.port.direction_W, kPlain, kDirection);
+  r.number(port, "diameter_mm", s.port.diameter, kMm, kLength);
+  r.number(port, "length_mm", s.port.length, kMm, kLength);
 
-  if (const auto it = top.find("feed"); it != top.end()) {
-    const auto f = r.map(it->second.first, "feed", it->second.second, {"tube_diameter_mm", "travel_mm"});
-    if (f.count("tube_diameter_mm")) s.feed.tube_diameter = r.number(f.at("tube_diameter_mm"), "feed.tube_diameter_mm", mm, true);
-    if (f.count("travel_mm")) s.feed.travel = r.number(f.at("travel_mm"), "feed.travel_mm", mm, true);
+  if (const Entry* e = top.find("feed")) {
+    const MapView f = r.map(*e, {"tube_diameter_mm", "travel_mm"});
+    r.number(f, "tube_diameter_mm", s.feed.tube_diameter, kMm, kLength, false);
+    r.number(f, "travel_mm", s.feed.travel, kMm, kLength, false);
   }
-  if (const auto it = top.find("tool"); it != top.end()) {
-    const auto t = r.map(it->second.first, "tool", it->second.second, {"nozzle_offset_mm", "stand_off_mm", "mass_g"});
-    if (t.count("nozzle_offset_mm")) s.tool.nozzle_offset = r.number(t.at("nozzle_offset_mm"), "tool.nozzle_offset_mm", mm, true);
-    if (t.count("stand_off_mm")) s.tool.stand_off = r.number(t.at("stand_off_mm"), "tool.stand_off_mm", mm, true);
-    if (t.count("mass_g")) {
-      s.tool.mass = r.number(t.at("mass_g"), "tool.mass_g", 1e-3, false);
-      if (s.tool.mass < 0) r.fail(t.at("mass_g").second, "tool.mass_g", "must not be negative");
-    }
+  if (const Entry* e = top.find("tool")) {
+    const MapView t = r.map(*e, {"nozzle_offset_mm", "stand_off_mm", "mass_g"});
+    r.number(t, "nozzle_offset_mm", s.tool.nozzle_offset, kMm, kLength, false);
+    r.number(t, "stand_off_mm", s.tool.stand_off, kMm, kLength, false);
+    r.number(t, "mass_g", s.tool.mass, kGram, kMass, false);
   }
-  if (const auto it = top.find("repair_patch"); it != top.end()) {
-    const auto rp = r.map(it->second.first, "repair_patch", it->second.second, {"circumferential_offset_mm"});
-    if (rp.count("circumferential_offset_mm"))
-      s.repair_patch.circumferential_offset =
-          r.number(rp.at("circumferential_offset_mm"), "repair_patch.circumferential_offset_mm", mm, false);
+  if (const Entry* e = top.find("repair_patch")) {
+    const MapView rp = r.map(*e, {"circumferential_offset_mm"});
+    // validate_scene() holds it to half the outer liner's circumference.
+    r.number(rp, "circumferential_offset_mm", s.repair_patch.circumferential_offset, kMm, kOffset, false);
   }
-  if (const auto it = top.find("c_path"); it != top.end()) {
-    const auto cp = r.map(it->second.first, "c_path", it->second.second, {"offset_mm", "start_mm", "ramp_mm"});
-    if (cp.count("offset_mm")) s.c_path.offset = r.number(cp.at("offset_mm"), "c_path.offset_mm", mm, false);
-    if (cp.count("start_mm")) {
-      s.c_path.start = r.number(cp.at("start_mm"), "c_path.start_mm", mm, false);
-      if (s.c_path.start < 0) r.fail(cp.at("start_mm").second, "c_path.start_mm", "must not be negative");
-    }
-    if (cp.count("ramp_mm")) s.c_path.ramp = r.number(cp.at("ramp_mm"), "c_path.ramp_mm", mm, true);
+  if (const Entry* e = top.find("c_path")) {
+    const MapView cp = r.map(*e, {"offset_mm", "start_mm", "ramp_mm"});
+    // validate_scene() holds the offset within the annulus and the ramp within the C.
+    r.number(cp, "offset_mm", s.c_path.offset, kMm, kOffset, false);
+    r.number(cp, "start_mm", s.c_path.start, kMm, kLengthOrZero, false);
+    r.number(cp, "ramp_mm", s.c_path.ramp, kMm, kLength, false);
   }
-  if (const auto it = top.find("obstacles"); it != top.end()) {
-    if (!it->second.first.IsSequence()) r.fail(it->second.second, "obstacles", "expected a list of obstacles");
-    for (size_t i = 0; i < it->second.first.size(); ++i) {
-      const YAML::Node node = it->second.first[i];
-      const std::string path = fmt::format("obstacles[{}]", i);
-      const int line = line_of(node, it->second.second);
-      const auto o = r.map(node, path, line, {"name", "cylinder", "plane", "box"});
-      planning::Obstacle ob;
-      ob.name = o.count("name") ? o.at("name").first.Scalar() : fmt::format("obstacle {}", i + 1);
-      const int kinds = static_cast<int>(o.count("cylinder") + o.count("plane") + o.count("box"));
-      if (kinds != 1) r.fail(line, path, "an obstacle needs exactly one of cylinder, plane or box");
-      if (o.count("cylinder")) {
-        const auto& v = o.at("cylinder");
-        const auto m = r.map(v.first, path + ".cylinder", v.second, {"from_mm", "to_mm", "radius_mm"});
-        ob.kind = planning::ObstacleKind::Cylinder;
-        ob.point_W = r.vector3(r.require(m, "from_mm", path + ".cylinder", v.second), path + ".cylinder.from_mm", mm);
-        ob.point2_W = r.vector3(r.require(m, "to_mm", path + ".cylinder", v.second), path + ".cylinder.to_mm", mm);
-        ob.radius = r.number(r.require(m, "radius_mm", path + ".cylinder", v.second), path + ".cylinder.radius_mm", mm, true);
-      } else if (o.count("plane")) {
-        const auto& v = o.at("plane");
-        const auto m = r.map(v.first, path + ".plane", v.second, {"point_mm", "normal"});
-        ob.kind = planning::ObstacleKind::Plane;
-        ob.point_W = r.vector3(r.require(m, "point_mm", path + ".plane", v.second), path + ".plane.point_mm", mm);
-        ob.normal_W = r.vector3(r.require(m, "normal", path + ".plane", v.second), path + ".plane.normal", 1.0);
-      } else {
-        const auto& v = o.at("box");
-        const auto m = r.map(v.first, path + ".box", v.second, {"center_mm", "size_mm", "rotation_deg"});
-        ob.kind = planning::ObstacleKind::Box;
-        ob.point_W = r.vector3(r.require(m, "center_mm", path + ".box", v.second), path + ".box.center_mm", mm);
-        ob.half_extents = 0.5 * r.vector3(r.require(m, "size_mm", path + ".box", v.second), path + ".box.size_mm", mm);
-        if (m.count("rotation_deg"))
-          ob.R_WB = rotation_xyz(r.vector3(m.at("rotation_deg"), path + ".box.rotation_deg", units::kPi / 180.0));
-      }
-      s.obstacles.push_back(ob);
-    }
+  if (const Entry* e = top.find("obstacles")) {
+    const YAML::Node& list = require_list(c, *e, "obstacles");
+    for (std::size_t i = 0; i < list.size(); ++i) s.obstacles.push_back(parse_obstacle(r, list[i], i, e->line));
   }
   try {
     planning::validate_scene(s);
@@ -201,20 +169,14 @@ planning::Scene parse_scene(const std::string& yaml_text, const std::string& fil
     std::string key;
     int line = 0;
     const std::string what = e.what();
-    for (const auto& [k, l] : lines)
-      if (what.find(k) != std::string::npos && k.size() > key.size()) key = k, line = l;
+    for (const auto& [k, origin] : origins)
+      if (what.find(k) != std::string::npos && k.size() > key.size()) key = k, line = origin.line;
     throw ParseError(file_name, line, key, what.rfind("scene: ", 0) == 0 ? what.substr(7) : what);
   }
   return s;
 }
 
-planning::Scene load_scene(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ParseError(path, 0, "", "cannot read the scene file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scene(ss.str(), path);
-}
+planning::Scene load_scene(const std::string& path) { return parse_scene(detail::read_text_file(path, "scene file"), path); }
 
 std::string default_scene_path() { return (std::filesystem::path(data_directory()) / "scenes" / "combustor.yaml").string(); }
 

@@ -1,7 +1,9 @@
 #include "slender/model/robot_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -149,6 +151,38 @@ void validate_cable(const CableDescription& c, int i, int section_count) {
   require_non_negative(c.outside_length, p + ".outside_length_mm");
 }
 
+/// The largest turn ψ a cable can make at a hole: a piece leans by half its joint's angle, so the
+/// turn between two pieces is at most the larger joint angle; a 2-DoF joint bends up to √2 times
+/// its per-coordinate limit, and one without limits up to 180°.
+double largest_turn(const RobotDescription& d) {
+  double psi = 0.0;
+  for (const auto& s : d.sections) {
+    const double limit = std::max(s.interlock_positive, s.interlock_negative);
+    if (s.joint_kind != JointKind::Continuous) psi = std::max(psi, limit);
+    else psi = std::max(psi, s.has_limits ? std::min(std::sqrt(2.0) * limit, units::kPi) : units::kPi);
+  }
+  return psi;
+}
+
+/// μ(ψ) ≥ 0 wherever a cable can turn: a negative μ would make friction push the cable along.
+void validate_friction(const RobotDescription& d) {
+  const auto& c = d.friction.coefficients;
+  const double psi_max = largest_turn(d);
+  std::vector<double> candidates = {0.0, psi_max};
+  if (c[2] != 0.0) {
+    const double vertex = -c[1] / (2.0 * c[2]);
+    if (vertex > 0.0 && vertex < psi_max) candidates.push_back(vertex);
+  }
+  for (double psi : candidates) {
+    const double mu = d.friction.mu(psi);
+    if (!std::isfinite(mu) || mu < 0.0)
+      fail("friction.mu_coefficients",
+           fmt::format("μ(ψ) = c0 + c1·ψ + c2·ψ² is {:.4g} at ψ = {:.4g}°; it must be ≥ 0 for every turn ψ from 0° to "
+                       "{:.4g}° (the largest joint angle)",
+                       mu, units::rad_to_deg(psi), units::rad_to_deg(psi_max)));
+  }
+}
+
 }  // namespace
 
 RobotModel RobotModel::compile(const RobotDescription& d) {
@@ -226,6 +260,7 @@ RobotModel RobotModel::compile(const RobotDescription& d) {
     m.sections_.push_back(std::move(s));
   }
   m.coordinate_count_ = coordinate;
+  validate_friction(d);
 
   // Cables.
   std::set<std::string> names;
@@ -282,6 +317,7 @@ RobotModel RobotModel::compile(const RobotDescription& d) {
                  fmt::format("a backbone rod of section {}", si + 1), rods);
     }
     std::vector<Circle> holes;
+    std::vector<double> cable_area;  // Σ d² of the cables through each of `holes` (a shared hole)
     for (int ci = 0; ci < static_cast<int>(d.cables.size()); ++ci) {
       const CableDescription& cd = d.cables[ci];
       if (cd.section < si) continue;
@@ -300,14 +336,28 @@ RobotModel RobotModel::compile(const RobotDescription& d) {
       for (const Circle& rod : rods)
         if ((rod.centre - centre).norm() < rod.radius + r)
           fail(hp, fmt::format("hole of cable '{}' overlaps {}", cd.name, rod.what));
-      for (const Circle& other : holes) {
-        // Holes at exactly the same place are one hole that two cables share (the TDCR
-        // benchmark routes its second segment's tendons so); a partial overlap is an error.
-        const bool shared = (other.centre - centre).norm() < 1e-9 && std::abs(other.radius - r) < 1e-9;
-        if (!shared && (other.centre - centre).norm() < other.radius + r)
+      bool shares = false;
+      for (std::size_t k = 0; k < holes.size() && !shares; ++k) {
+        const Circle& other = holes[k];
+        // Holes at exactly the same place are one hole that cables share (the TDCR benchmark
+        // routes its second segment's tendons so); a partial overlap is an error.
+        shares = (other.centre - centre).norm() < 1e-9 && std::abs(other.radius - r) < 1e-9;
+        if (shares) {
+          // The cables' cross-sections must fit in the hole's (necessary, not sufficient, for a packing).
+          cable_area[k] += cd.diameter * cd.diameter;
+          if (cable_area[k] > h.diameter * h.diameter * (1 + 1e-12))
+            fail(hp, fmt::format("hole of cable '{}' is the ø{:.3f} mm hole of {} in the disks of section {}, and the "
+                                 "cables through it do not fit: the sum of their diameters squared, {:.4g} mm², exceeds "
+                                 "the hole's {:.4g} mm²",
+                                 cd.name, units::m_to_mm(h.diameter), other.what, si + 1, cable_area[k] * 1e6,
+                                 h.diameter * h.diameter * 1e6));
+        } else if ((other.centre - centre).norm() < other.radius + r) {
           fail(hp, fmt::format("hole of cable '{}' overlaps the hole of {} in the disks of section {}", cd.name, other.what, si + 1));
+        }
       }
+      if (shares) continue;
       holes.push_back({centre, r, fmt::format("cable '{}'", cd.name)});
+      cable_area.push_back(cd.diameter * cd.diameter);
     }
   }
   return m;

@@ -31,4 +31,8 @@ std::string data_directory();
 /// that parses back to the same description.
 std::string format_robot_yaml(const model::RobotDescription& description);
 
+/// The key table of docs/robot-file.md (Markdown): every key with its unit, range and meaning,
+/// made from the same field list as the reader and the writer.
+std::string robot_file_key_table();
+
 }  // namespace slender::io
