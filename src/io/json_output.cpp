@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/detail/robot_schema.hpp"
 #include "slender/kinematics/configuration.hpp"
 
 namespace slender::io {
@@ -18,6 +19,79 @@ const char* axis_name(model::JointAxis a) {
   }
   return "?";
 }
+/// The robot file's keys in SI (length_mm → length_m, phase_deg → phase_rad), from the schema.
+class JsonWriter {
+ public:
+  nlohmann::json object = nlohmann::json::object();
+
+  void text(const char* key, std::string& v, bool, const char*) { object[key] = v; }
+  void number(const char* key, double& v, const detail::Unit&, const detail::Range&, const char*, detail::Check) {
+    object[detail::si_key(key)] = v;
+  }
+  void integer(const char* key, int& v, const detail::IntRange&, const char*) { object[key] = v; }
+  void index(const char* key, int& zero_based, const char*) { object[key] = zero_based + 1; }
+  void vector3(const char* key, Vector3& v, const detail::Unit&, const detail::Range&, const char*) {
+    object[detail::si_key(key)] = vec3(v);
+  }
+  template <class E>
+  void choice(const char* key, E& v, const std::vector<detail::Choice<E>>& choices, const char*) {
+    for (const auto& choice : choices)
+      if (choice.value == v) object[key] = choice.word;
+  }
+  template <class F>
+  void map(const char* key, bool applies, F&& visit, const char*) {
+    if (!applies) return;
+    JsonWriter sub;
+    visit(sub);
+    object[detail::si_key(key)] = sub.object;
+  }
+  template <class F>
+  void optional_map(const char* key, bool applies, bool& present, F&& visit, const char* meaning) {
+    if (present) map(key, applies, visit, meaning);
+  }
+  template <class F>
+  void either(const char* key, double& v, const detail::Unit& unit, const detail::Range& range, const char* meaning,
+              const char*, const detail::Unit&, const detail::Range&, const char*, F&&) {
+    number(key, v, unit, range, meaning, detail::Check::Reader);
+  }
+  template <class T, class F>
+  void map_of(const char* key, std::map<std::string, T>& m, F&& visit, const char*) {
+    nlohmann::json out = nlohmann::json::object();
+    for (auto& [name, value] : m) {
+      JsonWriter inner;
+      visit(inner, value);
+      out[name] = inner.object;
+    }
+    object[key] = out;
+  }
+};
+
+/// The description as the robot file's keys in SI (the flat form: every section and cable spelled out).
+nlohmann::json description_to_json(model::RobotDescription d) {
+  JsonWriter top;
+  top.object["format_version"] = d.format_version;
+  detail::FrictionText friction{detail::PsiUnit::Rad,
+                                Vector3(d.friction.coefficients[0], d.friction.coefficients[1], d.friction.coefficients[2])};
+  detail::visit_top(top, d, friction);
+  nlohmann::json sections = nlohmann::json::array();
+  for (auto& s : d.sections) {
+    JsonWriter w;
+    w.object["stage"] = s.stage;
+    detail::visit_section_keys(w, s);
+    sections.push_back(w.object);
+  }
+  nlohmann::json cables = nlohmann::json::array();
+  for (auto& c : d.cables) {
+    JsonWriter w;
+    detail::visit_cable_own(w, c);
+    detail::visit_cable_properties(w, c);
+    cables.push_back(w.object);
+  }
+  top.object["sections"] = sections;
+  top.object["cables"] = cables;
+  return top.object;
+}
+
 }  // namespace
 
 Vector3 rotation_to_xyz(const Matrix3& R) {
@@ -106,6 +180,7 @@ nlohmann::json robot_to_json(const model::RobotModel& model) {
                       {"outside_length_m", c.outside_length}, {"pieces", pieces}});
   }
   j["cables"] = cables;
+  j["description"] = description_to_json(d);
   return j;
 }
 

@@ -114,9 +114,12 @@ std::string shift_decimal(const std::string& text, long shift) {
   } else if (exponent < 0 && n + exponent > -5) {
     out = "0." + std::string(static_cast<std::size_t>(-(n + exponent)), '0') + digits;
   } else {
-    out = digits.substr(0, 1) + (n > 1 ? "." + digits.substr(1) : std::string()) + fmt::format("e{}", exponent + n - 1);
+    out = digits.substr(0, 1);
+    if (n > 1) out.append(".").append(digits, 1);
+    out += fmt::format("e{}", exponent + n - 1);
   }
-  return negative ? "-" + out : out;
+  if (negative) out.insert(out.begin(), '-');
+  return out;
 }
 
 }  // namespace
@@ -188,10 +191,22 @@ bool is_unit_word(std::string word) {
 /// Splits a schema key into its name and unit suffix: "length_mm" → {"length", "mm"}.
 std::pair<std::string, std::string> split_unit(const std::string& key) {
   for (std::string_view suffix : kKeyUnitSuffixes) {
-    const std::string tail = "_" + std::string(suffix);
+    std::string tail = "_";
+    tail += suffix;
     if (key.size() > tail.size() && key.ends_with(tail)) return {key.substr(0, key.size() - tail.size()), std::string(suffix)};
   }
   return {key, ""};
+}
+
+}  // namespace slender::io::detail
+
+namespace slender::io::detail {
+
+std::string si_key(const std::string& key) {
+  const auto [name, suffix] = split_unit(key);
+  for (const Unit* unit : {&kMm, &kDeg, &kGram, &kGpa, &kNewton, &kAcceleration})
+    if (suffix == unit->suffix) return name + "_" + unit->si_suffix;
+  return key;
 }
 
 }  // namespace slender::io::detail

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "slender/core/error.hpp"
+#include "slender/io/json_output.hpp"
 #include "slender/io/robot_file.hpp"
 #include "slender/io/scene_file.hpp"
 
@@ -98,6 +99,26 @@ TEST(RobotFileKeys, CablesSharingAHoleMustFitInIt) {
   const std::string five = error_of(with_cables(3));
   EXPECT_THAT(five, HasSubstr("key 'cables[8].hole'")) << five;
   EXPECT_THAT(five, HasSubstr("do not fit")) << five;
+}
+
+TEST(RobotFileKeys, RobotShowJsonCarriesTheDescriptionInSi) {
+  const model::RobotModel model = load_robot(kDefaultPath);
+  const auto& d = model.description();
+  const nlohmann::json j = robot_to_json(model)["description"];
+  EXPECT_EQ(j["name"], "aeroengine-16dof");
+  EXPECT_EQ(j["friction"]["psi_unit"], "rad");
+  EXPECT_EQ(j["friction"]["mu_coefficients"][1].get<double>(), d.friction.coefficients[1]);
+  EXPECT_EQ(j["tool"]["mass_kg"].get<double>(), 0.0);
+  ASSERT_EQ(j["sections"].size(), 13u);
+  EXPECT_EQ(j["sections"][0]["length_m"].get<double>(), 0.055);
+  EXPECT_EQ(j["sections"][0]["disk"]["mass_kg"].get<double>(), 1.764625e-3);
+  EXPECT_EQ(j["sections"][0]["interlock_rad"]["positive"].get<double>(), d.sections[0].interlock_positive);
+  EXPECT_EQ(j["sections"][0]["backbone"]["youngs_modulus_pa"].get<double>(), 58e9);
+  ASSERT_EQ(j["cables"].size(), 29u);
+  EXPECT_EQ(j["cables"][0]["section"], 1);
+  EXPECT_EQ(j["cables"][0]["hole"]["phase_rad"].get<double>(), d.cables[0].hole.phase);
+  EXPECT_EQ(j["cables"][0]["axial_stiffness_n"].get<double>(), d.cables[0].axial_stiffness);
+  EXPECT_FALSE(j["cables"][0].contains("effective_modulus_gpa"));
 }
 
 }  // namespace

@@ -55,6 +55,10 @@ std::string with_unit(const std::string& value, const Unit& unit);
 /// Unit-like words ("cm", "inch", "kg", ...), to tell a wrong unit suffix from a misspelled key.
 bool is_unit_word(std::string word);
 
+/// The same key in SI: its unit suffix replaced by the SI one ("length_mm" → "length_m",
+/// "interlock_deg" → "interlock_rad"); unchanged without a unit suffix.
+std::string si_key(const std::string& key);
+
 /// Splits a key into its name and unit suffix: "length_mm" → {"length", "mm"}; {key, ""} without one.
 std::pair<std::string, std::string> split_unit(const std::string& key);
 
