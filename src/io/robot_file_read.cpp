@@ -56,7 +56,9 @@ class FieldReader {
   FieldReader(const Context& c, const MapView& own, const MapView* inherited, std::string path, OriginMap& origins,
               Mode mode, MissingReason missing, bool hint_keys = false)
       : c_(c), own_(own), inherited_(inherited), path_(std::move(path)), origins_(origins), mode_(mode),
-        missing_(std::move(missing)), hint_keys_(hint_keys) {}
+        missing_(std::move(missing)), hint_keys_(hint_keys) {
+    if (!missing_) missing_ = [](const std::string& key) { return fmt::format("missing key {}", key); };
+  }
 
   /// Stage names, for the keys of map_of().
   void set_stage_names(std::vector<std::string> names) { stage_names_ = std::move(names); }
@@ -96,15 +98,16 @@ class FieldReader {
   }
   /// One of two keys for one value; the entry's own choice of key wins over its stage's.
   template <class F>
-  void either(const char* key, double& v, const Unit& unit, const Range& range, const char*, const char* other_key,
-              const Unit& other_unit, const Range& other_range, const char*, F&& from_other) {
+  void either(const char* key, double& v, const Unit& unit, const Range& range, const char* meaning,
+              const char* other_key, const Unit& other_unit, const Range& other_range, const char* other_meaning,
+              F&& from_other) {
     const auto in = [&](const MapView& m) { return m.find(key) || m.find(other_key); };
     const MapView* layer = in(own_) || mode_ == Mode::Check || !inherited_ ? &own_ : inherited_;
     const Entry* a = layer->find(key);
     const Entry* b = layer->find(other_key);
     if (a && b)
       c_.fail(std::max(a->line, b->line), (b->line > a->line ? b : a)->path,
-              fmt::format("give either {} or {}, not both", other_key, key));
+              fmt::format("give either {} ({}) or {} ({}), not both", other_key, other_meaning, key, meaning));
     if (a) {
       v = read_number(c_, note(key, *a), unit, range);
     } else if (b) {

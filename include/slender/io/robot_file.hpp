@@ -1,7 +1,8 @@
 #pragma once
 /// Robot description files (YAML, schema in docs/robot-file.md): parse, validate, write.
 /// Units are explicit in every key (`length_mm`, `phase_deg`, `mass_g`, ...); the parsed
-/// description is in SI. Every error names the file, the line, the key and what was expected.
+/// description is in SI. Every error names the file, the line, the key and what was expected;
+/// a number outside its physical range (the key table) is an error naming the range and unit.
 #include <string>
 
 #include "slender/model/robot_description.hpp"
@@ -9,7 +10,7 @@
 
 namespace slender::io {
 
-/// Parses YAML text into a description (no cross-checks beyond each value's own range).
+/// Parses YAML text into a description (each value against its own range; no cross-checks).
 /// @throws ParseError naming file, line and key.
 model::RobotDescription parse_robot_description(const std::string& yaml_text, const std::string& file_name);
 
