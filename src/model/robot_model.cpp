@@ -164,7 +164,11 @@ double largest_turn(const RobotDescription& d) {
   return psi;
 }
 
-/// μ(ψ) ≥ 0 wherever a cable can turn: a negative μ would make friction push the cable along.
+/// The largest friction coefficient a cable can have at a hole: steel on steel, dry, is below 1.
+constexpr double kMaxFriction = 10.0;
+
+/// 0 ≤ μ(ψ) ≤ kMaxFriction wherever a cable can turn: a negative μ would make friction push the
+/// cable along, and a huge one is no material pair.
 void validate_friction(const RobotDescription& d) {
   const auto& c = d.friction.coefficients;
   const double psi_max = largest_turn(d);
@@ -175,11 +179,11 @@ void validate_friction(const RobotDescription& d) {
   }
   for (double psi : candidates) {
     const double mu = d.friction.mu(psi);
-    if (!std::isfinite(mu) || mu < 0.0)
+    if (!std::isfinite(mu) || mu < 0.0 || mu > kMaxFriction)
       fail("friction.mu_coefficients",
-           fmt::format("μ(ψ) = c0 + c1·ψ + c2·ψ² is {:.4g} at ψ = {:.4g}°; it must be ≥ 0 for every turn ψ from 0° to "
-                       "{:.4g}° (the largest joint angle)",
-                       mu, units::rad_to_deg(psi), units::rad_to_deg(psi_max)));
+           fmt::format("μ(ψ) = c0 + c1·ψ + c2·ψ² is {:.4g} at ψ = {:.4g}°; it must lie in [0, {}] for every turn ψ "
+                       "from 0° to {:.4g}° (the largest joint angle)",
+                       mu, units::rad_to_deg(psi), kMaxFriction, units::rad_to_deg(psi_max)));
   }
 }
 

@@ -72,7 +72,7 @@ TEST(RobotFileKeys, RangeMessagesNameTheRangeAndUnitReadably) {
               HasSubstr("key 'stages.body.joints': must be at most 1000, got 20001; the range is [1, 1000]"));
 }
 
-TEST(RobotFileKeys, FrictionMustNotGoNegativeOverTheInterlocksRange) {
+TEST(RobotFileKeys, FrictionStaysBetweenZeroAndTenOverTheTurnsACableCanMake) {
   const std::string text = read_file(kDefaultPath);
   const std::string negative =
       error_of(replaced(text, "mu_coefficients: [0.124102, 0.00352734, 0.000213522]", "mu_coefficients: [-0.5, 0, 0]"));
@@ -83,7 +83,10 @@ TEST(RobotFileKeys, FrictionMustNotGoNegativeOverTheInterlocksRange) {
   EXPECT_THAT(falling, HasSubstr("from 0° to 18°")) << falling;
   EXPECT_THAT(error_of(replaced(text, "mu_coefficients: [0.124102, 0.00352734, 0.000213522]",
                                 "mu_coefficients: [1e300, 0, 0]")),
-              HasSubstr("key 'friction.mu_coefficients[0]': must lie in [-100, 100], got 1e+300"));
+              HasSubstr("key 'friction.mu_coefficients[0]': must lie in [-1000000, 1000000], got 1e+300"));
+  const std::string huge = error_of(replaced(text, "mu_coefficients: [0.124102, 0.00352734, 0.000213522]",
+                                             "mu_coefficients: [0.12, 0, 0.1]"));
+  EXPECT_THAT(huge, HasSubstr("is 32.52 at ψ = 18°; it must lie in [0, 10]")) << huge;
 }
 
 TEST(RobotFileKeys, CablesSharingAHoleMustFitInIt) {

@@ -54,7 +54,10 @@ inline constexpr Range kAxialStiffness = {0.0, 1e8, true, false};             //
 inline constexpr Range kLoad = {0.0, 1e5, true, false};                       ///< (0, 100 kN]
 inline constexpr Range kPretension = Range::closed_open(0.0, 1e5);            ///< [0, 100 kN), < rated (compile)
 inline constexpr Range kGravity = Range::symmetric(100.0);                    ///< [m/s²]
-inline constexpr Range kMuCoefficient = Range::symmetric(100.0);              ///< per ψ unit; μ(ψ) ≥ 0 (compile)
+/// Only a guard against overflow: compile() holds μ(ψ) itself in [0, 10] over the turns a cable can
+/// make, which bounds the coefficients far tighter, and in rad as well as in degrees (so that a file
+/// in degrees writes back, in rad, to one that reads).
+inline constexpr Range kMuCoefficient = Range::symmetric(1e6);
 inline constexpr IntRange kJointsPerSection{1, 1000};
 inline constexpr IntRange kRodCount{1, 2};
 
@@ -81,8 +84,8 @@ template <class A>
 void visit_friction(A& a, FrictionText& f) {
   a.choice("psi_unit", f.psi_unit, kPsiUnits, "unit of ψ, the cable's turn angle at a hole, in μ(ψ)");
   a.vector3("mu_coefficients", f.coefficients, kPlain, kMuCoefficient,
-            "[c0, c1, c2] of μ(ψ) = c0 + c1·ψ + c2·ψ², ψ in psi_unit; compile() checks μ(ψ) ≥ 0 from ψ = 0 to the "
-            "largest interlock angle");
+            "[c0, c1, c2] of μ(ψ) = c0 + c1·ψ + c2·ψ², ψ in psi_unit; compile() holds μ(ψ) in [0, 10] from ψ = 0 "
+            "to the largest joint angle");
 }
 
 /// The top level, except format_version and the stages, sections and cables.
