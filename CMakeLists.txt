@@ -37,6 +37,9 @@ slender_add_module(calibration DEPS slender::statics)
 slender_add_module(planning   DEPS slender::statics)
 slender_add_module(control    DEPS slender::planning)
 slender_add_module(io         DEPS slender::statics slender::calibration slender::planning slender::control nlohmann_json::nlohmann_json PRIVATE_DEPS yaml-cpp)
+slender_precompile(slender_statics Eigen/Dense fmt/format.h)
+slender_precompile(slender_planning Eigen/Dense fmt/format.h)
+slender_precompile(slender_io nlohmann/json.hpp yaml-cpp/yaml.h Eigen/Dense fmt/format.h)
 
 # Where a build from this tree finds robots/, scenes/ and data/ before it is installed.
 target_compile_definitions(slender_io PRIVATE SLENDER_SOURCE_DIR_FALLBACK="${PROJECT_SOURCE_DIR}")
@@ -57,9 +60,11 @@ if(SLENDER_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# The benchmarks are built by `make bench` (target slender_bench), not by the default build:
+# a first `make run` or `make test` does not wait for them.
 if(SLENDER_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_subdirectory(bench)
+  add_subdirectory(bench EXCLUDE_FROM_ALL)
 endif()
 
 include(SlenderInstall)

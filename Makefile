@@ -1,11 +1,18 @@
 # Two commands on a fresh Debian 12 machine: `make run` and `make test`.
+#   make run          the slender CLI alone (and what it links), then the main job on the default robot
+#   make test         the library, the CLI and the tests; every test but the `long` ones
+#   make test-long    the `long` tests (sweeps, matrices, a pass over every benchmark), Release
+#   make test-sanitize  the library, the CLI and the tests under ASan + UBSan; every test but `long`
+#   make bench        the Google Benchmark suite
+# docs/testing.md says what runs where.
 BUILD_DIR    ?= build
 SANITIZE_DIR ?= build-sanitize
 JOBS         ?= $(shell nproc)
 CMAKE_FLAGS  ?=
 SLENDER      := $(BUILD_DIR)/apps/slender/slender
+CTEST        := ctest --output-on-failure -j $(JOBS)
 
-.PHONY: all deps build run test test-sanitize bench clean
+.PHONY: all deps build cli run test test-long build-sanitize test-sanitize bench clean
 
 all: build
 
@@ -15,25 +22,40 @@ deps:
 $(BUILD_DIR)/CMakeCache.txt: | deps
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
 
+# The library, the CLI and the tests (not the benchmarks: `make bench`).
 build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
+cli: deps $(BUILD_DIR)/CMakeCache.txt
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target slender_cli
+
 # The main job on the default robot.
-run: build
+run: cli
 	$(SLENDER) check
 	@echo
 	$(SLENDER) mission
 
+# Each ctest run also writes a JUnit file into its build folder (scripts/ci-times.sh reads them).
 test: build
-	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
+	$(CTEST) --test-dir $(BUILD_DIR) --label-exclude long --output-junit junit-test.xml
 
-# Optimised (-O2 -g): Eigen without optimisation makes the statics tests minutes long under ASan.
-test-sanitize: deps
-	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSLENDER_SANITIZE=ON -DSLENDER_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
+test-long: build
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target slender_bench
+	$(CTEST) --test-dir $(BUILD_DIR) --label-regex long --output-junit junit-test-long.xml
+
+# -O1 with debug information and no benchmarks: Eigen without optimisation makes the statics
+# tests minutes long under ASan, and -O2 costs more in compile time than it saves in run time.
+build-sanitize: deps
+	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+	      -DSLENDER_SANITIZE=ON -DSLENDER_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
-	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS)
 
-bench: build
+test-sanitize: build-sanitize
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  $(CTEST) --test-dir $(SANITIZE_DIR) --label-exclude long --output-junit junit-test-sanitize.xml
+
+bench: deps $(BUILD_DIR)/CMakeCache.txt
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target slender_bench
 	$(BUILD_DIR)/bench/slender_bench --benchmark_min_time=0.2
 
 clean:

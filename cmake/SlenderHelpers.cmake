@@ -29,3 +29,25 @@ function(slender_add_module name)
   target_link_libraries(${target} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS} $<BUILD_INTERFACE:slender_build_options>)
   set(SLENDER_MODULE_TARGETS ${SLENDER_MODULE_TARGETS} ${target} CACHE INTERNAL "")
 endfunction()
+
+# Precompiled headers for the targets with many translation units: the third-party headers
+# (Eigen, CLI11, nlohmann::json, GoogleTest) are parsed once per target instead of once per file
+# (about a tenth of a clean build's CPU time; docs/testing.md). -DSLENDER_PCH=OFF builds without.
+option(SLENDER_PCH "Precompile the third-party headers of the larger targets" ON)
+
+# slender_precompile(<target> <header>...): <target> precompiles the given system headers.
+# slender_precompile(<target> REUSE_FROM <other>): <target> uses <other>'s precompiled header
+# (the two must be compiled with the same flags and definitions).
+function(slender_precompile target)
+  if(NOT SLENDER_PCH)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "REUSE_FROM" "" ${ARGN})
+  if(ARG_REUSE_FROM)
+    target_precompile_headers(${target} REUSE_FROM ${ARG_REUSE_FROM})
+  else()
+    list(TRANSFORM ARG_UNPARSED_ARGUMENTS PREPEND "<")
+    list(TRANSFORM ARG_UNPARSED_ARGUMENTS APPEND ">")
+    target_precompile_headers(${target} PRIVATE ${ARG_UNPARSED_ARGUMENTS})
+  endif()
+endfunction()

@@ -1,22 +1,50 @@
 include(GoogleTest)
 
-# Every tests/<module>/*_test.cpp becomes part of one test binary per module.
+# Every tests/<module>/*_test.cpp becomes part of one test binary per module, labelled `unit`
+# (`cli` for tests/cli/, which run the built command). Every tests/<module>/*_long_test.cpp
+# (sweeps and matrices that run for minutes) goes into a second binary per module, labelled
+# `long`: `make test` and CI's sanitizer run leave those out, `make test-long` runs them
+# (docs/testing.md has the rule and the list).
+function(slender_add_test_binary target label)
+  add_executable(${target} ${ARGN})
+  target_link_libraries(${target} PRIVATE slender::slender GTest::gtest_main GTest::gmock slender_build_options)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(${target} PRIVATE
+    SLENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SLENDER_CLI_PATH="$<$<TARGET_EXISTS:slender_cli>:$<TARGET_FILE:slender_cli>>")
+  if(TARGET slender_cli)
+    add_dependencies(${target} slender_cli)
+  endif()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS ${label} ENVIRONMENT "SLENDER_DATA_DIR=${PROJECT_SOURCE_DIR}")
+  # Every test binary is compiled with the same flags, so the first one's precompiled header
+  # serves them all.
+  get_property(pch_owner GLOBAL PROPERTY SLENDER_TEST_PCH_OWNER)
+  if(pch_owner)
+    slender_precompile(${target} REUSE_FROM ${pch_owner})
+  else()
+    slender_precompile(${target} gtest/gtest.h gmock/gmock.h nlohmann/json.hpp fmt/format.h Eigen/Dense)
+    set_property(GLOBAL PROPERTY SLENDER_TEST_PCH_OWNER ${target})
+  endif()
+endfunction()
+
 file(GLOB test_modules LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(module ${test_modules})
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${module} AND NOT module STREQUAL "data" AND NOT module STREQUAL "consumer")
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+    file(GLOB long_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_long_test.cpp)
+    if(long_sources)
+      list(REMOVE_ITEM sources ${long_sources})
+    endif()
+    set(label unit)
+    if(module STREQUAL "cli")
+      set(label cli)
+    endif()
     if(sources)
-      set(target ${module}_tests)
-      add_executable(${target} ${sources})
-      target_link_libraries(${target} PRIVATE slender::slender GTest::gtest_main GTest::gmock slender_build_options)
-      target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-      target_compile_definitions(${target} PRIVATE
-        SLENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-        SLENDER_CLI_PATH="$<$<TARGET_EXISTS:slender_cli>:$<TARGET_FILE:slender_cli>>")
-      if(TARGET slender_cli)
-        add_dependencies(${target} slender_cli)
-      endif()
-      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "SLENDER_DATA_DIR=${PROJECT_SOURCE_DIR}")
+      slender_add_test_binary(${module}_tests ${label} ${sources})
+    endif()
+    if(long_sources)
+      slender_add_test_binary(${module}_long_tests long ${long_sources})
     endif()
   endif()
 endforeach()
@@ -29,4 +57,5 @@ add_test(NAME install_and_consume
     -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
     -DSANITIZE=${SLENDER_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
-set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300 ENVIRONMENT "SLENDER_DATA_DIR=${PROJECT_SOURCE_DIR}")
+set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300 LABELS unit
+                     ENVIRONMENT "SLENDER_DATA_DIR=${PROJECT_SOURCE_DIR}")

@@ -5,6 +5,7 @@ add_library(slender_cli_lib STATIC ${cli_sources})
 target_include_directories(slender_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slender_cli_lib PUBLIC slender::slender CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
                       PRIVATE slender_build_options)
+slender_precompile(slender_cli_lib CLI/CLI.hpp nlohmann/json.hpp fmt/format.h Eigen/Dense)
 add_executable(slender_cli main.cpp)
 set_target_properties(slender_cli PROPERTIES OUTPUT_NAME slender)
 target_link_libraries(slender_cli PRIVATE slender_cli_lib slender_build_options)

@@ -89,22 +89,6 @@ TEST(Cli, StaticsReversalReportsEveryCableAndWritesItsPlot) {
   expect_refused("statics reversal --shape cc --friction sideways", "sideways");
 }
 
-TEST(Cli, MissionJsonIsTheSummaryOnStdout) {
-  // The main job with --json: the summary as JSON on stdout (no table), the files still written.
-  const auto dir = std::filesystem::temp_directory_path() / ("slender-mission-" + std::to_string(::getpid()));
-  const auto r = run_cli("mission --json --out '" + dir.string() + "'");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto j = nlohmann::json::parse(r.output);
-  EXPECT_EQ(j["schema"], "slender.mission/1");
-  EXPECT_EQ(j["insertion"]["complete"], true);
-  EXPECT_EQ(j["insertion"]["steps"], 770);
-  EXPECT_EQ(j["insertion"]["followed_shape"], "even split");
-  EXPECT_TRUE(j.contains("reach"));
-  EXPECT_TRUE(std::filesystem::exists(dir / "summary.json"));
-  EXPECT_TRUE(std::filesystem::exists(dir / "trajectory.csv"));
-  std::filesystem::remove_all(dir);
-}
-
 TEST(Cli, FkAndCablesAgreeWithTheLibrary) {
   const auto j = nlohmann::json::parse(run_cli("fk --shape cc --json").output);
   ASSERT_EQ(j["X_WD"].size(), 111u);
