@@ -12,6 +12,7 @@ packages=(
   libyaml-cpp-dev
   nlohmann-json3-dev
   libfmt-dev
+  liburdfdom-dev liburdfdom-tools liborocos-kdl-dev
 )
 
 missing=()

@@ -59,3 +59,10 @@ add_test(NAME install_and_consume
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300 LABELS unit
                      ENVIRONMENT "SLENDER_DATA_DIR=${PROJECT_SOURCE_DIR}")
+
+# The URDF export is checked against the field's own readers: urdfdom's parser (the C++ one,
+# not kdl_parser, which pulls in ROS) and an Orocos KDL chain built from what it parsed.
+find_package(urdfdom REQUIRED)
+find_package(orocos_kdl REQUIRED)
+target_link_libraries(io_tests PRIVATE urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES})
+target_include_directories(io_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})

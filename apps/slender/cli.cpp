@@ -11,6 +11,7 @@
 #include "slender/io/robot_file.hpp"
 #include "slender/io/statics_input.hpp"
 #include "slender/kinematics/configuration.hpp"
+#include "version.hpp"
 
 namespace slender::cli {
 
@@ -88,6 +89,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                "(failed check, no convergence, infeasible, collision), 2 malformed request.",
                "slender"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("slender ") + kVersion + " (" + kGitRevision + ")",
+                       "The project's version and the git revision it was built from");
   app.set_help_all_flag("--help-all", "Help for every subcommand");
   Action action;
   register_robot_command(app, action);
@@ -102,6 +105,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   register_mission_command(app, action);
   register_control_command(app, action);
   register_fit_command(app, action);
+  register_export_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

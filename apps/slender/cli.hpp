@@ -78,5 +78,6 @@ void register_reach_command(CLI::App& app, Action& action);
 void register_mission_command(CLI::App& app, Action& action);
 void register_control_command(CLI::App& app, Action& action);
 void register_fit_command(CLI::App& app, Action& action);
+void register_export_command(CLI::App& app, Action& action);
 
 }  // namespace slender::cli

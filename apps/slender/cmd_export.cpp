@@ -1,0 +1,155 @@
+// slender export urdf | frames: the robot and its frames in the field's interchange formats
+// (docs/interop.md).
+#include <random>
+
+#include <fmt/format.h>
+
+#include "cli.hpp"
+#include "slender/core/error.hpp"
+#include "slender/core/units.hpp"
+#include "slender/io/frame_export.hpp"
+#include "slender/io/json_output.hpp"
+#include "slender/io/text_table.hpp"
+#include "slender/io/urdf.hpp"
+#include "slender/kinematics/forward_kinematics.hpp"
+#include "slender/kinematics/hinge_chain.hpp"
+
+namespace slender::cli {
+
+namespace {
+
+struct UrdfOptions {
+  RobotOptions robot;
+  std::string out_path;
+  bool report = false;
+  int samples = 1000;
+  unsigned seed = 1;
+  double unlimited_deg = 5.0;
+};
+
+struct FramesOptions {
+  RobotOptions robot;
+  ConfigurationOptions configuration;
+  std::string statics_path;
+  bool with_tool = false;
+  std::string out_path;
+};
+
+int export_urdf(const UrdfOptions& o, std::ostream& out, std::ostream& err) {
+  const auto model = load_model(o.robot);
+  const std::string urdf = io::robot_to_urdf(model);
+  if (!o.out_path.empty()) {
+    write_text_file(o.out_path, urdf);
+    err << "slender: wrote " << o.out_path << "\n";
+  }
+  if (!o.report) {
+    if (o.out_path.empty()) out << urdf;
+    return kExitDone;
+  }
+  // How far the URDF's hinge chain puts the tool from the model's arc chain.
+  std::mt19937_64 rng(o.seed);
+  const auto d = kinematics::hinge_arc_difference(model, o.samples, rng, units::deg_to_rad(o.unlimited_deg));
+  if (o.robot.json) {
+    nlohmann::json j;
+    j["schema"] = "slender.export-urdf-report/1";
+    j["robot"] = model.description().name;
+    j["samples"] = d.samples;
+    j["seed"] = o.seed;
+    j["unlimited_bound_rad"] = units::deg_to_rad(o.unlimited_deg);
+    j["worst_tool_distance_m"] = d.worst_tool_distance;
+    j["mean_tool_distance_m"] = d.mean_tool_distance;
+    j["worst_tool_angle_rad"] = d.worst_tool_angle;
+    j["worst_joint_angles_rad"] = io::vector_to_json(d.worst_q);
+    j["urdf_written"] = o.out_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.out_path);
+    write_json(out, j);
+    return kExitDone;
+  }
+  io::TextTable t({"quantity", "value"});
+  t.add_row({"shapes (uniform within the interlocks)", fmt::format("{} (seed {})", d.samples, o.seed)});
+  t.add_row({"bound of coordinates without limits [deg]", io::fixed(o.unlimited_deg, 3)});
+  t.add_row({"worst tool position difference [mm]", io::fixed(units::m_to_mm(d.worst_tool_distance), 4)});
+  t.add_row({"mean tool position difference [mm]", io::fixed(units::m_to_mm(d.mean_tool_distance), 4)});
+  t.add_row({"worst tool rotation difference [deg]", io::fixed(d.worst_tool_angle * units::kDegPerRad, 5)});
+  out << "The URDF's hinge chain against the model's arc chain (" << model.description().name << ")\n" << t.render();
+  return kExitDone;
+}
+
+int export_frames(const FramesOptions& o, std::ostream& out, std::ostream& err) {
+  const auto model = load_model(o.robot);
+  const VectorX q = o.statics_path.empty() ? resolve_configuration(model, o.configuration)
+                                           : io::joint_angles_from_result_file(model, o.statics_path);
+  const auto kin = kinematics::forward(model, q);
+  std::vector<Isometry3> frames = kin.X_WD;
+  if (o.with_tool) frames.push_back(kin.X_WT);
+  if (o.robot.json) {
+    // The same rows as the CSV, as JSON: one array of 16 numbers (column by column) per frame.
+    nlohmann::json j;
+    j["schema"] = "slender.export-frames/1";
+    j["robot"] = model.description().name;
+    j["layout"] = "n x 16, each 4x4 frame in W flattened column by column, metres";
+    j["rows"] = frames.size();
+    j["with_tool"] = o.with_tool;
+    j["joint_angles_rad"] = io::vector_to_json(q);
+    j["frames"] = nlohmann::json::array();
+    for (const auto& X : frames) {
+      const Eigen::Matrix4d g = X.matrix();
+      j["frames"].push_back(std::vector<double>(g.data(), g.data() + 16));
+    }
+    write_json(out, j);
+    return kExitDone;
+  }
+  const std::string csv = io::frames_n16_csv(frames);
+  if (o.out_path.empty()) {
+    out << csv;
+  } else {
+    write_text_file(o.out_path, csv);
+    err << fmt::format("slender: wrote {} ({} frames × 16)\n", o.out_path, frames.size());
+  }
+  return kExitDone;
+}
+
+}  // namespace
+
+void register_export_command(CLI::App& app, Action& action) {
+  auto* group = app.add_subcommand("export", "The robot and its frames in the field's interchange formats");
+  group->require_subcommand(1);
+
+  auto urdf = std::make_shared<UrdfOptions>();
+  auto* u = group->add_subcommand(
+      "urdf", "The robot as a URDF: every joint a revolute about its pivot line at the middle of its segment, "
+              "limits from the interlocks, disk masses and inertias, the tool frame (docs/interop.md). "
+              "Written to stdout, or to --out");
+  add_robot_options(*u, urdf->robot);
+  u->add_option("--out", urdf->out_path, "Write the URDF to this file");
+  u->add_flag("--report", urdf->report,
+              "Report how far the URDF's hinge chain puts the tool from the model's arc chain over random "
+              "admissible shapes (table, or JSON with --json); the URDF goes only to --out");
+  u->add_option("--samples", urdf->samples, "Random shapes for --report (1 to 1000000)")->check(CLI::Range(1, 1000000));
+  u->add_option("--seed", urdf->seed, "Seed of the random shapes for --report");
+  u->add_option("--unlimited-deg", urdf->unlimited_deg,
+                "For --report: each coordinate without interlocks (a continuous-backbone piece) within ± this "
+                "[deg] (0 < value <= 90; default 5)")
+      ->check(CLI::Range(1e-6, 90.0));
+  u->callback([&action, urdf] {
+    if (urdf->robot.json && !urdf->report)
+      throw CLI::ValidationError("--json", "applies to --report only (the URDF itself is XML)");
+    action = [urdf](std::ostream& out, std::ostream& err) { return export_urdf(*urdf, out, err); };
+  });
+
+  auto frames = std::make_shared<FramesOptions>();
+  auto* f = group->add_subcommand(
+      "frames", "The backbone's disk frames of a configuration or of a statics result, as n×16 CSV: one row per "
+                "frame, the 4×4 matrix in W flattened column by column (CRVisToolkit's layout), metres");
+  add_robot_options(*f, frames->robot);
+  add_configuration_options(*f, frames->configuration);
+  auto* statics = f->add_option("--statics", frames->statics_path,
+                                "A statics result (`slender statics … --json` written to a file): its joint angles");
+  for (const char* name : {"--sections-deg", "--joints-deg", "--config", "--shape"}) statics->excludes(name);
+  f->add_flag("--with-tool", frames->with_tool, "Add the tool frame as the last row");
+  f->add_option("--out", frames->out_path, "Write the CSV to this file instead of stdout");
+  f->callback([&action, frames] {
+    action = [frames](std::ostream& out, std::ostream& err) { return export_frames(*frames, out, err); };
+  });
+}
+
+}  // namespace slender::cli

@@ -1,0 +1,25 @@
+#pragma once
+/// URDF export: the robot as the hinge chain of kinematics/hinge_chain.hpp (docs/interop.md).
+///
+/// Links: `world`, `base_disk`, per joint its hinge link(s) and its distal disk
+/// `sSS_diskKK` (section SS, disk KK, 1-based), and `tool`. Joints: `base_mount` (world →
+/// base disk, X_WB), per 1-DoF joint the revolute `sSS_jKK` at the middle of its segment about
+/// its pivot line (axis −x for an x-joint, +y for a y-joint: positive angles bend as in the
+/// model), per continuous piece the pair `sSS_jKK_bx` (+y) and `sSS_jKK_by` (−x), a fixed
+/// `sSS_jKK_disk` half a segment on, and `tool_mount` (X_LT). Limits are the interlocks; a
+/// coordinate without limits is a `continuous` joint. Masses are the disks' (lumped at the disk
+/// origin, with the inertia of a flat annulus of the disk's diameters and thickness) and the
+/// tool's.
+#include <string>
+
+#include "slender/model/robot_model.hpp"
+
+namespace slender::io {
+
+/// The URDF document of `model`.
+std::string robot_to_urdf(const model::RobotModel& model);
+
+/// URDF's roll-pitch-yaw of a rotation: R = R_z(yaw)·R_y(pitch)·R_x(roll) [rad].
+Vector3 urdf_rpy(const Matrix3& R);
+
+}  // namespace slender::io
