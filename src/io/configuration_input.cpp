@@ -31,12 +31,17 @@ double parse_number(const std::string& item, const std::string& what, size_t ind
   return v;
 }
 
+// Every separator ends an item, so "a,,b" and "a," have an empty item that the caller refuses
+// by its position, and an empty text is one empty item: never no item at all (an empty last
+// section of --sections-deg once indexed past its parts).
 std::vector<std::string> split(const std::string& text, char sep) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, sep)) out.push_back(item);
-  if (!text.empty() && text.back() == sep) out.emplace_back();
+  std::vector<std::string> out(1);
+  for (const char c : text) {
+    if (c == sep)
+      out.emplace_back();
+    else
+      out.back() += c;
+  }
   return out;
 }
 

@@ -135,3 +135,19 @@ TEST(Cli, RobotShowJsonHasTheStableSchema) {
 
 }  // namespace
 }  // namespace slender
+
+namespace slender {
+namespace {
+
+TEST(Cli, EmptyListItemsAreRefusedByPositionNotACrash) {
+  // An empty last item once crashed every command taking --sections-deg (issue 27).
+  test::expect_refused("fk --sections-deg \"0,0,0,0,0,0,0,0,0,0,0:0,0:0,\"", "item 13 '' is not a number");
+  test::expect_refused("fk --sections-deg \"0,0,0,0,0,0,0,0,0,0,0:0,,0:0\"", "item 12 '' is not a number");
+  test::expect_refused("cables --sections-deg \"0,0,0,0,0,0,0,0,0,0,0:0,0:0,0:\"", "item 13 '' is not a number");
+  test::expect_refused("fk --sections-deg \",\"", "expected 13 values");
+  test::expect_refused("fk --joints-deg \"0,\"", "item 2 '' is not a number");
+  test::expect_refused("statics forward --tensions-n \"1,,2\"", "item 2 '' is not a number");
+}
+
+}  // namespace
+}  // namespace slender
