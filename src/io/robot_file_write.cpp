@@ -16,7 +16,7 @@ namespace {
 using namespace detail;
 
 /// A string as a YAML scalar: plain when that is unambiguous, else double-quoted.
-std::string quoted(const std::string& s) {
+std::string yaml_scalar(const std::string& s) {
   static const std::set<std::string> reserved = {"null", "Null", "NULL", "true", "True", "TRUE", "false", "False",
                                                  "FALSE", "yes", "Yes", "YES", "no",   "No",   "NO",   "on",
                                                  "On",   "ON",  "off",  "Off", "OFF", "y",    "Y",    "n",   "N"};
@@ -49,7 +49,7 @@ class YamlWriter {
   std::vector<std::string> items;
 
   void text(const char* key, std::string& v, bool required, const char*) {
-    if (required || !v.empty()) add(key, quoted(v));
+    if (required || !v.empty()) add(key, yaml_scalar(v));
   }
   void number(const char* key, double& v, const Unit& unit, const Range&, const char*, Check) {
     add(key, si_to_text(v, unit));
@@ -88,7 +88,7 @@ class YamlWriter {
     for (auto& [name, value] : m) {
       YamlWriter inner(false);
       visit(inner, value);
-      sub.add_map(quoted(name), inner.items);
+      sub.add_map(yaml_scalar(name), inner.items);
     }
     add_map(key, sub.items);
   }
@@ -207,12 +207,12 @@ std::string format_robot_yaml(const model::RobotDescription& description) {
   for (const auto& c : d.cables)
     for (const auto& [stage, hole] : c.stage_holes) add_stage(stage);
   out += stage_names.empty() ? "stages: {}\n" : "stages:\n";
-  for (const auto& name : stage_names) out += fmt::format("  {}: {{}}\n", quoted(name));
+  for (const auto& name : stage_names) out += fmt::format("  {}: {{}}\n", yaml_scalar(name));
 
   out += d.sections.empty() ? "sections: []\n" : "sections:\n";
   for (auto& s : d.sections) {
     YamlWriter w(false);
-    w.items.push_back("stage: " + quoted(s.stage));
+    w.items.push_back("stage: " + yaml_scalar(s.stage));
     visit_section_keys(w, s);
     out += list_entry(w.items);
   }
