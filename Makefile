@@ -43,10 +43,13 @@ test-long: build
 	cmake --build $(BUILD_DIR) -j $(JOBS) --target slender_bench
 	$(CTEST) --test-dir $(BUILD_DIR) --label-regex long --output-junit junit-test-long.xml
 
-# -O1 with debug information and no benchmarks: Eigen without optimisation makes the statics
-# tests minutes long under ASan, and -O2 costs more in compile time than it saves in run time.
+# -O1 without debug information and without benchmarks: Eigen without optimisation makes the
+# statics tests minutes long under ASan, while -O2 -g (session 5's) compiles a statics file about
+# twice as slowly (generalized_forces.cpp under ASan, same load: -O2 -g 112 s, -O1 -g 62 s,
+# -O1 53 s). Reports still name functions (frame pointers); for file:line, build
+# it yourself with CMAKE_FLAGS='-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g"'.
 build-sanitize: deps
-	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1" \
 	      -DSLENDER_SANITIZE=ON -DSLENDER_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 
