@@ -28,5 +28,6 @@ for f in "${junits[@]}"; do
   # One <testcase name="..." ... time="..."> per test; ctest writes each on its own line.
   sed -n 's/.*<testcase name="\([^"]*\)".* time="\([0-9.]*\)".*/\2\t\1/p' "$f" |
     awk -F'\t' -v src="${f%.xml}" '{ printf "%s\t%s\t%s\n", $1, $2, src }'
-done | sort -t$'\t' -k1,1 -g -r | head -15 |
+# awk, not head: head would close the pipe early and pipefail turn sort's SIGPIPE into exit 141.
+done | sort -t$'\t' -k1,1 -g -r | awk 'NR <= 15' |
   awk -F'\t' '{ printf "  %8.2f s  %-60s %s\n", $1, $2, $3 }'
