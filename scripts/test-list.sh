@@ -10,8 +10,24 @@ begin='<!-- test-list: begin (scripts/test-list.sh) -->'
 end='<!-- test-list: end -->'
 
 list_label() {
-  # `ctest -N` prints "  Test  #12: Suite.Name"; keep the names, in ctest's order.
-  ctest --test-dir "$build" -N -L "^$1\$" | sed -n 's/^ *Test *#[0-9]*: //p'
+  # `ctest -N` prints "  Test  #12: Suite.Name"; keep the names, in ctest's order. A suite that
+  # ctest runs in one process ("Suite.*", tests/CMakeLists.txt) is expanded into its cases, from
+  # its binary's own list.
+  local name
+  ctest --test-dir "$build" -N -L "^$1\$" | sed -n 's/^ *Test *#[0-9]*: //p' | while read -r name; do
+    if [[ $name == *'.*' ]]; then
+      expand_suite "${name%.\*}"
+    else
+      printf '%s\n' "$name"
+    fi
+  done
+}
+
+expand_suite() {
+  local suite=$1 binary
+  binary=$(ctest --test-dir "$build" -N -V -R "^$suite\\.\\*\$" | sed -n 's/.*Test command: \([^ ]*\) .*/\1/p' | head -n 1)
+  # --gtest_list_tests prints "Suite." and then each case indented.
+  "$binary" --gtest_list_tests --gtest_filter="$suite.*" | awk -v s="$suite" '/^  / { print s "." $1 }'
 }
 
 generated=$(mktemp)

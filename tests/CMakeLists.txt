@@ -5,6 +5,13 @@ include(GoogleTest)
 # (sweeps and matrices that run for minutes) goes into a second binary per module, labelled
 # `long`: `make test` and CI's sanitizer run leave those out, `make test-long` runs them
 # (docs/testing.md has the rule and the list).
+#
+# Suites whose cases share one expensive fixture, built once per process (a planned insertion):
+# ctest runs each of them as one test, `<Suite>.*`, all its cases in one process, instead of one
+# process per case that builds the fixture again (under ASan that was 8 × 40 s for ReachPatch).
+# Every other case is its own ctest test.
+set(SLENDER_ONE_PROCESS_SUITES_planning_tests ReachPatch PlanningReach)
+
 function(slender_add_test_binary target label)
   add_executable(${target} ${ARGN})
   target_link_libraries(${target} PRIVATE slender::slender GTest::gtest_main GTest::gmock slender_build_options)
@@ -15,8 +22,22 @@ function(slender_add_test_binary target label)
   if(TARGET slender_cli)
     add_dependencies(${target} slender_cli)
   endif()
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS ${label} ENVIRONMENT "SLENDER_DATA_DIR=${PROJECT_SOURCE_DIR}")
+  set(environment "SLENDER_DATA_DIR=${PROJECT_SOURCE_DIR}")
+  set(one_process_suites ${SLENDER_ONE_PROCESS_SUITES_${target}})
+  set(filter "")
+  if(one_process_suites)
+    list(TRANSFORM one_process_suites APPEND ".*" OUTPUT_VARIABLE patterns)
+    list(JOIN patterns ":" joined)
+    set(filter TEST_FILTER "-${joined}")
+    foreach(suite ${one_process_suites})
+      add_test(NAME ${suite}.* COMMAND ${target} --gtest_filter=${suite}.*)
+      # A suite renamed away would otherwise run nothing and pass.
+      set_tests_properties(${suite}.* PROPERTIES LABELS ${label} ENVIRONMENT "${environment}"
+                           FAIL_REGULAR_EXPRESSION "Running 0 tests")
+    endforeach()
+  endif()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 ${filter}
+    PROPERTIES LABELS ${label} ENVIRONMENT "${environment}")
   # Every test binary is compiled with the same flags, so the first one's precompiled header
   # serves them all.
   get_property(pch_owner GLOBAL PROPERTY SLENDER_TEST_PCH_OWNER)

@@ -166,11 +166,31 @@ TEST(PlanningDistance, StraightArmInThePortHasItsRadialClearance) {
   EXPECT_EQ(c.surface, "port wall");
 }
 
-TEST(PlanningReach, TargetOutsideTheTipsReachIsReported) {
-  const Scene s = scene();
+/// The kinematic insertion through free space that the reach tests start from, planned once per
+/// process (ctest runs the PlanningReach suite in one: tests/CMakeLists.txt).
+struct FreeInsertion {
+  Scene scene;
   FreeSpace free;
-  const InsertionPlanner planner(robot(), s, path_from_scene(s, robot().total_length()), free, kinematic_options());
-  const auto plan = planner.insert();
+  Path path;
+  InsertionPlanner planner;
+  InsertionResult plan;
+  FreeInsertion()
+      : scene(planning::scene()),
+        path(path_from_scene(scene, robot().total_length())),
+        planner(robot(), scene, path, free, kinematic_options()),
+        plan(planner.insert()) {}
+};
+
+const FreeInsertion& free_insertion() {
+  static const FreeInsertion f;
+  return f;
+}
+
+TEST(PlanningReach, TargetOutsideTheTipsReachIsReported) {
+  const Scene& s = free_insertion().scene;
+  const InsertionPlanner& planner = free_insertion().planner;
+  const auto& plan = free_insertion().plan;
+  ASSERT_TRUE(plan.is_complete()) << plan.message;
   ReachTarget far;
   far.point_W = Vector3(0, 0, -0.614);  // the bottom of the outer liner, across the engine
   far.normal_W = Vector3::UnitZ();
@@ -181,10 +201,10 @@ TEST(PlanningReach, TargetOutsideTheTipsReachIsReported) {
 }
 
 TEST(PlanningReach, ATargetTheTipSectionsCanReachIsReachedAndHeld) {
-  const Scene s = scene();
-  FreeSpace free;
-  const InsertionPlanner planner(robot(), s, path_from_scene(s, robot().total_length()), free, kinematic_options());
-  const auto plan = planner.insert();
+  const Scene& s = free_insertion().scene;
+  const InsertionPlanner& planner = free_insertion().planner;
+  const auto& plan = free_insertion().plan;
+  ASSERT_TRUE(plan.is_complete()) << plan.message;
   const auto& last = plan.steps.back();
   // Put the target where a known tip pose puts the nozzle *under the tool's load* (the inverse
   // statics' joint split, which is where the reach judges the nozzle): reachable by construction.
