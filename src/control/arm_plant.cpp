@@ -44,12 +44,17 @@ int ArmPlant::stuck_cables() const {
 
 namespace {
 
-/// The load a fraction t of the way from a to b: a channel's entry moves with the feed.
+/// The load a fraction t of the way from a to b: a channel's entry and a wall move with the feed.
 statics::Load between(const statics::Load& a, const statics::Load& b, double t) {
   statics::Load l = b;
   if (a.channels.size() == b.channels.size())
     for (size_t i = 0; i < l.channels.size(); ++i)
       l.channels[i].entry_W = a.channels[i].entry_W + t * (b.channels[i].entry_W - a.channels[i].entry_W);
+  if (a.walls.size() == b.walls.size())
+    for (size_t i = 0; i < l.walls.size(); ++i) {
+      l.walls[i].point_W = a.walls[i].point_W + t * (b.walls[i].point_W - a.walls[i].point_W);
+      l.walls[i].hole_point_W = a.walls[i].hole_point_W + t * (b.walls[i].hole_point_W - a.walls[i].hole_point_W);
+    }
   return l;
 }
 

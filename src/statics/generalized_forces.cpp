@@ -25,18 +25,6 @@ int index_of(FrictionDirection d) { return static_cast<int>(d); }
 // its own second derivatives (truncation and round-off both about 1e-12 of the step's size).
 constexpr double kSecondDerivativeStep = 1e-6;
 
-// Second derivatives of one joint's step, for coordinate pair (a, b) of that joint, in the
-// proximal disk frame: ∂²P/∂q_a∂q_b and ∂Ω_a/∂q_b.
-void step_second_derivatives(const model::Joint& joint, const VectorX& q, int a, int b, Vector3& P_ab, Vector3& Omega_ab) {
-  const Eigen::Vector2d beta = bend_vector(joint, q);
-  const Eigen::Vector2d ea = bend_direction(joint, a), eb = bend_direction(joint, b);
-  JointStep plus, minus;
-  kinematics::joint_step(joint.segment_length, beta + kSecondDerivativeStep * eb, plus);
-  kinematics::joint_step(joint.segment_length, beta - kSecondDerivativeStep * eb, minus);
-  P_ab = (plus.dP_dbeta - minus.dP_dbeta) * ea / (2 * kSecondDerivativeStep);
-  Omega_ab = (plus.omega_dbeta - minus.omega_dbeta) * ea / (2 * kSecondDerivativeStep);
-}
-
 // Bend vector of the joint before disk i (zero at the base disk).
 Eigen::Vector2d beta_in_at(const model::RobotModel& model, const VectorX& q, int disk) {
   return disk == 0 ? Eigen::Vector2d::Zero() : bend_vector(model.joints()[disk - 1], q);
@@ -231,7 +219,7 @@ void evaluate_passive_derivatives(const model::RobotModel& model, const VectorX&
     for (int c = first; c < end; ++c)
       for (int d = first; d < end; ++d) {
         Vector3 P_ab, Omega_ab;
-        step_second_derivatives(j, q, c - first, d - first, P_ab, Omega_ab);
+        joint_step_second_derivatives(j, q, c - first, d - first, P_ab, Omega_ab);
         const Matrix3& R_WP = X_WD[ji].linear();
         const Vector3 v_ab = R_WP * P_ab, w_ab = R_WP * Omega_ab;
         double h = F[ji].dot(v_ab) + ((skew(w_ab) + skew(w.col(c)) * skew(w.col(d))) * S_rho[ji]).trace() + M.dot(w_ab);
@@ -255,6 +243,18 @@ void evaluate_passive_derivatives(const model::RobotModel& model, const VectorX&
 }
 
 }  // namespace
+
+// Second derivatives of one joint's step, for coordinate pair (a, b) of that joint, in the
+// proximal disk frame: ∂²P/∂q_a∂q_b and ∂Ω_a/∂q_b.
+void joint_step_second_derivatives(const model::Joint& joint, const VectorX& q, int a, int b, Vector3& P_ab, Vector3& Omega_ab) {
+  const Eigen::Vector2d beta = bend_vector(joint, q);
+  const Eigen::Vector2d ea = bend_direction(joint, a), eb = bend_direction(joint, b);
+  JointStep plus, minus;
+  kinematics::joint_step(joint.segment_length, beta + kSecondDerivativeStep * eb, plus);
+  kinematics::joint_step(joint.segment_length, beta - kSecondDerivativeStep * eb, minus);
+  P_ab = (plus.dP_dbeta - minus.dP_dbeta) * ea / (2 * kSecondDerivativeStep);
+  Omega_ab = (plus.omega_dbeta - minus.omega_dbeta) * ea / (2 * kSecondDerivativeStep);
+}
 
 DirectionMask direction_mask(const std::vector<FrictionDirection>& directions) {
   DirectionMask mask{false, false, false};

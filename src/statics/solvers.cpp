@@ -14,6 +14,7 @@
 #include "slender/core/units.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "slender/statics/generalized_forces.hpp"
+#include "slender/statics/walls.hpp"
 
 namespace slender::statics {
 
@@ -47,6 +48,9 @@ struct Problem {
   // is the better guess: the min-map of the residual of a different problem moves many joints on
   // and off their interlocks at once (C-c shape, 1° away, tension control: 4 iterations, not 8).
   bool keep_start_set = true;
+  // Displacement: the cables held on tension instead (a mixed hold), at these tensions; empty: none.
+  std::vector<bool> on_tension = {};
+  VectorX held_tensions = {};
 };
 
 struct State {
@@ -54,6 +58,7 @@ struct State {
   VectorX tensions;
   std::vector<Limit> limit;
   std::vector<bool> driver;  // Inverse: cables whose tension is solved for
+  VectorX lambda;            // contact force of every wall candidate (walls.hpp) [N]; 0 when not in contact
 };
 
 void validate_load(const Load& load) {
@@ -112,6 +117,9 @@ struct Evaluation {
   VectorX gradient;   // scratch: ∂c_k/∂q
   VectorX spring;     // Displacement: the tension each cable's stretch gives, max(0, (u + ΔL)/c) [N]
   std::vector<bool> slack;
+  VectorX gaps;                  // every wall candidate's gap [m] (+inf where its wall does not hold it)
+  std::vector<int> contacts;     // the candidates in contact (λ solved for, g = 0 a row)
+  MatrixX gap_gradients;         // ∂g/∂q of each contact (contacts × coordinates)
 };
 
 // Values at the state: tensions in force, Q. Enough for the active set and the merit.
@@ -125,6 +133,10 @@ void evaluate_values(const Problem& p, const State& s, Evaluation& e) {
   if (p.mode == Mode::Displacement) {
     e.spring.resize(m);
     for (int k = 0; k < m; ++k) {
+      if (!p.on_tension.empty() && p.on_tension[k]) {
+        e.spring[k] = p.held_tensions[k];  // its row: T_k − its held tension
+        continue;
+      }
       const double raw = (p.given[k] + e.terms.delta_L[k]) / e.compliance[k];
       e.slack[k] = raw <= 0;
       e.spring[k] = e.slack[k] ? 0.0 : raw;
@@ -133,6 +145,31 @@ void evaluate_values(const Problem& p, const State& s, Evaluation& e) {
   e.tensions = p.mode == Mode::Tension ? p.given : s.tensions;
   e.Q = e.terms.Q_passive;
   add_cable_forces(model, e.terms, e.tensions, p.directions, e.Q);
+  if (!p.load.walls.empty()) evaluate_wall_gaps(model, p.load, e.terms, e.gaps);
+}
+
+// The walls' active set and forces at the state whose values e holds. With `update` (the
+// semismooth min-map of the complementarity λ ≥ 0, g ≥ 0, λ·g = 0): a candidate is in contact
+// when λ − κ·g > 0 — an open rim reaching through its wall, or a rim in contact still pressed on
+// it — and otherwise free, its λ set to 0. Without, the contacts are those with λ > 0 (a warm
+// start's). Adds Σ λ·∂g/∂q to Q.
+void apply_walls(const Problem& p, const Options& options, State& s, Evaluation& e, bool update) {
+  e.contacts.clear();
+  if (p.load.walls.empty()) return;
+  const int nq = p.model.coordinate_count();
+  for (int i = 0; i < e.gaps.size(); ++i) {
+    const bool held = std::isfinite(e.gaps[i]);
+    const bool contact = held && (update ? s.lambda[i] - options.wall_activation_stiffness * e.gaps[i] > 0 : s.lambda[i] > 0);
+    if (contact) e.contacts.push_back(i);
+    else s.lambda[i] = 0.0;
+  }
+  e.gap_gradients.resize(static_cast<Eigen::Index>(e.contacts.size()), nq);
+  VectorX gradient(nq);
+  for (size_t a = 0; a < e.contacts.size(); ++a) {
+    wall_gap_gradient(p.model, p.load, e.terms, e.contacts[a], gradient);
+    e.gap_gradients.row(static_cast<Eigen::Index>(a)) = gradient.transpose();
+    e.Q += s.lambda[e.contacts[a]] * gradient;
+  }
 }
 
 // Derivatives at the state whose values e holds: ∂Q/∂q along the mode's dependence of T on q, ∂Q/∂T.
@@ -143,11 +180,21 @@ void evaluate_derivatives(const Problem& p, const State& s, Evaluation& e) {
   e.dQ_dq = e.terms.dQ_passive;
   add_cable_force_jacobian(model, e.terms, e.tensions, p.directions, e.dQ_dq);
   cable_force_tension_jacobian(model, e.terms, p.directions, e.dQ_dT);
+  if (!e.contacts.empty()) {
+    // The contacts' forces λ·∂g/∂q change with q through the rims' poses and the arm's motion.
+    VectorX gradient(nq);
+    Vector6 W;
+    Matrix6 H;
+    for (int i : e.contacts) {
+      wall_gap_gradient(model, p.load, e.terms, i, gradient, &W, &H);
+      add_wall_hessian(model, s.q, e.terms, i, s.lambda[i], W, H, e.dQ_dq);
+    }
+  }
   if (p.mode != Mode::Displacement) return;
   e.dT_dq.setZero(m, nq);
   e.gradient.resize(nq);
   for (int k = 0; k < m; ++k) {
-    if (e.slack[k]) continue;
+    if (e.slack[k] || (!p.on_tension.empty() && p.on_tension[k])) continue;
     stretch_compliance_gradient(model, e.terms, k, p.directions[k], e.gradient);
     e.dT_dq.row(k) = (e.terms.J_L.row(k) - e.spring[k] * e.gradient.transpose()) / e.compliance[k];
   }
@@ -160,6 +207,7 @@ void evaluate_derivatives(const Problem& p, const State& s, Evaluation& e) {
 struct System {
   std::vector<int> unknown_cables;
   std::vector<int> free_coordinates;
+  int contacts = 0;  // wall contacts: their λ are the last unknowns, their gaps the last rows
   VectorX F;   // rows: coordinates (Q_c, or κ·(q_c − limit)), then constraints (Σq − target)
   MatrixX J;
   bool has_jacobian = false;
@@ -172,6 +220,9 @@ constexpr double kContactScale = 1.0;
 // together starts from the tensions of a warm start, where eliminating them starts from the
 // tensions the warm start's geometry gives the new displacements — stiff cables make those far off.
 constexpr double kCableRowWeight = 1e-3;
+// A wall contact's row g = 0 is weighted by this force to compare it with the Q rows [N]: a gap of
+// 1 µm weighs as much as a 1e-6 N·m imbalance, and the contact converges to tol_q/1 N in metres.
+constexpr double kGapRowWeight = 1.0;
 
 // The residual F on the state's active set (free coordinates, unknown tensions).
 void build_residual(const Problem& p, const State& s, const Evaluation& e, const std::vector<int>& joint_of, System& sys) {
@@ -185,7 +236,10 @@ void build_residual(const Problem& p, const State& s, const Evaluation& e, const
   for (int k = 0; k < m; ++k)
     if (cable_rows || (p.mode == Mode::Inverse && s.driver[k])) sys.unknown_cables.push_back(k);
   const int nr = static_cast<int>(p.rows.size());
-  sys.F.resize(nq + nr + (cable_rows ? m : 0));
+  const int cable_end = nq + nr + (cable_rows ? m : 0);
+  sys.contacts = static_cast<int>(e.contacts.size());
+  sys.F.resize(cable_end + sys.contacts);
+  for (int a = 0; a < sys.contacts; ++a) sys.F[cable_end + a] = kGapRowWeight * e.gaps[e.contacts[a]];
   for (int c = 0; c < nq; ++c) {
     const auto& j = model.joints()[joint_of[c]];
     if (s.limit[c] == Limit::Free) {
@@ -207,7 +261,8 @@ void build_residual(const Problem& p, const State& s, const Evaluation& e, const
 // Its Jacobian J = ∂F/∂(q, unknown tensions), from the evaluation's derivatives.
 void build_jacobian(const Problem& p, const State& s, const Evaluation& e, System& sys) {
   const int nq = p.model.coordinate_count();
-  const int nu = nq + static_cast<int>(sys.unknown_cables.size());
+  const int nc = static_cast<int>(sys.unknown_cables.size());
+  const int nu = nq + nc + sys.contacts;
   sys.J.setZero(sys.F.size(), nu);
   for (int c = 0; c < nq; ++c) {
     if (s.limit[c] != Limit::Free) {
@@ -217,7 +272,10 @@ void build_jacobian(const Problem& p, const State& s, const Evaluation& e, Syste
     sys.J.row(c).head(nq) = e.dQ_dq.row(c);
     for (size_t u = 0; u < sys.unknown_cables.size(); ++u)
       sys.J(c, nq + static_cast<int>(u)) = e.dQ_dT(c, sys.unknown_cables[u]);
+    for (int a = 0; a < sys.contacts; ++a) sys.J(c, nq + nc + a) = e.gap_gradients(a, c);
   }
+  const int gap_rows = static_cast<int>(sys.F.size()) - sys.contacts;
+  for (int a = 0; a < sys.contacts; ++a) sys.J.row(gap_rows + a).head(nq) = kGapRowWeight * e.gap_gradients.row(a);
   const int nr = static_cast<int>(p.rows.size());
   for (int r = 0; r < nr; ++r)
     for (int c : p.rows[r].coordinates) sys.J(nq + r, c) = 1.0;
@@ -273,7 +331,7 @@ MatrixX displacement_control_jacobian(const Problem& p, const Evaluation& e) {
   MatrixX dT_dq = MatrixX::Zero(m, nq);
   VectorX gradient(nq);
   for (int k = 0; k < m; ++k) {
-    if (e.tensions[k] <= 0) continue;
+    if (e.tensions[k] <= 0 || (!p.on_tension.empty() && p.on_tension[k])) continue;
     stretch_compliance_gradient(model, e.terms, k, p.directions[k], gradient);
     dT_dq.row(k) = (e.terms.J_L.row(k) - e.tensions[k] * gradient.transpose()) / e.compliance[k];
   }
@@ -423,7 +481,7 @@ MatrixX sum_sensitivity(const System& sys, int nq, int sum_rows, ReducedSystem& 
 // Levenberg–Marquardt steps of the same reduced system for growing damping λ: try(step) says
 // whether to stop. Returns whether a step was accepted.
 template <typename Try>
-bool levenberg_marquardt(const System& sys, int nq, ReducedSystem& r, double max_step, Try&& accept) {
+bool levenberg_marquardt(const System& sys, int nq, ReducedSystem& r, double max_step, int tries_allowed, Try&& accept) {
   VectorX delta;
   if (!reduce(sys, nq, r, delta) || r.n == 0) return false;
   ensure_size(r.JtJ_storage, r.n);
@@ -432,7 +490,7 @@ bool levenberg_marquardt(const System& sys, int nq, ReducedSystem& r, double max
   JtJ.noalias() = r.J().transpose() * r.J();
   r.g.noalias() = r.J().transpose() * r.rhs;
   double lambda = 1e-8 * std::max(1.0, JtJ.diagonal().maxCoeff());
-  for (int tries = 0; tries < 14; ++tries, lambda *= 10) {
+  for (int tries = 0; tries < tries_allowed; ++tries, lambda *= 10) {
     Eigen::Ref<MatrixX> A = r.A_storage.topLeftCorner(r.n, r.n);
     A = JtJ;
     A.diagonal().array() += lambda;
@@ -471,6 +529,10 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   const double tol_q = options.residual_tolerance, tol_c = options.constraint_tolerance;
   constexpr double kConstraintWeight = 1.0;  // N·m per rad, to compare constraint rows with Q rows
 
+  validate_walls(p.load.walls);
+  const int candidates = wall_candidate_count(model, p.load);
+  if (s.lambda.size() != candidates) s.lambda.setZero(candidates);
+
   StaticsResult result;
   // Buffers for the current state and a trial step, kept across iterations and, with a caller's
   // workspace, across solves (no reallocation in a warm solve).
@@ -485,8 +547,11 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   std::set<std::vector<bool>> visited_driver_sets{s.driver};
   bool converged = false;
   int iteration = 0;
-  int watchdog_budget = 5;  // non-monotone full steps allowed per solve
-  int limit_retries = 3;    // convergences past an interlock handed back to the active set
+  int watchdog_budget = options.watchdog_steps;  // non-monotone full steps allowed per solve
+  int limit_retries = options.limit_retries;     // convergences past an interlock handed back to the active set
+  double pseudo_dt = 0.0;  // > 0: pseudo-transient continuation with this Δτ
+  VectorX shift;           // its D/Δτ per coordinate
+  StaticsResult::Summary summary;
   std::string past_limit;   // the last of them, said if the solve then fails
   std::string failure;
   Status failure_status = Status::MaxIterations;
@@ -510,6 +575,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   // Values, active set and residual at a state; its Jacobian only when a step is taken from it.
   auto prepare = [&](State& state, Evaluation& ev, System& sy) {
     evaluate_values(p, state, ev);
+    apply_walls(p, options, state, ev, true);
     update_active_set(p, joint_of, state, ev.Q);
     build_residual(p, state, ev, joint_of, sy);
   };
@@ -525,6 +591,9 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     prepare(s, e, sys);
   } else {
     evaluate_values(p, s, e);
+    // The walls' min-map even here: a warm start's contacts stay (λ > 0), and a disk the new
+    // problem puts through a wall comes onto it.
+    apply_walls(p, options, s, e, true);
     free_least_pressing(p, joint_of, s, e.Q);
     build_residual(p, s, e, joint_of, sys);
   }
@@ -601,7 +670,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
       prepare(s, e, sys);
       continue;
     }
-    if (iteration >= options.max_iterations) break;
+    if (pseudo_dt <= 0 && iteration >= options.max_iterations) break;
     ++iteration;
     force_step = false;
     linearize(s, e, sys);
@@ -610,70 +679,144 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
       failure_status = Status::Singular;
       break;
     }
-    const VectorX delta = newton_step(sys, nq, b.reduced);
-    if (!delta.allFinite() || (sys.J * delta + sys.F).norm() > 1e-6 * (1 + sys.F.norm())) {
-      failure = "the Newton system is singular (a section cannot be moved by its cables here)";
-      failure_status = Status::Singular;
-      break;
-    }
-    // Step limit on the free coordinates; locked ones move onto their limits.
-    double biggest = 0;
-    for (int c : sys.free_coordinates) biggest = std::max(biggest, std::abs(delta[c]));
-    const double alpha0 = biggest > options.max_step ? options.max_step / biggest : 1.0;
-    const double f0 = merit(sys);
-    trial = s;
-    double a = alpha0;
+    // A trial from s along step, scaled; its values, active set and merit in (trial, et, st).
     auto try_step = [&](const VectorX& step, double scale) {
       trial.q = s.q + scale * step.head(nq);
       for (int c = 0; c < nq; ++c)  // exactly onto a limit, not a rounding error past it
         if (s.limit[c] != Limit::Free && scale == 1.0)
           trial.q[c] = s.limit[c] == Limit::Upper ? upper_of(model, joint_of, c) : lower_of(model, joint_of, c);
-      for (size_t u = 0; u < sys.unknown_cables.size(); ++u)
-        trial.tensions[sys.unknown_cables[u]] = s.tensions[sys.unknown_cables[u]] + scale * step[nq + static_cast<int>(u)];
+      const int nc = static_cast<int>(sys.unknown_cables.size());
+      for (int u = 0; u < nc; ++u)
+        trial.tensions[sys.unknown_cables[u]] = s.tensions[sys.unknown_cables[u]] + scale * step[nq + u];
+      trial.lambda = s.lambda;
+      for (int a = 0; a < sys.contacts; ++a) trial.lambda[e.contacts[a]] = s.lambda[e.contacts[a]] + scale * step[nq + nc + a];
       prepare(trial, et, st);
       return merit(st);
     };
+    // Step limit on the free coordinates (locked ones move onto their limits).
+    auto step_scale = [&](const VectorX& step) {
+      double biggest = 0;
+      for (int c : sys.free_coordinates) biggest = std::max(biggest, std::abs(step[c]));
+      return biggest > options.max_step ? options.max_step / biggest : 1.0;
+    };
+    auto accept = [&] {
+      s = trial;
+      std::swap(e, et);
+      std::swap(sys, st);
+      if (options.progress) options.progress(iteration, residual_of(sys));
+    };
+    const double f0 = merit(sys);
+    trial = s;
+    if (pseudo_dt > 0) {
+      // Pseudo-transient continuation: the implicit Euler step of the arm's overdamped motion
+      // D·q̇ = Q(q), i.e. Q(q) − D/Δτ·(q − q_k) = 0 linearised at q_k: it goes downhill in the
+      // arm's energy from wherever it is, through the stretches where the residual's merit has a
+      // local minimum that is no equilibrium. D/Δτ → 0 as Δτ grows: Newton's steps at the end.
+      ++summary.pseudo_time_steps;
+      shift.setZero(nq);
+      for (int c : sys.free_coordinates)
+        shift[c] = std::max(std::abs(e.dQ_dq(c, c)), options.pseudo_time_least_damping) / pseudo_dt;
+      for (int c : sys.free_coordinates) sys.J(c, c) -= shift[c];
+      // A wall a rim has gone through is approached at the same pace, Δτ/(1 + Δτ) of its gap per
+      // step: asked to close all of it at once while the damping holds the arm back, the step
+      // would give the contact an unbounded force.
+      const double pace = pseudo_dt / (1 + pseudo_dt);
+      sys.F.tail(sys.contacts) *= pace;
+      VectorX step = newton_step(sys, nq, b.reduced);
+      const double r0 = std::sqrt(2 * f0);
+      double r1 = HUGE_VAL;
+      if (step.allFinite() && (sys.J * step + sys.F).norm() <= 1e-6 * (1 + sys.F.norm())) {
+        r1 = std::sqrt(2 * try_step(step, step_scale(step)));
+      } else {
+        // Contacts and section sums that hold the same motion twice (a section lying along a
+        // wall) make the system singular: the least-squares step of the same system instead.
+        levenberg_marquardt(sys, nq, b.reduced, options.max_step, options.levenberg_marquardt_tries,
+                            [&](const VectorX& lm_step) {
+                              r1 = std::sqrt(2 * try_step(lm_step, 1.0));
+                              return r1 <= options.pseudo_time_rise * std::max(r0, 1e-300);
+                            });
+      }
+      sys.F.tail(sys.contacts) /= pace;
+      for (int c : sys.free_coordinates) sys.J(c, c) += shift[c];
+      if (!(r1 <= options.pseudo_time_rise * std::max(r0, 1e-300))) {
+        pseudo_dt /= options.pseudo_time_growth;  // too long a pseudo-time step: shorter
+        ++summary.pseudo_time_rejections;
+      } else {
+        pseudo_dt *= std::clamp(r0 / std::max(r1, 1e-300), 1.0 / options.pseudo_time_growth, options.pseudo_time_growth);
+        accept();
+      }
+      summary.final_pseudo_time = pseudo_dt;
+      if (summary.pseudo_time_steps >= options.pseudo_time_steps || !(pseudo_dt > 1e-300)) {
+        failure = fmt::format("stalled at residual {:.3e} N·m: {} pseudo-time steps reached no equilibrium (Δτ {:.2e})",
+                              residual_of(sys), summary.pseudo_time_steps, pseudo_dt);
+        failure_status = Status::Stalled;
+        break;
+      }
+      continue;
+    }
+    // The first stall hands over to the pseudo-time steps (when allowed), the second stops.
+    auto stall = [&](const std::string& why) {
+      if (options.pseudo_time_steps > 0 && summary.pseudo_time_steps == 0) {
+        pseudo_dt = options.pseudo_time_initial;
+        summary.stall_reasons.push_back(why);
+        merit_history.clear();
+        return false;
+      }
+      failure = why;
+      failure_status = Status::Stalled;
+      return true;
+    };
+    const VectorX delta = newton_step(sys, nq, b.reduced);
+    // A singular system (contacts and section sums that hold the same motion twice, a section
+    // that its cables cannot move): no Newton step, the Levenberg–Marquardt steps below.
+    const bool singular = !delta.allFinite() || (sys.J * delta + sys.F).norm() > 1e-6 * (1 + sys.F.norm());
+    double a = singular ? 0.0 : step_scale(delta);
     bool decreased = false;
-    // Down to a thousandth of the step: below that the Levenberg–Marquardt steps do better.
-    for (int tries = 0; tries < 11; ++tries, a *= 0.5) {
+    for (int tries = 0; tries < (singular ? 0 : options.line_search_halvings); ++tries, a *= 0.5) {
       const double f = try_step(delta, a);
-      // A full step that changes which joints rest on interlocks is taken unless it makes the
+      // A full step that changes the active set (interlocks, walls) is taken unless it makes the
       // residual much worse (a watchdog: the merit is not smooth across such a change).
-      const bool set_changed = a == 1.0 && trial.limit != s.limit && watchdog_budget > 0;
-      if (f <= (1 - 1e-4 * a) * f0 || (set_changed && f < 4 * f0)) {
-        if (set_changed && f > f0) --watchdog_budget;
+      const bool set_changed = a == 1.0 && (trial.limit != s.limit || et.contacts != e.contacts) && watchdog_budget > 0;
+      if (f <= (1 - options.armijo * a) * f0 || (set_changed && f < options.watchdog_growth * f0)) {
+        if (set_changed && f > f0) {
+          --watchdog_budget;
+          ++summary.watchdog_steps;
+        }
         decreased = true;
         break;
       }
+      ++summary.line_search_backtracks;
     }
     if (!decreased) {
       // Newton's direction does not descend (a nearly singular system, e.g. near a buckling
       // bifurcation of a section): Levenberg–Marquardt steps on the same residual instead.
-      decreased = levenberg_marquardt(sys, nq, b.reduced, options.max_step,
+      decreased = levenberg_marquardt(sys, nq, b.reduced, options.max_step, options.levenberg_marquardt_tries,
                                       [&](const VectorX& step) { return try_step(step, 1.0) < f0; });
+      summary.levenberg_marquardt_steps += decreased;
       if (!decreased) {
-        failure = fmt::format("stalled at residual {:.3e} N·m: no step reduces it (a local minimum of the "
-                              "residual, not an equilibrium)", residual_of(sys));
-        break;
+        if (stall(singular ? fmt::format("the Newton system is singular at residual {:.3e} N·m ({} free coordinates, "
+                                         "{} wall contacts) and no least-squares step reduces it",
+                                         residual_of(sys), sys.free_coordinates.size(), sys.contacts)
+                           : fmt::format("stalled at residual {:.3e} N·m: no step reduces it (a local minimum of the "
+                                         "residual, not an equilibrium)", residual_of(sys))))
+          break;
+        continue;
       }
     }
     merit_history.push_back(merit(st));
-    if (merit_history.size() > 10 && merit_history.back() > 0.999 * merit_history[merit_history.size() - 11]) {
-      failure = fmt::format("stalled at residual {:.3e} N·m: ten iterations reduced it by less than 0.1 %",
-                            residual_of(st));
-      s = std::move(trial);
-      std::swap(e, et);
-      std::swap(sys, st);
+    const size_t window = static_cast<size_t>(options.stall_window);
+    const bool stagnant = merit_history.size() > window &&
+                          merit_history.back() > options.stall_ratio * merit_history[merit_history.size() - 1 - window];
+    accept();
+    if (stagnant && stall(fmt::format("stalled at residual {:.3e} N·m: {} iterations reduced it by less than {:.2g} %",
+                                      residual_of(sys), options.stall_window, 100 * (1 - options.stall_ratio))))
       break;
-    }
-    s = std::move(trial);
-    std::swap(e, et);
-    std::swap(sys, st);
-    if (options.progress) options.progress(iteration, residual_of(sys));
   }
 
   // Results (e and sys belong to s).
   result.iterations = iteration;
+  summary.newton_steps = iteration - summary.pseudo_time_steps;
+  result.summary = std::move(summary);
   result.residual = residual_of(sys);
   result.joint_angles = s.q;
   result.tensions = e.tensions;
@@ -693,6 +836,25 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   }
   result.X_WT = e.terms.kinematics.X_WT;
   for (const auto& contact : e.terms.wall_contacts) result.wall_forces.push_back({contact.disk, contact.force});
+  result.wall_multipliers = s.lambda;
+  for (int i = 0; i < e.gaps.size(); ++i) {
+    const WallCandidate c = wall_candidate(model, i);
+    if (e.gaps[i] < result.min_wall_gap) {
+      result.min_wall_gap = e.gaps[i];
+      result.min_wall_gap_disk = c.disk;
+      result.min_wall_gap_wall = c.wall;
+    }
+  }
+  for (size_t a = 0; a < e.contacts.size(); ++a) {
+    const int i = e.contacts[a];
+    const WallCandidate c = wall_candidate(model, i);
+    Vector6 W;
+    disk_gap(p.load.walls[c.wall], disk_radius(model, c.disk), disk_half_thickness(model, c.disk),
+             e.terms.kinematics.X_WD[c.disk], &W);
+    const Vector3 force_W = s.lambda[i] * W.head<3>();
+    result.wall_contacts.push_back({c.wall, p.load.walls[c.wall].name, c.disk, s.lambda[i], e.gaps[i], force_W});
+    result.wall_forces.push_back({c.disk, force_W});
+  }
   for (int k = 0; k < m; ++k)
     if (e.slack[k]) result.slack_cables.push_back(model.cables()[k].name);
 
@@ -797,6 +959,7 @@ StaticsResult solve_inverse_once(const model::RobotModel& model, const kinematic
   State s;
   s.q = warm_start ? warm_start->joint_angles : q_even;
   if (warm_start) check_start(model, s.q);
+  if (warm_start) s.lambda = warm_start->wall_multipliers;
   s.tensions.resize(model.cable_count());
   s.driver.assign(model.cable_count(), false);
   for (int k = 0; k < model.cable_count(); ++k) s.tensions[k] = model.cables()[k].pretension;
@@ -820,7 +983,9 @@ StaticsResult solve_inverse_once(const model::RobotModel& model, const kinematic
     }
   }
   s.limit = limits_at(model, s.q);
-  return solve(p, s, options, workspace);
+  StaticsResult r = solve(p, s, options, workspace);
+  r.summary.warm_start = warm_start != nullptr;
+  return r;
 }
 
 // The configuration a fraction λ of the way from `from` to `to`: θ of a 1-DoF section, and the
@@ -853,20 +1018,39 @@ Load scaled(const Load& load, double lambda) {
 // Continuation after a failed solve: step(λ, previous) for λ = 1/n, 2/n, … 1, each warm-started
 // from the step before, with n = 4, 8, 16 until every step converges (the last may also end
 // infeasible: beyond the rated loads is an answer). Returns the failed result if none does.
+// A result reached after `failed`: its attempts and solves count in the answer's summary.
+void record_fallback(StaticsResult& next, const StaticsResult& failed) {
+  auto attempts = failed.summary.attempts;
+  if (failed.status != Status::Converged) attempts.push_back(failed.brief_report());
+  attempts.insert(attempts.end(), next.summary.attempts.begin(), next.summary.attempts.end());
+  next.summary.attempts = std::move(attempts);
+  next.summary.solves += failed.summary.solves;
+  next.summary.warm_start = failed.summary.warm_start;
+}
+
 template <typename Step>
-StaticsResult continue_in_steps(StaticsResult failed, Step&& step) {
-  for (int steps = 4; steps <= 16; steps *= 2) {
+StaticsResult continue_in_steps(StaticsResult failed, const Options& options, Step&& step) {
+  for (int steps = options.continuation_first; steps <= options.continuation_most; steps *= 2) {
     StaticsResult previous;
     bool ok = true;
-    int iterations = failed.iterations;
+    int iterations = failed.iterations, solves = failed.summary.solves;
     for (int i = 1; i <= steps && ok; ++i) {
       StaticsResult next = step(static_cast<double>(i) / steps, i == 1 ? nullptr : &previous);
       iterations += next.iterations;
+      solves += next.summary.solves;
       ok = next.is_converged() || (i == steps && next.status == Status::Infeasible);
+      if (!ok) failed.summary.attempts.push_back(fmt::format("continuation in {} steps, step {}: {}", steps, i, next.brief_report()));
       previous = std::move(next);
     }
-    previous.iterations = iterations;
-    if (ok) return previous;
+    failed.iterations = iterations;
+    failed.summary.solves = solves;
+    if (ok) {
+      previous.iterations = iterations;
+      record_fallback(previous, failed);
+      previous.summary.solves = solves;
+      previous.summary.continuation_steps = steps;
+      return previous;
+    }
   }
   return failed;
 }
@@ -878,7 +1062,7 @@ StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::Se
                             const StaticsResult* warm_start, Workspace* workspace) {
   StaticsResult r = solve_inverse_once(model, configuration, load, directions, options, warm_start, workspace);
   auto stalled = [](const StaticsResult& result) {
-    return result.status == Status::MaxIterations || result.status == Status::Singular;
+    return result.status == Status::MaxIterations || result.status == Status::Singular || result.status == Status::Stalled;
   };
   // Newton can stall far from the equilibrium (the backbone is weak against the cables and gravity,
   // so the split among a section's joints is ill-conditioned, and a tip section can buckle into a
@@ -888,11 +1072,13 @@ StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::Se
   if (stalled(r) && warm_start) {
     StaticsResult cold = solve_inverse_once(model, configuration, load, directions, options, nullptr, workspace);
     cold.iterations += r.iterations;
+    record_fallback(cold, r);
+    cold.summary.cold_restart = true;
     r = std::move(cold);
   }
   if (stalled(r)) {
     const auto straight = kinematics::straight_configuration(model);
-    r = continue_in_steps(std::move(r), [&](double lambda, const StaticsResult* previous) {
+    r = continue_in_steps(std::move(r), options, [&](double lambda, const StaticsResult* previous) {
       return solve_inverse_once(model, blended(model, straight, configuration, lambda), scaled(load, lambda),
                                 directions, options, previous, workspace);
     });
@@ -930,7 +1116,7 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
   check_start(model, q_start);
   auto once = [&](const VectorX& T, const Load& l, const VectorX& start) {
     Problem p{Mode::Tension, model, l, directions, direction_mask(directions), T, {}, {}};
-    const State s{start, T, limits_at(model, start), {}};
+    const State s{start, T, limits_at(model, start), {}, {}};
     StaticsResult r = solve(p, s, options, workspace);
     if (r.is_converged()) return r;
     // A start far from the equilibrium (a load added to a held shape folds it onto its
@@ -938,6 +1124,8 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
     p.keep_start_set = false;
     StaticsResult again = solve(p, s, options, workspace);
     again.iterations += r.iterations;
+    record_fallback(again, r);
+    again.summary.min_map_restart = true;
     return again;
   };
   StaticsResult r = once(tensions, load, q_start);
@@ -948,7 +1136,7 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
   if (!r.is_converged()) {
     VectorX pretension(model.cable_count());
     for (int k = 0; k < model.cable_count(); ++k) pretension[k] = std::min(model.cables()[k].pretension, tensions[k]);
-    r = continue_in_steps(std::move(r), [&](double lambda, const StaticsResult* previous) {
+    r = continue_in_steps(std::move(r), options, [&](double lambda, const StaticsResult* previous) {
       return once((1 - lambda) * pretension + lambda * tensions, scaled(load, lambda),
                   previous ? previous->joint_angles : q_start);
     });
@@ -971,7 +1159,9 @@ VectorX spring_tensions(const model::RobotModel& model, const VectorX& u, const 
 
 StaticsResult forward_displacement(const model::RobotModel& model, const VectorX& displacements, const Load& load,
                                    const std::vector<FrictionDirection>& directions, const VectorX& q_start,
-                                   const VectorX* tensions_start, const Options& options, Workspace* workspace) {
+                                   const VectorX* tensions_start, const VectorX* lambda_start, const Options& options,
+                                   Workspace* workspace, const std::vector<bool>* on_tension = nullptr,
+                                   const VectorX* held_tensions = nullptr) {
   if (displacements.size() != model.cable_count())
     throw InvalidArgument(fmt::format("expected {} displacements, got {}", model.cable_count(), displacements.size()));
   for (int k = 0; k < displacements.size(); ++k)
@@ -979,22 +1169,41 @@ StaticsResult forward_displacement(const model::RobotModel& model, const VectorX
       throw InvalidArgument(fmt::format("displacement of cable {} is not a finite number", model.cables()[k].name));
   check_start(model, q_start);
   validate_directions(model, directions);
-  auto once = [&](const VectorX& u, const Load& l, const VectorX& q0, const VectorX* T0) {
+  auto once = [&](const VectorX& u, const Load& l, const VectorX& q0, const VectorX* T0, const VectorX* lambda0,
+                  const VectorX* held) {
     // The min-map's first guess: from straight it leads to the equilibrium the inverse solved
     // for, where the start's set can lead to another one.
     Problem p{Mode::Displacement, model, l, directions, direction_mask(directions), u, {}, {}, false};
     const bool given = T0 && T0->size() == model.cable_count();
-    State s{q0, given ? *T0 : spring_tensions(model, u, l, directions, q0), limits_at(model, q0), {}};
-    return solve(p, s, options, workspace);
+    if (on_tension) {
+      p.on_tension = *on_tension;
+      p.held_tensions = *held;
+    }
+    State s{q0, given ? *T0 : spring_tensions(model, u, l, directions, q0), limits_at(model, q0), {}, {}};
+    if (!given && on_tension)
+      for (int k = 0; k < model.cable_count(); ++k)
+        if ((*on_tension)[k]) s.tensions[k] = (*held)[k];
+    if (lambda0) s.lambda = *lambda0;
+    StaticsResult r = solve(p, s, options, workspace);
+    r.summary.warm_start = given;
+    return r;
   };
-  StaticsResult r = once(displacements, load, q_start, tensions_start);
+  StaticsResult r = once(displacements, load, q_start, tensions_start, lambda_start, held_tensions);
   // Far from the start Newton can stall; then continue the displacements and the load from a
   // fraction of the way in steps, each warm-started from the last (the equilibrium reached is the
   // one this continuation from the start leads to).
   if (!r.is_converged()) {
-    r = continue_in_steps(std::move(r), [&](double lambda, const StaticsResult* previous) {
+    r = continue_in_steps(std::move(r), options, [&](double lambda, const StaticsResult* previous) {
+      // A cable held on tension goes there from its pretension.
+      VectorX held;
+      if (held_tensions) {
+        held = *held_tensions;
+        for (int k = 0; k < model.cable_count(); ++k)
+          held[k] = (1 - lambda) * std::min(model.cables()[k].pretension, held[k]) + lambda * held[k];
+      }
       return once(lambda * displacements, scaled(load, lambda), previous ? previous->joint_angles : q_start,
-                  previous ? &previous->tensions : nullptr);
+                  previous ? &previous->tensions : nullptr, previous ? &previous->wall_multipliers : nullptr,
+                  held_tensions ? &held : nullptr);
     });
   }
   return r;
@@ -1005,14 +1214,74 @@ StaticsResult forward_displacement(const model::RobotModel& model, const VectorX
 StaticsResult solve_forward_displacement(const model::RobotModel& model, const VectorX& displacements,
                                          const Load& load, const std::vector<FrictionDirection>& directions,
                                          const VectorX& q_start, const Options& options, Workspace* workspace) {
-  return forward_displacement(model, displacements, load, directions, q_start, nullptr, options, workspace);
+  return forward_displacement(model, displacements, load, directions, q_start, nullptr, nullptr, options, workspace);
+}
+
+namespace {
+
+StaticsResult forward_hold(const model::RobotModel& model, const MixedHold& hold, const Load& load,
+                           const std::vector<FrictionDirection>& directions, const VectorX& q_start,
+                           const StaticsResult* start, const Options& options, Workspace* workspace) {
+  const int m = model.cable_count();
+  if (static_cast<int>(hold.cables.size()) != m)
+    throw InvalidArgument(fmt::format("hold: expected a hold for each of the {} cables, got {}", m, hold.cables.size()));
+  std::vector<bool> on_tension(m);
+  bool any_displacement = false;
+  for (int k = 0; k < m; ++k) {
+    on_tension[k] = hold.cables[k] == CableHold::Tension;
+    any_displacement |= !on_tension[k];
+  }
+  VectorX u = VectorX::Zero(m), T = VectorX::Zero(m);
+  for (int k = 0; k < m; ++k) {
+    const auto& cable = model.cables()[k];
+    if (on_tension[k]) {
+      if (hold.tensions.size() != m)
+        throw InvalidArgument(fmt::format("hold: cable {} is held on tension, but {} tensions were given for {} cables",
+                                          cable.name, hold.tensions.size(), m));
+      T[k] = hold.tensions[k];
+      if (!std::isfinite(T[k]) || T[k] < 0)
+        throw InvalidArgument(fmt::format("tension of cable {} must be zero or positive, got {} N", cable.name, T[k]));
+      if (T[k] > cable.rated_load)
+        throw InvalidArgument(fmt::format("tension of cable {} is {} N, above its rated load {} N", cable.name, T[k],
+                                          cable.rated_load));
+    } else {
+      if (hold.displacements.size() != m)
+        throw InvalidArgument(fmt::format("hold: cable {} is held on displacement, but {} displacements were given for {} cables",
+                                          cable.name, hold.displacements.size(), m));
+      u[k] = hold.displacements[k];
+    }
+  }
+  if (!any_displacement) {
+    const VectorX& q0 = start ? start->joint_angles : q_start;
+    return solve_forward_tension(model, T, load, directions, q0, options, workspace);
+  }
+  StaticsResult r = start ? forward_displacement(model, u, load, directions, start->joint_angles, &start->tensions,
+                                                 &start->wall_multipliers, options, workspace, &on_tension, &T)
+                          : forward_displacement(model, u, load, directions, q_start, nullptr, nullptr, options, workspace,
+                                                 &on_tension, &T);
+  if (std::find(on_tension.begin(), on_tension.end(), true) != on_tension.end()) r.control_mode = "mixed";
+  return r;
+}
+
+}  // namespace
+
+StaticsResult solve_forward(const model::RobotModel& model, const MixedHold& hold, const Load& load,
+                            const std::vector<FrictionDirection>& directions, const VectorX& q_start,
+                            const Options& options, Workspace* workspace) {
+  return forward_hold(model, hold, load, directions, q_start, nullptr, options, workspace);
+}
+
+StaticsResult solve_forward(const model::RobotModel& model, const MixedHold& hold, const Load& load,
+                            const std::vector<FrictionDirection>& directions, const StaticsResult& start,
+                            const Options& options, Workspace* workspace) {
+  return forward_hold(model, hold, load, directions, start.joint_angles, &start, options, workspace);
 }
 
 StaticsResult solve_forward_displacement(const model::RobotModel& model, const VectorX& displacements,
                                          const Load& load, const std::vector<FrictionDirection>& directions,
                                          const StaticsResult& start, const Options& options, Workspace* workspace) {
-  return forward_displacement(model, displacements, load, directions, start.joint_angles, &start.tensions, options,
-                              workspace);
+  return forward_displacement(model, displacements, load, directions, start.joint_angles, &start.tensions,
+                              &start.wall_multipliers, options, workspace);
 }
 
 }  // namespace slender::statics

@@ -14,6 +14,33 @@ void Options::validate() const {
     throw InvalidArgument(fmt::format("constraint tolerance must be positive, got {}", constraint_tolerance));
   if (max_iterations < 1) throw InvalidArgument(fmt::format("iteration limit must be at least 1, got {}", max_iterations));
   if (!(max_step > 0)) throw InvalidArgument(fmt::format("maximum step must be positive, got {}", max_step));
+  auto at_least = [](int value, int least, const char* what) {
+    if (value < least) throw InvalidArgument(fmt::format("{} must be at least {}, got {}", what, least, value));
+  };
+  at_least(line_search_halvings, 1, "line-search halvings");
+  at_least(watchdog_steps, 0, "watchdog steps");
+  at_least(limit_retries, 0, "limit retries");
+  at_least(levenberg_marquardt_tries, 0, "Levenberg–Marquardt tries");
+  at_least(stall_window, 1, "stall window");
+  at_least(pseudo_time_steps, 0, "pseudo-time steps");
+  at_least(continuation_first, 1, "continuation steps");
+  if (continuation_most < continuation_first)
+    throw InvalidArgument(fmt::format("continuation: the most steps ({}) must not be below the first ({})", continuation_most,
+                                      continuation_first));
+  auto positive = [](double value, const char* what) {
+    if (!(value > 0) || !std::isfinite(value)) throw InvalidArgument(fmt::format("{} must be positive, got {}", what, value));
+  };
+  positive(armijo, "Armijo constant");
+  positive(watchdog_growth, "watchdog growth");
+  positive(pseudo_time_initial, "initial pseudo-time step");
+  positive(pseudo_time_least_damping, "pseudo-time damping");
+  if (!(stall_ratio > 0 && stall_ratio <= 1)) throw InvalidArgument(fmt::format("stall ratio must be in (0, 1], got {}", stall_ratio));
+  if (!(pseudo_time_growth > 1) || !std::isfinite(pseudo_time_growth))
+    throw InvalidArgument(fmt::format("pseudo-time growth must be above 1, got {}", pseudo_time_growth));
+  if (!(pseudo_time_rise >= 1) || !std::isfinite(pseudo_time_rise))
+    throw InvalidArgument(fmt::format("pseudo-time rise must be at least 1, got {}", pseudo_time_rise));
+  if (!(wall_activation_stiffness > 0) || !std::isfinite(wall_activation_stiffness))
+    throw InvalidArgument(fmt::format("wall activation stiffness must be positive, got {} N/m", wall_activation_stiffness));
 }
 
 Vector3 Channel::force_on(const Vector3& p_W, Matrix3* df_dp) const {
@@ -50,6 +77,7 @@ const char* to_string(Status status) {
   switch (status) {
     case Status::Converged: return "converged";
     case Status::MaxIterations: return "not converged (iteration limit)";
+    case Status::Stalled: return "not converged (stalled)";
     case Status::Singular: return "not converged (singular system)";
     case Status::Infeasible: return "infeasible";
     case Status::RatedLoadExceeded: return "converged, rated load exceeded";
@@ -64,6 +92,36 @@ std::string StaticsResult::brief_report() const {
     if (min_stiffness_eigenvalue != 0.0) s += fmt::format(" (least stiffness eigenvalue {:.4g} N·m/rad)", min_stiffness_eigenvalue);
   }
   if (!message.empty()) s += ": " + message;
+  return s;
+}
+
+std::string StaticsResult::full_report() const {
+  const Summary& m = summary;
+  std::string s = brief_report() + "\n";
+  std::string how = m.warm_start ? "warm start" : "cold start";
+  if (m.cold_restart) how += ", then cold from the even split";
+  if (m.min_map_restart) how += ", then the min-map's active set";
+  if (m.continuation_steps > 0) how += fmt::format(", then a continuation in {} steps", m.continuation_steps);
+  s += fmt::format("  reached by     {} ({} solve{})\n", how, m.solves, m.solves == 1 ? "" : "s");
+  s += fmt::format("  last solve     {} Newton steps, {} line-search halvings, {} Levenberg–Marquardt steps, {} watchdog steps\n",
+                   m.newton_steps, m.line_search_backtracks, m.levenberg_marquardt_steps, m.watchdog_steps);
+  if (m.pseudo_time_steps > 0)
+    s += fmt::format("  pseudo-time    {} steps ({} retried shorter), Δτ at the end {:.3g}\n", m.pseudo_time_steps,
+                     m.pseudo_time_rejections, m.final_pseudo_time);
+  for (const auto& why : m.stall_reasons) s += "  handed over    " + why + "\n";
+  for (const auto& a : m.attempts) s += "  failed before  " + a + "\n";
+  int locked = 0;
+  for (bool b : at_limit) locked += b;
+  s += fmt::format("  interlocks     {} coordinates at a limit\n", locked);
+  for (const auto& c : wall_contacts)
+    s += fmt::format("  wall contact   disk {} on the {}: {:.4g} N, gap {:.2e} m\n", c.disk, c.wall_name, c.force, c.gap);
+  if (std::isfinite(min_wall_gap) && wall_contacts.empty())
+    s += fmt::format("  walls          least gap {:.4f} mm (disk {})\n", 1e3 * min_wall_gap, min_wall_gap_disk);
+  if (!slack_cables.empty()) {
+    s += "  slack          ";
+    for (size_t i = 0; i < slack_cables.size(); ++i) s += (i ? ", " : "") + slack_cables[i];
+    s += "\n";
+  }
   return s;
 }
 

@@ -83,4 +83,10 @@ double stretch_compliance(const model::RobotModel& model, const ConfigurationTer
 void stretch_compliance_gradient(const model::RobotModel& model, const ConfigurationTerms& terms, int cable,
                                  FrictionDirection direction, Eigen::Ref<VectorX> gradient);
 
+/// Second derivatives of one joint's step, for coordinate pair (a, b) of that joint (0 or 1), in the
+/// proximal disk frame: ∂²P/∂q_a∂q_b of the distal disk's origin and ∂Ω_a/∂q_b of its rotation
+/// axis (central differences of the analytic first derivatives, h = 1e-6 rad).
+void joint_step_second_derivatives(const model::Joint& joint, const VectorX& q, int a, int b, Vector3& P_ab,
+                                   Vector3& Omega_ab);
+
 }  // namespace slender::statics

@@ -71,4 +71,29 @@ StaticsResult solve_forward_displacement(const model::RobotModel& model, const V
                                          const StaticsResult& start, const Options& options = {},
                                          Workspace* workspace = nullptr);
 
+/// How a motor holds its cable in a forward solve: at its displacement (position control; the
+/// cable a spring on its length) or at its tension (force control, its load cell).
+enum class CableHold { Displacement, Tension };
+
+/// Each cable on displacement or on tension (model-notes §7, "a per-cable hold").
+struct MixedHold {
+  std::vector<CableHold> cables;  ///< one per cable, in the robot file's order
+  VectorX displacements;          ///< [m], + pulling in: the held values of the cables on displacement
+  VectorX tensions;               ///< [N]: the held values of the cables on tension
+};
+
+/// Forward solve of a mixed hold: Newton on the joint angles and every tension, a cable on
+/// displacement with the row T_k = max(0, (u_k + ΔL_k(q))/c_k(q)) (slack at zero), one on tension
+/// with T_k = its held value. Every cable on tension is the tension-controlled solve, every one on
+/// displacement the displacement-controlled solve.
+/// @throws InvalidArgument for a hold or value missing for a cable, a negative tension or one above
+///         the cable's rated load, a non-finite displacement, a bad load, a start beyond a limit.
+StaticsResult solve_forward(const model::RobotModel& model, const MixedHold& hold, const Load& load,
+                            const std::vector<FrictionDirection>& directions, const VectorX& q_start,
+                            const Options& options = {}, Workspace* workspace = nullptr);
+/// Warm start from a previous solution: its joint angles, tensions and wall contacts.
+StaticsResult solve_forward(const model::RobotModel& model, const MixedHold& hold, const Load& load,
+                            const std::vector<FrictionDirection>& directions, const StaticsResult& start,
+                            const Options& options = {}, Workspace* workspace = nullptr);
+
 }  // namespace slender::statics

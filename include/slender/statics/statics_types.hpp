@@ -1,6 +1,7 @@
 #pragma once
 /// Inputs and outputs shared by the static solves (model-notes §3).
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -40,12 +41,40 @@ struct Channel {
   Vector3 force_on(const Vector3& p_W, Matrix3* df_dp = nullptr) const;
 };
 
+enum class WallShape {
+  InsideCylinder,   ///< the disks stay inside: a port's bore, the outer liner
+  OutsideCylinder,  ///< the disks stay outside: the inner liner
+  Plane,            ///< the disks stay on the side the normal points to: an axial wall
+};
+
+/// A rigid wall the disks' rims may rest on: a unilateral contact of the active set (model-notes
+/// §7), with gap g ≥ 0 on each rim circle of each disk it holds, a contact force λ ≥ 0 and
+/// λ·g = 0 (walls.hpp). Resting on a wall is an equilibrium, reported with its force.
+struct Wall {
+  std::string name = "wall";               ///< named in messages and results ("port wall")
+  WallShape shape = WallShape::InsideCylinder;
+  Vector3 point_W = Vector3::Zero();       ///< on the axis (cylinder) or on the plane, in W [m]
+  /// Unit axis (cylinder), or the plane's unit normal pointing into the free side, in W.
+  Vector3 direction_W = Vector3::UnitZ();
+  double radius = 0.0;                     ///< (cylinder) [m]
+  /// (cylinder) The wall holds a disk whose centre's axial position (p − point)·direction lies in
+  /// [axial_begin, axial_end] [m]; outside that range the disk is not held (the port's mouth).
+  double axial_begin = -std::numeric_limits<double>::infinity();
+  double axial_end = std::numeric_limits<double>::infinity();
+  /// A hole through the wall (the port through the outer liner): a disk whose centre lies within
+  /// hole_radius of the line through hole_point_W along hole_direction_W is not held (0: no hole) [m].
+  Vector3 hole_point_W = Vector3::Zero();
+  Vector3 hole_direction_W = Vector3::UnitZ();
+  double hole_radius = 0.0;
+};
+
 /// Loads beyond the robot's own weight.
 struct Load {
   double payload_mass = 0.0;                    ///< [kg] at the tool frame origin (adds to the tool's own mass)
   Vector3 tool_force_W = Vector3::Zero();       ///< external force at the tool origin, in W [N]
   Vector3 tool_moment_W = Vector3::Zero();      ///< external moment on the tool, in W [N·m]
-  std::vector<Channel> channels;                ///< guides whose walls push on the disks
+  std::vector<Channel> channels;                ///< guides whose walls push on the disks (a penalty)
+  std::vector<Wall> walls;                      ///< rigid walls on the disks' rims (unilateral contacts)
 };
 
 /// How much to say about stability.
@@ -55,11 +84,54 @@ enum class StabilityCheck {
   Eigenvalue,    ///< also the smallest eigenvalue [N·m/rad]
 };
 
+/// Every number that decides how a solve converges, each with the criterion it decides
+/// (docs/statics.md, "Globalisation").
 struct Options {
-  double residual_tolerance = 1e-11;  ///< max |Q_j| at convergence [N·m]
-  double constraint_tolerance = 1e-12;  ///< section-sum error at convergence [rad] (inverse)
-  int max_iterations = 200;           ///< Newton steps, all active-set changes included
+  /// Converged: max |Q_c| over the free coordinates, every tension row and every wall contact's
+  /// gap row (weighted by 1 N) at most this [N·m].
+  double residual_tolerance = 1e-11;
+  double constraint_tolerance = 1e-12;  ///< converged: section-sum error at most this [rad] (inverse)
+  /// MaxIterations: Newton and pseudo-time steps of one solve (each continuation step counts apart).
+  int max_iterations = 200;
   double max_step = 0.2;              ///< largest change of one joint coordinate per step [rad]
+  /// κ of the walls' min-map: a rim is in contact while λ − κ·g > 0, so it decides which rims an
+  /// iterate puts on a wall (an open rim reaching through it, g < 0) and takes off (λ < 0) [N/m].
+  double wall_activation_stiffness = 1e3;
+  /// Line search: the step is halved up to this many times (to 2⁻¹¹ ≈ 1/2000 of it by default)
+  /// for a decrease of the merit ½|F|²; below that, Levenberg–Marquardt steps do better.
+  int line_search_halvings = 11;
+  /// Armijo: a step of length a is accepted when the merit falls to (1 − armijo·a) of its value.
+  double armijo = 1e-4;
+  /// Watchdog: full steps that change the active set (interlocks, walls, slack) and raise the merit
+  /// by less than watchdog_growth are taken this many times per solve (the merit is not smooth
+  /// across a change of the set).
+  int watchdog_steps = 5;
+  double watchdog_growth = 4.0;
+  /// A free joint converged this many times a hair past its interlock is handed back to the
+  /// active set before the solve says so (a loose residual tolerance lets it converge there).
+  int limit_retries = 3;
+  /// Levenberg–Marquardt: tries of growing damping (×10 from 1e-8 of JᵀJ's largest diagonal)
+  /// when Newton's direction does not descend.
+  int levenberg_marquardt_tries = 14;
+  /// Stagnation: the merit fell by less than (1 − stall_ratio) over stall_window iterations. The
+  /// line search then hands over to the pseudo-transient continuation.
+  int stall_window = 10;
+  double stall_ratio = 0.999;
+  /// Pseudo-transient continuation, where Newton's line search finds no nearby equilibrium:
+  /// steps of Q(q) − D/Δτ·(q − q_prev) = 0 (D the magnitude of each coordinate's own stiffness,
+  /// at least pseudo_time_least_damping), Δτ from pseudo_time_initial growing by the residual's
+  /// fall (at most ×pseudo_time_growth per step) and shrinking by ×(1/pseudo_time_growth) on a
+  /// step that raises the residual more than pseudo_time_rise. Stalled: more than
+  /// pseudo_time_steps such steps without convergence. 0 steps: no pseudo-time.
+  int pseudo_time_steps = 400;
+  double pseudo_time_initial = 0.1;
+  double pseudo_time_growth = 4.0;
+  double pseudo_time_rise = 10.0;
+  double pseudo_time_least_damping = 1e-3;  ///< [N·m/rad]
+  /// Load and shape continuation, last: from straight and unloaded (inverse, displacement) or from
+  /// pretension (tension) in continuation_first steps, doubled up to continuation_most.
+  int continuation_first = 4;
+  int continuation_most = 16;
   StabilityCheck stability = StabilityCheck::Eigenvalue;
   /// (inverse) Also return StaticsResult::sum_sensitivity, ∂q/∂(section sums) at the solution.
   bool sum_sensitivity = false;
@@ -72,6 +144,7 @@ struct Options {
 enum class Status {
   Converged,
   MaxIterations,       ///< did not converge within Options::max_iterations
+  Stalled,             ///< no step reduced the residual, pseudo-time and continuation included
   Singular,            ///< the Newton system became singular
   Infeasible,          ///< (inverse) no admissible tension set holds the shape
   RatedLoadExceeded,   ///< converged, but a cable's tension exceeds its rated load
@@ -100,6 +173,22 @@ struct StaticsResult {
     Vector3 force_W = Vector3::Zero();
   };
   std::vector<WallForce> wall_forces;
+  /// Every disk resting on a Load::walls wall at the solution: which wall, disk (1…, 0 the base),
+  /// the contact force λ ≥ 0 [N], the gap g (0 to the tolerance) [m] and the force on the disk in W [N].
+  struct WallContact {
+    int wall = 0;
+    std::string wall_name;
+    int disk = 0;
+    double force = 0.0;
+    double gap = 0.0;
+    Vector3 force_W = Vector3::Zero();
+  };
+  std::vector<WallContact> wall_contacts;
+  /// The least gap of any rim to any wall that holds it [m] (+inf without walls), and where.
+  double min_wall_gap = std::numeric_limits<double>::infinity();
+  int min_wall_gap_disk = -1, min_wall_gap_wall = -1;
+  /// λ of every wall candidate (walls.hpp: wall_candidate), for a warm start [N].
+  VectorX wall_multipliers;
   bool stability_checked = false;
   bool stable = false;
   double min_stiffness_eigenvalue = 0.0;  ///< when StabilityCheck::Eigenvalue [N·m/rad]
@@ -110,9 +199,31 @@ struct StaticsResult {
   /// solution's active set: joints on an interlock stay there, spare cables at pretension.
   MatrixX sum_sensitivity;
 
+  /// How the answer was reached (Ceres' Summary): the start, the fallbacks taken, the steps.
+  struct Summary {
+    bool warm_start = false;         ///< started from a previous result (or a given start), not cold
+    bool cold_restart = false;       ///< (inverse) the warm start failed; solved again from the even split
+    bool min_map_restart = false;    ///< (tension) the start's active set failed; again from the min-map's
+    int continuation_steps = 0;      ///< the load/shape continuation's steps to the answer (0: none)
+    int solves = 1;                  ///< Newton solves in all, fallbacks and continuation steps included
+    int newton_steps = 0;            ///< of the solve that gave the answer
+    int line_search_backtracks = 0;
+    int levenberg_marquardt_steps = 0;
+    int watchdog_steps = 0;          ///< full steps across an active-set change that raised the merit
+    int pseudo_time_steps = 0;       ///< pseudo-transient continuation steps (0: Newton alone sufficed)
+    int pseudo_time_rejections = 0;  ///< of those, steps retried with a shorter Δτ
+    double final_pseudo_time = 0.0;  ///< Δτ at the end of the pseudo-time steps
+    std::vector<std::string> stall_reasons;  ///< why the line search handed over to pseudo-time
+    std::vector<std::string> attempts;       ///< one line per failed attempt before the answer
+  };
+  Summary summary;
+
   bool is_converged() const { return status == Status::Converged || status == Status::RatedLoadExceeded; }
   /// One line: status, iterations, residual, stability.
   std::string brief_report() const;
+  /// Several lines: the brief report, then how it was reached (start, fallbacks, continuation,
+  /// pseudo-time steps, line search) and the contacts (interlocks, walls, slack cables).
+  std::string full_report() const;
 };
 
 }  // namespace slender::statics
