@@ -21,6 +21,7 @@ struct StaticsOptions {
   LoadOptions load;
   std::string tensions_n;
   std::string displacements_mm;
+  std::string hold;  ///< forward: each cable on displacement or tension; empty: the given values' kind
   std::string plot;  ///< reversal: the bar chart's SVG file
   int max_iterations = 200;
 };
@@ -57,13 +58,23 @@ int statics_inverse(const StaticsOptions& o, std::ostream& out, std::ostream& er
 
 int statics_forward(const StaticsOptions& o, std::ostream& out, std::ostream& err) {
   const auto model = load_model(o.robot);
-  if (o.tensions_n.empty() == o.displacements_mm.empty())
-    throw InvalidArgument("statics forward: give exactly one of --tensions-n or --displacements-mm");
+  if (o.hold.empty() && o.tensions_n.empty() == o.displacements_mm.empty())
+    throw InvalidArgument("statics forward: give exactly one of --tensions-n or --displacements-mm (or both with --hold)");
+  if (o.tensions_n.empty() && o.displacements_mm.empty())
+    throw InvalidArgument("statics forward: --hold needs the held values: --displacements-mm and/or --tensions-n");
   const VectorX q_start = resolve_configuration(model, o.configuration);
   const auto directions = resolve_friction(model, o.load);
   const auto load = resolve_load(o.load);
   statics::StaticsResult r;
-  if (!o.tensions_n.empty()) {
+  if (!o.hold.empty()) {
+    // Each cable on its hold, at the given value of its kind; the default the kind given.
+    statics::MixedHold hold;
+    hold.cables = io::parse_cable_holds(model, o.hold, o.displacements_mm.empty() ? statics::CableHold::Tension
+                                                                                    : statics::CableHold::Displacement);
+    if (!o.displacements_mm.empty()) hold.displacements = io::parse_cable_values(model, o.displacements_mm, 1e-3, "--displacements-mm");
+    if (!o.tensions_n.empty()) hold.tensions = io::parse_cable_values(model, o.tensions_n, 1.0, "--tensions-n");
+    r = statics::solve_forward(model, hold, load, directions, q_start, solver_options(o, err));
+  } else if (!o.tensions_n.empty()) {
     const VectorX T = io::parse_cable_values(model, o.tensions_n, 1.0, "--tensions-n");
     r = statics::solve_forward_tension(model, T, load, directions, q_start, solver_options(o, err));
     if (!o.robot.json && r.is_converged())
@@ -131,6 +142,10 @@ void register_statics_command(CLI::App& app, Action& action) {
   forward->add_option("--tensions-n", fwd->tensions_n, "Input tension of every cable [N], in the robot file's order");
   forward->add_option("--displacements-mm", fwd->displacements_mm,
                       "Motor displacement of every cable [mm], + pulling in, in the robot file's order");
+  forward->add_option("--hold", fwd->hold,
+                      "Each cable on displacement or on tension, e.g. s1+=displacement,s3-=tension (a bare word sets "
+                      "the rest); the held values from --displacements-mm and --tensions-n. Default: every cable on "
+                      "the kind of value given");
   forward->callback([&action, fwd] {
     action = [fwd](std::ostream& out, std::ostream& err) { return statics_forward(*fwd, out, err); };
   });

@@ -37,6 +37,7 @@ struct PlanningOptions {
   double to_feed_mm = std::numeric_limits<double>::quiet_NaN();  ///< NaN: full insertion
   std::function<void(int, int)> progress;  ///< the planner's, when set by the command
   bool midline_c = false;  ///< plan the C on the liner mid-line whatever the scene's c_path offset
+  double payload_g = std::numeric_limits<double>::quiet_NaN();  ///< NaN: the scene's tool mass
 };
 
 inline void add_planning_options(CLI::App& app, PlanningOptions& o) {
@@ -60,6 +61,9 @@ inline void add_planning_options(CLI::App& app, PlanningOptions& o) {
   app.add_option("--max-cable-speed-mm-s", o.max_cable_speed_mm_s, "Motor speed limit of every cable [mm/s]")
       ->check(CLI::PositiveNumber);
   app.add_option("--rate-hz", o.rate_hz, "Trajectory sample rate [Hz]")->check(CLI::PositiveNumber);
+  app.add_option("--payload-g", o.payload_g,
+                 "Payload at the tool in the statics [g] (default: the scene's tool mass, 125 g)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--to-feed-mm", o.to_feed_mm, "Stop the insertion at this feed [mm] (default: full insertion)")
       ->check(CLI::PositiveNumber);
 }
@@ -77,6 +81,9 @@ inline std::unique_ptr<PlanningSetup> make_planning(const PlanningOptions& o) {
   auto s = std::make_unique<PlanningSetup>(PlanningSetup{load_model(o.robot), {}, {}, nullptr, nullptr});
   s->scene = io::load_scene(o.scene_path.empty() ? io::default_scene_path() : o.scene_path);
   if (o.midline_c) s->scene.c_path.offset = 0.0;
+  // --payload-g replaces the scene's tool mass everywhere it is carried (the insertion's statics,
+  // the reach solves, the reports); 0 is the bare arm.
+  if (!std::isnan(o.payload_g)) s->scene.tool.mass = units::g_to_kg(o.payload_g);
   planning::check_robot_fits(s->scene, s->robot);
   s->path = o.path_csv.empty() ? planning::path_from_scene(s->scene, s->robot.total_length())
                                : io::load_waypoint_path(o.path_csv);

@@ -42,6 +42,35 @@ std::vector<statics::FrictionDirection> parse_friction_directions(const model::R
   return out;
 }
 
+std::vector<statics::CableHold> parse_cable_holds(const model::RobotModel& model, const std::string& text,
+                                                  statics::CableHold fallback) {
+  auto hold_from = [](const std::string& word, const std::string& item) {
+    if (word == "displacement") return statics::CableHold::Displacement;
+    if (word == "tension") return statics::CableHold::Tension;
+    throw InvalidArgument(fmt::format("--hold: '{}' in '{}' is neither displacement nor tension", word, item));
+  };
+  std::vector<std::pair<int, statics::CableHold>> single;
+  std::stringstream ss(text);
+  std::string item;
+  bool any = false;
+  while (std::getline(ss, item, ',')) {
+    any = true;
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) {
+      fallback = hold_from(item, item);
+      continue;
+    }
+    const std::string name = item.substr(0, eq);
+    const int k = model.find_cable(name);
+    if (k < 0) throw InvalidArgument(fmt::format("--hold: the robot has no cable '{}'", name));
+    single.emplace_back(k, hold_from(item.substr(eq + 1), item));
+  }
+  if (!any) throw InvalidArgument("--hold: expected displacement, tension or a list of cable=displacement|tension");
+  std::vector<statics::CableHold> out(model.cable_count(), fallback);
+  for (const auto& [k, h] : single) out[k] = h;
+  return out;
+}
+
 Vector3 parse_vector3(const std::string& text, const std::string& what) {
   const auto v = parse_number_list(text, what);
   if (v.size() != 3) throw InvalidArgument(fmt::format("{}: expected 3 numbers X,Y,Z, got {}", what, v.size()));

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "slender/model/robot_model.hpp"
+#include "slender/statics/solvers.hpp"
 #include "slender/statics/statics_types.hpp"
 
 namespace slender::io {
@@ -12,6 +13,12 @@ namespace slender::io {
 /// "release,s1+=pull,s11c0=none" where a bare word sets the default (pull when absent) and
 /// name=direction entries set single cables. @throws InvalidArgument naming the bad entry.
 std::vector<statics::FrictionDirection> parse_friction_directions(const model::RobotModel& model, const std::string& text);
+
+/// Parses --hold: "displacement" or "tension" for every cable, or a list such as
+/// "s1+=displacement,s3-=tension" where a bare word sets the default (`fallback` when absent).
+/// @throws InvalidArgument naming the bad entry.
+std::vector<statics::CableHold> parse_cable_holds(const model::RobotModel& model, const std::string& text,
+                                                  statics::CableHold fallback);
 
 /// "FX,FY,FZ" → vector. @throws InvalidArgument naming `what`.
 Vector3 parse_vector3(const std::string& text, const std::string& what);
