@@ -9,3 +9,8 @@ if(SLENDER_BUILD_TESTS)
   add_test(NAME bench_smoke COMMAND slender_bench --benchmark_min_time=0.001)
   set_tests_properties(bench_smoke PROPERTIES LABELS long TIMEOUT 900)
 endif()
+
+# The random-shape half of scripts/robustness.sh (not a benchmark: a sweep that says how each solve ended).
+add_executable(statics_robustness ${CMAKE_CURRENT_SOURCE_DIR}/robustness/statics_robustness.cpp)
+target_link_libraries(statics_robustness PRIVATE slender::slender slender_build_options)
+target_compile_definitions(statics_robustness PRIVATE SLENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

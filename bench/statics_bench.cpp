@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_fixture.hpp"
+#include "slender/io/robot_file.hpp"
 #include "slender/core/units.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "slender/statics/reversal.hpp"
@@ -124,6 +125,53 @@ void BM_ForwardStatics_Displacement_Warm(benchmark::State& state) {
   report(state, r);
 }
 BENCHMARK(BM_ForwardStatics_Displacement_Warm)->Unit(benchmark::kMicrosecond);
+
+// The two-segment TDCR of Rao et al. (robots/tdcr-two-segment.yaml), tension control: its first
+// cable 3 N above pretension. Cold from straight; warm from the equilibrium at 0.1 N less.
+struct TdcrCase {
+  model::RobotModel model;
+  VectorX tensions, nearby_tensions;
+  std::vector<statics::FrictionDirection> directions;
+  statics::Options options;
+  statics::StaticsResult at_nearby;
+};
+
+const TdcrCase& tdcr_case() {
+  static const TdcrCase c = [] {
+    TdcrCase t{io::load_robot(std::string(SLENDER_SOURCE_DIR) + "/robots/tdcr-two-segment.yaml"), {}, {}, {}, {}, {}};
+    t.tensions.resize(t.model.cable_count());
+    for (int k = 0; k < t.model.cable_count(); ++k) t.tensions[k] = t.model.cables()[k].pretension;
+    t.tensions[0] += 3.0;
+    t.nearby_tensions = t.tensions;
+    t.nearby_tensions[0] -= 0.1;
+    t.directions = statics::uniform_directions(t.model, statics::FrictionDirection::Pulling);
+    t.options.stability = statics::StabilityCheck::None;
+    t.at_nearby = statics::solve_forward_tension(t.model, t.nearby_tensions, {}, t.directions,
+                                                 VectorX::Zero(t.model.coordinate_count()), t.options);
+    return t;
+  }();
+  return c;
+}
+
+void BM_TdcrForward_Cold(benchmark::State& state) {
+  const auto& c = tdcr_case();
+  const VectorX straight = VectorX::Zero(c.model.coordinate_count());
+  statics::Workspace w;
+  statics::StaticsResult r;
+  for (auto _ : state) r = statics::solve_forward_tension(c.model, c.tensions, {}, c.directions, straight, c.options, &w);
+  report(state, r);
+}
+BENCHMARK(BM_TdcrForward_Cold)->Unit(benchmark::kMicrosecond);
+
+void BM_TdcrForward_Warm(benchmark::State& state) {
+  const auto& c = tdcr_case();
+  statics::Workspace w;
+  statics::StaticsResult r;
+  for (auto _ : state)
+    r = statics::solve_forward_tension(c.model, c.tensions, {}, c.directions, c.at_nearby.joint_angles, c.options, &w);
+  report(state, r);
+}
+BENCHMARK(BM_TdcrForward_Warm)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace slender::bench

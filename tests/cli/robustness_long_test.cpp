@@ -1,0 +1,46 @@
+// The stalls of issue 13 as regression tests, and a two-minute subset of scripts/robustness.sh:
+// the runs that stopped with "statics did not converge" before the walls and the pseudo-time
+// steps came into the engine. Each must complete, or stop (exit 1) for a physical reason that is
+// not the solver's ("did not converge", "stalled", "no equilibrium").
+//
+// DISABLED until they pass (issue 13 is not closed by this branch): on branch issue-13 at the
+// commit that adds them, `navigate --step-mm 0.5` still stops at 588 mm ("no equilibrium within 25
+// iterations": the planner's warm attempts stop at their iteration cap before the solver's
+// pseudo-time steps begin). Run them with --gtest_also_run_disabled_tests.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "cli_support.hpp"
+
+namespace slender::test {
+namespace {
+
+void expect_no_solver_failure(const std::string& args) {
+  const auto r = run_cli(args + " --table-every-mm 1000", true);
+  EXPECT_THAT(r.output, ::testing::Not(::testing::HasSubstr("did not converge"))) << args << "\n" << r.output;
+  EXPECT_THAT(r.output, ::testing::Not(::testing::HasSubstr("stalled"))) << args;
+  EXPECT_THAT(r.output, ::testing::Not(::testing::HasSubstr("no equilibrium"))) << args;
+  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << args << "\n" << r.output;
+}
+
+TEST(RobustnessLong, DISABLED_HalfMillimetreStepsInsertPast588mm) { expect_no_solver_failure("navigate --step-mm 0.5"); }
+
+TEST(RobustnessLong, DISABLED_TwoMillimetreStepsWithThePortsWallInsertPast238mm) {
+  expect_no_solver_failure("navigate --step-mm 2 --port-contact");
+}
+
+TEST(RobustnessLong, DISABLED_HalfMillimetreStepsWithThePortsWallInsertPast239mm) {
+  expect_no_solver_failure("navigate --step-mm 0.5 --port-contact --to-feed-mm 300");
+}
+
+TEST(RobustnessLong, DISABLED_TheRetractionWithThePortsWallPasses660mm) {
+  expect_no_solver_failure("navigate --retract --port-contact");
+}
+
+TEST(RobustnessLong, DISABLED_ABareArmAndAHeavyToolInsert) {
+  expect_no_solver_failure("navigate --payload-g 0 --step-mm 2");
+  expect_no_solver_failure("navigate --payload-g 150 --step-mm 2 --port-contact");
+}
+
+}  // namespace
+}  // namespace slender::test
