@@ -218,10 +218,12 @@ std::optional<statics::StaticsResult> InsertionPlanner::statics_continuation(
   // Where a disk comes onto the port's wall the residual has a kink, and Newton from the last
   // step's solution can stall although the equilibrium is there: walk to it from the last step
   // in sub-steps of feed and configuration, each warm-started from the one before.
+  statics::Options sub_step_options = options_.statics;
+  sub_step_options.pseudo_time_steps = 0;  // solve_step_statics' last attempt has them
   auto solve_at = [&](double l, const statics::StaticsResult& start) {
     const VectorX x = from.numbers + l * (to.numbers - from.numbers);
     return statics::solve_inverse(model_, configuration_of(x), step_load(from.feed + l * (to.feed - from.feed)),
-                                  directions, options_.statics, &start, &workspace);
+                                  directions, sub_step_options, &start, &workspace);
   };
   // Which walk gets there differs from step to step (the split among a section's joints is
   // ill-conditioned, docs/statics.md): even quarters first, then sixteenths, then strides that
@@ -471,9 +473,13 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
                         statics::Workspace& workspace, const InsertionPlanner::StaticsFallback& fallback) {
   // One solve from `start`: the last step's solution, or this step's with other directions (the
   // solver falls back on the even split and a continuation from straight by itself).
-  auto attempt = [&](const std::vector<statics::FrictionDirection>& d, const statics::StaticsResult* start) {
+  // Its pseudo-time steps only in the last attempt below: tried in every attempt that fails (and
+  // the first direction guess often does) they made the planner several times slower.
+  auto attempt = [&](const std::vector<statics::FrictionDirection>& d, const statics::StaticsResult* start,
+                     bool pseudo_time = false) {
     statics::Options warm_options = options;
     if (start) warm_options.max_iterations = std::min(options.max_iterations, kWarmIterations);
+    if (!pseudo_time) warm_options.pseudo_time_steps = 0;
     return statics::solve_inverse(model, step.configuration, load, d, warm_options, start, &workspace);
   };
   // First every cable keeps sliding as it did (the first step: all pulled in, or all paid out in a
@@ -505,6 +511,10 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
     // equilibrium is, and an equilibrium the fallback reaches is as good as any.
     if (!out.is_converged() && fallback) {
       if (auto continued = fallback(dirs)) out = std::move(*continued);
+    }
+    if (!out.is_converged() && out.status != statics::Status::Infeasible && options.pseudo_time_steps > 0) {
+      auto last = attempt(dirs, warm, true);
+      if (last.is_converged() || last.status == statics::Status::Infeasible) out = std::move(last);
     }
     if (previous && out.is_converged()) {
       const auto checked = directions_from_rate(out.displacements - previous->displacements, dirs);

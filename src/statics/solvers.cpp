@@ -51,6 +51,11 @@ struct Problem {
   // Displacement: the cables held on tension instead (a mixed hold), at these tensions; empty: none.
   std::vector<bool> on_tension = {};
   VectorX held_tensions = {};
+  // A stall hands over to Options::pseudo_time_steps of pseudo-transient continuation. Only the
+  // last resort of each solve_* sets it, after the warm start, the cold start and the
+  // continuation have failed: the pseudo-time steps are slow (each a Newton system), and where
+  // the cheaper fallbacks find the equilibrium they find it sooner.
+  bool pseudo_time = false;
 };
 
 struct State {
@@ -756,7 +761,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     }
     // The first stall hands over to the pseudo-time steps (when allowed), the second stops.
     auto stall = [&](const std::string& why) {
-      if (options.pseudo_time_steps > 0 && summary.pseudo_time_steps == 0) {
+      if (p.pseudo_time && options.pseudo_time_steps > 0 && summary.pseudo_time_steps == 0) {
         pseudo_dt = options.pseudo_time_initial;
         summary.stall_reasons.push_back(why);
         merit_history.clear();
@@ -929,9 +934,11 @@ namespace {
 
 StaticsResult solve_inverse_once(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,
                                  const Load& load, const std::vector<FrictionDirection>& directions,
-                                 const Options& options, const StaticsResult* warm_start, Workspace* workspace) {
+                                 const Options& options, const StaticsResult* warm_start, Workspace* workspace,
+                                 bool pseudo_time = false) {
   const VectorX q_even = kinematics::joints_from_sections(model, configuration);
   Problem p{Mode::Inverse, model, load, directions, direction_mask(directions), {}, {}, {}};
+  p.pseudo_time = pseudo_time;
   validate_directions(model, directions);
   p.section_cables.resize(model.section_count());
   for (int k = 0; k < model.cable_count(); ++k) p.section_cables[model.cables()[k].section].push_back(k);
@@ -1083,6 +1090,13 @@ StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::Se
                                 directions, options, previous, workspace);
     });
   }
+  if (stalled(r) && options.pseudo_time_steps > 0) {
+    // Last resort: pseudo-time steps from the warm start (or the even split).
+    StaticsResult pt = solve_inverse_once(model, configuration, load, directions, options, warm_start, workspace, true);
+    pt.iterations += r.iterations;
+    record_fallback(pt, r);
+    r = std::move(pt);
+  }
   if (r.status != Status::Converged) {
     // Name the section whose cables ran out: the cable furthest beyond its rated load. A solve that
     // failed with a tension beyond the ratings is infeasible for that reason, whatever else happened.
@@ -1114,8 +1128,9 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
     if (!std::isfinite(tensions[k]) || tensions[k] < 0)
       throw InvalidArgument(fmt::format("tension of cable {} must be zero or positive, got {} N", model.cables()[k].name, tensions[k]));
   check_start(model, q_start);
-  auto once = [&](const VectorX& T, const Load& l, const VectorX& start) {
+  auto once = [&](const VectorX& T, const Load& l, const VectorX& start, bool pseudo_time = false) {
     Problem p{Mode::Tension, model, l, directions, direction_mask(directions), T, {}, {}};
+    p.pseudo_time = pseudo_time;
     const State s{start, T, limits_at(model, start), {}, {}};
     StaticsResult r = solve(p, s, options, workspace);
     if (r.is_converged()) return r;
@@ -1140,6 +1155,12 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
       return once((1 - lambda) * pretension + lambda * tensions, scaled(load, lambda),
                   previous ? previous->joint_angles : q_start);
     });
+  }
+  if (!r.is_converged() && r.status != Status::Infeasible && options.pseudo_time_steps > 0) {
+    StaticsResult pt = once(tensions, load, q_start, true);  // last resort: pseudo-time steps
+    pt.iterations += r.iterations;
+    record_fallback(pt, r);
+    r = std::move(pt);
   }
   return r;
 }
@@ -1170,10 +1191,11 @@ StaticsResult forward_displacement(const model::RobotModel& model, const VectorX
   check_start(model, q_start);
   validate_directions(model, directions);
   auto once = [&](const VectorX& u, const Load& l, const VectorX& q0, const VectorX* T0, const VectorX* lambda0,
-                  const VectorX* held) {
+                  const VectorX* held, bool pseudo_time = false) {
     // The min-map's first guess: from straight it leads to the equilibrium the inverse solved
     // for, where the start's set can lead to another one.
     Problem p{Mode::Displacement, model, l, directions, direction_mask(directions), u, {}, {}, false};
+    p.pseudo_time = pseudo_time;
     const bool given = T0 && T0->size() == model.cable_count();
     if (on_tension) {
       p.on_tension = *on_tension;
@@ -1205,6 +1227,13 @@ StaticsResult forward_displacement(const model::RobotModel& model, const VectorX
                   previous ? &previous->tensions : nullptr, previous ? &previous->wall_multipliers : nullptr,
                   held_tensions ? &held : nullptr);
     });
+  }
+  if (!r.is_converged() && options.pseudo_time_steps > 0) {
+    // Last resort: pseudo-time steps from the start.
+    StaticsResult pt = once(displacements, load, q_start, tensions_start, lambda_start, held_tensions, true);
+    pt.iterations += r.iterations;
+    record_fallback(pt, r);
+    r = std::move(pt);
   }
   return r;
 }

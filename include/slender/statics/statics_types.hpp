@@ -117,8 +117,9 @@ struct Options {
   /// line search then hands over to the pseudo-transient continuation.
   int stall_window = 10;
   double stall_ratio = 0.999;
-  /// Pseudo-transient continuation, where Newton's line search finds no nearby equilibrium:
-  /// steps of Q(q) − D/Δτ·(q − q_prev) = 0 (D the magnitude of each coordinate's own stiffness,
+  /// Pseudo-transient continuation, the last resort of every solve_* (after the warm start, the
+  /// cold start and the load/shape continuation have failed; docs/statics.md): one more solve
+  /// from the start whose first stall hands over to steps of Q(q) − D/Δτ·(q − q_prev) = 0 (D the magnitude of each coordinate's own stiffness,
   /// at least pseudo_time_least_damping), Δτ from pseudo_time_initial growing by the residual's
   /// fall (at most ×pseudo_time_growth per step) and shrinking by ×(1/pseudo_time_growth) on a
   /// step that raises the residual more than pseudo_time_rise. Stalled: more than
@@ -128,7 +129,7 @@ struct Options {
   double pseudo_time_growth = 4.0;
   double pseudo_time_rise = 10.0;
   double pseudo_time_least_damping = 1e-3;  ///< [N·m/rad]
-  /// Load and shape continuation, last: from straight and unloaded (inverse, displacement) or from
+  /// Load and shape continuation, before the pseudo-time steps: from straight and unloaded (inverse, displacement) or from
   /// pretension (tension) in continuation_first steps, doubled up to continuation_most.
   int continuation_first = 4;
   int continuation_most = 16;
