@@ -368,25 +368,44 @@ void update_active_set(const Problem& p, const std::vector<int>& joint_of, State
 }
 
 // The inverse's rule for a section-sum row whose coordinates all rest on limits: the one pressing
-// least stays free.
+// least stays free, among those the sum can hold within their limits. Freed, a coordinate takes
+// what the sum leaves it, target − Σ the others' limits; one that would be put beyond its own limit
+// so cannot be the free one (the sum would hold it there, past its interlock, and the min-map lock
+// it again: a loop that used to end in "the equilibrium found puts … beyond its interlock" — a
+// section of asymmetric interlocks, four joints on each, its sum 0.02° inside the extreme).
 void free_least_pressing(const Problem& p, const std::vector<int>& joint_of, State& s, const VectorX& Q) {
   const auto& model = p.model;
+  constexpr double kWithin = 1e-12;  // [rad]
   for (const auto& row : p.rows) {
-    int least = -1;
-    double least_pressure = std::numeric_limits<double>::infinity();
+    bool all_locked = true;
+    double locked_sum = 0;
     for (int c : row.coordinates) {
       if (s.limit[c] == Limit::Free) {
-        least = -1;
+        all_locked = false;
         break;
       }
+      locked_sum += s.limit[c] == Limit::Upper ? upper_of(model, joint_of, c) : lower_of(model, joint_of, c);
+    }
+    if (!all_locked) continue;
+    int least = -1, least_admissible = -1;
+    double least_pressure = std::numeric_limits<double>::infinity(), least_admissible_pressure = least_pressure;
+    for (int c : row.coordinates) {
       const auto& j = model.joints()[joint_of[c]];
       const double z = s.q[c] + Q[c] / kContactScale;
       const double pressure = s.limit[c] == Limit::Upper ? z - j.upper : j.lower - z;
+      const double at = s.limit[c] == Limit::Upper ? upper_of(model, joint_of, c) : lower_of(model, joint_of, c);
+      const double implied = row.target - (locked_sum - at);
+      const bool admissible = implied >= lower_of(model, joint_of, c) - kWithin && implied <= upper_of(model, joint_of, c) + kWithin;
       if (pressure < least_pressure) {
         least_pressure = pressure;
         least = c;
       }
+      if (admissible && pressure < least_admissible_pressure) {
+        least_admissible_pressure = pressure;
+        least_admissible = c;
+      }
     }
+    if (least_admissible >= 0) least = least_admissible;
     if (least >= 0) s.limit[least] = Limit::Free;
   }
 }
@@ -602,9 +621,8 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     free_least_pressing(p, joint_of, s, e.Q);
     build_residual(p, s, e, joint_of, sys);
   }
-  bool force_step = false;  // a Newton step even though the residual is small (a joint past its limit)
   while (true) {
-    if (!force_step && is_small(sys)) {
+    if (is_small(sys)) {
       // Converged on this active set. The inverse's spare cables: the driver furthest below its
       // pretension becomes a spare, a spare of its section drives.
       bool changed = false;
@@ -659,10 +677,14 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
         }
         if (past >= 0 && limit_retries > 0 && iteration < options.max_iterations) {
           --limit_retries;
-          force_step = true;
           // Should the steps that follow fail, this is what to say.
           past_limit = fmt::format("the equilibrium found puts {} at {:.4f}°, beyond its interlock",
                                    kinematics::joint_label(model, joint_of[past]), units::rad_to_deg(s.q[past]));
+          // The active set of this state, not of the last step's: the min-map puts the joint on
+          // its interlock (and frees instead what its section sum can hold). A Newton step on the
+          // old set first would only raise the merit from its converged value and stall.
+          merit_history.clear();
+          prepare(s, e, sys);
           continue;
         }
         if (past >= 0)
@@ -677,7 +699,6 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     }
     if (pseudo_dt <= 0 && iteration >= options.max_iterations) break;
     ++iteration;
-    force_step = false;
     linearize(s, e, sys);
     if (sys.J.rows() != sys.J.cols()) {
       failure = fmt::format("internal: {} equations for {} unknowns", sys.J.rows(), sys.J.cols());
