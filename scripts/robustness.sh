@@ -9,7 +9,7 @@
 #   STEPS="0.25 0.5 1 2 5" PAYLOADS="0 45.4 90.8 125 150" WALLS="in out" to choose a subset.
 #   JOBS=2 runs that many at once.
 # Runs for as long as it needs (about an hour on two cores at the default matrix); not in CI. A
-# two-minute subset is the `long` test tests/planning/robustness_long_test.cpp.
+# two-minute subset is the `long` test tests/cli/robustness_long_test.cpp.
 set -u
 build=${1:-build}
 out=${2:-robustness.md}

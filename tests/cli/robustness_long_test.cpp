@@ -3,10 +3,9 @@
 // steps came into the engine. Each must complete, or stop (exit 1) for a physical reason that is
 // not the solver's ("did not converge", "stalled", "no equilibrium").
 //
-// DISABLED until they pass (issue 13 is not closed by this branch): on branch issue-13 at the
-// commit that adds them, `navigate --step-mm 0.5` still stops at 588 mm ("no equilibrium within 25
-// iterations": the planner's warm attempts stop at their iteration cap before the solver's
-// pseudo-time steps begin). Run them with --gtest_also_run_disabled_tests.
+// The ones still DISABLED do not pass yet (issue 13 is not closed): run them with
+// --gtest_also_run_disabled_tests. `navigate --step-mm 0.5` passes since the inverse's active set
+// frees only a joint its section sum can hold within its interlocks (docs/statics.md).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -23,7 +22,7 @@ void expect_no_solver_failure(const std::string& args) {
   EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << args << "\n" << r.output;
 }
 
-TEST(RobustnessLong, DISABLED_HalfMillimetreStepsInsertPast588mm) { expect_no_solver_failure("navigate --step-mm 0.5"); }
+TEST(RobustnessLong, HalfMillimetreStepsInsertPast588mm) { expect_no_solver_failure("navigate --step-mm 0.5"); }
 
 TEST(RobustnessLong, DISABLED_TwoMillimetreStepsWithThePortsWallInsertPast238mm) {
   expect_no_solver_failure("navigate --step-mm 2 --port-contact");
