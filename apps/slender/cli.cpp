@@ -1,7 +1,10 @@
 #include "cli.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -14,6 +17,94 @@
 #include "version.hpp"
 
 namespace slender::cli {
+
+namespace {
+
+// A bound as a person writes it: 0.05, 1, 1e-06, 1000000.
+std::string bound_text(double v) {
+  if (v == std::floor(v) && std::abs(v) < 1e15) return fmt::format("{:.0f}", v);
+  return fmt::format("{:g}", v);
+}
+
+// The value of a numeric flag, or the message that refuses it.
+std::string check_number(const std::string& input, double lo, bool lo_open, double hi, const std::string& range) {
+  char* end = nullptr;
+  const double v = std::strtod(input.c_str(), &end);
+  if (input.empty() || end != input.c_str() + input.size()) return fmt::format("'{}' is not a number", input);
+  if (!std::isfinite(v)) return fmt::format("{} is not a finite number (must be {})", input, range);
+  if (v < lo || (lo_open && v == lo) || v > hi) return fmt::format("{} is out of range (must be {})", input, range);
+  return {};
+}
+
+CLI::Validator range_validator(double lo, bool lo_open, double hi) {
+  const double kNone = std::numeric_limits<double>::max();
+  const std::string range = hi >= kNone ? fmt::format("{} {}", lo_open ? ">" : "≥", bound_text(lo))
+                                        : fmt::format("{} to {}", bound_text(lo), bound_text(hi));
+  return CLI::Validator([=](std::string& input) { return check_number(input, lo, lo_open, hi, range); }, range);
+}
+
+// Every floating-point flag of every command refuses nan and ±inf, whatever range it has, and
+// every flag that takes a value refuses an empty one (`--sections-deg ''` is no configuration,
+// not the straight one; `--robot ''` is no robot file, not the default one).
+void check_every_value(CLI::App& app) {
+  const double kAll = std::numeric_limits<double>::max();
+  for (CLI::Option* opt : app.get_options()) {
+    if (opt->get_type_size() == 0) continue;  // a flag without a value
+    opt->check(CLI::Validator([](std::string& input) { return input.empty() ? std::string("an empty value") : std::string(); },
+                              ""));
+    if (opt->get_type_name().rfind("FLOAT", 0) == 0)
+      opt->check(CLI::Validator([=](std::string& input) { return check_number(input, -kAll, false, kAll, "finite"); }, ""));
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) check_every_value(*sub);
+}
+
+// The unit a flag's name ends in (--step-mm: mm), or empty.
+std::string unit_of_flag(const std::string& flag) {
+  static const std::vector<std::pair<std::string, std::string>> kSuffixes{
+      {"-mm-s", "mm/s"}, {"-mm", "mm"}, {"-deg", "°"}, {"-nm", "N·m"}, {"-n", "N"}, {"-g", "g"},
+      {"-kg", "kg"},     {"-hz", "Hz"}, {"-s", "s"}};
+  for (const auto& [suffix, unit] : kSuffixes)
+    if (flag.size() > suffix.size() && flag.compare(flag.size() - suffix.size(), suffix.size(), suffix) == 0) return unit;
+  return {};
+}
+
+// The chosen command path: the app, then each parsed subcommand in turn.
+std::vector<const CLI::App*> command_chain(const CLI::App& app) {
+  std::vector<const CLI::App*> chain{&app};
+  while (!chain.back()->get_subcommands().empty()) chain.push_back(chain.back()->get_subcommands().front());
+  return chain;
+}
+
+std::string command_path(const std::vector<const CLI::App*>& chain) {
+  std::string path = "slender";
+  for (size_t i = 1; i < chain.size(); ++i) path += " " + chain[i]->get_name();
+  return path;
+}
+
+// For a command that takes subcommands and got none: which word was given instead (if any),
+// and the subcommands it takes. Empty when the error is about something else.
+std::string subcommand_message(const std::vector<const CLI::App*>& chain) {
+  const CLI::App& last = *chain.back();
+  const auto subs = last.get_subcommands([](const CLI::App*) { return true; });
+  if (subs.empty() || !last.get_subcommands().empty()) return {};
+  std::string names;
+  for (const CLI::App* sub : subs) names += (names.empty() ? "" : ", ") + sub->get_name();
+  std::string flags;
+  for (const std::string& word : last.remaining()) {
+    if (!word.empty() && word[0] != '-')
+      return fmt::format("'{}' is not a subcommand of '{}'; it takes one of: {}", word, command_path(chain), names);
+    flags += (flags.empty() ? "" : " ") + word;
+  }
+  return fmt::format("'{}' needs a subcommand: one of {}{}", command_path(chain), names,
+                     flags.empty() ? "" : fmt::format(" (and it takes no '{}')", flags));
+}
+
+}  // namespace
+
+CLI::Validator positive() { return range_validator(0.0, true, std::numeric_limits<double>::max()); }
+CLI::Validator non_negative() { return range_validator(0.0, false, std::numeric_limits<double>::max()); }
+CLI::Validator at_least(double lo) { return range_validator(lo, false, std::numeric_limits<double>::max()); }
+CLI::Validator in_range(double lo, double hi) { return range_validator(lo, false, hi); }
 
 void add_robot_options(CLI::App& app, RobotOptions& options) {
   app.add_option("--robot", options.robot_path, "Robot file (YAML); default: robots/aeroengine-16dof.yaml");
@@ -34,7 +125,7 @@ void add_configuration_options(CLI::App& app, ConfigurationOptions& options) {
   auto* shape = app.add_option("--shape", options.shape, "A named configuration: straight or cc (model-notes §5)")
                     ->check(CLI::IsMember({"straight", "cc"}));
   app.add_option("--cc-radius-mm", options.cc_radius_mm, "Radius of the C in the cc shape [mm]")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   sections->excludes(joints)->excludes(file)->excludes(shape);
   joints->excludes(file)->excludes(shape);
   file->excludes(shape);
@@ -52,7 +143,7 @@ VectorX resolve_configuration(const model::RobotModel& model, const Configuratio
 }
 
 void add_load_options(CLI::App& app, LoadOptions& options) {
-  app.add_option("--payload-g", options.payload_g, "Payload at the tool frame origin [g]")->check(CLI::NonNegativeNumber);
+  app.add_option("--payload-g", options.payload_g, "Payload at the tool frame origin [g]")->check(non_negative());
   app.add_option("--tool-force-n", options.tool_force_n, "External force at the tool, world frame: FX,FY,FZ [N]");
   app.add_option("--tool-moment-nm", options.tool_moment_nm, "External moment on the tool, world frame: MX,MY,MZ [N·m]");
   app.add_option("--friction", options.friction,
@@ -106,6 +197,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   register_control_command(app, action);
   register_fit_command(app, action);
   register_export_command(app, action);
+  check_every_value(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -122,9 +214,16 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       out << help_out.str();
       return kExitDone;
     }
-    err << "slender: " << e.what() << "\n";
-    const auto* chosen = app.get_subcommands().empty() ? nullptr : app.get_subcommands().back();
-    err << "Run 'slender " << (chosen ? chosen->get_name() + " " : std::string()) << "--help' for usage.\n";
+    const auto chain = command_chain(app);
+    const std::string about_subcommand = subcommand_message(chain);
+    std::string message = about_subcommand.empty() ? e.what() : about_subcommand;
+    // A flag's value out of range: its unit, from the flag's name.
+    if (dynamic_cast<const CLI::ValidationError*>(&e) && message.rfind("--", 0) == 0) {
+      const std::string unit = unit_of_flag(message.substr(0, message.find(':')));
+      if (!unit.empty()) message += " [" + unit + "]";
+    }
+    err << "slender: " << message << "\n";
+    err << "Run '" << command_path(chain) << " --help' for usage.\n";
     return kExitBadRequest;
   }
   if (!action) {

@@ -26,6 +26,14 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
 /// What a subcommand's callback returns: its exit code (kExitDone or kExitAnswerNo).
 using Action = std::function<int(std::ostream& out, std::ostream& err)>;
 
+/// Checks of numeric flags. Each refuses a value that is not a finite number (nan, inf, -inf,
+/// 1e999) and names its range compactly ("> 0", "≥ 0.05", "1 to 41"), never as 309 digits of
+/// DBL_MAX. run() also refuses a non-finite value of every floating-point flag, checked or not.
+CLI::Validator positive();                      ///< > 0
+CLI::Validator non_negative();                  ///< ≥ 0
+CLI::Validator at_least(double lo);             ///< ≥ lo
+CLI::Validator in_range(double lo, double hi);  ///< lo to hi, both included
+
 /// Options every subcommand that works on a robot takes.
 struct RobotOptions {
   std::string robot_path;  ///< empty: the default robot

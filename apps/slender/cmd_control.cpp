@@ -40,21 +40,21 @@ void add_loop_options(CLI::App& app, LoopOptions& o, int default_cycles) {
       ->check(CLI::IsMember({"all", "tip"}))
       ->capture_default_str();
   app.add_option("--cycles", o.cycles, "Plant moves per command, the feedforward move included")
-      ->check(CLI::Range(1, 1000))
+      ->check(in_range(1, 1000))
       ->capture_default_str();
   app.add_option("--tolerance-mm", o.tolerance_mm, "A command is met when every measured disk is this close [mm]")
-      ->check(CLI::PositiveNumber)
+      ->check(positive())
       ->capture_default_str();
   app.add_option("--gain", o.gain, "Share of the least-squares correction applied per cycle (0…1]")
-      ->check(CLI::Range(1e-6, 1.0))
+      ->check(in_range(1e-6, 1.0))
       ->capture_default_str();
   app.add_option("--posture-gain", o.posture_gain,
                  "Share of the correction's part the measurement does not need, taken back per cycle (0…1)")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(in_range(0.0, 1.0))
       ->capture_default_str();
   app.add_option("--tension-floor", o.tension_floor,
                  "Keep every corrected section's cables at or above this share of their pretension (0: off)")
-      ->check(CLI::Range(0.0, 10.0))
+      ->check(in_range(0.0, 10.0))
       ->capture_default_str();
 }
 
@@ -214,13 +214,13 @@ void register_control_command(CLI::App& app, Action& action) {
   insert->add_option("--from-feed-mm", i->from_feed_mm,
                      "Start the loop at this feed [mm], the arm at rest in the plan's open-loop equilibrium there (the "
                      "plan is still made from 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   insert->add_flag("--keep-c-offset", i->keep_c_offset,
                    "Plan on the scene's C offset (c_path) rather than on the liner mid-line; the loop then holds the "
                    "arm on the offset C");
   insert->add_option("--out", i->out_dir, "Write the closed loop's steps CSV, summary JSON and SVG plots here");
   insert->add_option("--table-every-mm", i->table_every_mm, "Rows of the step table every this many mm")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   insert->callback([&action, i] { action = [i](std::ostream& out, std::ostream& err) { return control_insert(*i, out, err); }; });
 }
 

@@ -89,12 +89,12 @@ void add_synthetic_options(CLI::App& cmd, SyntheticOptions& options, bool headin
                               "Instead of running the experiment, write a SYNTHETIC measurement file made by the model "
                               "(with --perturb and --noise-mm) to this CSV file");
   cmd.add_option("--noise-mm", options.noise_mm, "Synthetic data: Gaussian noise σ on every position/deflection [mm]")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative())
       ->needs(file)
       ->capture_default_str();
   if (heading_noise)
     cmd.add_option("--noise-deg", options.noise_deg, "Synthetic data: Gaussian noise σ on every heading [°]")
-        ->check(CLI::NonNegativeNumber)
+        ->check(non_negative())
         ->needs(file)
         ->capture_default_str();
   cmd.add_option("--seed", options.seed, "Synthetic data: seed of the noise generator")->needs(file)->capture_default_str();

@@ -275,8 +275,8 @@ void register_cc(CLI::App& experiment, Action& action) {
   add_common_options(*cmd, o->common, true);
   cmd->add_option("--measured", o->measured,
                   "Measured section frames (CSV: pose, frame, y_mm, z_mm, heading_deg; docs/experiments.md)");
-  cmd->add_option("--radius-mm", o->radius_mm, "Radius of the C [mm]")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--payload-g", o->payload_g, "Payload on the tool [g]")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--radius-mm", o->radius_mm, "Radius of the C [mm]")->check(positive())->capture_default_str();
+  cmd->add_option("--payload-g", o->payload_g, "Payload on the tool [g]")->check(non_negative())->capture_default_str();
   add_synthetic_options(*cmd, o->synthetic, true);
   cmd->callback([&action, o] {
     action = experiment_action(o, cc_report);

@@ -272,9 +272,9 @@ void register_section(CLI::App& experiment, Action& action) {
   cmd->add_option("--measured", o->measured,
                   "Measured disk centres (CSV: step, payload_g, disk, y_mm, z_mm [, bend_deg]; docs/experiments.md)");
   cmd->add_option("--steps", o->steps, "Equal steps from 0° to 90° (default 9, or the measured file's)")
-      ->check(CLI::Range(1, 1000));
+      ->check(in_range(1, 1000));
   cmd->add_option("--payload-g", o->payload_g, "The payload of the second run, on the end disk [g]")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative())
       ->capture_default_str();
   add_synthetic_options(*cmd, o->synthetic, false);
   cmd->callback([&action, o, cmd] {

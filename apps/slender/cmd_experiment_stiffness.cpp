@@ -274,7 +274,7 @@ void register_stiffness(CLI::App& experiment, Action& action) {
   cmd->add_option("--measured", o->measured,
                   "Measured deflections (CSV: pose, payload_g, deflection_mm; docs/experiments.md)");
   cmd->add_option("--radius-mm", o->radius_mm, "Radius of the C of the C-c shape [mm]")
-      ->check(CLI::PositiveNumber)
+      ->check(positive())
       ->capture_default_str();
   cmd->add_option("--payloads-g", o->payloads_g, "Payloads on the tool [g], comma-separated")->capture_default_str();
   add_synthetic_options(*cmd, o->synthetic, false);

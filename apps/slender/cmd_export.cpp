@@ -124,12 +124,12 @@ void register_export_command(CLI::App& app, Action& action) {
   u->add_flag("--report", urdf->report,
               "Report how far the URDF's hinge chain puts the tool from the model's arc chain over random "
               "admissible shapes (table, or JSON with --json); the URDF goes only to --out");
-  u->add_option("--samples", urdf->samples, "Random shapes for --report (1 to 1000000)")->check(CLI::Range(1, 1000000));
+  u->add_option("--samples", urdf->samples, "Random shapes for --report (1 to 1000000)")->check(in_range(1, 1000000));
   u->add_option("--seed", urdf->seed, "Seed of the random shapes for --report");
   u->add_option("--unlimited-deg", urdf->unlimited_deg,
                 "For --report: each coordinate without interlocks (a continuous-backbone piece) within ± this "
                 "[deg] (0 < value <= 90; default 5)")
-      ->check(CLI::Range(1e-6, 90.0));
+      ->check(in_range(1e-6, 90.0));
   u->callback([&action, urdf] {
     if (urdf->robot.json && !urdf->report)
       throw CLI::ValidationError("--json", "applies to --report only (the URDF itself is XML)");

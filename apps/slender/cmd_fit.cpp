@@ -197,10 +197,10 @@ void register_fit_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--write-robot", o->write_robot, "Write the robot with the fitted identifiable parameters (YAML)");
   cmd->add_option("--radius-mm", o->radius_mm, "C radius of the C-c shape of tests iii and iv [mm]")
-      ->check(CLI::PositiveNumber)
+      ->check(positive())
       ->capture_default_str();
   cmd->add_option("--max-iterations", o->max_iterations, "Levenberg–Marquardt step limit")
-      ->check(CLI::Range(1, 1000))
+      ->check(in_range(1, 1000))
       ->capture_default_str();
   cmd->add_flag("--file-base", o->common.file_base, "Keep the robot file's base pose instead of the test rig's");
   cmd->callback([&action, o] { action = [o](std::ostream& out, std::ostream& err) { return run_fit(*o, out, err); }; });

@@ -104,7 +104,7 @@ int statics_reversal(const StaticsOptions& o, std::ostream& out, std::ostream& e
 void add_common(CLI::App& cmd, StaticsOptions& o) {
   add_robot_options(cmd, o.robot);
   add_load_options(cmd, o.load);
-  cmd.add_option("--max-iterations", o.max_iterations, "Newton iteration limit")->check(CLI::PositiveNumber);
+  cmd.add_option("--max-iterations", o.max_iterations, "Newton iteration limit")->check(positive());
 }
 
 }  // namespace

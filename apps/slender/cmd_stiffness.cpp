@@ -81,7 +81,7 @@ void register_stiffness_command(CLI::App& app, Action& action) {
                                  "by the inverse statics, then held by the motors' displacements or tensions");
   add_robot_options(*cmd, o->robot);
   cmd->add_option("--shape", o->shape, "straight or cc")->check(CLI::IsMember({"straight", "cc"}));
-  cmd->add_option("--cc-radius-mm", o->cc_radius_mm, "Radius of the C in the cc shape [mm]")->check(CLI::PositiveNumber);
+  cmd->add_option("--cc-radius-mm", o->cc_radius_mm, "Radius of the C in the cc shape [mm]")->check(positive());
   cmd->add_option("--payloads-g", o->payloads_g, "Payloads at the tool [g], comma-separated");
   cmd->add_option("--hold", o->hold, "What the motors hold: displacement or tension")
       ->check(CLI::IsMember({"displacement", "tension"}));

@@ -72,7 +72,7 @@ TEST(CliControl, BadRequestsAreRefusedWithExitTwo) {
   expect_refused("control insert --statics-every-mm 5", "statics at every step");
   expect_refused("control insert --to-feed-mm 5000", "beyond the full insertion");
   expect_refused("control insert --to-feed-mm 20 --from-feed-mm 30", "not within the plan");
-  expect_refused("control", "A subcommand is required");
+  expect_refused("control", "'slender control' needs a subcommand: one of hold, insert");
 }
 
 }  // namespace
