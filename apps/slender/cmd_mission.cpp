@@ -9,6 +9,7 @@
 #include "planning_support.hpp"
 #include "reach_support.hpp"
 #include "slender/io/planning_output.hpp"
+#include "slender/planning/plan_check.hpp"
 
 namespace slender::cli {
 
@@ -63,10 +64,14 @@ int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
                        units::m_to_mm(traj.peak_cable_speed));
   text << fmt::format("  planning time    {:.2f} s\n\n", std::chrono::duration<double>(t1 - t0).count());
   int code = kExitDone;
-  if (!plan.is_complete()) {
-    err << "slender: mission stopped during the insertion: " << plan.message << "\n";
+  const auto check = planning::check_plan(model, plan, summary);
+  if (!check.passed) {
+    // A check of the insertion failed: the mission is not done, whether or not the plan went on.
+    err << "slender: mission " << (plan.is_complete() ? "failed a check of the " : "stopped during the ")
+        << "insertion: " << check.message << "\n";
     code = kExitAnswerNo;
-  } else {
+  }
+  if (plan.is_complete()) {
     const WorkSite site = work_site(*s, &plan);
     const auto t2 = std::chrono::steady_clock::now();
     const auto map = map_patch(*s, site, units::mm_to_m(o.patch_size_mm), o.patch_points, offset);
@@ -81,12 +86,15 @@ int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
     write_text_file(dir / "reach-patch.svg", patch_svg(map));
     j["reach"] = patch_to_json(map);
     if (map.reachable == 0) {
+      err << "slender: mission failed: no point of the repair patch is reachable\n";
+      code = kExitAnswerNo;
       // The nearest pose for the patch centre says how far off it is.
       const auto& centre = map.points[map.points.size() / 2].result;
       text << fmt::format("  nearest pose to the patch centre: nozzle {:.1f} mm from its goal, {:.1f}° off the normal\n",
                          units::m_to_mm(centre.position_error), units::rad_to_deg(centre.angle_error));
     }
   }
+  j["complete"] = code == kExitDone;
   write_text_file(dir / "summary.json", j.dump(1) + "\n");
   j["out_dir"] = dir.string();
   j["planning_time_s"] = std::chrono::duration<double>(t1 - t0).count();
@@ -108,11 +116,12 @@ void register_mission_command(CLI::App& app, Action& action) {
   o->planning.port_contact = true;
   auto* cmd = app.add_subcommand(
       "mission", "The main job: the default insertion to full C-c with the 125 g tool, then the tool placed over the "
-                 "default repair patch; prints a summary and writes out/mission/; exit 1 when the insertion stops");
+                 "default repair patch; prints a summary and writes out/mission/; exit 1 when the insertion stops "
+                 "or fails a check or no point of the patch is reachable");
   add_planning_options(*cmd, o->planning);
   cmd->add_option("--out", o->out_dir, "Output directory (default out/mission)");
-  cmd->add_option("--patch-size-mm", o->patch_size_mm, "Side of the square repair patch [mm]")->check(CLI::PositiveNumber);
-  cmd->add_option("--patch-points", o->patch_points, "Grid points a side of the patch")->check(CLI::Range(1, 41));
+  cmd->add_option("--patch-size-mm", o->patch_size_mm, "Side of the square repair patch [mm]")->check(positive());
+  cmd->add_option("--patch-points", o->patch_points, "Grid points a side of the patch")->check(in_range(1, 41));
   cmd->add_option("--patch-offset-mm", o->patch_offset_mm,
                   "Arc along the outer liner from above the tool at full insertion to the patch centre, + towards the "
                   "tip [mm]; default the scene's repair_patch.circumferential_offset_mm");

@@ -6,6 +6,7 @@
 #include "planning_support.hpp"
 #include "slender/io/planning_output.hpp"
 #include "slender/io/text_table.hpp"
+#include "slender/planning/plan_check.hpp"
 
 namespace slender::cli {
 
@@ -61,10 +62,13 @@ int navigate(const NavigateOptions& o, std::ostream& out, std::ostream& err) {
   if (o.retract && plan.is_complete()) plans.emplace_back("retraction", s->planner->retract(plan));
   nlohmann::json j;
   j["schema"] = "slender.navigate/1";
-  bool ok = true;
+  std::vector<std::string> failures;
   for (const auto& [name, p] : plans) {
     const auto summary = planning::summarize(model, p);
-    ok = ok && p.is_complete();
+    // A plan whose own summary reports a failed check (the loaded arm in collision, a rated load
+    // exceeded) is not complete, whatever the planner's status.
+    const auto check = planning::check_plan(model, p, summary);
+    if (!check.passed) failures.push_back(p.is_complete() ? check.message : name + " stopped: " + check.message);
     if (o.planning.robot.json) {
       j[name] = io::plan_summary_to_json(model, p, summary);
     } else {
@@ -74,12 +78,8 @@ int navigate(const NavigateOptions& o, std::ostream& out, std::ostream& err) {
   }
   if (o.planning.robot.json) write_json(out, j);
   if (!o.out_dir.empty() && !o.planning.robot.json) out << "Wrote " << o.out_dir << "/\n";
-  if (!ok) {
-    for (const auto& [name, p] : plans)
-      if (!p.is_complete()) err << "slender: " << name << " stopped: " << p.message << "\n";
-    return kExitAnswerNo;
-  }
-  return kExitDone;
+  for (const auto& f : failures) err << "slender: " << f << "\n";
+  return failures.empty() ? kExitDone : kExitAnswerNo;
 }
 
 }  // namespace
@@ -88,9 +88,9 @@ void register_navigate_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<NavigateOptions>();
   auto* cmd = app.add_subcommand(
       "navigate", "Tip-following insertion through the port: per feed step the section configuration, deviation "
-                  "from the path, clearance to the scene, tensions and displacements; exit 1 on a collision, a "
-                  "rated load exceeded, a joint beyond its interlock or a statics solve that does not converge "
-                  "(the partial plan is still written)");
+                  "from the path, clearance to the scene, tensions and displacements; exit 1 on a collision (also of "
+                  "the loaded arm), a rated load exceeded, a joint beyond its interlock or a statics solve that does "
+                  "not converge (the partial plan is still written)");
   add_planning_options(*cmd, o->planning);
   cmd->add_flag("--retract", o->retract, "Also plan the retraction (the same shapes in reverse, friction reversed)");
   cmd->add_option("--out", o->out_dir, "Write steps CSV, summary JSON and the time-parametrised trajectory (CSV, JSON) here");

@@ -7,6 +7,7 @@
 
 #include "slender/core/units.hpp"
 #include "slender/io/svg_plot.hpp"
+#include "slender/planning/plan_check.hpp"
 #include "slender/io/text_table.hpp"
 
 namespace slender::io {
@@ -38,13 +39,15 @@ std::vector<std::string> config_headers(const model::RobotModel& model) {
 
 nlohmann::json plan_summary_to_json(const model::RobotModel& model, const planning::InsertionResult& plan,
                                     const planning::PlanSummary& s) {
-  (void)model;
+  const planning::PlanCheck check = planning::check_plan(model, plan, s);
   nlohmann::json j;
   j["schema"] = "slender.plan/1";
   j["motion"] = plan.retraction ? "retraction" : "insertion";
   j["status"] = planning::to_string(plan.status);
-  j["complete"] = plan.is_complete();
-  if (!plan.is_complete()) j["message"] = plan.message;
+  // Complete only when the status is and every check the plan reports passed.
+  j["complete"] = check.passed;
+  j["checks_passed"] = check.passed;
+  if (!check.passed) j["message"] = check.message;
   j["partial"] = !plan.is_complete();
   j["steps"] = plan.steps.size();
   j["full_feed_m"] = plan.full_feed;
@@ -133,9 +136,10 @@ std::string plan_steps_csv(const model::RobotModel& model, const planning::Inser
     out += fmt::format(",{:.4f},{},{},{:.4f},{},{},{}", m_to_mm(st.max_deviation), st.deviation_disk,
                        st.deviation_section + 1, m_to_mm(st.clearance.distance), st.clearance.disk,
                        st.clearance.section + 1, st.has_statics ? 1 : 0);
-    for (int k = 0; k < model.cable_count(); ++k) out += st.has_statics ? fmt::format(",{:.4f}", st.tensions[k]) : ",nan";
+    // A step without statics has no tensions: empty fields, not nan.
+    for (int k = 0; k < model.cable_count(); ++k) out += st.has_statics ? fmt::format(",{:.4f}", st.tensions[k]) : ",";
     for (int k = 0; k < model.cable_count(); ++k)
-      out += st.has_statics ? fmt::format(",{:.5f}", m_to_mm(st.displacements[k])) : ",nan";
+      out += st.has_statics ? fmt::format(",{:.5f}", m_to_mm(st.displacements[k])) : ",";
     out += "\n";
   }
   return out;
@@ -186,13 +190,14 @@ nlohmann::json trajectory_to_json(const model::RobotModel& model, const planning
 
 std::string plan_summary_text(const model::RobotModel& model, const planning::InsertionResult& plan,
                               const planning::PlanSummary& s) {
-  (void)model;
+  const planning::PlanCheck check = planning::check_plan(model, plan, s);
   std::string out;
   const char* motion = plan.retraction ? "Retraction" : "Insertion";
-  out += fmt::format("{}: {} ({} steps, feed travel {:.1f} mm of {:.1f} mm){}\n", motion, planning::to_string(plan.status),
+  out += fmt::format("{}: {} ({} steps, feed travel {:.1f} mm of {:.1f} mm){}\n", motion,
+                     plan.is_complete() && !check.passed ? "FAILED its checks" : planning::to_string(plan.status),
                      plan.steps.size(), m_to_mm(s.feed_travel), m_to_mm(plan.full_feed),
                      plan.is_complete() ? "" : " — PARTIAL");
-  if (!plan.is_complete()) out += "  " + plan.message + "\n";
+  if (!check.passed) out += "  " + check.message + "\n";
   if (plan.steps.empty()) return out;
   const auto& w = plan.steps[s.worst_deviation_step];
   out += fmt::format("  worst deviation  {:8.3f} mm at step {} (feed {:.1f} mm), disk {} (section {})\n",
