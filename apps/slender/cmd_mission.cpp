@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "planning_support.hpp"
+#include "progress.hpp"
 #include "reach_support.hpp"
 #include "slender/io/planning_output.hpp"
 #include "slender/planning/plan_check.hpp"
@@ -17,13 +18,17 @@ namespace {
 
 struct MissionOptions {
   PlanningOptions planning;
+  ProgressOptions progress;
   std::string out_dir = "out/mission";
   double patch_size_mm = 40.0;
   int patch_points = 5;
   std::optional<double> patch_offset_mm;  ///< default: the scene's repair_patch
 };
 
-int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
+int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
+  MissionOptions o = o_in;
+  Progress progress(err, o.progress);
+  o.planning.progress = progress.step_callback();
   // The human summary; with --json the summary's JSON goes to stdout instead.
   std::ostringstream text;
   const auto t0 = std::chrono::steady_clock::now();
@@ -31,7 +36,9 @@ int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
   const double offset = patch_offset(*s, o.patch_offset_mm);  // a bad flag fails before the planning
   const auto& model = s->planner->model();
   const std::filesystem::path dir = o.out_dir;
+  progress.start("insertion");
   const auto plan = s->planner->insert();
+  progress.finish();
   const auto summary = planning::summarize(model, plan);
   const auto t1 = std::chrono::steady_clock::now();
   // Trajectory, tables and plots (also for a partial plan).
@@ -74,7 +81,10 @@ int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
   if (plan.is_complete()) {
     const WorkSite site = work_site(*s, &plan);
     const auto t2 = std::chrono::steady_clock::now();
-    const auto map = map_patch(*s, site, units::mm_to_m(o.patch_size_mm), o.patch_points, offset);
+    progress.start("repair patch", "targets");
+    const auto map =
+        map_patch(*s, site, units::mm_to_m(o.patch_size_mm), o.patch_points, offset, progress.step_callback());
+    progress.finish();
     const auto t3 = std::chrono::steady_clock::now();
     text << fmt::format("Tool placement over the repair patch (outer liner, centred {:.0f} mm along it from above the tool "
                        "at full insertion; docs/planning.md):\n",
@@ -119,6 +129,7 @@ void register_mission_command(CLI::App& app, Action& action) {
                  "default repair patch; prints a summary and writes out/mission/; exit 1 when the insertion stops "
                  "or fails a check or no point of the patch is reachable");
   add_planning_options(*cmd, o->planning);
+  add_progress_options(*cmd, o->progress);
   cmd->add_option("--out", o->out_dir, "Output directory (default out/mission)");
   cmd->add_option("--patch-size-mm", o->patch_size_mm, "Side of the square repair patch [mm]")->check(positive());
   cmd->add_option("--patch-points", o->patch_points, "Grid points a side of the patch")->check(in_range(1, 41));

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "planning_support.hpp"
+#include "progress.hpp"
 #include "slender/io/planning_output.hpp"
 #include "slender/io/text_table.hpp"
 #include "slender/planning/plan_check.hpp"
@@ -14,6 +15,7 @@ namespace {
 
 struct NavigateOptions {
   PlanningOptions planning;
+  ProgressOptions progress;
   bool retract = false;
   std::string out_dir;
   double table_every_mm = 50.0;
@@ -53,13 +55,22 @@ void write_outputs(const std::filesystem::path& dir, const std::string& name, co
   }
 }
 
-int navigate(const NavigateOptions& o, std::ostream& out, std::ostream& err) {
+int navigate(const NavigateOptions& o_in, std::ostream& out, std::ostream& err) {
+  NavigateOptions o = o_in;
+  Progress progress(err, o.progress);
+  o.planning.progress = progress.step_callback();
   const auto s = make_planning(o.planning);
   const auto& model = s->planner->model();
+  progress.start("insertion");
   planning::InsertionResult plan = s->planner->insert();
+  progress.finish();
   std::vector<std::pair<std::string, planning::InsertionResult>> plans;
   plans.emplace_back("insertion", plan);
-  if (o.retract && plan.is_complete()) plans.emplace_back("retraction", s->planner->retract(plan));
+  if (o.retract && plan.is_complete()) {
+    progress.start("retraction");
+    plans.emplace_back("retraction", s->planner->retract(plan));
+    progress.finish();
+  }
   nlohmann::json j;
   j["schema"] = "slender.navigate/1";
   std::vector<std::string> failures;
@@ -92,10 +103,11 @@ void register_navigate_command(CLI::App& app, Action& action) {
                   "the loaded arm), a rated load exceeded, a joint beyond its interlock or a statics solve that does "
                   "not converge (the partial plan is still written)");
   add_planning_options(*cmd, o->planning);
+  add_progress_options(*cmd, o->progress);
   cmd->add_flag("--retract", o->retract, "Also plan the retraction (the same shapes in reverse, friction reversed)");
   cmd->add_option("--out", o->out_dir, "Write steps CSV, summary JSON and the time-parametrised trajectory (CSV, JSON) here");
   cmd->add_option("--table-every-mm", o->table_every_mm, "Rows of the step table every this many mm")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   cmd->callback([&action, o] { action = [o](std::ostream& out, std::ostream& err) { return navigate(*o, out, err); }; });
 }
 

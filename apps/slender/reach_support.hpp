@@ -64,7 +64,9 @@ struct PatchMap {
 
 /// Every grid point, through one ReachSolver; each point starts from a solved neighbour (the one
 /// before it in its row, else the one above), whose statics is also its warm start.
-inline PatchMap map_patch(const PlanningSetup& s, const WorkSite& site, double size, int n, double offset) {
+/// `progress` (optional): called after each point with (index from 0, point count).
+inline PatchMap map_patch(const PlanningSetup& s, const WorkSite& site, double size, int n, double offset,
+                          const std::function<void(int, int)>& progress = {}) {
   PatchMap m;
   m.size = size;
   m.offset = offset;
@@ -81,6 +83,7 @@ inline PatchMap map_patch(const PlanningSetup& s, const WorkSite& site, double s
     p.result = solver.solve(p.target, near);
     m.reachable += p.result.is_success();
     m.points.push_back(std::move(p));
+    if (progress) progress(static_cast<int>(i), static_cast<int>(targets.size()));
   }
   return m;
 }
