@@ -8,6 +8,7 @@
 
 #include "planning_support.hpp"
 #include "progress.hpp"
+#include "staged_directory.hpp"
 #include "reach_support.hpp"
 #include "slender/io/planning_output.hpp"
 #include "slender/planning/plan_check.hpp"
@@ -35,7 +36,9 @@ int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
   const auto s = make_planning(o.planning);
   const double offset = patch_offset(*s, o.patch_offset_mm);  // a bad flag fails before the planning
   const auto& model = s->planner->model();
-  const std::filesystem::path dir = o.out_dir;
+  // Written whole into place on success, or kept as DIR.partial.
+  StagedDirectory staged(o.out_dir);
+  const std::filesystem::path& dir = staged.path();
   progress.start("insertion");
   const auto plan = s->planner->insert();
   progress.finish();
@@ -106,10 +109,19 @@ int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
   }
   j["complete"] = code == kExitDone;
   write_text_file(dir / "summary.json", j.dump(1) + "\n");
-  j["out_dir"] = dir.string();
+  std::filesystem::path written;
+  if (code == kExitDone) {
+    staged.commit();
+    written = staged.target();
+  } else {
+    written = staged.keep_partial();
+    err << "slender: the partial outputs are in " << written.string() << "/ (" << staged.target().string()
+        << (std::filesystem::exists(staged.target()) ? "/ holds an earlier run, left as it was)\n" : "/ not written)\n");
+  }
+  j["out_dir"] = written.string();
   j["planning_time_s"] = std::chrono::duration<double>(t1 - t0).count();
-  text << "\nWrote " << dir.string() << "/ (trajectory.csv/.json, insertion-steps.csv, reach-patch.csv, summary.json, "
-      << "deviation/clearance/tension/shape/reach-patch .svg)\n";
+  text << "\nWrote " << written.string() << "/ (trajectory.csv/.json, insertion-steps.csv, reach-patch.csv, summary.json, "
+      << "deviation/clearance/tension/shape/reach-patch .svg)" << (code == kExitDone ? "" : " — PARTIAL") << "\n";
   if (o.planning.robot.json) {
     write_json(out, j);
   } else {
@@ -127,10 +139,11 @@ void register_mission_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand(
       "mission", "The main job: the default insertion to full C-c with the 125 g tool, then the tool placed over the "
                  "default repair patch; prints a summary and writes out/mission/; exit 1 when the insertion stops "
-                 "or fails a check or no point of the patch is reachable");
+                 "or fails a check or no point of the patch is reachable (the outputs then go to DIR.partial)");
   add_planning_options(*cmd, o->planning);
   add_progress_options(*cmd, o->progress);
-  cmd->add_option("--out", o->out_dir, "Output directory (default out/mission)");
+  cmd->add_option("--out", o->out_dir, "Output directory (default out/mission): written to a temporary folder beside it and renamed into place "
+                  "on success; on failure kept as DIR.partial");
   cmd->add_option("--patch-size-mm", o->patch_size_mm, "Side of the square repair patch [mm]")->check(positive());
   cmd->add_option("--patch-points", o->patch_points, "Grid points a side of the patch")->check(in_range(1, 41));
   cmd->add_option("--patch-offset-mm", o->patch_offset_mm,

@@ -1,0 +1,34 @@
+#pragma once
+// An output directory written whole or marked partial: files go to a temporary folder beside it,
+// renamed into place when the run succeeds; a failed run's folder is kept as DIR.partial (an
+// earlier DIR.partial replaced), and an earlier complete DIR is left as it was. A run that ends in
+// an exception (a bad request, a file that cannot be written) leaves nothing behind.
+#include <filesystem>
+
+namespace slender::cli {
+
+class StagedDirectory {
+ public:
+  /// Creates the temporary folder beside `target`.
+  /// @throws InvalidArgument naming the folder when it cannot be created.
+  explicit StagedDirectory(const std::filesystem::path& target);
+  StagedDirectory(const StagedDirectory&) = delete;
+  StagedDirectory& operator=(const StagedDirectory&) = delete;
+  /// Removes the temporary folder unless commit() or keep_partial() moved it.
+  ~StagedDirectory();
+
+  /// Where to write.
+  const std::filesystem::path& path() const { return staging_; }
+  /// The directory the outputs are for.
+  const std::filesystem::path& target() const { return target_; }
+  /// Success: the folder replaces `target`. @throws InvalidArgument when it cannot be renamed.
+  void commit();
+  /// Failure: the folder becomes `target`.partial, which is returned.
+  std::filesystem::path keep_partial();
+
+ private:
+  std::filesystem::path target_, staging_;
+  bool done_ = false;
+};
+
+}  // namespace slender::cli
