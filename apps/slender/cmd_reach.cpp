@@ -24,11 +24,43 @@ struct ReachCommandOptions {
   std::string out_dir;
 };
 
+// How far a --target-mm may lie off a liner's surface [m]: the rounding of coordinates typed in mm.
+constexpr double kOnLinerTolerance = 0.001;
+
+/// A target is a point on a liner (the spray lands there, the nozzle stands off along its normal):
+/// a point off both liners (on the engine axis, behind the port, in the casing) is a malformed
+/// request, refused before any search. `r`, `axial`: its distance from the engine axis and its
+/// coordinate along it from the axis point [m].
+void check_on_liner(const planning::Combustor& c, const std::string& text, double r, double axial) {
+  const double off = std::min(std::abs(r - c.inner_radius()), std::abs(r - c.outer_radius()));
+  const double half_depth = 0.5 * c.axial_depth;
+  if (off > kOnLinerTolerance || std::abs(axial) > half_depth + kOnLinerTolerance)
+    throw InvalidArgument(fmt::format(
+        "--target-mm {}: not a point on a liner: it is {:.1f} mm from the engine axis and {:.1f} mm along it, the "
+        "liners are at {:.1f} mm (inner) and {:.1f} mm (outer) from the axis, between {:.1f} and {:.1f} mm along it "
+        "(within {:.0f} mm)",
+        text, units::m_to_mm(r), units::m_to_mm(axial), units::m_to_mm(c.inner_radius()),
+        units::m_to_mm(c.outer_radius()), -units::m_to_mm(half_depth), units::m_to_mm(half_depth),
+        units::m_to_mm(kOnLinerTolerance)));
+}
+
 int reach_command(const ReachCommandOptions& o, std::ostream& out, std::ostream& err) {
   PlanningOptions po = o.planning;
   po.no_statics = true;  // the insertion's shapes only; the reach solves the loaded work site itself
   const auto s = make_planning(po);
   const double offset = patch_offset(*s, o.patch_offset_mm);
+  // A given target is checked before the work site is planned (a malformed one costs nothing).
+  planning::ReachTarget target;
+  if (!o.target_mm.empty()) {
+    target.point_W = io::parse_vector3(o.target_mm, "--target-mm") * 1e-3;
+    // The normal of the nearer liner, into the annulus.
+    const auto& c = s->scene.combustor;
+    const Vector3 w = target.point_W - c.axis_point_W;
+    const Vector3 radial = (w - c.axis_direction_W.dot(w) * c.axis_direction_W).normalized();
+    const double r = (w - c.axis_direction_W.dot(w) * c.axis_direction_W).norm();
+    check_on_liner(c, o.target_mm, r, c.axis_direction_W.dot(w));
+    target.normal_W = std::abs(r - c.outer_radius()) < std::abs(r - c.inner_radius()) ? Vector3(-radial) : radial;
+  }
   const auto site = work_site(*s);
   if (o.patch) {
     const auto map = map_patch(*s, site, units::mm_to_m(o.patch_size_mm), o.patch_points, offset);
@@ -43,18 +75,7 @@ int reach_command(const ReachCommandOptions& o, std::ostream& out, std::ostream&
     }
     return map.reachable > 0 ? kExitDone : kExitAnswerNo;
   }
-  planning::ReachTarget target;
-  if (o.target_mm.empty()) {
-    target = patch_targets(*s, site, 0.0, 1, offset).front();
-  } else {
-    target.point_W = io::parse_vector3(o.target_mm, "--target-mm") * 1e-3;
-    // The normal of the nearer liner, into the annulus.
-    const auto& c = s->scene.combustor;
-    const Vector3 w = target.point_W - c.axis_point_W;
-    const Vector3 radial = (w - c.axis_direction_W.dot(w) * c.axis_direction_W).normalized();
-    const double r = (w - c.axis_direction_W.dot(w) * c.axis_direction_W).norm();
-    target.normal_W = std::abs(r - c.outer_radius()) < std::abs(r - c.inner_radius()) ? Vector3(-radial) : radial;
-  }
+  if (o.target_mm.empty()) target = patch_targets(*s, site, 0.0, 1, offset).front();
   const auto r = planning::reach(*s->planner, site.feed, site.configuration, target, s->scene.tool);
   if (o.planning.robot.json) {
     write_json(out, io::reach_to_json(r));
@@ -97,15 +118,20 @@ void register_reach_command(CLI::App& app, Action& action) {
                "stand-off from a liner point, along its normal; judged on the loaded arm (inverse statics with the "
                "tool's mass) and its clearance; exit 1 when out of reach (the nearest pose is reported), not held "
                "within the rated loads, or in collision");
-  add_planning_options(*cmd, o->planning);
-  cmd->add_option("--target-mm", o->target_mm, "Target point on a liner, world frame: X,Y,Z [mm]; default the patch centre");
-  cmd->add_flag("--patch", o->patch, "Map which part of the default repair patch is reachable (table; SVG with --out)");
-  cmd->add_option("--patch-size-mm", o->patch_size_mm, "Side of the square patch [mm]")->check(CLI::PositiveNumber);
-  cmd->add_option("--patch-points", o->patch_points, "Grid points a side")->check(CLI::Range(1, 41));
+  add_planning_options(*cmd, o->planning, /*motion=*/false);
+  auto* target = cmd->add_option("--target-mm", o->target_mm,
+                                 "Target point on a liner (within 1 mm of its surface, between the axial walls), world "
+                                 "frame: X,Y,Z [mm]; default the patch centre");
+  auto* patch = cmd->add_flag("--patch", o->patch, "Map which part of the default repair patch is reachable (table; SVG with --out)")
+      ->excludes(target);
+  cmd->add_option("--patch-size-mm", o->patch_size_mm, "Side of the square patch [mm] (with --patch)")
+      ->check(positive())
+      ->needs(patch);
+  cmd->add_option("--patch-points", o->patch_points, "Grid points a side (with --patch)")->check(in_range(1, 41))->needs(patch);
   cmd->add_option("--patch-offset-mm", o->patch_offset_mm,
                   "Arc along the outer liner from above the tool at full insertion to the patch centre, + towards the "
                   "tip [mm]; default the scene's repair_patch.circumferential_offset_mm");
-  cmd->add_option("--out", o->out_dir, "Write reach-patch.csv and reach-patch.svg here (with --patch)");
+  cmd->add_option("--out", o->out_dir, "Write reach-patch.csv and reach-patch.svg here (with --patch)")->needs(patch);
   cmd->callback([&action, o] { action = [o](std::ostream& out, std::ostream& err) { return reach_command(*o, out, err); }; });
 }
 

@@ -39,14 +39,20 @@ struct PlanningOptions {
   bool midline_c = false;  ///< plan the C on the liner mid-line whatever the scene's c_path offset
 };
 
-inline void add_planning_options(CLI::App& app, PlanningOptions& o) {
+/// The flags of the planning commands. `motion`: also the insertion's step, statics and
+/// trajectory flags (navigate, mission, control insert); reach, which takes the body at full
+/// insertion and solves its own statics, offers only the robot, scene, path and --to-feed-mm.
+inline void add_planning_options(CLI::App& app, PlanningOptions& o, bool motion = true) {
   add_robot_options(app, o.robot);
   app.add_option("--scene", o.scene_path, "Scene file (YAML); default: scenes/combustor.yaml");
   app.add_option("--path-csv", o.path_csv, "Waypoints (CSV with x_mm,y_mm,z_mm in W) instead of the scene's path");
-  app.add_option("--step-mm", o.step_mm, "Feed step [mm]")->check(CLI::PositiveNumber);
+  app.add_option("--to-feed-mm", o.to_feed_mm, "Stop the insertion at this feed [mm] (default: full insertion)")
+      ->check(positive());
+  if (!motion) return;
+  app.add_option("--step-mm", o.step_mm, "Feed step [mm]")->check(positive());
   app.add_option("--statics-every-mm", o.statics_every_mm,
                  "Solve the tensions every this many mm of feed (and at the end); the trajectory interpolates between")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   app.add_flag("--no-statics", o.no_statics, "Shapes and clearances only");
   app.add_flag("--port-contact,!--no-port-contact", o.port_contact,
                "The port's wall carries the loaded arm in the statics: a disk pressing on it is pushed back instead of "
@@ -56,12 +62,10 @@ inline void add_planning_options(CLI::App& app, PlanningOptions& o) {
                  "The shape the path is followed with: even (the kinematics' even split; the loaded arm is "
                  "reported beside it) or loaded (the statics' shape; experimental, docs/planning.md)")
       ->check(CLI::IsMember({"even", "loaded"}));
-  app.add_option("--feed-speed-mm-s", o.feed_speed_mm_s, "Nominal feed speed [mm/s]")->check(CLI::PositiveNumber);
+  app.add_option("--feed-speed-mm-s", o.feed_speed_mm_s, "Nominal feed speed [mm/s]")->check(positive());
   app.add_option("--max-cable-speed-mm-s", o.max_cable_speed_mm_s, "Motor speed limit of every cable [mm/s]")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--rate-hz", o.rate_hz, "Trajectory sample rate [Hz]")->check(CLI::PositiveNumber);
-  app.add_option("--to-feed-mm", o.to_feed_mm, "Stop the insertion at this feed [mm] (default: full insertion)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
+  app.add_option("--rate-hz", o.rate_hz, "Trajectory sample rate [Hz]")->check(positive());
 }
 
 /// Everything a planning command needs, built once.
