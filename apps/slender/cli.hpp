@@ -63,8 +63,10 @@ struct LoadOptions {
   std::string friction = "pull";
 };
 void add_load_options(CLI::App& app, LoadOptions& options);
+/// A payload under the robot file's zero gravity weighs nothing: it is kept (the statics see its
+/// mass) but has no effect, and `err` says so with a warning (docs/cli.md).
 /// @throws InvalidArgument for a malformed vector or friction list.
-statics::Load resolve_load(const LoadOptions& options);
+statics::Load resolve_load(const model::RobotModel& model, const LoadOptions& options, std::ostream& err);
 std::vector<statics::FrictionDirection> resolve_friction(const model::RobotModel& model, const LoadOptions& options);
 
 /// Writes JSON with a trailing newline.

@@ -92,7 +92,7 @@ int control_hold(const HoldOptions& o, std::ostream& out, std::ostream& err) {
       configuration.shape.empty())
     configuration.shape = "cc";
   const VectorX q = resolve_configuration(model, configuration);
-  const auto hold = control::hold_shape(model, kinematics::sections_from_joints(model, q), resolve_load(o.load),
+  const auto hold = control::hold_shape(model, kinematics::sections_from_joints(model, q), resolve_load(model, o.load, err),
                                         resolve_friction(model, o.load), loop_options(model, o.loop));
   if (o.robot.json)
     write_json(out, io::hold_to_json(model, hold));

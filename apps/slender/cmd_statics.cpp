@@ -51,7 +51,7 @@ int statics_inverse(const StaticsOptions& o, std::ostream& out, std::ostream& er
   const VectorX q = resolve_configuration(model, o.configuration);
   const auto configuration = kinematics::sections_from_joints(model, q);
   const auto directions = resolve_friction(model, o.load);
-  const auto r = statics::solve_inverse(model, configuration, resolve_load(o.load), directions, solver_options(o, err));
+  const auto r = statics::solve_inverse(model, configuration, resolve_load(model, o.load, err), directions, solver_options(o, err));
   return report(model, r, directions, o.robot.json, out, err);
 }
 
@@ -61,7 +61,7 @@ int statics_forward(const StaticsOptions& o, std::ostream& out, std::ostream& er
     throw InvalidArgument("statics forward: give exactly one of --tensions-n or --displacements-mm");
   const VectorX q_start = resolve_configuration(model, o.configuration);
   const auto directions = resolve_friction(model, o.load);
-  const auto load = resolve_load(o.load);
+  const auto load = resolve_load(model, o.load, err);
   statics::StaticsResult r;
   if (!o.tensions_n.empty()) {
     const VectorX T = io::parse_cable_values(model, o.tensions_n, 1.0, "--tensions-n");
@@ -85,7 +85,7 @@ int statics_reversal(const StaticsOptions& o, std::ostream& out, std::ostream& e
   options.stability = statics::StabilityCheck::None;
   err << fmt::format("slender: {} inverse solves (the base, each cable reversed, all reversed)\n",
                      model.cable_count() + 2);
-  const auto report = statics::friction_reversals(model, configuration, resolve_load(o.load), directions, options);
+  const auto report = statics::friction_reversals(model, configuration, resolve_load(model, o.load, err), directions, options);
   if (o.robot.json)
     write_json(out, io::reversal_to_json(model, report, directions));
   else

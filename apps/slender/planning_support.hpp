@@ -39,6 +39,12 @@ struct PlanningOptions {
   bool midline_c = false;  ///< plan the C on the liner mid-line whatever the scene's c_path offset
 };
 
+/// The finest feed step the planners take [mm]. Each step re-solves the tip-following (and the
+/// statics), so the cost grows as 1/step: 0.05 mm is already about 16 000 steps on the default
+/// 800 mm insertion (minutes). Finer steps resolve nothing more: a 0.05 mm feed moves a joint by
+/// about 1e-4 rad, below the model's accuracy and the feed stage's positioning (docs/cli.md).
+inline constexpr double kMinStepMm = 0.05;
+
 /// The flags of the planning commands. `motion`: also the insertion's step, statics and
 /// trajectory flags (navigate, mission, control insert); reach, which takes the body at full
 /// insertion and solves its own statics, offers only the robot, scene, path and --to-feed-mm.
@@ -49,7 +55,10 @@ inline void add_planning_options(CLI::App& app, PlanningOptions& o, bool motion 
   app.add_option("--to-feed-mm", o.to_feed_mm, "Stop the insertion at this feed [mm] (default: full insertion)")
       ->check(positive());
   if (!motion) return;
-  app.add_option("--step-mm", o.step_mm, "Feed step [mm]")->check(positive());
+  app.add_option("--step-mm", o.step_mm,
+                 fmt::format("Feed step [mm], at least {:g} mm (finer resolves nothing more and takes minutes)",
+                             kMinStepMm))
+      ->check(at_least(kMinStepMm));
   app.add_option("--statics-every-mm", o.statics_every_mm,
                  "Solve the tensions every this many mm of feed (and at the end); the trajectory interpolates between")
       ->check(positive());
