@@ -176,9 +176,29 @@ Report friction_report(const FrictionRequest& o, std::ostream& err) {
   report.plots = {{"friction.svg", io::render_svg(friction_mu_plot(fit))},
                   {"friction-forces.svg", io::render_svg(friction_forces_plot(fit))}};
 
+  // A friction coefficient below zero would have friction push the cable along: no robot file is
+  // written with one. Checked at every measured angle and along the fitted quadratic up to the largest.
+  std::string non_physical;
+  for (const auto& a : fit.angles)
+    if (a.mu < 0 && non_physical.empty())
+      non_physical = fmt::format("the fit gives μ = {:.4g} at θ = {:g}° (its load-cell readings are below their "
+                                 "weights, F < W, so the friction force F − W is negative)",
+                                 a.mu, units::rad_to_deg(a.cable_angle));
+  if (non_physical.empty() && !fit.angles.empty()) {
+    constexpr int kChecks = 100;
+    const double psi_max = fit.angles.back().cable_angle;
+    for (int i = 0; i <= kChecks && non_physical.empty(); ++i) {
+      const double psi = psi_max * i / kChecks;
+      if (fit.mu(psi) < 0)
+        non_physical = fmt::format("the fitted μ(ψ) is {:.4g} at ψ = {:.3g}°", fit.mu(psi), units::rad_to_deg(psi));
+    }
+  }
   if (robot) {
     robot->friction = fit.friction;
-    if (!o.write_robot.empty()) {
+    if (!o.write_robot.empty() && !non_physical.empty()) {
+      report.ok = false;
+      report.message = fmt::format("not writing {}: {}; a friction coefficient must be ≥ 0", o.write_robot, non_physical);
+    } else if (!o.write_robot.empty()) {
       const std::string yaml = io::format_robot_yaml(*robot);
       (void)io::parse_robot(yaml, o.write_robot);  // what is written must load back
       write_text_file(o.write_robot, yaml);
@@ -192,7 +212,10 @@ Report friction_report(const FrictionRequest& o, std::ostream& err) {
     j["robot"] = robot ? nlohmann::json(robot_path) : nlohmann::json(nullptr);
     j["robot_mu_coefficients_before_psi_rad"] =
         robot ? array3(robot_friction_before.coefficients) : nlohmann::json(nullptr);
-    j["robot_written"] = o.write_robot.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.write_robot);
+    j["robot_written"] =
+        o.write_robot.empty() || !report.ok ? nlohmann::json(nullptr) : nlohmann::json(o.write_robot);
+    j["physical"] = non_physical.empty();
+    if (!non_physical.empty()) j["non_physical"] = non_physical;
   }
 
   out << fmt::format("Test i, friction (paper Sec. IV.A): {} samples at {} cable angles from {}\n", fit.sample_count,
@@ -229,11 +252,12 @@ Report friction_report(const FrictionRequest& o, std::ostream& err) {
                        fit.chi_square, fit.degrees_of_freedom, fit.chi_square / fit.degrees_of_freedom);
   out << fmt::format("Robot file: friction: {{psi_unit: deg, mu_coefficients: [{:.6g}, {:.6g}, {:.6g}]}}\n", c_deg[0],
                      c_deg[1], c_deg[2]);
+  if (!non_physical.empty()) out << "NOT PHYSICAL, not for a robot file: " << non_physical << "\n";
   if (robot) {
     const auto& b = robot_friction_before.coefficients;
     const double k = 1.0 / units::kDegPerRad;
     out << fmt::format("{} had [{:.6g}, {:.6g}, {:.6g}] (ψ in degrees){}\n", robot_path, b[0], b[1] * k, b[2] * k * k,
-                       o.write_robot.empty() ? "" : fmt::format("; written with the fit to {}", o.write_robot));
+                       o.write_robot.empty() || !report.ok ? "" : fmt::format("; written with the fit to {}", o.write_robot));
   }
   const fs::path dir(o.common.out_dir);
   out << fmt::format("Plots: {}, {}\n", (dir / "friction.svg").string(), (dir / "friction-forces.svg").string());
