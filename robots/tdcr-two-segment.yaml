@@ -14,7 +14,7 @@ stages:
     length_mm: 200
     joints: 10
     disk: {outer_diameter_mm: 24, inner_diameter_mm: 0, thickness_mm: 1.0, mass_g: 0}
-    backbone: {youngs_modulus_gpa: 54, rod_diameter_mm: 1.4, rod_count: 1, rod_offset_mm: 0}
+    backbone: {youngs_modulus_gpa: 54, rod_diameter_mm: 1.4, rod_count: 1, rod_offset_mm: 0, material: NiTi}
     cable: {diameter_mm: 0.5, axial_stiffness_n: 20000, breaking_load_n: 100, rated_load_n: 40,
             pretension_n: 0, outside_length_mm: 0}
 sections:

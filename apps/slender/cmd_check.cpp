@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "cli.hpp"
+#include "slender/core/error.hpp"
 #include "slender/core/units.hpp"
 #include "slender/io/text_table.hpp"
 #include "slender/kinematics/configuration.hpp"
@@ -64,8 +65,9 @@ std::map<std::string, StageSummary> summarise_stages(const model::RobotModel& mo
     st.bend_max = in_plane * first.upper;
     st.joint_kind = model::to_string(s.kind);
     const auto& b = model.description().sections[&s - model.sections().data()].backbone;
-    st.backbone = fmt::format("{}× NiTi ø{:.2f} mm, E {:.0f} GPa", b.rod_count, units::m_to_mm(b.rod_diameter),
-                              b.youngs_modulus / 1e9);
+    // The robot file's material; without one, no name is made up.
+    st.backbone = fmt::format("{}× {} ø{:.2f} mm, E {:.0f} GPa", b.rod_count, b.material.empty() ? "rod" : b.material,
+                              units::m_to_mm(b.rod_diameter), b.youngs_modulus / 1e9);
   }
   for (const auto& c : model.cables()) {
     StageSummary& st = stages[model.sections()[c.section].stage];
@@ -89,7 +91,14 @@ Requirement payload_requirement(const model::RobotModel& model) {
   load.payload_mass = kRequiredPayload;
   statics::Options options;
   options.stability = statics::StabilityCheck::None;
-  const auto result = statics::solve_inverse(model, kinematics::cc_configuration(model, 0.56414), load,
+  kinematics::SectionConfiguration cc;
+  try {
+    cc = kinematics::cc_configuration(model, 0.56414);
+  } catch (const InvalidArgument& e) {
+    r.actual = e.what();  // a robot that cannot make the shape does not hold the tool in it
+    return r;
+  }
+  const auto result = statics::solve_inverse(model, cc, load,
                                              statics::uniform_directions(model, statics::FrictionDirection::Pulling), options);
   if (!result.is_converged()) {
     r.actual = result.status == statics::Status::Infeasible ? result.message : "statics: " + result.brief_report();

@@ -36,8 +36,15 @@ SectionConfiguration cc_configuration(const model::RobotModel& model, double rad
   for (int s = 0; s < model.section_count(); ++s) {
     const model::Section& sec = model.sections()[s];
     if (s == 0) {
+      // The C-c shape is section 1 at 90°: a robot whose interlocks stop it short cannot make the
+      // shape, and is told so rather than given another shape under the same name.
       const double interlock = sec.joint_count * model.joints()[sec.first_joint].upper;
-      c[s].theta = std::min(units::deg_to_rad(90.0), interlock);
+      if (interlock < units::deg_to_rad(90.0) - 1e-9)
+        throw InvalidArgument(fmt::format("the C-c shape needs section 1 bent 90°, but its interlocks stop it at {:.2f}° "
+                                          "({} joints of {:.2f}°)",
+                                          units::rad_to_deg(interlock), sec.joint_count,
+                                          units::rad_to_deg(model.joints()[sec.first_joint].upper)));
+      c[s].theta = units::deg_to_rad(90.0);
       c[s].phi = units::deg_to_rad(90.0);
     } else if (sec.dof == 1) {
       c[s].theta = -sec.length / radius;

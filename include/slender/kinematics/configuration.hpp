@@ -30,8 +30,10 @@ struct SectionSums {
 /// The straight configuration.
 SectionConfiguration straight_configuration(const model::RobotModel& model);
 
-/// The C-c configuration of model-notes §5: section 1 at +90° (or its interlock), every
-/// other section along a C of radius `radius` [m], bent towards −y.
+/// The C-c configuration of model-notes §5: section 1 at +90°, every other section along a C
+/// of radius `radius` [m], bent towards −y.
+/// @throws InvalidArgument when section 1's interlocks stop it short of 90° (never clamped), or
+///         for a radius that is not positive and finite.
 SectionConfiguration cc_configuration(const model::RobotModel& model, double radius);
 
 /// Splits each section's configuration evenly over its joints.

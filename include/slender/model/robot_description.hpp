@@ -30,6 +30,7 @@ struct BackboneDescription {
   double rod_diameter = 0.0;    ///< diameter of one rod [m]
   int rod_count = 0;            ///< rods per joint (on the pivot line, or on the axis when offset is 0)
   double rod_offset = 0.0;      ///< distance of each rod from the section axis [m]
+  std::string material;         ///< the rod material's name, for reports (e.g. "NiTi"); empty: not given
 };
 
 /// One disk of a section [SI]. Every joint ends at one such disk.

@@ -128,6 +128,7 @@ void visit_backbone(A& a, model::BackboneDescription& b) {
   a.integer("rod_count", b.rod_count, kRodCount, "1 (on the axis) or 2 (on the pivot line, ± offset)");
   a.number("rod_offset_mm", b.rod_offset, kMm, kLengthOrZero,
            "distance of each rod from the axis (0 for one rod and for a continuous backbone)", Check::Reader);
+  a.text("material", b.material, false, "the rod material's name, for reports such as Table I of check (e.g. NiTi)");
 }
 
 template <class A>
