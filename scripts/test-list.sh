@@ -11,7 +11,8 @@ end='<!-- test-list: end -->'
 
 list_label() {
   # `ctest -N` prints "  Test  #12: Suite.Name"; keep the names, in ctest's order.
-  ctest --test-dir "$build" -N -L "^$1\$" | sed -n 's/^ *Test *#[0-9]*: //p'
+  # A parametrised test's "  # GetParam() = ..." suffix is left out.
+  ctest --test-dir "$build" -N -L "^$1\$" | sed -n 's/^ *Test *#[0-9]*: //p' | sed 's/  # GetParam() = .*//'
 }
 
 generated=$(mktemp)
