@@ -37,7 +37,7 @@ int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
   const double offset = patch_offset(*s, o.patch_offset_mm);  // a bad flag fails before the planning
   const auto& model = s->planner->model();
   // Written whole into place on success, or kept as DIR.partial.
-  StagedDirectory staged(o.out_dir);
+  StagedDirectory staged(o.out_dir, "summary.json");
   const std::filesystem::path& dir = staged.path();
   progress.start("insertion");
   const auto plan = s->planner->insert();

@@ -11,11 +11,23 @@ namespace slender::cli {
 namespace fs = std::filesystem;
 
 namespace {
-// "out/mission/" and "out/mission" are the same directory.
+// "out/mission/" and "out/mission" are the same directory; "." is the working directory by name.
 fs::path without_trailing_separator(const fs::path& p) {
-  fs::path n = p.lexically_normal();
+  fs::path n = fs::absolute(p).lexically_normal();
   if (n.filename().empty() && n.has_parent_path()) n = n.parent_path();
   return n;
+}
+
+// What may be replaced: nothing there, an empty directory, or an earlier run's (it has `marker`).
+void check_replaceable(const fs::path& dir, const std::string& marker) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return;
+  if (!fs::is_directory(dir, ec))
+    throw InvalidArgument(fmt::format("--out '{}' exists and is not a directory", dir.string()));
+  if (fs::is_empty(dir, ec) || fs::exists(dir / marker, ec)) return;
+  throw InvalidArgument(fmt::format("--out '{}' holds files of something else (no {}): it would be replaced; give a new "
+                                    "or empty directory, or an earlier run's",
+                                    dir.string(), marker));
 }
 
 fs::path beside(const fs::path& target, const std::string& suffix) {
@@ -31,7 +43,12 @@ void replace(const fs::path& from, const fs::path& to) {
 }
 }  // namespace
 
-StagedDirectory::StagedDirectory(const fs::path& target) : target_(without_trailing_separator(target)) {
+StagedDirectory::StagedDirectory(const fs::path& target, const std::string& marker)
+    : target_(without_trailing_separator(target)) {
+  if (!target_.has_parent_path() || target_ == target_.root_path())
+    throw InvalidArgument(fmt::format("--out '{}': give a directory below the root", target.string()));
+  check_replaceable(target_, marker);
+  check_replaceable(beside(target_, ".partial"), marker);
   staging_ = beside(target_, fmt::format(".tmp-{}", getpid()));
   std::error_code ec;
   fs::remove_all(staging_, ec);

@@ -4,14 +4,17 @@
 // earlier DIR.partial replaced), and an earlier complete DIR is left as it was. A run that ends in
 // an exception (a bad request, a file that cannot be written) leaves nothing behind.
 #include <filesystem>
+#include <string>
 
 namespace slender::cli {
 
 class StagedDirectory {
  public:
-  /// Creates the temporary folder beside `target`.
-  /// @throws InvalidArgument naming the folder when it cannot be created.
-  explicit StagedDirectory(const std::filesystem::path& target);
+  /// Creates the temporary folder beside `target`. An existing `target` (or `target`.partial) is
+  /// only ever replaced when it is empty or holds `marker`, the file every run writes (an earlier
+  /// run's outputs): `--out .` or `--out ~` is refused, never emptied.
+  /// @throws InvalidArgument naming the folder when it is something else or cannot be created.
+  StagedDirectory(const std::filesystem::path& target, const std::string& marker);
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;
   /// Removes the temporary folder unless commit() or keep_partial() moved it.

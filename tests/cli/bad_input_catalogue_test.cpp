@@ -247,6 +247,9 @@ std::vector<Case> catalogue() {
   c.push_back({"MissionNothingReachable",
                "mission --to-feed-mm 50 --no-statics --no-port-contact --patch-points 1 --out {d}/m", 1,
                "no point of the repair patch is reachable", {}});
+  c.push_back({"MissionOutIsAFile", "mission --out {d}/f.txt", 2, "exists and is not a directory", {text("f.txt", "x\n")}});
+  c.push_back({"MissionOutHoldsOtherFiles", "mission --out {d}", 2, "holds files of something else", {text("notes.txt", "x\n")}});
+  c.push_back({"MissionOutRoot", "mission --out /", 2, "give a directory below the root", {}});
   // --- flags: control
   c.push_back({"ControlHoldCyclesZero", "control hold --cycles 0", 2, "--cycles: 0 is out of range (must be 1 to 1000)", {}});
   c.push_back({"ControlHoldGainTwo", "control hold --gain 2", 2, "--gain: 2 is out of range (must be 1e-06 to 1)", {}});

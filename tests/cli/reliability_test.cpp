@@ -165,6 +165,7 @@ TEST(Reliability, FailedMissionKeepsItsOutputsMarkedPartial) {
   const fs::path dir = root / "run";
   fs::create_directories(dir);
   write_file(dir / "earlier.txt", "an earlier run\n");
+  write_file(dir / "summary.json", "{\"complete\": true}\n");
   const std::string args = "mission --to-feed-mm 50 --no-statics --no-port-contact --patch-points 1 --out '" +
                            dir.string() + "/'";
   for (int attempt = 0; attempt < 2; ++attempt) {
@@ -174,7 +175,7 @@ TEST(Reliability, FailedMissionKeepsItsOutputsMarkedPartial) {
     EXPECT_THAT(r.output, HasSubstr("the partial outputs are in " + dir.string() + ".partial/"));
     EXPECT_THAT(r.output, HasSubstr("holds an earlier run, left as it was"));
     EXPECT_TRUE(fs::exists(dir / "earlier.txt"));
-    EXPECT_FALSE(fs::exists(dir / "summary.json"));
+    EXPECT_EQ(read_file(dir / "summary.json"), "{\"complete\": true}\n");  // the earlier run's
     EXPECT_TRUE(fs::exists(root / "run.partial" / "summary.json"));
     EXPECT_TRUE(fs::exists(root / "run.partial" / "insertion-steps.csv"));
     EXPECT_FALSE(nlohmann::json::parse(read_file(root / "run.partial" / "summary.json"))["complete"].get<bool>());
@@ -182,6 +183,14 @@ TEST(Reliability, FailedMissionKeepsItsOutputsMarkedPartial) {
   int entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(root)) ++entries;
   EXPECT_EQ(entries, 2);  // run/ and run.partial/: no staging folder left
+  // A directory of something else is never replaced: refused before anything runs.
+  const fs::path other = root / "other";
+  fs::create_directories(other);
+  write_file(other / "notes.txt", "mine\n");
+  const auto r = run_cli("mission --out '" + other.string() + "'", true);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("holds files of something else (no summary.json)"));
+  EXPECT_TRUE(fs::exists(other / "notes.txt"));
   fs::remove_all(root);
 }
 
