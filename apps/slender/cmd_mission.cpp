@@ -115,8 +115,7 @@ int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
     written = staged.target();
   } else {
     written = staged.keep_partial();
-    err << "slender: the partial outputs are in " << written.string() << "/ (" << staged.target().string()
-        << (std::filesystem::exists(staged.target()) ? "/ holds an earlier run, left as it was)\n" : "/ not written)\n");
+    err << "slender: " << staged.partial_message() << "\n";
   }
   j["out_dir"] = written.string();
   j["planning_time_s"] = std::chrono::duration<double>(t1 - t0).count();

@@ -1,10 +1,12 @@
 // slender navigate: tip-following insertion (and retraction) through the port (docs/planning.md).
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "planning_support.hpp"
 #include "progress.hpp"
+#include "staged_directory.hpp"
 #include "slender/io/planning_output.hpp"
 #include "slender/io/text_table.hpp"
 #include "slender/planning/plan_check.hpp"
@@ -61,6 +63,9 @@ int navigate(const NavigateOptions& o_in, std::ostream& out, std::ostream& err) 
   o.planning.progress = progress.step_callback();
   const auto s = make_planning(o.planning);
   const auto& model = s->planner->model();
+  // Written whole into place when every plan is complete, else kept as DIR.partial.
+  std::optional<StagedDirectory> staged;
+  if (!o.out_dir.empty()) staged.emplace(o.out_dir, "insertion.json");
   progress.start("insertion");
   planning::InsertionResult plan = s->planner->insert();
   progress.finish();
@@ -85,11 +90,20 @@ int navigate(const NavigateOptions& o_in, std::ostream& out, std::ostream& err) 
     } else {
       out << io::plan_summary_text(model, p, summary) << "\n" << steps_table(model, p, o.table_every_mm) << "\n";
     }
-    if (!o.out_dir.empty()) write_outputs(o.out_dir, name, *s, p, summary, o.planning);
+    if (staged) write_outputs(staged->path(), name, *s, p, summary, o.planning);
   }
+  std::filesystem::path written;
+  if (staged && failures.empty()) {
+    staged->commit();
+    written = staged->target();
+  } else if (staged) {
+    written = staged->keep_partial();
+  }
+  if (staged) j["out_dir"] = written.string();
   if (o.planning.robot.json) write_json(out, j);
-  if (!o.out_dir.empty() && !o.planning.robot.json) out << "Wrote " << o.out_dir << "/\n";
+  if (staged && !o.planning.robot.json) out << "Wrote " << written.string() << "/" << (failures.empty() ? "" : " — PARTIAL") << "\n";
   for (const auto& f : failures) err << "slender: " << f << "\n";
+  if (staged && !failures.empty()) err << "slender: " << staged->partial_message() << "\n";
   return failures.empty() ? kExitDone : kExitAnswerNo;
 }
 
@@ -105,7 +119,8 @@ void register_navigate_command(CLI::App& app, Action& action) {
   add_planning_options(*cmd, o->planning);
   add_progress_options(*cmd, o->progress);
   cmd->add_flag("--retract", o->retract, "Also plan the retraction (the same shapes in reverse, friction reversed)");
-  cmd->add_option("--out", o->out_dir, "Write steps CSV, summary JSON and the time-parametrised trajectory (CSV, JSON) here");
+  cmd->add_option("--out", o->out_dir, "Write steps CSV, summary JSON and the time-parametrised trajectory (CSV, JSON) here: to a temporary "
+                  "folder beside it, renamed into place when the plans are complete, else kept as DIR.partial");
   cmd->add_option("--table-every-mm", o->table_every_mm, "Rows of the step table every this many mm")
       ->check(positive());
   cmd->callback([&action, o] { action = [o](std::ostream& out, std::ostream& err) { return navigate(*o, out, err); }; });

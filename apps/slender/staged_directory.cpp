@@ -71,7 +71,14 @@ fs::path StagedDirectory::keep_partial() {
   const fs::path partial = beside(target_, ".partial");
   replace(staging_, partial);
   done_ = true;
+  partial_ = partial;
   return partial;
+}
+
+std::string StagedDirectory::partial_message() const {
+  std::error_code ec;
+  return fmt::format("the partial outputs are in {}/ ({}/ {})", partial_.string(), target_.string(),
+                     fs::exists(target_, ec) ? "holds an earlier run, left as it was" : "not written");
 }
 
 }  // namespace slender::cli

@@ -28,9 +28,11 @@ class StagedDirectory {
   void commit();
   /// Failure: the folder becomes `target`.partial, which is returned.
   std::filesystem::path keep_partial();
+  /// After keep_partial(): where the partial outputs are and what became of an earlier `target`.
+  std::string partial_message() const;
 
  private:
-  std::filesystem::path target_, staging_;
+  std::filesystem::path target_, staging_, partial_;
   bool done_ = false;
 };
 

@@ -54,7 +54,8 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 // Item 1: the default navigate (no port contact) reports the loaded arm through the port wall on
 // a few steps of both insertion and retraction: neither is "complete", and the exit is 1.
 TEST(Reliability, NavigateWithTheLoadedArmInCollisionIsNotComplete) {
-  const auto r = run_cli("navigate --step-mm 5 --to-feed-mm 400 --retract", true);
+  const fs::path root = scratch("navigate");
+  const auto r = run_cli("navigate --step-mm 5 --to-feed-mm 400 --retract --out '" + (root / "run").string() + "'", true);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_THAT(r.output, HasSubstr("Insertion: FAILED its checks"));
   EXPECT_THAT(r.output, HasSubstr("Retraction: FAILED its checks"));
@@ -62,6 +63,11 @@ TEST(Reliability, NavigateWithTheLoadedArmInCollisionIsNotComplete) {
   EXPECT_THAT(r.output, HasSubstr("slender: retraction: the loaded arm is in collision on"));
   EXPECT_THAT(r.output, HasSubstr("mm inside the port wall"));
   EXPECT_THAT(r.output, HasSubstr("first at step"));
+  // Its outputs are marked partial: DIR.partial, not DIR.
+  EXPECT_THAT(r.output, HasSubstr("the partial outputs are in " + (root / "run.partial").string()));
+  EXPECT_FALSE(fs::exists(root / "run"));
+  EXPECT_TRUE(fs::exists(root / "run.partial" / "retraction-steps.csv"));
+  fs::remove_all(root);
   const auto j = run_cli("navigate --step-mm 5 --to-feed-mm 400 --json");
   EXPECT_EQ(j.exit_code, 1);
   const auto doc = nlohmann::json::parse(j.output);
