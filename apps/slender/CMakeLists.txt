@@ -6,6 +6,7 @@ target_include_directories(slender_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PR
 # `slender --version`: the project's version and the git revision, rewritten at every build.
 add_custom_target(slender_version
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          "-DBUILD_TYPE=${CMAKE_BUILD_TYPE}"
           -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp -P ${PROJECT_SOURCE_DIR}/cmake/WriteVersion.cmake
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp
   COMMENT "slender version")

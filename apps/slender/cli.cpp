@@ -201,6 +201,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   register_control_command(app, action);
   register_fit_command(app, action);
   register_export_command(app, action);
+  register_doctor_command(app, action);
   check_every_value(app);
   try {
     app.parse(argc, argv);
