@@ -12,9 +12,10 @@ end='<!-- test-list: end -->'
 list_label() {
   # `ctest -N` prints "  Test  #12: Suite.Name"; keep the names, in ctest's order. A suite that
   # ctest runs in one process ("Suite.*", tests/CMakeLists.txt) is expanded into its cases, from
-  # its binary's own list.
+  # its binary's own list. A parametrised test's "  # GetParam() = ..." suffix is left out.
   local name
-  ctest --test-dir "$build" -N -L "^$1\$" | sed -n 's/^ *Test *#[0-9]*: //p' | while read -r name; do
+  ctest --test-dir "$build" -N -L "^$1\$" | sed -n 's/^ *Test *#[0-9]*: //p' | sed 's/  # GetParam() = .*//' |
+  while read -r name; do
     if [[ $name == *'.*' ]]; then
       expand_suite "${name%.\*}"
     else

@@ -26,6 +26,14 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
 /// What a subcommand's callback returns: its exit code (kExitDone or kExitAnswerNo).
 using Action = std::function<int(std::ostream& out, std::ostream& err)>;
 
+/// Checks of numeric flags. Each refuses a value that is not a finite number (nan, inf, -inf,
+/// 1e999) and names its range compactly ("> 0", "≥ 0.05", "1 to 41"), never as 309 digits of
+/// DBL_MAX. run() also refuses a non-finite value of every floating-point flag, checked or not.
+CLI::Validator positive();                      ///< > 0
+CLI::Validator non_negative();                  ///< ≥ 0
+CLI::Validator at_least(double lo);             ///< ≥ lo
+CLI::Validator in_range(double lo, double hi);  ///< lo to hi, both included
+
 /// Options every subcommand that works on a robot takes.
 struct RobotOptions {
   std::string robot_path;  ///< empty: the default robot
@@ -55,8 +63,10 @@ struct LoadOptions {
   std::string friction = "pull";
 };
 void add_load_options(CLI::App& app, LoadOptions& options);
+/// A payload under the robot file's zero gravity weighs nothing: it is kept (the statics see its
+/// mass) but has no effect, and `err` says so with a warning (docs/cli.md).
 /// @throws InvalidArgument for a malformed vector or friction list.
-statics::Load resolve_load(const LoadOptions& options);
+statics::Load resolve_load(const model::RobotModel& model, const LoadOptions& options, std::ostream& err);
 std::vector<statics::FrictionDirection> resolve_friction(const model::RobotModel& model, const LoadOptions& options);
 
 /// Writes JSON with a trailing newline.
@@ -79,5 +89,6 @@ void register_mission_command(CLI::App& app, Action& action);
 void register_control_command(CLI::App& app, Action& action);
 void register_fit_command(CLI::App& app, Action& action);
 void register_export_command(CLI::App& app, Action& action);
+void register_doctor_command(CLI::App& app, Action& action);
 
 }  // namespace slender::cli

@@ -7,8 +7,11 @@
 #include <fmt/format.h>
 
 #include "planning_support.hpp"
+#include "progress.hpp"
+#include "staged_directory.hpp"
 #include "reach_support.hpp"
 #include "slender/io/planning_output.hpp"
+#include "slender/planning/plan_check.hpp"
 
 namespace slender::cli {
 
@@ -16,21 +19,29 @@ namespace {
 
 struct MissionOptions {
   PlanningOptions planning;
+  ProgressOptions progress;
   std::string out_dir = "out/mission";
   double patch_size_mm = 40.0;
   int patch_points = 5;
   std::optional<double> patch_offset_mm;  ///< default: the scene's repair_patch
 };
 
-int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
+int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
+  MissionOptions o = o_in;
+  Progress progress(err, o.progress);
+  o.planning.progress = progress.step_callback();
   // The human summary; with --json the summary's JSON goes to stdout instead.
   std::ostringstream text;
   const auto t0 = std::chrono::steady_clock::now();
   const auto s = make_planning(o.planning);
   const double offset = patch_offset(*s, o.patch_offset_mm);  // a bad flag fails before the planning
   const auto& model = s->planner->model();
-  const std::filesystem::path dir = o.out_dir;
+  // Written whole into place on success, or kept as DIR.partial.
+  StagedDirectory staged(o.out_dir, "summary.json");
+  const std::filesystem::path& dir = staged.path();
+  progress.start("insertion");
   const auto plan = s->planner->insert();
+  progress.finish();
   const auto summary = planning::summarize(model, plan);
   const auto t1 = std::chrono::steady_clock::now();
   // Trajectory, tables and plots (also for a partial plan).
@@ -63,13 +74,20 @@ int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
                        units::m_to_mm(traj.peak_cable_speed));
   text << fmt::format("  planning time    {:.2f} s\n\n", std::chrono::duration<double>(t1 - t0).count());
   int code = kExitDone;
-  if (!plan.is_complete()) {
-    err << "slender: mission stopped during the insertion: " << plan.message << "\n";
+  const auto check = planning::check_plan(model, plan, summary);
+  if (!check.passed) {
+    // A check of the insertion failed: the mission is not done, whether or not the plan went on.
+    err << "slender: mission " << (plan.is_complete() ? "failed a check of the " : "stopped during the ")
+        << "insertion: " << check.message << "\n";
     code = kExitAnswerNo;
-  } else {
+  }
+  if (plan.is_complete()) {
     const WorkSite site = work_site(*s, &plan);
     const auto t2 = std::chrono::steady_clock::now();
-    const auto map = map_patch(*s, site, units::mm_to_m(o.patch_size_mm), o.patch_points, offset);
+    progress.start("repair patch", "targets");
+    const auto map =
+        map_patch(*s, site, units::mm_to_m(o.patch_size_mm), o.patch_points, offset, progress.step_callback());
+    progress.finish();
     const auto t3 = std::chrono::steady_clock::now();
     text << fmt::format("Tool placement over the repair patch (outer liner, centred {:.0f} mm along it from above the tool "
                        "at full insertion; docs/planning.md):\n",
@@ -81,17 +99,28 @@ int mission(const MissionOptions& o, std::ostream& out, std::ostream& err) {
     write_text_file(dir / "reach-patch.svg", patch_svg(map));
     j["reach"] = patch_to_json(map);
     if (map.reachable == 0) {
+      err << "slender: mission failed: no point of the repair patch is reachable\n";
+      code = kExitAnswerNo;
       // The nearest pose for the patch centre says how far off it is.
       const auto& centre = map.points[map.points.size() / 2].result;
       text << fmt::format("  nearest pose to the patch centre: nozzle {:.1f} mm from its goal, {:.1f}° off the normal\n",
                          units::m_to_mm(centre.position_error), units::rad_to_deg(centre.angle_error));
     }
   }
+  j["complete"] = code == kExitDone;
   write_text_file(dir / "summary.json", j.dump(1) + "\n");
-  j["out_dir"] = dir.string();
+  std::filesystem::path written;
+  if (code == kExitDone) {
+    staged.commit();
+    written = staged.target();
+  } else {
+    written = staged.keep_partial();
+    err << "slender: " << staged.partial_message() << "\n";
+  }
+  j["out_dir"] = written.string();
   j["planning_time_s"] = std::chrono::duration<double>(t1 - t0).count();
-  text << "\nWrote " << dir.string() << "/ (trajectory.csv/.json, insertion-steps.csv, reach-patch.csv, summary.json, "
-      << "deviation/clearance/tension/shape/reach-patch .svg)\n";
+  text << "\nWrote " << written.string() << "/ (trajectory.csv/.json, insertion-steps.csv, reach-patch.csv, summary.json, "
+      << "deviation/clearance/tension/shape/reach-patch .svg)" << (code == kExitDone ? "" : " — PARTIAL") << "\n";
   if (o.planning.robot.json) {
     write_json(out, j);
   } else {
@@ -108,11 +137,14 @@ void register_mission_command(CLI::App& app, Action& action) {
   o->planning.port_contact = true;
   auto* cmd = app.add_subcommand(
       "mission", "The main job: the default insertion to full C-c with the 125 g tool, then the tool placed over the "
-                 "default repair patch; prints a summary and writes out/mission/; exit 1 when the insertion stops");
+                 "default repair patch; prints a summary and writes out/mission/; exit 1 when the insertion stops "
+                 "or fails a check or no point of the patch is reachable (the outputs then go to DIR.partial)");
   add_planning_options(*cmd, o->planning);
-  cmd->add_option("--out", o->out_dir, "Output directory (default out/mission)");
-  cmd->add_option("--patch-size-mm", o->patch_size_mm, "Side of the square repair patch [mm]")->check(CLI::PositiveNumber);
-  cmd->add_option("--patch-points", o->patch_points, "Grid points a side of the patch")->check(CLI::Range(1, 41));
+  add_progress_options(*cmd, o->progress);
+  cmd->add_option("--out", o->out_dir, "Output directory (default out/mission): written to a temporary folder beside it and renamed into place "
+                  "on success; on failure kept as DIR.partial");
+  cmd->add_option("--patch-size-mm", o->patch_size_mm, "Side of the square repair patch [mm]")->check(positive());
+  cmd->add_option("--patch-points", o->patch_points, "Grid points a side of the patch")->check(in_range(1, 41));
   cmd->add_option("--patch-offset-mm", o->patch_offset_mm,
                   "Arc along the outer liner from above the tool at full insertion to the patch centre, + towards the "
                   "tip [mm]; default the scene's repair_patch.circumferential_offset_mm");
