@@ -10,6 +10,7 @@ endif()
 option(SLENDER_BUILD_TESTS "Build the GoogleTest suite" ${_slender_top})
 option(SLENDER_BUILD_BENCHMARKS "Build the Google Benchmark suite" ${_slender_top})
 option(SLENDER_BUILD_APPS "Build the slender command-line tool" ON)
+option(SLENDER_BUILD_LONG_TESTS "Build the long tests (tests/*/*_long_test.cpp); the sanitizer build, which never runs them, does not" ON)
 option(SLENDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 20)

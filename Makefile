@@ -19,8 +19,9 @@ all: build
 deps:
 	@./scripts/install-deps.sh
 
+# The CLI's and the tests' own code at -O1, the library at Release's -O3 (cmake/SlenderHelpers.cmake).
 $(BUILD_DIR)/CMakeCache.txt: | deps
-	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DSLENDER_APP_OPTIMIZATION=-O1 $(CMAKE_FLAGS)
 
 # The library, the CLI and the tests (not the benchmarks: `make bench`).
 build: deps $(BUILD_DIR)/CMakeCache.txt
@@ -43,14 +44,17 @@ test-long: build
 	cmake --build $(BUILD_DIR) -j $(JOBS) --target slender_bench
 	$(CTEST) --test-dir $(BUILD_DIR) --label-regex long --output-junit junit-test-long.xml
 
-# -O1 without debug information and without benchmarks: Eigen without optimisation makes the
-# statics tests minutes long under ASan, while -O2 -g (session 5's) compiles a statics file about
-# twice as slowly (generalized_forces.cpp under ASan, same load: -O2 -g 112 s, -O1 -g 62 s,
-# -O1 53 s). Reports still name functions (frame pointers); for file:line, build
+# The library at -O1 without debug information, the CLI's and the tests' own code at -O0, without
+# benchmarks or long tests (it never runs them): Eigen without optimisation makes the statics
+# tests minutes long under ASan, while -O2 -g (session 5's) compiles a statics file about twice as
+# slowly (generalized_forces.cpp under ASan, same load: -O2 -g 112 s, -O1 -g 62 s, -O1 53 s); the
+# tests' and the CLI's own code do no computing of their own and compile 2.5 times faster at -O0.
+# Reports still name functions (frame pointers); for file:line, build
 # it yourself with CMAKE_FLAGS='-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g"'.
 build-sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1" \
-	      -DSLENDER_SANITIZE=ON -DSLENDER_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
+	      -DSLENDER_APP_OPTIMIZATION=-O0 -DSLENDER_SANITIZE=ON -DSLENDER_BUILD_BENCHMARKS=OFF \
+	      -DSLENDER_BUILD_LONG_TESTS=OFF $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 
 test-sanitize: build-sanitize

@@ -11,6 +11,20 @@ if(SLENDER_SANITIZE)
 endif()
 install(TARGETS slender_build_options EXPORT slenderTargets)
 
+# The optimisation of the CLI's and the tests' own code (empty: the build type's). The library
+# does the computing and keeps the build type's level; the command's glue (CLI11, nlohmann::json,
+# tables) and the tests' own code (GoogleTest, assertions) are most of the build and need no
+# -O3. Measured on this machine, one file each (docs/testing.md): a CLI file 14.7 s at -O3,
+# 11.0 s at -O1; a test file under ASan + UBSan 27.8 s at -O1, 11.2 s at -O0. The Makefile
+# builds them at -O1 in Release and at -O0 under the sanitizers. A later -O flag wins, so this
+# one, added after the build type's, decides.
+set(SLENDER_APP_OPTIMIZATION "" CACHE STRING
+    "Optimisation flag for the CLI's and the tests' own code, e.g. -O1 (empty: the build type's)")
+add_library(slender_app_options INTERFACE)
+if(SLENDER_APP_OPTIMIZATION)
+  target_compile_options(slender_app_options INTERFACE ${SLENDER_APP_OPTIMIZATION})
+endif()
+
 set(SLENDER_MODULE_TARGETS "" CACHE INTERNAL "")
 
 # slender_add_module(<name> DEPS <public deps> PRIVATE_DEPS <private deps>)

@@ -14,7 +14,7 @@ set(SLENDER_ONE_PROCESS_SUITES_planning_tests ReachPatch PlanningReach)
 
 function(slender_add_test_binary target label)
   add_executable(${target} ${ARGN})
-  target_link_libraries(${target} PRIVATE slender::slender GTest::gtest_main GTest::gmock slender_build_options)
+  target_link_libraries(${target} PRIVATE slender::slender GTest::gtest_main GTest::gmock slender_build_options slender_app_options)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(${target} PRIVATE
     SLENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -64,7 +64,7 @@ foreach(module ${test_modules})
     if(sources)
       slender_add_test_binary(${module}_tests ${label} ${sources})
     endif()
-    if(long_sources)
+    if(long_sources AND SLENDER_BUILD_LONG_TESTS)
       slender_add_test_binary(${module}_long_tests long ${long_sources})
     endif()
   endif()

@@ -12,9 +12,9 @@ add_custom_target(slender_version
   COMMENT "slender version")
 add_dependencies(slender_cli_lib slender_version)
 target_link_libraries(slender_cli_lib PUBLIC slender::slender CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
-                      PRIVATE slender_build_options)
+                      PRIVATE slender_build_options slender_app_options)
 slender_precompile(slender_cli_lib CLI/CLI.hpp nlohmann/json.hpp fmt/format.h Eigen/Dense)
 add_executable(slender_cli main.cpp)
 set_target_properties(slender_cli PROPERTIES OUTPUT_NAME slender)
-target_link_libraries(slender_cli PRIVATE slender_cli_lib slender_build_options)
+target_link_libraries(slender_cli PRIVATE slender_cli_lib slender_build_options slender_app_options)
 install(TARGETS slender_cli RUNTIME DESTINATION bin)
