@@ -33,7 +33,8 @@ function(slender_add_test_binary target label)
       add_test(NAME ${suite}.* COMMAND ${target} --gtest_filter=${suite}.*)
       # A suite renamed away would otherwise run nothing and pass.
       set_tests_properties(${suite}.* PROPERTIES LABELS ${label} ENVIRONMENT "${environment}"
-                           FAIL_REGULAR_EXPRESSION "Running 0 tests")
+                           FAIL_REGULAR_EXPRESSION "Running 0 tests"
+                           COST 1000)  # started first: each is one of the longest tests
     endforeach()
   endif()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 ${filter}
