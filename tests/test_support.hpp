@@ -1,5 +1,10 @@
 #pragma once
-// Shared test fixtures: the project's robot files, loaded once.
+// Shared test fixtures: the project's robot files, loaded once; files and scratch directories.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "slender/io/robot_file.hpp"
@@ -17,6 +22,28 @@ inline const model::RobotModel& default_robot() {
 inline const model::RobotModel& tdcr_robot() {
   static const model::RobotModel model = io::load_robot(source_path("robots/tdcr-two-segment.yaml"));
   return model;
+}
+
+/// A whole file's text ("" if it cannot be read).
+inline std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Writes `text` to `path`; returns the path.
+inline std::string write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+/// A fresh, empty directory `slender-<name>-<pid>` under the system's temporary one.
+inline std::filesystem::path scratch_directory(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("slender-" + name + "-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 }  // namespace slender::test

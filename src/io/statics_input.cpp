@@ -10,17 +10,12 @@
 namespace slender::io {
 
 namespace {
-statics::FrictionDirection direction_from(const std::string& word, const std::string& where) {
-  if (word == "pull") return statics::FrictionDirection::Pulling;
-  if (word == "release") return statics::FrictionDirection::Releasing;
-  if (word == "none") return statics::FrictionDirection::None;
-  throw InvalidArgument(fmt::format("--friction: '{}' in '{}' is not pull, release or none", word, where));
-}
-}  // namespace
-
-std::vector<statics::FrictionDirection> parse_friction_directions(const model::RobotModel& model, const std::string& text) {
-  auto fallback = statics::FrictionDirection::Pulling;
-  std::vector<std::pair<int, statics::FrictionDirection>> single;
+/// A per-cable list "WORD" or "WORD,cable=WORD,...": a bare word sets every cable not named, each
+/// cable=WORD sets that cable. `value_of(word, item)` reads a word (and throws naming the item).
+template <class T, class ValueOf>
+std::vector<T> parse_per_cable(const model::RobotModel& model, const std::string& text, const char* flag, T fallback,
+                               ValueOf value_of, const char* expected) {
+  std::vector<std::pair<int, T>> single;
   std::stringstream ss(text);
   std::string item;
   bool any = false;
@@ -28,18 +23,30 @@ std::vector<statics::FrictionDirection> parse_friction_directions(const model::R
     any = true;
     const auto eq = item.find('=');
     if (eq == std::string::npos) {
-      fallback = direction_from(item, item);
+      fallback = value_of(item, item);
       continue;
     }
     const std::string name = item.substr(0, eq);
     const int k = model.find_cable(name);
-    if (k < 0) throw InvalidArgument(fmt::format("--friction: the robot has no cable '{}'", name));
-    single.emplace_back(k, direction_from(item.substr(eq + 1), item));
+    if (k < 0) throw InvalidArgument(fmt::format("{}: the robot has no cable '{}'", flag, name));
+    single.emplace_back(k, value_of(item.substr(eq + 1), item));
   }
-  if (!any) throw InvalidArgument("--friction: expected pull, release, none or a list of cable=direction");
-  std::vector<statics::FrictionDirection> out(model.cable_count(), fallback);
-  for (const auto& [k, d] : single) out[k] = d;
+  if (!any) throw InvalidArgument(fmt::format("{}: expected {}", flag, expected));
+  std::vector<T> out(model.cable_count(), fallback);
+  for (const auto& [k, v] : single) out[k] = v;
   return out;
+}
+}  // namespace
+
+std::vector<statics::FrictionDirection> parse_friction_directions(const model::RobotModel& model, const std::string& text) {
+  auto direction_from = [](const std::string& word, const std::string& item) {
+    if (word == "pull") return statics::FrictionDirection::Pulling;
+    if (word == "release") return statics::FrictionDirection::Releasing;
+    if (word == "none") return statics::FrictionDirection::None;
+    throw InvalidArgument(fmt::format("--friction: '{}' in '{}' is not pull, release or none", word, item));
+  };
+  return parse_per_cable(model, text, "--friction", statics::FrictionDirection::Pulling, direction_from,
+                         "pull, release, none or a list of cable=direction");
 }
 
 std::vector<statics::CableHold> parse_cable_holds(const model::RobotModel& model, const std::string& text,
@@ -49,26 +56,8 @@ std::vector<statics::CableHold> parse_cable_holds(const model::RobotModel& model
     if (word == "tension") return statics::CableHold::Tension;
     throw InvalidArgument(fmt::format("--hold: '{}' in '{}' is neither displacement nor tension", word, item));
   };
-  std::vector<std::pair<int, statics::CableHold>> single;
-  std::stringstream ss(text);
-  std::string item;
-  bool any = false;
-  while (std::getline(ss, item, ',')) {
-    any = true;
-    const auto eq = item.find('=');
-    if (eq == std::string::npos) {
-      fallback = hold_from(item, item);
-      continue;
-    }
-    const std::string name = item.substr(0, eq);
-    const int k = model.find_cable(name);
-    if (k < 0) throw InvalidArgument(fmt::format("--hold: the robot has no cable '{}'", name));
-    single.emplace_back(k, hold_from(item.substr(eq + 1), item));
-  }
-  if (!any) throw InvalidArgument("--hold: expected displacement, tension or a list of cable=displacement|tension");
-  std::vector<statics::CableHold> out(model.cable_count(), fallback);
-  for (const auto& [k, h] : single) out[k] = h;
-  return out;
+  return parse_per_cable(model, text, "--hold", fallback, hold_from,
+                         "displacement, tension or a list of cable=displacement|tension");
 }
 
 Vector3 parse_vector3(const std::string& text, const std::string& what) {

@@ -18,10 +18,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
+
 namespace slender {
 namespace {
 
 namespace fs = std::filesystem;
+using test::read_file;
 
 /// A file of a case: its name in the case's directory, and its text.
 struct File {
@@ -37,13 +40,6 @@ struct Case {
 };
 
 constexpr int kTimeoutSeconds = 30;
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string source_file(const std::string& relative) { return read_file(fs::path(SLENDER_SOURCE_DIR) / relative); }
 

@@ -16,37 +16,22 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "test_support.hpp"
 #include "slender/io/robot_file.hpp"
 
 namespace slender {
 namespace {
 
 namespace fs = std::filesystem;
+using test::read_file;
+using test::write_file;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
 using test::CliRun;
 using test::run_cli;
 
-/// A fresh scratch directory per test.
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("slender-experiment-friction-" + name + "-" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string write_file(const fs::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-  return path.string();
-}
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path scratch(const std::string& name) { return test::scratch_directory("experiment-friction-" + name); }
 
 const std::string kHeader = "cable_angle_deg,weight_kg,load_cell_n\n";
 

@@ -22,28 +22,13 @@ namespace slender {
 namespace {
 
 namespace fs = std::filesystem;
+using test::read_file;
+using test::write_file;
 using ::testing::HasSubstr;
 using test::CliRun;
 using test::run_cli;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("slender-experiments-" + name + "-" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string write_file(const fs::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-  return path.string();
-}
+fs::path scratch(const std::string& name) { return test::scratch_directory("experiments-" + name); }
 
 /// A test-ii row: disk d of step k, somewhere near the section.
 std::string fmt_row(int step, int disk) {

@@ -13,34 +13,20 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "test_support.hpp"
 
 namespace slender {
 namespace {
 
 namespace fs = std::filesystem;
+using test::read_file;
+using test::write_file;
 using ::testing::HasSubstr;
 using ::testing::Not;
 using test::expect_refused;
 using test::run_cli;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("slender-reliability-" + name + "-" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string write_file(const fs::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-  return path.string();
-}
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path scratch(const std::string& name) { return test::scratch_directory("reliability-" + name); }
 
 std::string default_robot_text() { return read_file(fs::path(SLENDER_SOURCE_DIR) / "robots/aeroengine-16dof.yaml"); }
 

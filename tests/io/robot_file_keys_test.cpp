@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "slender/core/error.hpp"
+#include "test_support.hpp"
 #include "slender/io/json_output.hpp"
 #include "slender/io/robot_file.hpp"
 #include "slender/io/scene_file.hpp"
@@ -15,19 +16,13 @@
 namespace slender::io {
 namespace {
 
+using test::read_file;
+
 using ::testing::HasSubstr;
 using ::testing::Not;
 
 const std::string kDefaultPath = std::string(SLENDER_SOURCE_DIR) + "/robots/aeroengine-16dof.yaml";
 const std::string kTdcrPath = std::string(SLENDER_SOURCE_DIR) + "/robots/tdcr-two-segment.yaml";
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << path;
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);

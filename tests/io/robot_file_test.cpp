@@ -11,24 +11,19 @@
 #include <gtest/gtest.h>
 
 #include "slender/core/error.hpp"
+#include "test_support.hpp"
 #include "slender/core/units.hpp"
 
 namespace slender::io {
 namespace {
+
+using test::read_file;
 
 using ::testing::HasSubstr;
 using ::testing::Not;
 
 const std::string kDefaultPath = std::string(SLENDER_SOURCE_DIR) + "/robots/aeroengine-16dof.yaml";
 const std::string kTdcrPath = std::string(SLENDER_SOURCE_DIR) + "/robots/tdcr-two-segment.yaml";
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << path;
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 const std::string& default_text() {
   static const std::string text = read_file(kDefaultPath);

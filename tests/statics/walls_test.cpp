@@ -71,7 +71,9 @@ TEST(Walls, TheDiskGapMatchesTheFarthestOfItsRimsSamples) {
   auto sampled = [&](const Wall& w, const Isometry3& X) {
     return std::min(sampled_gap(w, r, h, -1, X), sampled_gap(w, r, h, 1, X));
   };
-  for (int trial = 0; trial < 200; ++trial) {
+  // 25 random poses: each is 240,000 rim points, and under the sanitizers the tests' own code runs
+  // unoptimised (200 poses took 221 s there; docs/testing.md).
+  for (int trial = 0; trial < 25; ++trial) {
     const Isometry3 X = random_disk_pose(rng, 0.0015, deg_to_rad(5));
     // Sampling a circle finds its extreme to (2π/20000)²·r/2 ≈ 3e-10 m.
     const double tilt = std::acos(std::min(1.0, std::abs(X.linear()(2, 2))));
