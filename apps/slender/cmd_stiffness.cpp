@@ -1,4 +1,6 @@
 // slender stiffness: tool deflection per payload with the motors holding displacements or tensions.
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "cli.hpp"
@@ -40,6 +42,15 @@ int stiffness(const StiffnessOptions& o, std::ostream& out, std::ostream& err) {
   const auto hold = o.hold == "tension" ? statics::Hold::Tension : statics::Hold::Displacement;
   err << fmt::format("slender: {} shape, motors holding {}, {} payloads\n", o.shape, statics::to_string(hold), payloads.size());
   const auto sweep = statics::stiffness_sweep(model, configuration, payloads, hold, directions);
+  // An unstable equilibrium is a result, not a deflection the arm would show: the smallest
+  // disturbance takes it elsewhere (under a tension hold the C-c shape is one). Marked, never
+  // plain "converged".
+  const auto status_text = [](const statics::StaticsResult& r) {
+    const std::string s = statics::to_string(r.status);
+    return r.is_converged() && !r.stable ? s + ", unstable" : s;
+  };
+  const bool all_stable = std::all_of(sweep.points.begin(), sweep.points.end(),
+                                      [](const auto& p) { return !p.result.is_converged() || p.result.stable; });
   if (o.robot.json) {
     nlohmann::json j;
     j["robot"] = model.description().name;
@@ -48,6 +59,7 @@ int stiffness(const StiffnessOptions& o, std::ostream& out, std::ostream& err) {
     j["base"] = o.file_base ? "robot file" : "test rig (model-notes §5)";
     j["ok"] = sweep.ok;
     j["message"] = sweep.message;
+    j["all_stable"] = all_stable;
     j["unloaded_tool_W"] = io::transform_to_json(sweep.unloaded.X_WT);
     for (const auto& p : sweep.points)
       j["points"].push_back({{"payload_kg", p.payload_mass}, {"deflection_m", p.deflection},
@@ -62,8 +74,12 @@ int stiffness(const StiffnessOptions& o, std::ostream& out, std::ostream& err) {
     for (const auto& p : sweep.points)
       t.add_row({io::fixed(units::kg_to_g(p.payload_mass), 1), io::fixed(units::m_to_mm(p.deflection), 3),
                  io::fixed(units::m_to_mm(p.displacement_W.y()), 3), io::fixed(units::m_to_mm(p.displacement_W.z()), 3),
-                 io::fixed(p.max_tension, 2), statics::to_string(p.result.status)});
+                 io::fixed(p.max_tension, 2), status_text(p.result)});
     out << t.render();
+    if (!all_stable)
+      out << "Unstable: the stiffness at those equilibria is not positive definite, so the arm does not stay "
+             "there — the deflections are of an equilibrium the hold cannot keep (docs/statics.md; "
+             "--hold displacement holds the shape).\n";
   }
   if (!sweep.ok) {
     err << "slender: " << sweep.message << "\n";

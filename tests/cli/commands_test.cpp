@@ -124,6 +124,19 @@ TEST(Cli, StiffnessReportsADeflectionPerPayload) {
   EXPECT_GT(j["points"][1]["deflection_m"].get<double>(), 1e-5);
 }
 
+TEST(Cli, StiffnessMarksAnUnstableEquilibriumUnstable) {
+  // Under a tension hold the C-c shape is an unstable equilibrium (its stiffness is not positive
+  // definite): the sweep reports it, marked, never as plain "converged".
+  const auto table = run_cli("stiffness --shape cc --hold tension --payloads-g 0,45.4");
+  EXPECT_THAT(table.output, HasSubstr("converged, unstable")) << table.output;
+  EXPECT_THAT(table.output, HasSubstr("Unstable:"));
+  const auto j = nlohmann::json::parse(run_cli("stiffness --shape cc --hold tension --payloads-g 0,45.4 --json").output);
+  EXPECT_FALSE(j["all_stable"].get<bool>());
+  EXPECT_FALSE(j["points"][0]["stable"].get<bool>());
+  const auto held = nlohmann::json::parse(run_cli("stiffness --shape straight --payloads-g 0,45.4 --json").output);
+  EXPECT_TRUE(held["all_stable"].get<bool>()) << held.dump();
+}
+
 TEST(Cli, RobotShowJsonHasTheStableSchema) {
   const auto j = nlohmann::json::parse(run_cli("robot show --json").output);
   EXPECT_EQ(j["schema"], "slender.robot/1");
