@@ -140,9 +140,9 @@ std::string steps_table(const control::ClosedLoopResult& r, double every_mm) {
 
 int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& err) {
   InsertOptions o = o_in;
-  if (o.planning.no_statics) throw InvalidArgument("control insert needs the statics' feedforward: drop --no-statics");
-  if (std::abs(o.planning.statics_every_mm - o.planning.step_mm) > 1e-9)
-    throw InvalidArgument("control insert needs the statics at every step: leave --statics-every-mm at --step-mm");
+  // The loop's feedforward is the plan's statics at every step (no --no-statics or
+  // --statics-every-mm are offered).
+  o.planning.statics_every_mm = o.planning.step_mm;
   // The scene's C offset is the open loop's answer to the tool's sag; the loop's targets are the
   // plan's shape, so with the offset it would lift the arm onto the offset C instead of the line.
   o.planning.midline_c = !o.keep_c_offset;
@@ -209,7 +209,7 @@ void register_control_command(CLI::App& app, Action& action) {
       "insert", "Plan the insertion (as navigate) and play it on the simulated arm in closed loop, every step's "
                 "feedforward corrected from the measured disks; exit 1 on a collision, a rated load exceeded or an arm "
                 "that finds no equilibrium (the steps up to there are still written)");
-  add_planning_options(*insert, i->planning);
+  add_planning_options(*insert, i->planning, PlanningFlags::ClosedLoop);
   add_loop_options(*insert, i->loop, 8);
   insert->add_option("--from-feed-mm", i->from_feed_mm,
                      "Start the loop at this feed [mm], the arm at rest in the plan's open-loop equilibrium there (the "

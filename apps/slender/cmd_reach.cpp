@@ -118,7 +118,7 @@ void register_reach_command(CLI::App& app, Action& action) {
                "stand-off from a liner point, along its normal; judged on the loaded arm (inverse statics with the "
                "tool's mass) and its clearance; exit 1 when out of reach (the nearest pose is reported), not held "
                "within the rated loads, or in collision");
-  add_planning_options(*cmd, o->planning, /*motion=*/false);
+  add_planning_options(*cmd, o->planning, PlanningFlags::Placement);
   auto* target = cmd->add_option("--target-mm", o->target_mm,
                                  "Target point on a liner (within 1 mm of its surface, between the axial walls), world "
                                  "frame: X,Y,Z [mm]; default the patch centre");

@@ -46,10 +46,15 @@ struct PlanningOptions {
 /// about 1e-4 rad, below the model's accuracy and the feed stage's positioning (docs/cli.md).
 inline constexpr double kMinStepMm = 0.05;
 
-/// The flags of the planning commands. `motion`: also the insertion's step, statics and
-/// trajectory flags (navigate, mission, control insert); reach, which takes the body at full
-/// insertion and solves its own statics, offers only the robot, scene, path and --to-feed-mm.
-inline void add_planning_options(CLI::App& app, PlanningOptions& o, bool motion = true) {
+/// Which planning flags a command offers: only the ones it uses.
+enum class PlanningFlags {
+  Placement,   ///< reach: the body at full insertion, its own statics — robot, scene, path, feed, payload
+  Motion,      ///< navigate, mission: also the step, the statics, the port contact, the trajectory
+  ClosedLoop,  ///< control insert: Motion without --no-statics and --statics-every-mm (statics every step)
+};
+
+/// The flags of the planning commands (`flags`: which ones, above).
+inline void add_planning_options(CLI::App& app, PlanningOptions& o, PlanningFlags flags = PlanningFlags::Motion) {
   add_robot_options(app, o.robot);
   app.add_option("--scene", o.scene_path, "Scene file (YAML); default: scenes/combustor.yaml");
   app.add_option("--path-csv", o.path_csv, "Waypoints (CSV with x_mm,y_mm,z_mm in W) instead of the scene's path");
@@ -58,15 +63,17 @@ inline void add_planning_options(CLI::App& app, PlanningOptions& o, bool motion 
   app.add_option("--payload-g", o.payload_g,
                  "Payload at the tool in the statics [g] (default: the scene's tool mass, 125 g)")
       ->check(non_negative());
-  if (!motion) return;
+  if (flags == PlanningFlags::Placement) return;
   app.add_option("--step-mm", o.step_mm,
                  fmt::format("Feed step [mm], at least {:g} mm (finer resolves nothing more and takes minutes)",
                              kMinStepMm))
       ->check(at_least(kMinStepMm));
-  app.add_option("--statics-every-mm", o.statics_every_mm,
-                 "Solve the tensions every this many mm of feed (and at the end); the trajectory interpolates between")
-      ->check(positive());
-  app.add_flag("--no-statics", o.no_statics, "Shapes and clearances only");
+  if (flags == PlanningFlags::Motion) {
+    app.add_option("--statics-every-mm", o.statics_every_mm,
+                   "Solve the tensions every this many mm of feed (and at the end); the trajectory interpolates between")
+        ->check(positive());
+    app.add_flag("--no-statics", o.no_statics, "Shapes and clearances only");
+  }
   app.add_flag("--port-contact,!--no-port-contact", o.port_contact,
                "The port's wall carries the loaded arm in the statics: a disk pressing on it is pushed back instead of "
                "passing through (docs/planning.md); --no-port-contact: the statics sees no wall")

@@ -252,7 +252,7 @@ std::vector<Case> catalogue() {
   c.push_back({"ControlHoldGainNan", "control hold --gain nan", 2, "--gain: nan is not a finite number", {}});
   c.push_back({"ControlHoldToleranceInf", "control hold --tolerance-mm inf", 2, "--tolerance-mm: inf", {}});
   c.push_back({"ControlHoldMeasureUnknown", "control hold --measure elbow", 2, "--measure", {}});
-  c.push_back({"ControlInsertNoStatics", "control insert --no-statics", 2, "drop --no-statics", {}});
+  c.push_back({"ControlInsertNoStatics", "control insert --no-statics", 2, "--no-statics", {}});
   c.push_back({"ControlInsertFromFeedNan", "control insert --from-feed-mm nan", 2, "--from-feed-mm: nan", {}});
   // --- flags: experiments, fit, export
   c.push_back({"ExperimentSectionStepsZero", "experiment section --steps 0 --out {d}/o", 2, "--steps", {}});

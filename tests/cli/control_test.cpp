@@ -68,8 +68,9 @@ TEST(CliControl, BadRequestsAreRefusedWithExitTwo) {
   expect_refused("control hold --gain 2", "--gain");
   expect_refused("control hold --measure elbow", "--measure");
   expect_refused("control hold --shape cc --payload-g -5", "payload");
-  expect_refused("control insert --no-statics", "drop --no-statics");
-  expect_refused("control insert --statics-every-mm 5", "statics at every step");
+  // The loop solves the statics at every step: the flags that would change that are not offered.
+  expect_refused("control insert --no-statics", "--no-statics");
+  expect_refused("control insert --statics-every-mm 5", "--statics-every-mm");
   expect_refused("control insert --to-feed-mm 5000", "beyond the full insertion");
   expect_refused("control insert --to-feed-mm 20 --from-feed-mm 30", "not within the plan");
   expect_refused("control", "'slender control' needs a subcommand: one of hold, insert");
