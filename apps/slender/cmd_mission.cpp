@@ -3,8 +3,11 @@
 #include <filesystem>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "planning_support.hpp"
 #include "progress.hpp"
@@ -39,13 +42,19 @@ int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
   // Written whole into place on success, or kept as DIR.partial.
   StagedDirectory staged(o.out_dir, "summary.json");
   const std::filesystem::path& dir = staged.path();
+  // What is written, in order, for the closing "Wrote" line: only the files this run made.
+  std::vector<std::string> files;
+  const auto write = [&](const std::string& name, const std::string& content) {
+    write_text_file(dir / name, content);
+    files.push_back(name);
+  };
   progress.start("insertion");
   const auto plan = s->planner->insert();
   progress.finish();
   const auto summary = planning::summarize(model, plan);
   const auto t1 = std::chrono::steady_clock::now();
   // Trajectory, tables and plots (also for a partial plan).
-  write_text_file(dir / "insertion-steps.csv", io::plan_steps_csv(model, plan));
+  write("insertion-steps.csv", io::plan_steps_csv(model, plan));
   nlohmann::json j;
   j["schema"] = "slender.mission/1";
   j["insertion"] = io::plan_summary_to_json(model, plan, summary);
@@ -55,15 +64,15 @@ int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
   for (const auto& st : plan.steps) knots += st.has_statics;
   if (knots >= 2) {
     traj = planning::time_parametrise(plan, topt);
-    write_text_file(dir / "trajectory.csv", io::trajectory_csv(model, traj));
-    write_text_file(dir / "trajectory.json", io::trajectory_to_json(model, plan, traj, topt).dump(1) + "\n");
+    write("trajectory.csv", io::trajectory_csv(model, traj));
+    write("trajectory.json", io::trajectory_to_json(model, plan, traj, topt).dump(1) + "\n");
     j["trajectory"] = {{"duration_s", traj.duration}, {"slowed_stretches", traj.slowed_stretches},
                        {"peak_cable_speed_m_s", traj.peak_cable_speed}, {"samples", traj.time.size()}};
   }
-  write_text_file(dir / "deviation.svg", io::plot_plan_svg(model, plan, "deviation"));
-  write_text_file(dir / "clearance.svg", io::plot_plan_svg(model, plan, "clearance"));
-  write_text_file(dir / "tension.svg", io::plot_plan_svg(model, plan, "tension"));
-  if (!plan.steps.empty()) write_text_file(dir / "shape.svg", io::plot_scene_svg(s->scene, *s->planner, plan.steps.back(), s->path));
+  write("deviation.svg", io::plot_plan_svg(model, plan, "deviation"));
+  write("clearance.svg", io::plot_plan_svg(model, plan, "clearance"));
+  write("tension.svg", io::plot_plan_svg(model, plan, "tension"));
+  if (!plan.steps.empty()) write("shape.svg", io::plot_scene_svg(s->scene, *s->planner, plan.steps.back(), s->path));
   text << "Mission: default insertion to full C-c with the " << fmt::format("{:.0f} g", units::kg_to_g(s->scene.tool.mass))
       << " tool, then the tool over the repair patch\n\n";
   text << io::plan_summary_text(model, plan, summary);
@@ -95,8 +104,8 @@ int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
         << patch_table(map)
         << fmt::format("  placement time   {:.2f} s for {} targets\n", std::chrono::duration<double>(t3 - t2).count(),
                        map.points.size());
-    write_text_file(dir / "reach-patch.csv", patch_csv(map));
-    write_text_file(dir / "reach-patch.svg", patch_svg(map));
+    write("reach-patch.csv", patch_csv(map));
+    write("reach-patch.svg", patch_svg(map));
     j["reach"] = patch_to_json(map);
     if (map.reachable == 0) {
       err << "slender: mission failed: no point of the repair patch is reachable\n";
@@ -108,7 +117,7 @@ int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
     }
   }
   j["complete"] = code == kExitDone;
-  write_text_file(dir / "summary.json", j.dump(1) + "\n");
+  write("summary.json", j.dump(1) + "\n");
   std::filesystem::path written;
   if (code == kExitDone) {
     staged.commit();
@@ -119,8 +128,8 @@ int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
   }
   j["out_dir"] = written.string();
   j["planning_time_s"] = std::chrono::duration<double>(t1 - t0).count();
-  text << "\nWrote " << written.string() << "/ (trajectory.csv/.json, insertion-steps.csv, reach-patch.csv, summary.json, "
-      << "deviation/clearance/tension/shape/reach-patch .svg)" << (code == kExitDone ? "" : " — PARTIAL") << "\n";
+  text << "\nWrote " << written.string() << "/ (" << fmt::format("{}", fmt::join(files, ", ")) << ")"
+       << (code == kExitDone ? "" : " — PARTIAL") << "\n";
   if (o.planning.robot.json) {
     write_json(out, j);
   } else {

@@ -171,6 +171,10 @@ TEST(Reliability, FailedMissionKeepsItsOutputsMarkedPartial) {
     EXPECT_TRUE(fs::exists(root / "run.partial" / "summary.json"));
     EXPECT_TRUE(fs::exists(root / "run.partial" / "insertion-steps.csv"));
     EXPECT_FALSE(nlohmann::json::parse(read_file(root / "run.partial" / "summary.json"))["complete"].get<bool>());
+    // Without the statics there is no trajectory: the "Wrote" line names only what was written.
+    EXPECT_FALSE(fs::exists(root / "run.partial" / "trajectory.csv"));
+    EXPECT_THAT(r.output, Not(HasSubstr("trajectory.csv"))) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("insertion-steps.csv"));
   }
   int entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(root)) ++entries;
