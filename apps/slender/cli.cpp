@@ -151,13 +151,19 @@ void add_load_options(CLI::App& app, LoadOptions& options) {
                  "release,s1+=pull (a bare word sets the default; default pull)");
 }
 
+void warn_if_weightless(const model::RobotModel& model, double payload_mass, const std::string& what,
+                        const std::string& remedy, std::ostream& err) {
+  if (payload_mass > 0 && model.gravity_W().norm() == 0.0)
+    err << fmt::format("slender: warning: {} has no effect: the robot file's gravity_m_s2 is zero, so the payload "
+                       "weighs nothing{}\n",
+                       what, remedy.empty() ? "" : "; " + remedy);
+}
+
 statics::Load resolve_load(const model::RobotModel& model, const LoadOptions& options, std::ostream& err) {
   statics::Load load;
   load.payload_mass = units::g_to_kg(options.payload_g);
-  if (load.payload_mass > 0 && model.gravity_W().norm() == 0.0)
-    err << fmt::format("slender: warning: --payload-g {:g} has no effect: the robot file's gravity_m_s2 is zero, so the "
-                       "payload weighs nothing; give its load as --tool-force-n\n",
-                       options.payload_g);
+  warn_if_weightless(model, load.payload_mass, fmt::format("--payload-g {:g}", options.payload_g),
+                     "give its load as --tool-force-n", err);
   if (!options.tool_force_n.empty()) load.tool_force_W = io::parse_vector3(options.tool_force_n, "--tool-force-n");
   if (!options.tool_moment_nm.empty()) load.tool_moment_W = io::parse_vector3(options.tool_moment_nm, "--tool-moment-nm");
   return load;

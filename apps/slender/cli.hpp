@@ -67,6 +67,10 @@ void add_load_options(CLI::App& app, LoadOptions& options);
 /// mass) but has no effect, and `err` says so with a warning (docs/cli.md).
 /// @throws InvalidArgument for a malformed vector or friction list.
 statics::Load resolve_load(const model::RobotModel& model, const LoadOptions& options, std::ostream& err);
+/// Warns on `err` that a payload (`what`: where it was given) weighs nothing under the robot
+/// file's zero gravity, with what to do instead (`remedy`, may be empty).
+void warn_if_weightless(const model::RobotModel& model, double payload_mass, const std::string& what,
+                        const std::string& remedy, std::ostream& err);
 std::vector<statics::FrictionDirection> resolve_friction(const model::RobotModel& model, const LoadOptions& options);
 
 /// Writes JSON with a trailing newline.

@@ -149,7 +149,7 @@ int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& e
   o.planning.progress = [&err](int step, int count) {
     if (step % 100 == 0 && step > 0) err << fmt::format("slender: planning, step {} of {}\n", step, count);
   };
-  const auto s = make_planning(o.planning);
+  const auto s = make_planning(o.planning, err);
   const auto& model = s->planner->model();
   const planning::InsertionResult plan = s->planner->insert();
   const planning::PlanSummary open_loop = planning::summarize(model, plan);

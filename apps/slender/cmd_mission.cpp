@@ -36,7 +36,7 @@ int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
   // The human summary; with --json the summary's JSON goes to stdout instead.
   std::ostringstream text;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto s = make_planning(o.planning);
+  const auto s = make_planning(o.planning, err);
   const double offset = patch_offset(*s, o.patch_offset_mm);  // a bad flag fails before the planning
   const auto& model = s->planner->model();
   // Written whole into place on success, or kept as DIR.partial.

@@ -61,7 +61,7 @@ int navigate(const NavigateOptions& o_in, std::ostream& out, std::ostream& err) 
   NavigateOptions o = o_in;
   Progress progress(err, o.progress);
   o.planning.progress = progress.step_callback();
-  const auto s = make_planning(o.planning);
+  const auto s = make_planning(o.planning, err);
   const auto& model = s->planner->model();
   // Written whole into place when every plan is complete, else kept as DIR.partial.
   std::optional<StagedDirectory> staged;

@@ -47,7 +47,7 @@ void check_on_liner(const planning::Combustor& c, const std::string& text, doubl
 int reach_command(const ReachCommandOptions& o, std::ostream& out, std::ostream& err) {
   PlanningOptions po = o.planning;
   po.no_statics = true;  // the insertion's shapes only; the reach solves the loaded work site itself
-  const auto s = make_planning(po);
+  const auto s = make_planning(po, err);
   const double offset = patch_offset(*s, o.patch_offset_mm);
   // A given target is checked before the work site is planned (a malformed one costs nothing).
   planning::ReachTarget target;

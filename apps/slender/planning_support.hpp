@@ -97,13 +97,17 @@ struct PlanningSetup {
   std::unique_ptr<planning::InsertionPlanner> planner;
 };
 
-inline std::unique_ptr<PlanningSetup> make_planning(const PlanningOptions& o) {
+inline std::unique_ptr<PlanningSetup> make_planning(const PlanningOptions& o, std::ostream& err) {
   auto s = std::make_unique<PlanningSetup>(PlanningSetup{load_model(o.robot), {}, {}, nullptr, nullptr});
   s->scene = io::load_scene(o.scene_path.empty() ? io::default_scene_path() : o.scene_path);
   if (o.midline_c) s->scene.c_path.offset = 0.0;
   // --payload-g replaces the scene's tool mass everywhere it is carried (the insertion's statics,
   // the reach solves, the reports); 0 is the bare arm.
   if (!std::isnan(o.payload_g)) s->scene.tool.mass = units::g_to_kg(o.payload_g);
+  warn_if_weightless(s->robot, s->scene.tool.mass,
+                     std::isnan(o.payload_g) ? fmt::format("the scene's tool mass ({:g} g)", units::kg_to_g(s->scene.tool.mass))
+                                             : fmt::format("--payload-g {:g}", o.payload_g),
+                     "", err);
   planning::check_robot_fits(s->scene, s->robot);
   s->path = o.path_csv.empty() ? planning::path_from_scene(s->scene, s->robot.total_length())
                                : io::load_waypoint_path(o.path_csv);

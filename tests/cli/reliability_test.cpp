@@ -125,6 +125,11 @@ TEST(Reliability, StepHasALowerBoundAndAWeightlessPayloadIsNamed) {
   const std::string robot = (fs::path(SLENDER_SOURCE_DIR) / "robots/tdcr-two-segment.yaml").string();
   const auto r = run_cli("statics inverse --robot '" + robot + "' --payload-g 100", true);
   EXPECT_THAT(r.output, HasSubstr("warning: --payload-g 100 has no effect: the robot file's gravity_m_s2 is zero"));
+  // The planning commands carry the scene's tool: its mass weighs nothing there either.
+  const auto n = run_cli("navigate --robot '" + robot + "' --to-feed-mm 5 --no-statics", true);
+  EXPECT_THAT(n.output, HasSubstr("warning: the scene's tool mass (125 g) has no effect")) << n.output;
+  const auto p = run_cli("navigate --robot '" + robot + "' --to-feed-mm 5 --payload-g 0 --no-statics", true);
+  EXPECT_THAT(p.output, Not(HasSubstr("has no effect"))) << p.output;
 }
 
 // Item 7: progress on stderr with --progress, none with --quiet, none by default off a terminal.
