@@ -65,16 +65,16 @@ int stiffness(const StiffnessOptions& o, std::ostream& out, std::ostream& err) {
       j["points"].push_back({{"payload_kg", p.payload_mass}, {"deflection_m", p.deflection},
                              {"displacement_W_m", {p.displacement_W.x(), p.displacement_W.y(), p.displacement_W.z()}},
                              {"max_tension_n", p.max_tension}, {"status", statics::to_string(p.result.status)},
-                             {"stable", p.result.stable}});
+                             {"stable", p.result.stable}, {"start", p.start}});
     write_json(out, j);
   } else {
     out << fmt::format("Tool deflection, {} shape, motors holding {} ({}), friction {}\n", o.shape,
                        statics::to_string(hold), o.file_base ? "robot file's base" : "test-rig base", o.friction);
-    io::TextTable t({"payload [g]", "deflection [mm]", "ΔY [mm]", "ΔZ [mm]", "max tension [N]", "status"});
+    io::TextTable t({"payload [g]", "deflection [mm]", "ΔY [mm]", "ΔZ [mm]", "max tension [N]", "start", "status"});
     for (const auto& p : sweep.points)
       t.add_row({io::fixed(units::kg_to_g(p.payload_mass), 1), io::fixed(units::m_to_mm(p.deflection), 3),
                  io::fixed(units::m_to_mm(p.displacement_W.y()), 3), io::fixed(units::m_to_mm(p.displacement_W.z()), 3),
-                 io::fixed(p.max_tension, 2), status_text(p.result)});
+                 io::fixed(p.max_tension, 2), p.start, status_text(p.result)});
     out << t.render();
     if (!all_stable)
       out << "Unstable: the stiffness at those equilibria is not positive definite, so the arm does not stay "

@@ -505,36 +505,10 @@ StiffnessPrediction predict_stiffness_test(const model::RobotModel& model, const
       curve.hold = hold;
       curve.unloaded_max_tension = sweep.unloaded.tensions.maxCoeff();
       const Vector3 p0 = sweep.unloaded.X_WT.translation();
-      const VectorX straight = VectorX::Zero(model.coordinate_count());
-      VectorX previous;  // the previous payload's loaded shape; empty for the first
       for (const auto& point : sweep.points) {
-        // The sweep's solve started from the unloaded shape. A loaded point where it failed (or, under
-        // tension hold, found an unstable equilibrium) is solved again from the previous payload's
-        // shape, then from the straight arm; the first good result wins, else the first converged one.
-        statics::StaticsResult r = point.result;
-        std::string start = "unloaded";
-        auto converged = [](const statics::StaticsResult& x) { return x.status == statics::Status::Converged; };
-        auto good = [&](const statics::StaticsResult& x) {
-          return converged(x) && (hold == statics::Hold::Displacement || !x.stability_checked || x.stable);
-        };
-        auto retry = [&](const VectorX& q_start, const char* name) {
-          if (good(r)) return;
-          statics::Load load;
-          load.payload_mass = point.payload_mass;
-          auto again = hold == statics::Hold::Displacement
-                           ? statics::solve_forward_displacement(model, sweep.unloaded.displacements, load, directions,
-                                                                 q_start, options.solver)
-                           : statics::solve_forward_tension(model, sweep.unloaded.tensions, load, directions, q_start,
-                                                            options.solver);
-          if (good(again) || (!converged(r) && converged(again))) {
-            r = std::move(again);
-            start = name;
-          }
-        };
-        if (point.payload_mass > kPayloadTolerance) {  // the unloaded point is the reference, as solved
-          if (previous.size() > 0) retry(previous, "previous");
-          retry(straight, "straight");
-        }
+        // The sweep solved each loaded point again from other starts where the unloaded one
+        // failed or (tension hold) found an unstable equilibrium (statics/stiffness.hpp).
+        const statics::StaticsResult& r = point.result;
         if (r.status != statics::Status::Converged) {
           p.ok = false;
           p.message = fmt::format("{}, payload {}: {}", curve_name, grams(point.payload_mass), point.result.brief_report());
@@ -547,10 +521,9 @@ StiffnessPrediction predict_stiffness_test(const model::RobotModel& model, const
         out.displacement = PlanarPoint(d.y(), d.z());
         out.max_tension = r.tensions.maxCoeff();
         out.stable = r.stability_checked ? r.stable : true;
-        out.start = start;
+        out.start = point.start;
         out.slack_cables = r.slack_cables;
         curve.points.push_back(std::move(out));
-        previous = r.joint_angles;
       }
       p.curves.push_back(std::move(curve));
     }

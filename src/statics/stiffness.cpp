@@ -22,16 +22,41 @@ StiffnessSweep stiffness_sweep(const model::RobotModel& model, const kinematics:
   }
   const Vector3 p0 = sweep.unloaded.X_WT.translation();
   sweep.ok = true;
+  const VectorX straight = VectorX::Zero(model.coordinate_count());
+  VectorX previous;  // the previous payload's loaded shape; empty for the first
+  const auto converged = [](const StaticsResult& x) { return x.status == Status::Converged; };
+  // Under tension hold the equilibrium need not be unique (model-notes §3): an unstable one is
+  // not what the arm shows, so it is solved again like a failure. Under displacement hold an
+  // unstable equilibrium is kept (and reported): switching would make the curve jump.
+  const auto good = [&](const StaticsResult& x) {
+    return converged(x) && (hold == Hold::Displacement || !x.stability_checked || x.stable);
+  };
   for (double m : payload_masses) {
     Load load;
     load.payload_mass = m;
+    const auto solve_from = [&](const VectorX& q_start) {
+      return hold == Hold::Displacement
+                 ? solve_forward_displacement(model, sweep.unloaded.displacements, load, directions, q_start, options)
+                 : solve_forward_tension(model, sweep.unloaded.tensions, load, directions, q_start, options);
+    };
     DeflectionPoint point;
     point.payload_mass = m;
-    point.result = hold == Hold::Displacement
-                       ? solve_forward_displacement(model, sweep.unloaded.displacements, load, directions,
-                                                    sweep.unloaded.joint_angles, options)
-                       : solve_forward_tension(model, sweep.unloaded.tensions, load, directions,
-                                               sweep.unloaded.joint_angles, options);
+    point.result = solve_from(sweep.unloaded.joint_angles);
+    // A loaded point the unloaded start does not solve well is solved again from the previous
+    // payload's shape, then from the straight arm: the first good result wins, else the first
+    // converged one. The unloaded point is the reference, as solved.
+    const auto retry = [&](const VectorX& q_start, const char* name) {
+      if (good(point.result)) return;
+      auto again = solve_from(q_start);
+      if (good(again) || (!converged(point.result) && converged(again))) {
+        point.result = std::move(again);
+        point.start = name;
+      }
+    };
+    if (m > kUnloadedPayload) {
+      if (previous.size() > 0) retry(previous, "previous");
+      retry(straight, "straight");
+    }
     point.displacement_W = point.result.X_WT.translation() - p0;
     point.deflection = point.displacement_W.norm();
     point.max_tension = point.result.tensions.maxCoeff();
@@ -39,6 +64,7 @@ StiffnessSweep stiffness_sweep(const model::RobotModel& model, const kinematics:
       sweep.ok = false;
       sweep.message = fmt::format("payload {:.1f} g: {}", m * 1e3, point.result.brief_report());
     }
+    previous = point.result.joint_angles;
     sweep.points.push_back(std::move(point));
   }
   return sweep;

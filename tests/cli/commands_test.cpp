@@ -137,6 +137,25 @@ TEST(Cli, StiffnessMarksAnUnstableEquilibriumUnstable) {
   EXPECT_TRUE(held["all_stable"].get<bool>()) << held.dump();
 }
 
+TEST(Cli, StiffnessAndExperimentStiffnessGiveTheSameCurve) {
+  // One restart policy (statics::stiffness_sweep) for both: the C-c shape under tension hold,
+  // where the unloaded start finds unstable equilibria and the sweep solves again.
+  const auto mine = nlohmann::json::parse(run_cli("stiffness --shape cc --hold tension --json").output);
+  const auto out = test::scratch_directory("stiffness").string();
+  const auto experiment = nlohmann::json::parse(run_cli("experiment stiffness --json --out '" + out + "'").output);
+  std::filesystem::remove_all(out);
+  const nlohmann::json* curve = nullptr;
+  for (const auto& c : experiment["curves"])
+    if (c["shape"] == "cc" && c["hold"] == "tension") curve = &c;
+  ASSERT_NE(curve, nullptr) << experiment.dump();
+  ASSERT_EQ(mine["points"].size(), (*curve)["points"].size());
+  for (std::size_t i = 0; i < mine["points"].size(); ++i) {
+    EXPECT_NEAR(mine["points"][i]["deflection_m"].get<double>() * 1e3, (*curve)["points"][i]["deflection_mm"].get<double>(),
+                1e-6) << "payload " << i;
+    EXPECT_EQ(mine["points"][i]["start"], (*curve)["points"][i]["start"]) << "payload " << i;
+  }
+}
+
 TEST(Cli, RobotShowJsonHasTheStableSchema) {
   const auto j = nlohmann::json::parse(run_cli("robot show --json").output);
   EXPECT_EQ(j["schema"], "slender.robot/1");

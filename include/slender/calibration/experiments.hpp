@@ -19,8 +19,9 @@
 ///     c = argmin Σ_i |(I − n_i n_iᵀ)(c − p_i)|²,  i.e.  (Σ P_i)·c = Σ P_i·p_i,  P_i = I − n_i n_iᵀ,
 ///   and the radius is the mean |p_i − c|. The curvature of each section from its two end frames:
 ///   κ = 2·sin(Δh/2)/chord (exact for a circular arc; Δh the heading change, chord |p_i − p_{i−1}|).
-/// - Test iv, stiffness: statics::stiffness_sweep for each shape and hold (each payload's forward
-///   solve starts from the unloaded shape). A loaded point where that fails is solved again from
+/// - Test iv, stiffness: statics::stiffness_sweep for each shape and hold, whose restart policy
+///   `slender stiffness` shares (each payload's forward solve starts from the unloaded shape).
+///   A loaded point where that fails is solved again from
 ///   the previous payload's loaded shape, then from the straight arm. Under tension hold, where the
 ///   equilibrium need not be unique (model-notes §3), so is a point whose equilibrium is unstable,
 ///   and the first stable one is taken, else the first converged one (reported unstable). Under

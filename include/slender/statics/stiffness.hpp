@@ -5,6 +5,12 @@
 /// tool while the motors hold either their displacements (position control: the cables act as
 /// springs) or their tensions (tension control), and the forward solve of that mode, started
 /// from the unloaded shape, gives the loaded shape. Deflection = |p_WT(payload) − p_WT(0)|.
+/// A loaded point where that solve fails — or, under tension hold, finds an unstable equilibrium
+/// (it need not be unique there, model-notes §3) — is solved again from the previous payload's
+/// loaded shape, then from the straight arm; the first good result is kept, else the first
+/// converged one (reported unstable). Under displacement hold an unstable equilibrium is kept and
+/// reported. `DeflectionPoint::start` names the start that gave the point.
+#include <string>
 #include <vector>
 
 #include "slender/kinematics/configuration.hpp"
@@ -22,7 +28,11 @@ struct DeflectionPoint {
   Vector3 displacement_W = Vector3::Zero();  ///< p_WT(payload) − p_WT(0), in W [m]
   double max_tension = 0;      ///< [N]
   StaticsResult result;        ///< the loaded solve
+  std::string start = "unloaded";  ///< where that solve started: "unloaded", "previous" or "straight"
 };
+
+/// A payload at or below this is the unloaded reference point [kg].
+inline constexpr double kUnloadedPayload = 1e-7;
 
 struct StiffnessSweep {
   StaticsResult unloaded;      ///< the inverse solve that set the shape
