@@ -12,6 +12,7 @@ option(SLENDER_BUILD_BENCHMARKS "Build the Google Benchmark suite" ${_slender_to
 option(SLENDER_BUILD_APPS "Build the slender command-line tool" ON)
 option(SLENDER_BUILD_LONG_TESTS "Build the long tests (tests/*/*_long_test.cpp); the sanitizer build, which never runs them, does not" ON)
 option(SLENDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SLENDER_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; the library with ASan + UBSan and fuzzer coverage)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -53,6 +54,11 @@ target_link_libraries(slender_all INTERFACE ${SLENDER_MODULE_TARGETS})
 if(SLENDER_BUILD_APPS)
   find_package(CLI11 REQUIRED)
   add_subdirectory(apps/slender)
+endif()
+
+# The libFuzzer targets (docs/fuzzing.md; `make fuzz` builds and runs them).
+if(SLENDER_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(SLENDER_BUILD_TESTS)

@@ -4,15 +4,19 @@
 #   make test-long    the `long` tests (sweeps, matrices, a pass over every benchmark), Release
 #   make test-sanitize  the library, the CLI and the tests under ASan + UBSan; every test but `long`
 #   make bench        the Google Benchmark suite
+#   make fuzz         the libFuzzer targets (clang), FUZZ_SECONDS each (docs/fuzzing.md)
 # docs/testing.md says what runs where.
 BUILD_DIR    ?= build
 SANITIZE_DIR ?= build-sanitize
+FUZZ_DIR     ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS := robot_file scene_file csv lists configuration_file
 JOBS         ?= $(shell nproc)
 CMAKE_FLAGS  ?=
 SLENDER      := $(BUILD_DIR)/apps/slender/slender
 CTEST        := ctest --output-on-failure -j $(JOBS)
 
-.PHONY: all deps build cli run test test-long build-sanitize test-sanitize bench clean
+.PHONY: all deps build cli run test test-long build-sanitize test-sanitize bench build-fuzz fuzz clean
 
 all: build
 
@@ -65,5 +69,28 @@ bench: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS) --target slender_bench
 	$(BUILD_DIR)/bench/slender_bench --benchmark_min_time=0.2
 
+# The fuzz targets of fuzz/ with clang, libFuzzer, ASan and UBSan (docs/fuzzing.md): only the
+# library and the targets, at -O1 (reports name functions; for file:line add
+# CMAKE_FLAGS='-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g"').
+build-fuzz: deps
+	cmake -S . -B $(FUZZ_DIR) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1" -DSLENDER_FUZZ=ON -DSLENDER_BUILD_TESTS=OFF \
+	      -DSLENDER_BUILD_BENCHMARKS=OFF -DSLENDER_BUILD_APPS=OFF -DSLENDER_PCH=OFF $(CMAKE_FLAGS)
+	cmake --build $(FUZZ_DIR) -j $(JOBS)
+
+# Each target for FUZZ_SECONDS on its own copy of fuzz/corpus/<target> in $(FUZZ_DIR)/corpus
+# (which it grows; the repository's seeds stay as they are). A crash, a leak, a sanitizer report,
+# an input slower than 10 s or an exception other than slender::Error is a finding: its input is
+# written to $(FUZZ_DIR)/findings/, the other targets still run, and make fails.
+fuzz: build-fuzz
+	@status=0; for t in $(FUZZ_TARGETS); do \
+	  mkdir -p $(FUZZ_DIR)/corpus/$$t $(FUZZ_DIR)/findings; \
+	  cp -n fuzz/corpus/$$t/* $(FUZZ_DIR)/corpus/$$t/; \
+	  echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
+	  SLENDER_DATA_DIR=$(CURDIR) $(FUZZ_DIR)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
+	    -print_final_stats=1 -artifact_prefix=$(FUZZ_DIR)/findings/$$t- $(FUZZ_DIR)/corpus/$$t \
+	    || { echo "fuzz: $$t FOUND a problem (input in $(FUZZ_DIR)/findings/)"; status=1; }; \
+	done; exit $$status
+
 clean:
-	rm -rf $(BUILD_DIR) $(SANITIZE_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(FUZZ_DIR)

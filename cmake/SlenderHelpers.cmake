@@ -9,6 +9,16 @@ if(SLENDER_SANITIZE)
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(slender_build_options INTERFACE -fsanitize=address,undefined)
 endif()
+# The fuzz build (docs/fuzzing.md): everything compiled with libFuzzer's coverage and the two
+# sanitizers; fuzz/CMakeLists.txt links each target with -fsanitize=fuzzer (libFuzzer's main).
+if(SLENDER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SLENDER_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  target_compile_options(slender_build_options INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(slender_build_options INTERFACE -fsanitize=address,undefined)
+endif()
 install(TARGETS slender_build_options EXPORT slenderTargets)
 
 # The optimisation of the CLI's and the tests' own code (empty: the build type's). The library

@@ -13,6 +13,7 @@ packages=(
   nlohmann-json3-dev
   libfmt-dev
   liburdfdom-dev liburdfdom-tools liborocos-kdl-dev
+  clang
 )
 
 missing=()

@@ -1,0 +1,1 @@
+sections_deg: [1, 2]
