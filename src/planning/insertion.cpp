@@ -478,7 +478,9 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
   auto attempt = [&](const std::vector<statics::FrictionDirection>& d, const statics::StaticsResult* start,
                      bool pseudo_time = false) {
     statics::Options warm_options = options;
-    if (start) warm_options.max_iterations = std::min(options.max_iterations, kWarmIterations);
+    // The last attempt (pseudo_time) has the solver's whole iteration budget: its friction
+    // continuation can meet a snap, where the equilibrium jumps by degrees in one step of μ.
+    if (start && !pseudo_time) warm_options.max_iterations = std::min(options.max_iterations, kWarmIterations);
     if (!pseudo_time) warm_options.pseudo_time_steps = 0;
     return statics::solve_inverse(model, step.configuration, load, d, warm_options, start, &workspace);
   };

@@ -1083,6 +1083,68 @@ StaticsResult continue_in_steps(StaticsResult failed, const Options& options, St
   return failed;
 }
 
+// The robot with every friction coefficient scaled by λ (0: frictionless).
+model::RobotModel with_friction_scaled(const model::RobotModel& model, double lambda) {
+  model::RobotDescription description = model.description();
+  for (double& c : description.friction.coefficients) c *= lambda;
+  return model::RobotModel::compile(description);
+}
+
+bool has_friction(const model::RobotModel& model) {
+  const auto& c = model.friction().coefficients;
+  return c[0] != 0.0 || c[1] != 0.0 || c[2] != 0.0;
+}
+
+// Options::friction_continuation after `failed`: solve(robot, start) on the frictionless robot
+// from `start` (nullptr: the solve's own cold start), then friction raised in strides of
+// 1/continuation_first, halved where a stride fails (down to 1/(16·continuation_most)) and doubled
+// again after a success, each started at the last equilibrium: along the way the equilibrium can
+// move by degrees for a tenth of μ, and snap where a branch ends. Returns `failed`, with the attempt
+// recorded, if it gets nowhere.
+template <typename Solve>
+StaticsResult continue_friction(const model::RobotModel& model, StaticsResult failed, const Options& options,
+                                const StaticsResult* start, Solve&& solve) {
+  auto count = [&](const StaticsResult& r) {
+    failed.iterations += r.iterations;
+    failed.summary.solves += r.summary.solves;
+  };
+  StaticsResult current = solve(with_friction_scaled(model, 0.0), start);
+  count(current);
+  if (!current.is_converged()) {
+    failed.summary.attempts.push_back("frictionless, to start the friction continuation: " + current.brief_report());
+    return failed;
+  }
+  const double widest = 1.0 / std::max(1, options.continuation_first);
+  const double narrowest = widest / (16.0 * std::max(1, options.continuation_most));
+  double at = 0.0, stride = widest;
+  int steps = 0;
+  while (at < 1.0) {
+    const double next = std::min(1.0, at + stride);
+    StaticsResult solved = next == 1.0 ? solve(model, &current) : solve(with_friction_scaled(model, next), &current);
+    count(solved);
+    const bool last = next == 1.0;
+    if (solved.is_converged() || (last && solved.status == Status::Infeasible)) {
+      current = std::move(solved);
+      at = next;
+      ++steps;
+      stride = std::min(widest, 2 * stride);
+      continue;
+    }
+    if (stride <= narrowest) {
+      failed.summary.attempts.push_back(
+          fmt::format("friction continuation, at {:.4g} of μ towards {:.4g}: {}", at, next, solved.brief_report()));
+      return failed;
+    }
+    stride /= 2;
+  }
+  current.iterations = failed.iterations;
+  const int solves = failed.summary.solves;
+  record_fallback(current, failed);
+  current.summary.solves = solves;
+  current.summary.friction_continuation_steps = steps;
+  return current;
+}
+
 }  // namespace
 
 StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,
@@ -1092,6 +1154,14 @@ StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::Se
   auto stalled = [](const StaticsResult& result) {
     return result.status == Status::MaxIterations || result.status == Status::Singular || result.status == Status::Stalled;
   };
+  // Friction's kinks at straight passes (Options::friction_continuation): the same start without
+  // friction, then friction raised in steps.
+  if (stalled(r) && options.friction_continuation && has_friction(model)) {
+    r = continue_friction(model, std::move(r), options, warm_start,
+                          [&](const model::RobotModel& robot, const StaticsResult* start) {
+                            return solve_inverse_once(robot, configuration, load, directions, options, start, workspace);
+                          });
+  }
   // Newton can stall far from the equilibrium (the backbone is weak against the cables and gravity,
   // so the split among a section's joints is ill-conditioned, and a tip section can buckle into a
   // zig-zag). Then start from the even split; then continue from the straight, unloaded arm in

@@ -99,6 +99,8 @@ std::string StaticsResult::full_report() const {
   const Summary& m = summary;
   std::string s = brief_report() + "\n";
   std::string how = m.warm_start ? "warm start" : "cold start";
+  if (m.friction_continuation_steps > 0)
+    how += fmt::format(", then from the frictionless equilibrium, friction raised in {} steps", m.friction_continuation_steps);
   if (m.cold_restart) how += ", then cold from the even split";
   if (m.min_map_restart) how += ", then the min-map's active set";
   if (m.continuation_steps > 0) how += fmt::format(", then a continuation in {} steps", m.continuation_steps);

@@ -24,6 +24,14 @@ void expect_no_solver_failure(const std::string& args) {
 
 TEST(RobustnessLong, HalfMillimetreStepsInsertPast588mm) { expect_no_solver_failure("navigate --step-mm 0.5"); }
 
+// The retraction with a load stopped at 698–712 mm ("stalled": the friction law's kinks where
+// cables pass straight through holes); the friction continuation from the frictionless
+// equilibrium (statics::Options::friction_continuation) gets through both.
+TEST(RobustnessLong, LoadedRetractionsPass712mm) {
+  expect_no_solver_failure("navigate --retract --step-mm 2 --payload-g 90.8");
+  expect_no_solver_failure("navigate --retract --step-mm 1 --payload-g 45.4");
+}
+
 TEST(RobustnessLong, DISABLED_TwoMillimetreStepsWithThePortsWallInsertPast238mm) {
   expect_no_solver_failure("navigate --step-mm 2 --port-contact");
 }
