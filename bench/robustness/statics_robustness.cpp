@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
     }
     if (fwd.status != statics::Status::Converged) {
       ++trip_failed;
-      std::cout << "round trip " << fwd.brief_report() << " at " << shape << "\n";
+      std::cout << "round trip " << fwd.full_report() << " at " << shape << "\n";
       continue;
     }
     const double d = (fwd.joint_angles - inv.joint_angles).cwiseAbs().maxCoeff();

@@ -589,6 +589,16 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     return r;
   };
   const int constraint_end = nq + static_cast<int>(p.rows.size());
+  // "residual r N·m", and the other rows where they are what is unmet: a stall with the free joints
+  // balanced (or all on interlocks) is still a stall, and its message says which rows it is in.
+  auto residual_text = [&](const System& sy) {
+    std::string text = fmt::format("residual {:.3e} N·m", residual_of(sy));
+    const double sums = max_abs(sy.F, nq, constraint_end);
+    const double cables = max_abs(sy.F, constraint_end, static_cast<int>(sy.F.size())) / kCableRowWeight;
+    if (sums > tol_c) text += fmt::format(", a section sum {:.3e} rad off", sums);
+    if (cables > tol_q / kCableRowWeight) text += fmt::format(", a cable's tension {:.3e} N off its stretch's", cables);
+    return text;
+  };
   auto is_small = [&](const System& sy) {
     // Free joints balanced, locked joints exactly on their limits, section sums met, every tension
     // its cable's stretch (to tol_q/kCableRowWeight: 1e-8 N at the default tolerance).
@@ -773,8 +783,8 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
       }
       summary.final_pseudo_time = pseudo_dt;
       if (summary.pseudo_time_steps >= options.pseudo_time_steps || !(pseudo_dt > 1e-300)) {
-        failure = fmt::format("stalled at residual {:.3e} N·m: {} pseudo-time steps reached no equilibrium (Δτ {:.2e})",
-                              residual_of(sys), summary.pseudo_time_steps, pseudo_dt);
+        failure = fmt::format("stalled at {}: {} pseudo-time steps reached no equilibrium (Δτ {:.2e})",
+                              residual_text(sys), summary.pseudo_time_steps, pseudo_dt);
         failure_status = Status::Stalled;
         break;
       }
@@ -823,8 +833,8 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
         if (stall(singular ? fmt::format("the Newton system is singular at residual {:.3e} N·m ({} free coordinates, "
                                          "{} wall contacts) and no least-squares step reduces it",
                                          residual_of(sys), sys.free_coordinates.size(), sys.contacts)
-                           : fmt::format("stalled at residual {:.3e} N·m: no step reduces it (a local minimum of the "
-                                         "residual, not an equilibrium)", residual_of(sys))))
+                           : fmt::format("stalled at {}: no step reduces it (a local minimum of the "
+                                         "residual, not an equilibrium)", residual_text(sys))))
           break;
         continue;
       }
@@ -834,8 +844,8 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     const bool stagnant = merit_history.size() > window &&
                           merit_history.back() > options.stall_ratio * merit_history[merit_history.size() - 1 - window];
     accept();
-    if (stagnant && stall(fmt::format("stalled at residual {:.3e} N·m: {} iterations reduced it by less than {:.2g} %",
-                                      residual_of(sys), options.stall_window, 100 * (1 - options.stall_ratio))))
+    if (stagnant && stall(fmt::format("stalled at {}: {} iterations reduced it by less than {:.2g} %",
+                                      residual_text(sys), options.stall_window, 100 * (1 - options.stall_ratio))))
       break;
   }
 
@@ -1114,8 +1124,8 @@ StaticsResult continue_friction(const model::RobotModel& model, StaticsResult fa
     failed.summary.attempts.push_back("frictionless, to start the friction continuation: " + current.brief_report());
     return failed;
   }
-  const double widest = 1.0 / std::max(1, options.continuation_first);
-  const double narrowest = widest / (16.0 * std::max(1, options.continuation_most));
+  const double widest = 1.0 / std::max(1, options.continuation_most);
+  const double narrowest = widest / 64.0;
   double at = 0.0, stride = widest;
   int steps = 0;
   while (at < 1.0) {
@@ -1219,8 +1229,9 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
     if (!std::isfinite(tensions[k]) || tensions[k] < 0)
       throw InvalidArgument(fmt::format("tension of cable {} must be zero or positive, got {} N", model.cables()[k].name, tensions[k]));
   check_start(model, q_start);
-  auto once = [&](const VectorX& T, const Load& l, const VectorX& start, bool pseudo_time = false) {
-    Problem p{Mode::Tension, model, l, directions, direction_mask(directions), T, {}, {}};
+  auto once_on = [&](const model::RobotModel& robot, const VectorX& T, const Load& l, const VectorX& start,
+                     bool pseudo_time = false) {
+    Problem p{Mode::Tension, robot, l, directions, direction_mask(directions), T, {}, {}};
     p.pseudo_time = pseudo_time;
     const State s{start, T, limits_at(model, start), {}, {}};
     StaticsResult r = solve(p, s, options, workspace);
@@ -1234,7 +1245,16 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
     again.summary.min_map_restart = true;
     return again;
   };
+  auto once = [&](const VectorX& T, const Load& l, const VectorX& start, bool pseudo_time = false) {
+    return once_on(model, T, l, start, pseudo_time);
+  };
   StaticsResult r = once(tensions, load, q_start);
+  if (!r.is_converged() && r.status != Status::Infeasible && options.friction_continuation && has_friction(model)) {
+    r = continue_friction(model, std::move(r), options, nullptr,
+                          [&](const model::RobotModel& robot, const StaticsResult* start) {
+                            return once_on(robot, tensions, load, start ? start->joint_angles : q_start);
+                          });
+  }
   // Still no equilibrium (e.g. from straight to the C-c shape, where the body's interlocks are
   // reached in an order Newton cannot follow): continue from every cable at its pretension and no
   // load to the given tensions and load, each step started at the last one's equilibrium. The
@@ -1281,18 +1301,18 @@ StaticsResult forward_displacement(const model::RobotModel& model, const VectorX
       throw InvalidArgument(fmt::format("displacement of cable {} is not a finite number", model.cables()[k].name));
   check_start(model, q_start);
   validate_directions(model, directions);
-  auto once = [&](const VectorX& u, const Load& l, const VectorX& q0, const VectorX* T0, const VectorX* lambda0,
-                  const VectorX* held, bool pseudo_time = false) {
+  auto once_on = [&](const model::RobotModel& robot, const VectorX& u, const Load& l, const VectorX& q0,
+                     const VectorX* T0, const VectorX* lambda0, const VectorX* held, bool pseudo_time = false) {
     // The min-map's first guess: from straight it leads to the equilibrium the inverse solved
     // for, where the start's set can lead to another one.
-    Problem p{Mode::Displacement, model, l, directions, direction_mask(directions), u, {}, {}, false};
+    Problem p{Mode::Displacement, robot, l, directions, direction_mask(directions), u, {}, {}, false};
     p.pseudo_time = pseudo_time;
     const bool given = T0 && T0->size() == model.cable_count();
     if (on_tension) {
       p.on_tension = *on_tension;
       p.held_tensions = *held;
     }
-    State s{q0, given ? *T0 : spring_tensions(model, u, l, directions, q0), limits_at(model, q0), {}, {}};
+    State s{q0, given ? *T0 : spring_tensions(robot, u, l, directions, q0), limits_at(robot, q0), {}, {}};
     if (!given && on_tension)
       for (int k = 0; k < model.cable_count(); ++k)
         if ((*on_tension)[k]) s.tensions[k] = (*held)[k];
@@ -1301,7 +1321,20 @@ StaticsResult forward_displacement(const model::RobotModel& model, const VectorX
     r.summary.warm_start = given;
     return r;
   };
+  auto once = [&](const VectorX& u, const Load& l, const VectorX& q0, const VectorX* T0, const VectorX* lambda0,
+                  const VectorX* held, bool pseudo_time = false) {
+    return once_on(model, u, l, q0, T0, lambda0, held, pseudo_time);
+  };
   StaticsResult r = once(displacements, load, q_start, tensions_start, lambda_start, held_tensions);
+  if (!r.is_converged() && options.friction_continuation && has_friction(model)) {
+    r = continue_friction(model, std::move(r), options, nullptr,
+                          [&](const model::RobotModel& robot, const StaticsResult* start) {
+                            return start ? once_on(robot, displacements, load, start->joint_angles, &start->tensions,
+                                                   &start->wall_multipliers, held_tensions)
+                                         : once_on(robot, displacements, load, q_start, tensions_start, lambda_start,
+                                                   held_tensions);
+                          });
+  }
   // Far from the start Newton can stall; then continue the displacements and the load from a
   // fraction of the way in steps, each warm-started from the last (the equilibrium reached is the
   // one this continuation from the start leads to).
