@@ -1,5 +1,6 @@
 #include "cli.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -40,7 +41,10 @@ CLI::Validator range_validator(double lo, bool lo_open, double hi) {
   const double kNone = std::numeric_limits<double>::max();
   const std::string range = hi >= kNone ? fmt::format("{} {}", lo_open ? ">" : "≥", bound_text(lo))
                                         : fmt::format("{} to {}", bound_text(lo), bound_text(hi));
-  return CLI::Validator([=](std::string& input) { return check_number(input, lo, lo_open, hi, range); }, range);
+  // --help gets ">=": CLI11 aligns its columns by bytes, and "≥" is three of them in one column.
+  std::string help_range = range;
+  if (const auto at = help_range.find("≥"); at != std::string::npos) help_range.replace(at, std::string("≥").size(), ">=");
+  return CLI::Validator([=](std::string& input) { return check_number(input, lo, lo_open, hi, range); }, help_range);
 }
 
 // Every floating-point flag of every command refuses nan and ±inf, whatever range it has, and
@@ -228,6 +232,22 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     const auto chain = command_chain(app);
     const std::string about_subcommand = subcommand_message(chain);
     std::string message = about_subcommand.empty() ? e.what() : about_subcommand;
+    // CLI11 lists the unexpected arguments last first; in the order they were typed instead.
+    if (dynamic_cast<const CLI::ExtrasError*>(&e) && about_subcommand.empty()) {
+      std::vector<std::string> extras = app.remaining(true);
+      std::vector<std::string> in_order;
+      for (int i = 1; i < argc; ++i) {
+        const auto it = std::find(extras.begin(), extras.end(), argv[i]);
+        if (it == extras.end()) continue;
+        in_order.push_back(*it);
+        extras.erase(it);
+      }
+      in_order.insert(in_order.end(), extras.begin(), extras.end());
+      if (!in_order.empty()) {
+        message = in_order.size() == 1 ? "an argument was not expected:" : "these arguments were not expected:";
+        for (const auto& a : in_order) message += " " + a;
+      }
+    }
     // A flag's value out of range: its unit, from the flag's name.
     if (dynamic_cast<const CLI::ValidationError*>(&e) && message.rfind("--", 0) == 0) {
       const std::string unit = unit_of_flag(message.substr(0, message.find(':')));

@@ -106,11 +106,22 @@ TEST(Reliability, UnknownSubcommandIsNamed) {
   expect_refused("experiment frction", "it takes one of: friction, section, cc, stiffness, all");
 }
 
+// Unexpected arguments are listed in the order they were typed (CLI11 lists them last first), and
+// --help writes ranges in ASCII (CLI11 aligns its columns by bytes; "≥" is three).
+TEST(Reliability, UnexpectedArgumentsInTheirOrderAndHelpColumnsAligned) {
+  expect_refused("fk --sections-deg 0 foo bar baz", "these arguments were not expected: foo bar baz");
+  expect_refused("fk --sections-deg 0 foo", "an argument was not expected: foo");
+  const auto help = run_cli("navigate --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_THAT(help.output, HasSubstr("--step-mm FLOAT:>= 0.05"));
+  EXPECT_THAT(help.output, Not(HasSubstr("≥")));
+}
+
 // Item 5: reach offers no flag it does not use, and a target off the liners is a malformed request.
 TEST(Reliability, ReachOffersOnlyTheFlagsItUses) {
   for (const std::string flag : {"--rate-hz 100", "--no-statics", "--step-mm 2", "--feed-speed-mm-s 3",
                                  "--statics-every-mm 5", "--max-cable-speed-mm-s 3", "--follow loaded", "--port-contact"})
-    expect_refused("reach " + flag, "The following argument");
+    expect_refused("reach " + flag, "not expected: " + flag.substr(0, flag.find(' ')));
   expect_refused("reach --out /tmp/x", "--out requires --patch");
   expect_refused("reach --target-mm 0,0,0", "--target-mm 0,0,0: not a point on a liner: it is 0.0 mm from the engine axis");
   expect_refused("reach --target-mm 0,35,653", "not a point on a liner");
