@@ -87,6 +87,8 @@ nlohmann::json plan_summary_to_json(const model::RobotModel& model, const planni
   for (const auto& st : plan.steps) deferred += st.deferred_flips, solved += st.has_statics;
   j["statics_steps"] = solved;
   j["deferred_friction_flips"] = deferred;
+  j["sticking"] = {{"steps", s.sticking_steps}, {"least_friction_fraction", s.least_friction_fraction},
+                   {"step", s.least_friction_fraction_step}};
   return j;
 }
 
@@ -112,6 +114,7 @@ nlohmann::json plan_steps_to_json(const model::RobotModel& model, const planning
                           {"displacement_m", st.displacements[k]}, {"friction", statics::to_string(st.directions[k])}});
       j["cables"] = cables;
       j["deferred_friction_flips"] = st.deferred_flips;
+      j["friction_fraction"] = st.friction_fraction;
     }
     steps.push_back(j);
   }
@@ -224,6 +227,11 @@ std::string plan_summary_text(const model::RobotModel& model, const planning::In
                          s.peak_wall_force, s.peak_wall_force_step, m_to_mm(plan.steps[s.peak_wall_force_step].feed),
                          s.peak_wall_force_disk, s.wall_steps);
   }
+  if (s.sticking_steps > 0)
+    out += fmt::format("  friction held    {:8.1f} % of its sliding limit at step {} (feed {:.1f} mm); short of "
+                       "sliding on {} steps (no sliding equilibrium on the branch: docs/planning.md)\n",
+                       100 * s.least_friction_fraction, s.least_friction_fraction_step,
+                       m_to_mm(plan.steps[s.least_friction_fraction_step].feed), s.sticking_steps);
   for (const auto& p : s.peaks)
     out += fmt::format("  peak tension {:<4} {:8.2f} N of {:.0f} N rated ({:.0f} %), cable {} at step {}\n", p.stage,
                        p.tension, p.rated_load, 100 * p.tension / p.rated_load, p.cable, p.step);

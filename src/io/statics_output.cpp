@@ -37,6 +37,7 @@ nlohmann::json statics_to_json(const model::RobotModel& model, const statics::St
   j["message"] = r.message;
   j["iterations"] = r.iterations;
   j["residual_nm"] = r.residual;
+  j["friction_fraction"] = r.friction_fraction;
   j["stability"] = {{"checked", r.stability_checked}, {"stable", r.stable}, {"control", r.control_mode},
                     {"min_stiffness_eigenvalue_nm_per_rad", r.min_stiffness_eigenvalue}};
   for (int k = 0; k < model.cable_count(); ++k) {

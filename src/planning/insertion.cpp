@@ -482,6 +482,9 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
     // continuation can meet a snap, where the equilibrium jumps by degrees in one step of μ.
     if (start && !pseudo_time) warm_options.max_iterations = std::min(options.max_iterations, kWarmIterations);
     if (!pseudo_time) warm_options.pseudo_time_steps = 0;
+    // Only the last attempt may settle for friction short of sliding: an earlier one, capped,
+    // can end its friction continuation at a snap that the whole budget gets through.
+    warm_options.accept_sticking = pseudo_time;
     return statics::solve_inverse(model, step.configuration, load, d, warm_options, start, &workspace);
   };
   // First every cable keeps sliding as it did (the first step: all pulled in, or all paid out in a
@@ -561,6 +564,7 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
   step.statics_joint_angles = out.joint_angles;
   step.directions = dirs;
   step.statics_iterations = out.iterations;
+  step.friction_fraction = out.friction_fraction;
   step.wall_force = 0.0;
   for (const auto& w : out.wall_forces)
     if (w.force_W.norm() > step.wall_force) {
@@ -738,6 +742,13 @@ PlanSummary summarize(const model::RobotModel& model, const InsertionResult& res
     s.predicted_steps += st.shape == InsertionStep::Shape::Predicted;
     s.shape_rounds += st.shape_rounds;
     if (!st.has_statics) continue;
+    if (st.friction_fraction < 1.0) {
+      ++s.sticking_steps;
+      if (st.friction_fraction < s.least_friction_fraction) {
+        s.least_friction_fraction = st.friction_fraction;
+        s.least_friction_fraction_step = st.index;
+      }
+    }
     if (st.loaded_clearance.distance < s.least_loaded_clearance) {
       s.least_loaded_clearance = st.loaded_clearance.distance;
       s.least_loaded_clearance_step = st.index;

@@ -1143,7 +1143,14 @@ StaticsResult continue_friction(const model::RobotModel& model, StaticsResult fa
     if (stride <= narrowest) {
       failed.summary.attempts.push_back(
           fmt::format("friction continuation, at {:.4g} of μ towards {:.4g}: {}", at, next, solved.brief_report()));
-      return failed;
+      if (!(options.accept_sticking && steps > 0)) return failed;
+      // The branch ends here (a fold of the sliding model): its last equilibrium, held by friction
+      // short of sliding.
+      current.friction_fraction = at;
+      current.message = fmt::format("friction at {:.1f} % of its sliding limit at every hole: the sliding "
+                                    "equilibrium's branch from the frictionless arm ends there",
+                                    100 * at);
+      break;
     }
     stride /= 2;
   }

@@ -112,6 +112,10 @@ struct InsertionStep {
   /// The statics found no equilibrium with the friction directions of this step's displacement rates,
   /// so the cables that would reverse kept the last step's direction (docs/planning.md).
   bool deferred_flips = false;
+  /// The fraction of its sliding limit friction takes at the holes (statics::StaticsResult::
+  /// friction_fraction): below 1 the sliding equilibrium's branch ended short of μ at this step,
+  /// and the holes hold the arm short of sliding (docs/planning.md).
+  double friction_fraction = 1.0;
 };
 
 const char* to_string(InsertionStep::Shape shape);
@@ -155,6 +159,9 @@ struct PlanSummary {
   int peak_wall_force_step = 0, peak_wall_force_disk = 0;
   int wall_steps = 0;  ///< steps at which the wall pushes
   int shape_rounds = 0;                       ///< extra follow + statics rounds over the plan
+  int sticking_steps = 0;                     ///< steps whose holes hold short of sliding
+  double least_friction_fraction = 1.0;       ///< over them
+  int least_friction_fraction_step = 0;
   struct StagePeak {
     std::string stage;
     double tension = 0.0;  ///< [N]

@@ -140,6 +140,13 @@ struct Options {
   /// and near a shape with many such passes Newton's direction descends only for tiny steps; the
   /// frictionless problem is smooth there, and each step of μ moves the equilibrium little.
   bool friction_continuation = true;
+  /// Where the friction continuation's branch ends short of μ (a fold: its strides shrink to the
+  /// narrowest and the next one still fails), return that branch's last equilibrium, friction at
+  /// StaticsResult::friction_fraction of its sliding limit at every hole, instead of failing. It is
+  /// an equilibrium the holes can hold (static friction: |T_in − T_out| ≤ μ(ψ)·F_N), not the sliding
+  /// one, which does not exist on that branch. Off by default: a solve asked for the sliding
+  /// equilibrium fails there; the planner's last attempt and the control plant turn it on.
+  bool accept_sticking = false;
   StabilityCheck stability = StabilityCheck::Eigenvalue;
   /// (inverse) Also return StaticsResult::sum_sensitivity, ∂q/∂(section sums) at the solution.
   bool sum_sensitivity = false;
@@ -181,6 +188,9 @@ struct StaticsResult {
     Vector3 force_W = Vector3::Zero();
   };
   std::vector<WallForce> wall_forces;
+  /// The fraction of its sliding limit μ(ψ)·F_N that friction takes at every hole: 1 sliding (the
+  /// model of the notes); below 1 the holes hold the arm short of sliding (Options::accept_sticking).
+  double friction_fraction = 1.0;
   /// Every disk resting on a Load::walls wall at the solution: which wall, disk (1…, 0 the base),
   /// the contact force λ ≥ 0 [N], the gap g (0 to the tolerance) [m] and the force on the disk in W [N].
   struct WallContact {
