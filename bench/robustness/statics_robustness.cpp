@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   const auto model = io::load_robot(robot);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> payload_g(0.0, 150.0);
-  int inverse_converged = 0, inverse_infeasible = 0, inverse_failed = 0, nan = 0;
+  int inverse_converged = 0, inverse_infeasible = 0, inverse_failed = 0, inverse_held = 0, nan = 0;
   int trip_same = 0, trip_other = 0, trip_unstable_other = 0, trip_failed = 0, trip_rated = 0;
   double worst_trip = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -70,7 +70,12 @@ int main(int argc, char** argv) {
                                                                : statics::FrictionDirection::Pulling);
     std::string shape = fmt::format("shape {} ({:.1f} g, {}):", n, units::kg_to_g(load.payload_mass), to_string(dirs[0]));
     for (const auto& b : c) shape += fmt::format(" {:.2f}/{:.1f}", units::rad_to_deg(b.theta), units::rad_to_deg(b.phi));
-    const auto inv = statics::solve_inverse(model, c, load, dirs);
+    // As the planner's last attempt: where the sliding equilibrium's branch ends short of μ, the
+    // equilibrium the holes hold short of sliding (Options::accept_sticking).
+    statics::Options options;
+    options.accept_sticking = true;
+    const auto inv = statics::solve_inverse(model, c, load, dirs, options);
+    if (inv.is_converged() && inv.friction_fraction < 1.0) ++inverse_held;
     if (!finite(inv)) ++nan;
     if (inv.status == statics::Status::Infeasible) {
       ++inverse_infeasible;
@@ -82,6 +87,7 @@ int main(int argc, char** argv) {
       continue;
     }
     ++inverse_converged;
+    if (inv.friction_fraction < 1.0) continue;  // its displacements belong to the scaled friction
     const auto fwd = statics::solve_forward_displacement(model, inv.displacements, load, dirs,
                                                          VectorX::Zero(model.coordinate_count()));
     if (!finite(fwd)) ++nan;
@@ -108,11 +114,11 @@ int main(int argc, char** argv) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << fmt::format(
       "{} shapes, payload 0–150 g, seed {}, {:.0f} s\n"
-      "  inverse: {} converged, {} infeasible (a tension above its rating), {} failed\n"
+      "  inverse: {} converged ({} of them held short of sliding), {} infeasible (a tension above its rating), {} failed\n"
       "  displacement round trip from straight: {} back to the inverse's shape (worst {:.1e} rad), "
       "{} to another stable equilibrium, {} from an unstable inverse elsewhere, {} rated load exceeded, {} failed\n"
       "  NaN in any result: {}\n",
-      shapes, seed, seconds, inverse_converged, inverse_infeasible, inverse_failed, trip_same, worst_trip, trip_other,
+      shapes, seed, seconds, inverse_converged, inverse_held, inverse_infeasible, inverse_failed, trip_same, worst_trip, trip_other,
       trip_unstable_other, trip_rated, trip_failed, nan);
   return inverse_failed + trip_failed + nan == 0 ? 0 : 1;
 }

@@ -32,6 +32,13 @@ TEST(RobustnessLong, LoadedRetractionsPass712mm) {
   expect_no_solver_failure("navigate --retract --step-mm 1 --payload-g 45.4");
 }
 
+// The retraction with the 125 g tool stopped at 660 mm: the friction continuation's branch ends
+// at 96.5 % of μ (a fold of the sliding model); the planner's last attempt keeps the equilibrium
+// the holes hold short of sliding (statics::Options::accept_sticking), and the plan goes on.
+TEST(RobustnessLong, TheRetractionWithTheToolPasses660mm) {
+  expect_no_solver_failure("navigate --retract --step-mm 5 --payload-g 125");
+}
+
 TEST(RobustnessLong, DISABLED_TwoMillimetreStepsWithThePortsWallInsertPast238mm) {
   expect_no_solver_failure("navigate --step-mm 2 --port-contact");
 }
