@@ -76,6 +76,9 @@ bool ArmPlant::settle(const statics::StaticsResult& from, const statics::Load& f
   statics::Options careful = options_.statics;
   careful.max_step = std::min(careful.max_step, 0.01);
   careful.max_iterations = std::max(careful.max_iterations, 1000);
+  // The arm's holes can stick: where no sliding equilibrium is on the branch, the one they hold
+  // short of sliding (statics::Options::accept_sticking).
+  careful.accept_sticking = true;
   out = statics::solve_forward_displacement(model_, to, load, directions, from, careful, &workspace_);
   if (out.is_converged()) return true;
   if (depth >= options_.max_bisections) return false;
