@@ -1206,8 +1206,7 @@ StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::Se
     r = std::move(pt);
   }
   if (r.status != Status::Converged) {
-    // Name the section whose cables ran out: the cable furthest beyond its rated load. A solve that
-    // failed with a tension beyond the ratings is infeasible for that reason, whatever else happened.
+    // Name the section whose cables ran out: the cable furthest beyond its rated load.
     int worst = -1;
     double worst_ratio = 1.0;
     for (int k = 0; k < model.cable_count(); ++k) {
@@ -1219,9 +1218,17 @@ StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::Se
     }
     if (worst >= 0) {
       const auto& c = model.cables()[worst];
-      r.message = fmt::format("section {} cannot be held: cable {} would need {:.1f} N, above its rated load {:.1f} N ({})",
-                              c.section + 1, c.name, r.tensions[worst], c.rated_load, r.message);
-      r.status = Status::Infeasible;
+      if (r.status == Status::Infeasible) {
+        // An equilibrium that needs more than a rating (or no spare set): proven, say where.
+        r.message = fmt::format("section {} cannot be held: cable {} would need {:.1f} N, above its rated load {:.1f} N ({})",
+                                c.section + 1, c.name, r.tensions[worst], c.rated_load, r.message);
+      } else {
+        // A solve that stopped short of an equilibrium proves nothing about the tensions its last
+        // iterate had: it stays a failure, and says what it saw.
+        r.message += fmt::format("; its last iterate had cable {} (section {}) at {:.1f} N, above its rated load "
+                                 "{:.1f} N, but at no equilibrium",
+                                 c.name, c.section + 1, r.tensions[worst], c.rated_load);
+      }
     }
   }
   return r;
