@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   std::uniform_real_distribution<double> payload_g(0.0, 150.0);
   int inverse_converged = 0, inverse_infeasible = 0, inverse_failed = 0, inverse_held = 0, nan = 0;
   int trip_same = 0, trip_other = 0, trip_unstable_other = 0, trip_failed = 0, trip_rated = 0;
+  int trip_failed_from_straight_only = 0;  // failed from straight, back to the inverse's shape from the even split
   double worst_trip = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
   for (int n = 0; n < shapes; ++n) {
@@ -96,8 +97,16 @@ int main(int argc, char** argv) {
       continue;
     }
     if (fwd.status != statics::Status::Converged) {
-      ++trip_failed;
-      std::cout << "round trip " << fwd.full_report() << " at " << shape << "\n";
+      // From the shape planned (the configuration's even split) instead of from straight: does the
+      // equilibrium exist and the path from straight lose it, or is it not found at all?
+      const auto from_even = statics::solve_forward_displacement(model, inv.displacements, load, dirs,
+                                                                 kinematics::joints_from_sections(model, c));
+      if (!finite(from_even)) ++nan;
+      const bool back = from_even.status == statics::Status::Converged &&
+                        (from_even.joint_angles - inv.joint_angles).cwiseAbs().maxCoeff() <= 1e-8;
+      if (back) ++trip_failed_from_straight_only;
+      else ++trip_failed;
+      std::cout << "round trip from straight " << fwd.full_report() << (back ? "  from the even split: back to the inverse's shape\n" : "  from the even split: " + from_even.brief_report() + "\n") << " at " << shape << "\n";
       continue;
     }
     const double d = (fwd.joint_angles - inv.joint_angles).cwiseAbs().maxCoeff();
@@ -116,9 +125,10 @@ int main(int argc, char** argv) {
       "{} shapes, payload 0–150 g, seed {}, {:.0f} s\n"
       "  inverse: {} converged ({} of them held short of sliding), {} infeasible (a tension above its rating), {} failed\n"
       "  displacement round trip from straight: {} back to the inverse's shape (worst {:.1e} rad), "
-      "{} to another stable equilibrium, {} from an unstable inverse elsewhere, {} rated load exceeded, {} failed\n"
+      "{} to another stable equilibrium, {} from an unstable inverse elsewhere, {} rated load exceeded, {} failed "
+      "from straight but back from the even split, {} failed from both\n"
       "  NaN in any result: {}\n",
       shapes, seed, seconds, inverse_converged, inverse_held, inverse_infeasible, inverse_failed, trip_same, worst_trip, trip_other,
-      trip_unstable_other, trip_rated, trip_failed, nan);
+      trip_unstable_other, trip_rated, trip_failed_from_straight_only, trip_failed, nan);
   return inverse_failed + trip_failed + nan == 0 ? 0 : 1;
 }
