@@ -175,7 +175,9 @@ TEST(Configuration, SectionsRoundTripThroughJoints) {
   const auto back = sections_from_joints(model, joints_from_sections(model, c));
   for (int s = 0; s < model.section_count(); ++s) {
     EXPECT_NEAR(back[s].theta, c[s].theta, 1e-12) << "section " << s + 1;
-    if (model.sections()[s].dof == 2) EXPECT_NEAR(back[s].phi, c[s].phi, 1e-12) << "section " << s + 1;
+    if (model.sections()[s].dof == 2) {
+      EXPECT_NEAR(back[s].phi, c[s].phi, 1e-12) << "section " << s + 1;
+    }
   }
 }
 
