@@ -76,7 +76,9 @@ Vector3 planar_chain_tip(const model::RobotModel& model, const VectorX& q) {
   double heading = 0, y = 0, z = 0;
   for (const auto& j : model.joints()) {
     // The y-bending joints of the tip are straight here (cos 270° = 0) but still add their length.
-    if (j.axis == model::JointAxis::Y) EXPECT_NEAR(q[j.coordinate], 0.0, 1e-12);
+    if (j.axis == model::JointAxis::Y) {
+      EXPECT_NEAR(q[j.coordinate], 0.0, 1e-12);
+    }
     const double d = j.axis == model::JointAxis::Y ? 0.0 : q[j.coordinate], l = j.segment_length;
     const double along = std::abs(d) < 1e-12 ? l : l * std::sin(d) / d;
     const double side = std::abs(d) < 1e-12 ? 0 : l * (1 - std::cos(d)) / d;
