@@ -39,6 +39,16 @@ TEST(RobustnessLong, TheRetractionWithTheToolPasses660mm) {
   expect_no_solver_failure("navigate --retract --step-mm 5 --payload-g 125");
 }
 
+// The closed loop stopped at about 141 mm with "stalled at residual 3.8e-2 N·m … a local minimum
+// of the residual"; it now stops there for a physical reason its output shows (the backbone of
+// section 12 0.6 mm into the port wall: a controller's limit, issue 21), not a solver's.
+TEST(RobustnessLong, TheClosedLoopStopsForAPhysicalReason) {
+  const auto r = run_cli("control insert --table-every-mm 1000", true);
+  EXPECT_THAT(r.output, ::testing::Not(::testing::HasSubstr("did not converge")));
+  EXPECT_THAT(r.output, ::testing::Not(::testing::HasSubstr("stalled")));
+  EXPECT_TRUE(r.exit_code == 0 || (r.exit_code == 1 && r.output.find("collision") != std::string::npos)) << r.output;
+}
+
 TEST(RobustnessLong, DISABLED_TwoMillimetreStepsWithThePortsWallInsertPast238mm) {
   expect_no_solver_failure("navigate --step-mm 2 --port-contact");
 }
