@@ -3,9 +3,11 @@
 // steps came into the engine. Each must complete, or stop (exit 1) for a physical reason that is
 // not the solver's ("did not converge", "stalled", "no equilibrium").
 //
-// The ones still DISABLED do not pass yet (issue 13 is not closed): run them with
+// The one still DISABLED does not pass yet (issue 13 is not closed): run it with
 // --gtest_also_run_disabled_tests. `navigate --step-mm 0.5` passes since the inverse's active set
-// frees only a joint its section sum can hold within its interlocks (docs/statics.md).
+// frees only a joint its section sum can hold within its interlocks (docs/statics.md); the
+// loaded retractions and the port-wall runs since the friction continuation and friction held
+// short of sliding (session 8).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -49,19 +51,21 @@ TEST(RobustnessLong, TheClosedLoopStopsForAPhysicalReason) {
   EXPECT_TRUE(r.exit_code == 0 || (r.exit_code == 1 && r.output.find("collision") != std::string::npos)) << r.output;
 }
 
+// Still "no choice of spare cables keeps every tension at or above its pretension" at 238 mm
+// (docs/statics.md: section 12's spare choice cycles; not proven).
 TEST(RobustnessLong, DISABLED_TwoMillimetreStepsWithThePortsWallInsertPast238mm) {
   expect_no_solver_failure("navigate --step-mm 2 --port-contact");
 }
 
-TEST(RobustnessLong, DISABLED_HalfMillimetreStepsWithThePortsWallInsertPast239mm) {
+TEST(RobustnessLong, HalfMillimetreStepsWithThePortsWallInsertPast239mm) {
   expect_no_solver_failure("navigate --step-mm 0.5 --port-contact --to-feed-mm 300");
 }
 
-TEST(RobustnessLong, DISABLED_TheRetractionWithThePortsWallPasses660mm) {
+TEST(RobustnessLong, TheRetractionWithThePortsWallPasses660mm) {
   expect_no_solver_failure("navigate --retract --port-contact");
 }
 
-TEST(RobustnessLong, DISABLED_ABareArmAndAHeavyToolInsert) {
+TEST(RobustnessLong, ABareArmAndAHeavyToolInsert) {
   expect_no_solver_failure("navigate --payload-g 0 --step-mm 2");
   expect_no_solver_failure("navigate --payload-g 150 --step-mm 2 --port-contact");
 }
