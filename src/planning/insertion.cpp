@@ -485,6 +485,9 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
     // Only the last attempt may settle for friction short of sliding: an earlier one, capped,
     // can end its friction continuation at a snap that the whole budget gets through.
     warm_options.accept_sticking = pseudo_time;
+    // The friction continuation too: in every failing attempt (and the first direction guess often
+    // fails) it made the default insertion twice as slow (BM_PlanInsertion/1 6.3 → 12.6 s).
+    warm_options.friction_continuation = options.friction_continuation && pseudo_time;
     return statics::solve_inverse(model, step.configuration, load, d, warm_options, start, &workspace);
   };
   // First every cable keeps sliding as it did (the first step: all pulled in, or all paid out in a

@@ -1263,12 +1263,6 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
     return once_on(model, T, l, start, pseudo_time);
   };
   StaticsResult r = once(tensions, load, q_start);
-  if (!r.is_converged() && r.status != Status::Infeasible && options.friction_continuation && has_friction(model)) {
-    r = continue_friction(model, std::move(r), options, nullptr,
-                          [&](const model::RobotModel& robot, const StaticsResult* start) {
-                            return once_on(robot, tensions, load, start ? start->joint_angles : q_start);
-                          });
-  }
   // Still no equilibrium (e.g. from straight to the C-c shape, where the body's interlocks are
   // reached in an order Newton cannot follow): continue from every cable at its pretension and no
   // load to the given tensions and load, each step started at the last one's equilibrium. The
@@ -1280,6 +1274,14 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
       return once((1 - lambda) * pretension + lambda * tensions, scaled(load, lambda),
                   previous ? previous->joint_angles : q_start);
     });
+  }
+  // After the tension continuation (from straight to C-c it converges where the friction
+  // continuation first would cost 250 iterations instead of 109).
+  if (!r.is_converged() && r.status != Status::Infeasible && options.friction_continuation && has_friction(model)) {
+    r = continue_friction(model, std::move(r), options, nullptr,
+                          [&](const model::RobotModel& robot, const StaticsResult* start) {
+                            return once_on(robot, tensions, load, start ? start->joint_angles : q_start);
+                          });
   }
   if (!r.is_converged() && r.status != Status::Infeasible && options.pseudo_time_steps > 0) {
     StaticsResult pt = once(tensions, load, q_start, true);  // last resort: pseudo-time steps
@@ -1340,15 +1342,6 @@ StaticsResult forward_displacement(const model::RobotModel& model, const VectorX
     return once_on(model, u, l, q0, T0, lambda0, held, pseudo_time);
   };
   StaticsResult r = once(displacements, load, q_start, tensions_start, lambda_start, held_tensions);
-  if (!r.is_converged() && options.friction_continuation && has_friction(model)) {
-    r = continue_friction(model, std::move(r), options, nullptr,
-                          [&](const model::RobotModel& robot, const StaticsResult* start) {
-                            return start ? once_on(robot, displacements, load, start->joint_angles, &start->tensions,
-                                                   &start->wall_multipliers, held_tensions)
-                                         : once_on(robot, displacements, load, q_start, tensions_start, lambda_start,
-                                                   held_tensions);
-                          });
-  }
   // Far from the start Newton can stall; then continue the displacements and the load from a
   // fraction of the way in steps, each warm-started from the last (the equilibrium reached is the
   // one this continuation from the start leads to).
@@ -1365,6 +1358,16 @@ StaticsResult forward_displacement(const model::RobotModel& model, const VectorX
                   previous ? &previous->tensions : nullptr, previous ? &previous->wall_multipliers : nullptr,
                   held_tensions ? &held : nullptr);
     });
+  }
+  // After the displacement continuation, as in the tension solve.
+  if (!r.is_converged() && options.friction_continuation && has_friction(model)) {
+    r = continue_friction(model, std::move(r), options, nullptr,
+                          [&](const model::RobotModel& robot, const StaticsResult* start) {
+                            return start ? once_on(robot, displacements, load, start->joint_angles, &start->tensions,
+                                                   &start->wall_multipliers, held_tensions)
+                                         : once_on(robot, displacements, load, q_start, tensions_start, lambda_start,
+                                                   held_tensions);
+                          });
   }
   if (!r.is_converged() && options.pseudo_time_steps > 0) {
     // Last resort: pseudo-time steps from the start.
