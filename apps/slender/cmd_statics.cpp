@@ -24,11 +24,13 @@ struct StaticsOptions {
   std::string hold;  ///< forward: each cable on displacement or tension; empty: the given values' kind
   std::string plot;  ///< reversal: the bar chart's SVG file
   int max_iterations = 200;
+  bool accept_sticking = false;  ///< statics::Options::accept_sticking
 };
 
 statics::Options solver_options(const StaticsOptions& o, std::ostream& err) {
   statics::Options options;
   options.max_iterations = o.max_iterations;
+  options.accept_sticking = o.accept_sticking;
   options.progress = [&err](int iteration, double residual) {
     if (iteration % 10 == 0) err << fmt::format("slender: iteration {}, residual {:.3e} N·m\n", iteration, residual);
   };
@@ -116,6 +118,9 @@ void add_common(CLI::App& cmd, StaticsOptions& o) {
   add_robot_options(cmd, o.robot);
   add_load_options(cmd, o.load);
   cmd.add_option("--max-iterations", o.max_iterations, "Newton iteration limit")->check(positive());
+  cmd.add_flag("--accept-sticking", o.accept_sticking,
+               "Where the sliding equilibrium's branch ends short of mu, answer with the equilibrium the holes "
+               "hold short of sliding (its friction_fraction below 1) instead of failing (docs/statics.md)");
 }
 
 }  // namespace

@@ -110,6 +110,17 @@ TEST(Cli, StaticsInverseThenForwardDisplacementReturnsTheShape) {
   EXPECT_NEAR(fwd["X_WT"]["position_m"][1].get<double>(), inv["X_WT"]["position_m"][1].get<double>(), 2e-4);
 }
 
+// A solve that converges sliding reports friction at its whole sliding limit, with or without
+// --accept-sticking (which changes only what a fold of the sliding model answers).
+TEST(Cli, StaticsReportsItsFrictionFraction) {
+  for (const std::string flag : {"", " --accept-sticking"}) {
+    const auto r = run_cli("statics inverse --shape cc --payload-g 125 --json" + flag);
+    ASSERT_EQ(r.exit_code, 0) << flag;
+    const auto j = nlohmann::json::parse(r.output);
+    EXPECT_EQ(j["friction_fraction"].get<double>(), 1.0) << flag;
+  }
+}
+
 TEST(Cli, InfeasibleShapeExitsOneAndSaysWhy) {
   const auto r = run_cli("statics inverse --sections-deg 0,0,0,0,0,0,0,0,0,0,80:90,80:90,80:90 --payload-g 3000", true);
   EXPECT_EQ(r.exit_code, 1) << r.output;
