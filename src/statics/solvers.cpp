@@ -1107,8 +1107,8 @@ bool has_friction(const model::RobotModel& model) {
 
 // Options::friction_continuation after `failed`: solve(robot, start) on the frictionless robot
 // from `start` (nullptr: the solve's own cold start), then friction raised in strides of
-// 1/continuation_first, halved where a stride fails (down to 1/(16·continuation_most)) and doubled
-// again after a success, each started at the last equilibrium: along the way the equilibrium can
+// 1/continuation_most, halved where a stride fails (down to 1/64 of that) and doubled again after
+// a success, each started at the last equilibrium: along the way the equilibrium can
 // move by degrees for a tenth of μ, and snap where a branch ends. Returns `failed`, with the attempt
 // recorded, if it gets nowhere.
 template <typename Solve>
@@ -1130,9 +1130,9 @@ StaticsResult continue_friction(const model::RobotModel& model, StaticsResult fa
   int steps = 0;
   while (at < 1.0) {
     const double next = std::min(1.0, at + stride);
-    StaticsResult solved = next == 1.0 ? solve(model, &current) : solve(with_friction_scaled(model, next), &current);
-    count(solved);
     const bool last = next == 1.0;
+    StaticsResult solved = last ? solve(model, &current) : solve(with_friction_scaled(model, next), &current);
+    count(solved);
     if (solved.is_converged() || (last && solved.status == Status::Infeasible)) {
       current = std::move(solved);
       at = next;
@@ -1147,9 +1147,10 @@ StaticsResult continue_friction(const model::RobotModel& model, StaticsResult fa
       // The branch ends here (a fold of the sliding model): its last equilibrium, held by friction
       // short of sliding.
       current.friction_fraction = at;
-      current.message = fmt::format("friction at {:.1f} % of its sliding limit at every hole: the sliding "
-                                    "equilibrium's branch from the frictionless arm ends there",
-                                    100 * at);
+      const std::string held = fmt::format("friction at {:.1f} % of its sliding limit at every hole: the sliding "
+                                           "equilibrium's branch from the frictionless arm ends there",
+                                           100 * at);
+      current.message = current.message.empty() ? held : held + "; " + current.message;
       break;
     }
     stride /= 2;
@@ -1247,7 +1248,7 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
                      bool pseudo_time = false) {
     Problem p{Mode::Tension, robot, l, directions, direction_mask(directions), T, {}, {}};
     p.pseudo_time = pseudo_time;
-    const State s{start, T, limits_at(model, start), {}, {}};
+    const State s{start, T, limits_at(robot, start), {}, {}};
     StaticsResult r = solve(p, s, options, workspace);
     if (r.is_converged()) return r;
     // A start far from the equilibrium (a load added to a held shape folds it onto its

@@ -133,9 +133,10 @@ struct Options {
   /// pretension (tension) in continuation_first steps, doubled up to continuation_most.
   int continuation_first = 4;
   int continuation_most = 16;
-  /// Friction continuation, after a stalled first attempt and before any other fallback: the
-  /// frictionless equilibrium from the same start, then μ(ψ) raised to its value in
-  /// continuation_first steps (doubled up to continuation_most), each warm-started from the last.
+  /// Friction continuation: the frictionless equilibrium from the same start, then μ(ψ) raised to
+  /// its value in strides of 1/continuation_most, halved where one fails (down to 1/64 of that)
+  /// and doubled again after a success, each warm-started from the last. The inverse tries it
+  /// first after a stalled attempt; the forward solves after their load continuation.
   /// The friction law has a kink wherever a cable passes straight through a hole (docs/statics.md),
   /// and near a shape with many such passes Newton's direction descends only for tiny steps; the
   /// frictionless problem is smooth there, and each step of μ moves the equilibrium little.
@@ -223,7 +224,7 @@ struct StaticsResult {
     bool cold_restart = false;       ///< (inverse) the warm start failed; solved again from the even split
     bool min_map_restart = false;    ///< (tension) the start's active set failed; again from the min-map's
     int continuation_steps = 0;      ///< the load/shape continuation's steps to the answer (0: none)
-  int friction_continuation_steps = 0;  ///< the friction continuation's steps to the answer (0: none)
+    int friction_continuation_steps = 0;  ///< the friction continuation's strides to the answer (0: none)
     int solves = 1;                  ///< Newton solves in all, fallbacks and continuation steps included
     int newton_steps = 0;            ///< of the solve that gave the answer
     int line_search_backtracks = 0;
