@@ -89,6 +89,10 @@ nlohmann::json plan_summary_to_json(const model::RobotModel& model, const planni
   j["deferred_friction_flips"] = deferred;
   j["sticking"] = {{"steps", s.sticking_steps}, {"least_friction_fraction", s.least_friction_fraction},
                    {"step", s.least_friction_fraction_step}};
+  j["below_pretension"] = {{"steps", s.below_pretension_steps}};
+  if (s.below_pretension_steps > 0)
+    j["below_pretension"].update({{"least_tension_n", s.least_tension}, {"cable", s.least_tension_cable},
+                                  {"step", s.least_tension_step}});
   return j;
 }
 
@@ -232,6 +236,11 @@ std::string plan_summary_text(const model::RobotModel& model, const planning::In
                        "sliding on {} steps (no sliding equilibrium on the branch: docs/planning.md)\n",
                        100 * s.least_friction_fraction, s.least_friction_fraction_step,
                        m_to_mm(plan.steps[s.least_friction_fraction_step].feed), s.sticking_steps);
+  if (s.below_pretension_steps > 0)
+    out += fmt::format("  least tension    {:8.2f} N, cable {} at step {} (feed {:.1f} mm); a cable below its "
+                       "pretension on {} steps (no choice of spare cables holds every cable at it: docs/statics.md)\n",
+                       s.least_tension, s.least_tension_cable, s.least_tension_step,
+                       m_to_mm(plan.steps[s.least_tension_step].feed), s.below_pretension_steps);
   for (const auto& p : s.peaks)
     out += fmt::format("  peak tension {:<4} {:8.2f} N of {:.0f} N rated ({:.0f} %), cable {} at step {}\n", p.stage,
                        p.tension, p.rated_load, 100 * p.tension / p.rated_load, p.cable, p.step);

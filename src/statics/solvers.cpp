@@ -569,6 +569,13 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   State& trial = b.trial;
   trial = s;
   std::set<std::vector<bool>> visited_driver_sets{s.driver};
+  // (inverse) Of the converged choices of spare cables whose drivers do not all reach their
+  // pretension, the one least below: its state, lowest driver and shortfall (a fraction).
+  // The sections whose choice is kept (no more swaps) because their drivers can't all be held.
+  State best_choice;
+  int best_lowest = -1;
+  double best_shortfall = std::numeric_limits<double>::infinity();
+  std::vector<bool> frozen(model.section_count(), false);
   bool converged = false;
   int iteration = 0;
   int watchdog_budget = options.watchdog_steps;  // non-monotone full steps allowed per solve
@@ -639,7 +646,26 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
       if (p.mode == Mode::Inverse) {
         // In every section, the driver furthest below its pretension becomes a spare and a spare
         // of that section drives.
+        {
+          // This choice's lowest driver outside the frozen sections, for the case that no choice
+          // holds every cable (below).
+          int lowest = -1;
+          double shortfall = 0.0;  // as a fraction of its pretension
+          for (int k = 0; k < m; ++k) {
+            const double below = (model.cables()[k].pretension - s.tensions[k]) / model.cables()[k].pretension;
+            if (s.driver[k] && !frozen[model.cables()[k].section] && below > shortfall) {
+              shortfall = below;
+              lowest = k;
+            }
+          }
+          if (lowest >= 0 && shortfall < best_shortfall) {
+            best_shortfall = shortfall;
+            best_lowest = lowest;
+            best_choice = s;
+          }
+        }
         for (int sec = 0; sec < model.section_count() && failure.empty(); ++sec) {
+          if (frozen[sec]) continue;
           int low = -1;
           double low_by = 1e-9;
           for (int k : p.section_cables[sec]) {
@@ -667,9 +693,27 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
           s.driver[replacement] = true;
           changed = true;
         }
-        // A choice of spares seen before: no admissible tension set holds the shape.
-        if (failure.empty() && changed && !visited_driver_sets.insert(s.driver).second)
-          failure = "no choice of spare cables keeps every tension at or above its pretension";
+        // A choice of spares seen before: no choice holds every driver at or above its pretension
+        // (a section whose bend points along one of its cables, where the friction and the walls
+        // couple the sections: each choice leaves another driver a little below). Of the choices
+        // seen, the one whose lowest driver is least below is an equilibrium with every cable taut
+        // if that is within Options::pretension_shortfall of its pretension: that driver's section
+        // keeps its choice (the result says so), the others go on choosing theirs.
+        if (failure.empty() && changed && !visited_driver_sets.insert(s.driver).second) {
+          const auto& c = model.cables()[best_lowest];
+          if (best_shortfall <= options.pretension_shortfall) {
+            s = best_choice;
+            frozen[c.section] = true;
+            visited_driver_sets = {s.driver};
+            best_shortfall = std::numeric_limits<double>::infinity();
+            merit_history.clear();
+            prepare(s, e, sys);
+            continue;
+          }
+          failure = fmt::format("no choice of spare cables keeps every tension at or above its pretension (the closest "
+                                "leaves cable {} at {:.2f} N, {:.0f} % below its pretension {:.1f} N)",
+                                c.name, best_choice.tensions[best_lowest], 100 * best_shortfall, c.pretension);
+        }
         if (!failure.empty()) {
           failure_status = Status::Infeasible;
           break;
@@ -927,6 +971,18 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   }
   if (p.mode == Mode::Displacement && !result.slack_cables.empty())
     result.message += (result.message.empty() ? "" : "; ") + std::string("slack: ") + cable_list(result.slack_cables);
+  for (int sec = 0; sec < model.section_count(); ++sec) {
+    if (!frozen[sec]) continue;
+    int low = -1;
+    for (int k : p.section_cables[sec])
+      if (s.driver[k] && s.tensions[k] < model.cables()[k].pretension && (low < 0 || s.tensions[k] < s.tensions[low])) low = k;
+    if (low < 0) continue;
+    const auto& c = model.cables()[low];
+    result.message += (result.message.empty() ? "" : "; ") +
+                      fmt::format("cable {} (section {}) at {:.2f} N, {:.2f} N below its pretension {:.1f} N: no choice "
+                                  "of spare cables holds every cable at its pretension",
+                                  c.name, sec + 1, s.tensions[low], c.pretension - s.tensions[low], c.pretension);
+  }
   return result;
 }
 
@@ -1169,8 +1225,9 @@ StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::Se
                             const Load& load, const std::vector<FrictionDirection>& directions, const Options& options,
                             const StaticsResult* warm_start, Workspace* workspace) {
   StaticsResult r = solve_inverse_once(model, configuration, load, directions, options, warm_start, workspace);
-  auto stalled = [](const StaticsResult& result) {
-    return result.status == Status::MaxIterations || result.status == Status::Singular || result.status == Status::Stalled;
+  auto stalled = [&](const StaticsResult& result) {
+    return options.fallbacks &&
+           (result.status == Status::MaxIterations || result.status == Status::Singular || result.status == Status::Stalled);
   };
   // Friction's kinks at straight passes (Options::friction_continuation): the same start without
   // friction, then friction raised in steps.
@@ -1264,6 +1321,7 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
     return once_on(model, T, l, start, pseudo_time);
   };
   StaticsResult r = once(tensions, load, q_start);
+  if (!options.fallbacks) return r;
   // Still no equilibrium (e.g. from straight to the C-c shape, where the body's interlocks are
   // reached in an order Newton cannot follow): continue from every cable at its pretension and no
   // load to the given tensions and load, each step started at the last one's equilibrium. The
@@ -1343,6 +1401,7 @@ StaticsResult forward_displacement(const model::RobotModel& model, const VectorX
     return once_on(model, u, l, q0, T0, lambda0, held, pseudo_time);
   };
   StaticsResult r = once(displacements, load, q_start, tensions_start, lambda_start, held_tensions);
+  if (!options.fallbacks) return r;
   // Far from the start Newton can stall; then continue the displacements and the load from a
   // fraction of the way in steps, each warm-started from the last (the equilibrium reached is the
   // one this continuation from the start leads to).

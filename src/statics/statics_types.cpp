@@ -30,6 +30,8 @@ void Options::validate() const {
   auto positive = [](double value, const char* what) {
     if (!(value > 0) || !std::isfinite(value)) throw InvalidArgument(fmt::format("{} must be positive, got {}", what, value));
   };
+  if (!(pretension_shortfall >= 0 && pretension_shortfall < 1))
+    throw InvalidArgument(fmt::format("pretension shortfall must be in [0, 1) of the pretension, got {}", pretension_shortfall));
   positive(armijo, "Armijo constant");
   positive(watchdog_growth, "watchdog growth");
   positive(pseudo_time_initial, "initial pseudo-time step");

@@ -3,8 +3,7 @@
 // steps came into the engine. Each must complete, or stop (exit 1) for a physical reason that is
 // not the solver's ("did not converge", "stalled", "no equilibrium").
 //
-// The one still DISABLED does not pass yet (issue 13 is not closed): run it with
-// --gtest_also_run_disabled_tests. `navigate --step-mm 0.5` passes since the inverse's active set
+// `navigate --step-mm 0.5` passes since the inverse's active set
 // frees only a joint its section sum can hold within its interlocks (docs/statics.md); the
 // loaded retractions and the port-wall runs since the friction continuation and friction held
 // short of sliding (session 8).
@@ -51,9 +50,10 @@ TEST(RobustnessLong, TheClosedLoopStopsForAPhysicalReason) {
   EXPECT_TRUE(r.exit_code == 0 || (r.exit_code == 1 && r.output.find("collision") != std::string::npos)) << r.output;
 }
 
-// Still "no choice of spare cables keeps every tension at or above its pretension" at 238 mm
-// (docs/statics.md: section 12's spare choice cycles; not proven).
-TEST(RobustnessLong, DISABLED_TwoMillimetreStepsWithThePortsWallInsertPast238mm) {
+// "no choice of spare cables keeps every tension at or above its pretension" at 238 mm: section
+// 12's spare choice cycles; the least shortfall's choice (4.95 N against 5 N) is taken and said
+// (statics::Options::pretension_shortfall; tests/planning/pretension_long_test.cpp).
+TEST(RobustnessLong, TwoMillimetreStepsWithThePortsWallInsertPast238mm) {
   expect_no_solver_failure("navigate --step-mm 2 --port-contact");
 }
 

@@ -280,6 +280,10 @@ TEST(StaticsInputs, BadInputsAreRefusedWithMessages) {
   o.max_iterations = 0;
   EXPECT_THAT([&] { solve_forward_tension(model, VectorX::Constant(model.cable_count(), 5.0), {}, dirs, q0, o); },
               testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("iteration limit")));
+  o = {};
+  o.pretension_shortfall = 1.0;  // a cable at no tension is slack, not short of its pretension
+  EXPECT_THAT([&] { solve_inverse(model, kinematics::straight_configuration(model), {}, dirs, o); },
+              testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("pretension shortfall must be in [0, 1)")));
 }
 
 TEST(StaticsInverse, AChannelWallCarriesTheArmItGuides) {

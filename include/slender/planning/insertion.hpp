@@ -162,6 +162,13 @@ struct PlanSummary {
   int sticking_steps = 0;                     ///< steps whose holes hold short of sliding
   double least_friction_fraction = 1.0;       ///< over them
   int least_friction_fraction_step = 0;
+  /// Steps with a cable below its pretension (the inverse's least-tension rule met short where no
+  /// choice of spare cables holds every cable at it: statics::Options::pretension_shortfall), and
+  /// the least tension over them [N], its cable and step.
+  int below_pretension_steps = 0;
+  double least_tension = 0.0;
+  std::string least_tension_cable;
+  int least_tension_step = 0;
   struct StagePeak {
     std::string stage;
     double tension = 0.0;  ///< [N]

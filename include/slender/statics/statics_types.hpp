@@ -148,6 +148,18 @@ struct Options {
   /// one, which does not exist on that branch. Off by default: a solve asked for the sliding
   /// equilibrium fails there; the planner's last attempt and the control plant turn it on.
   bool accept_sticking = false;
+  /// (inverse) The least-tension rule holds m − d cables of a section at their pretension and
+  /// solves the others (docs/statics.md). Where no choice of those spares keeps every driver at or
+  /// above its pretension (the choice cycles: a section whose bend points along one of its cables,
+  /// the sections coupled by friction and walls), the choice seen whose lowest driver is least
+  /// below is the answer, said in the message, when that driver is at most this fraction of its
+  /// pretension below it (every cable still taut); further below, Infeasible. 0: never.
+  double pretension_shortfall = 0.25;
+  /// false: one Newton solve from the start and nothing after it (no cold restart, load,
+  /// friction or pseudo-time continuation), for a caller with fallbacks of its own: the planner
+  /// probes other friction directions from its warm start first, and a probe that goes through
+  /// the whole chain only to fail costs about 50 solves (docs/planning.md, "Statics along the plan").
+  bool fallbacks = true;
   StabilityCheck stability = StabilityCheck::Eigenvalue;
   /// (inverse) Also return StaticsResult::sum_sensitivity, ∂q/∂(section sums) at the solution.
   bool sum_sensitivity = false;
