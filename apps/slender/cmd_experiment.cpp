@@ -17,7 +17,6 @@
 #include "slender/core/error.hpp"
 #include "slender/core/units.hpp"
 #include "slender/io/robot_file.hpp"
-#include "slender/io/text_table.hpp"
 #include "slender/model/mounting.hpp"
 
 namespace slender::cli {
@@ -44,8 +43,15 @@ model::PoseDescription rig_base(const CommonOptions& options, const model::Robot
   return options.file_base ? robot.base : model::test_rig_base();
 }
 
-std::string base_text(const CommonOptions& options) {
-  return options.file_base ? "the robot file's base" : "test-rig base (model-notes §5: base axis along world +Y, bending up)";
+io::ExperimentSetting setting_of(const CommonOptions& options, const model::RobotDescription& robot,
+                                 const std::string& robot_path) {
+  return {robot.name, robot_path, options.file_base, options.out_dir};
+}
+
+void write_synthetic(const SyntheticOptions& options, const std::string& csv, size_t samples, const std::string& what,
+                     std::ostream& err) {
+  write_text_file(options.file, csv);
+  err << "slender: wrote " << options.file << " (SYNTHETIC, " << samples << " " << what << ")\n";
 }
 
 fs::path prepare_out_dir(const std::string& dir) {
@@ -150,10 +156,6 @@ std::vector<std::string> synthetic_comments(const std::string& test, const std::
       "Made by: " + command + " (scripts/generate-experiment-data.sh remakes the shipped files)",
       "Rig frame: origin at the base disk centre, y along the base axis (horizontal), z up [mm]."};
 }
-
-std::string mm_text(double metres, int decimals) { return io::fixed(units::m_to_mm(metres), decimals); }
-std::string percent_text(double value, int decimals) { return io::fixed(value, decimals); }
-std::string grams_text(double kg) { return fmt::format("{:g}", units::kg_to_g(kg)); }
 
 }  // namespace experiment
 

@@ -68,25 +68,25 @@ int run_all(const AllRequest& o, std::ostream& out, std::ostream& err) {
     FrictionRequest r;
     r.common = common;
     r.data_path = o.friction_data;
-    return friction_report(r, err);
+    return run_friction(r, err);
   });
   timed([&] {
     SectionRequest r;
     r.common = common;
     r.measured = o.section_measured;
-    return section_report(r, err);
+    return run_section(r, err);
   });
   timed([&] {
     CcRequest r;
     r.common = common;
     r.measured = o.cc_measured;
-    return cc_report(r, err);
+    return run_cc(r, err);
   });
   timed([&] {
     StiffnessRequest r;
     r.common = common;
     r.measured = o.stiffness_measured;
-    return stiffness_report(r, err);
+    return run_stiffness(r, err);
   });
 
   bool ok = true;

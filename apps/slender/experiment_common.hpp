@@ -15,23 +15,15 @@
 
 #include "cli.hpp"
 #include "slender/calibration/parameter_fit.hpp"
+#include "slender/io/experiment_report.hpp"
 #include "slender/model/robot_description.hpp"
 
 namespace slender::cli::experiment {
 
 namespace fs = std::filesystem;
 
-/// What one experiment produced.
-struct Report {
-  std::string name;      ///< "friction", "section", "cc", "stiffness": file names in `experiment all`
-  std::string title;     ///< "Test ii: one body section"
-  std::string headline;  ///< one line of the key numbers, for the index page
-  std::string text;      ///< the human table
-  nlohmann::json json;   ///< the JSON summary (its "plots" are added when they are written)
-  std::vector<std::pair<std::string, std::string>> plots;  ///< file name → SVG document
-  bool ok = true;        ///< false: a solve failed (exit 1)
-  std::string message;   ///< why, when !ok
-};
+/// What one experiment produced (io/experiment_report.hpp makes it).
+using Report = io::ExperimentReport;
 
 /// Options every experiment takes: --robot, --json, --out (and --file-base where a base pose matters).
 struct CommonOptions {
@@ -45,7 +37,9 @@ void add_common_options(CLI::App& cmd, CommonOptions& options, bool base_option)
 model::RobotDescription load_description(const RobotOptions& options, std::string* path = nullptr);
 /// The base of the rigs: model-notes §5's test rig, or the robot file's with --file-base.
 model::PoseDescription rig_base(const CommonOptions& options, const model::RobotDescription& robot);
-std::string base_text(const CommonOptions& options);
+/// What a report states of where it ran: the robot, its path, the base, the plots' directory.
+io::ExperimentSetting setting_of(const CommonOptions& options, const model::RobotDescription& robot,
+                                 const std::string& robot_path);
 
 /// Creates a directory. @throws Error when it cannot be created.
 fs::path prepare_out_dir(const std::string& dir);
@@ -79,15 +73,14 @@ struct SyntheticOptions {
 void add_synthetic_options(CLI::App& cmd, SyntheticOptions& options, bool heading_noise);
 /// Parses --perturb. @throws InvalidArgument for an unknown name or a scale that is not positive.
 std::pair<std::vector<calibration::FitParameter>, std::vector<double>> parse_perturbation(const std::string& text);
+/// Writes a synthetic measurement file (its CSV text) and says so on err, with its `samples` count
+/// and what they are ("disk centres").
+void write_synthetic(const SyntheticOptions& options, const std::string& csv, size_t samples, const std::string& what,
+                     std::ostream& err);
 /// The header comments of a synthetic file: SYNTHETIC, how it was made, how to remake it.
 std::vector<std::string> synthetic_comments(const std::string& test, const std::string& robot_path,
                                             const SyntheticOptions& options, const std::string& noise_text,
                                             const std::string& command);
-
-/// "0.123" with `decimals`, for tables.
-std::string mm_text(double metres, int decimals = 3);
-std::string percent_text(double value, int decimals = 2);
-std::string grams_text(double kg);
 
 // The experiments. Each returns its report; files it must write besides plots (a synthetic data
 // set, a robot) it writes itself and names on err.
@@ -96,7 +89,7 @@ struct FrictionRequest {
   std::string data_path;    ///< empty: data/friction-test-i.csv
   std::string write_robot;  ///< empty: none
 };
-Report friction_report(const FrictionRequest& request, std::ostream& err);
+Report run_friction(const FrictionRequest& request, std::ostream& err);
 
 struct SectionRequest {
   CommonOptions common;
@@ -106,7 +99,7 @@ struct SectionRequest {
   double payload_g = 90.8;
   SyntheticOptions synthetic;
 };
-Report section_report(const SectionRequest& request, std::ostream& err);
+Report run_section(const SectionRequest& request, std::ostream& err);
 
 struct CcRequest {
   CommonOptions common;
@@ -115,7 +108,7 @@ struct CcRequest {
   double payload_g = 0.0;
   SyntheticOptions synthetic;
 };
-Report cc_report(const CcRequest& request, std::ostream& err);
+Report run_cc(const CcRequest& request, std::ostream& err);
 
 struct StiffnessRequest {
   CommonOptions common;
@@ -124,7 +117,7 @@ struct StiffnessRequest {
   std::string payloads_g = "0,45.4,90.8,136.2";
   SyntheticOptions synthetic;
 };
-Report stiffness_report(const StiffnessRequest& request, std::ostream& err);
+Report run_stiffness(const StiffnessRequest& request, std::ostream& err);
 
 void register_friction(CLI::App& experiment, Action& action);
 void register_section(CLI::App& experiment, Action& action);
