@@ -5,10 +5,11 @@
 #include <fmt/format.h>
 
 #include "planning_support.hpp"
-#include "reach_support.hpp"
 #include "slender/io/statics_input.hpp"
+#include "slender/io/patch_output.hpp"
 #include "slender/io/planning_output.hpp"
 #include "slender/io/text_table.hpp"
+#include "slender/planning/work_site.hpp"
 
 namespace slender::cli {
 
@@ -48,7 +49,7 @@ int reach_command(const ReachCommandOptions& o, std::ostream& out, std::ostream&
   PlanningOptions po = o.planning;
   po.no_statics = true;  // the insertion's shapes only; the reach solves the loaded work site itself
   const auto s = make_planning(po, err);
-  const double offset = patch_offset(*s, o.patch_offset_mm);
+  const double offset = patch_offset(s->scene, o.patch_offset_mm);
   // A given target is checked before the work site is planned (a malformed one costs nothing).
   planning::ReachTarget target;
   if (!o.target_mm.empty()) {
@@ -61,21 +62,22 @@ int reach_command(const ReachCommandOptions& o, std::ostream& out, std::ostream&
     check_on_liner(c, o.target_mm, r, c.axis_direction_W.dot(w));
     target.normal_W = std::abs(r - c.outer_radius()) < std::abs(r - c.inner_radius()) ? Vector3(-radial) : radial;
   }
-  const auto site = work_site(*s);
+  const auto site = planning::work_site(*s->planner);
+  planning::PatchOptions patch{units::mm_to_m(o.patch_size_mm), o.patch_points, offset, {}};
   if (o.patch) {
-    const auto map = map_patch(*s, site, units::mm_to_m(o.patch_size_mm), o.patch_points, offset);
+    const auto map = planning::map_patch(*s->planner, s->scene, site, patch);
     if (o.planning.robot.json) {
-      write_json(out, patch_to_json(map));
+      write_json(out, io::patch_to_json(map));
     } else {
-      out << patch_table(map);
+      out << io::patch_table(map);
     }
     if (!o.out_dir.empty()) {
-      write_text_file(std::filesystem::path(o.out_dir) / "reach-patch.svg", patch_svg(map));
-      write_text_file(std::filesystem::path(o.out_dir) / "reach-patch.csv", patch_csv(map));
+      write_text_file(std::filesystem::path(o.out_dir) / "reach-patch.svg", io::patch_svg(map));
+      write_text_file(std::filesystem::path(o.out_dir) / "reach-patch.csv", io::patch_csv(map));
     }
     return map.reachable > 0 ? kExitDone : kExitAnswerNo;
   }
-  if (o.target_mm.empty()) target = patch_targets(*s, site, 0.0, 1, offset).front();
+  if (o.target_mm.empty()) target = planning::patch_targets(s->scene, site, {0.0, 1, offset, {}}).front();
   const auto r = planning::reach(*s->planner, site.feed, site.configuration, target, s->scene.tool);
   if (o.planning.robot.json) {
     write_json(out, io::reach_to_json(r));

@@ -1,11 +1,13 @@
 #pragma once
-// Shared set-up of the planning commands (navigate, reach, mission): scene, path, planner options.
+// Shared set-up of the planning commands (navigate, reach, mission): scene, path, planner options,
+// the repair patch's flags.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -138,6 +140,18 @@ inline planning::TrajectoryOptions trajectory_options(const PlanningOptions& o) 
   t.max_cable_speed = units::mm_to_m(o.max_cable_speed_mm_s);
   t.rate = o.rate_hz;
   return t;
+}
+
+/// The patch centre's offset along the liner: the flag's [mm] when given, else the scene's.
+/// @throws InvalidArgument for an offset beyond half the outer liner's circumference.
+inline double patch_offset(const planning::Scene& scene, const std::optional<double>& offset_mm) {
+  if (!offset_mm) return scene.repair_patch.circumferential_offset;
+  const double half_round = units::kPi * scene.combustor.outer_radius();
+  const double offset = units::mm_to_m(*offset_mm);
+  if (!(std::abs(offset) <= half_round))
+    throw InvalidArgument(fmt::format("--patch-offset-mm {} must lie within half the outer liner's circumference "
+                                      "(±{:.1f} mm)", *offset_mm, units::m_to_mm(half_round)));
+  return offset;
 }
 
 }  // namespace slender::cli

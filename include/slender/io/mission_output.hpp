@@ -1,0 +1,20 @@
+#pragma once
+/// The mission's summary (planning/mission.hpp) as text and JSON.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "slender/planning/mission.hpp"
+
+namespace slender::io {
+
+/// The human summary: the insertion's, its trajectory and planning time, then the repair patch's
+/// table and placement time (and the nearest pose to its centre when no point is reachable).
+/// `tool_mass` [kg]: the tool carried, for the title.
+std::string mission_text(const model::RobotModel& model, double tool_mass, const planning::MissionOptions& options,
+                         const planning::MissionResult& result);
+/// "slender.mission/1": "insertion", "trajectory" (when timed), "reach" (when mapped); the caller
+/// adds where the files went.
+nlohmann::json mission_to_json(const model::RobotModel& model, const planning::MissionResult& result);
+
+}  // namespace slender::io

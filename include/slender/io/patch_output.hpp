@@ -1,0 +1,21 @@
+#pragma once
+/// The repair patch's reach map (planning/work_site.hpp) as a table, CSV, JSON and SVG; grid
+/// places and lengths in mm, angles in degrees.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "slender/planning/work_site.hpp"
+
+namespace slender::io {
+
+/// One row per point, then the coverage and what the columns mean.
+std::string patch_table(const planning::PatchMap& map);
+/// One row per point: axial_mm, circumferential_mm, status, reached, held, clear, errors, clearance, peak tension.
+std::string patch_csv(const planning::PatchMap& map);
+/// "slender.reach-patch/1": the coverage and every target's reach_to_json with its grid place.
+nlohmann::json patch_to_json(const planning::PatchMap& map);
+/// The grid over the liner, reached-and-held points apart from the rest.
+std::string patch_svg(const planning::PatchMap& map);
+
+}  // namespace slender::io

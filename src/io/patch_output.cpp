@@ -1,0 +1,88 @@
+#include "slender/io/patch_output.hpp"
+
+#include <fmt/format.h>
+
+#include "slender/core/units.hpp"
+#include "slender/io/planning_output.hpp"
+#include "slender/io/svg_plot.hpp"
+#include "slender/io/text_table.hpp"
+
+namespace slender::io {
+
+using units::m_to_mm;
+
+std::string patch_table(const planning::PatchMap& m) {
+  TextTable t({"axial mm", "circ. mm", "status", "error mm", "angle °", "statics mm", "clear. mm", "peak T N"});
+  for (const auto& p : m.points) {
+    const auto& r = p.result;
+    t.add_row({fixed(m_to_mm(p.axial), 1), fixed(m_to_mm(p.circumferential), 1), planning::to_string(r.status),
+               fixed(units::m_to_mm(r.position_error), 2), fixed(units::rad_to_deg(r.angle_error), 2),
+               r.has_statics && r.statics.is_converged() ? fixed(units::m_to_mm(r.statics_offset), 1) : "-",
+               r.reached && r.clearance.distance < 1e8 ? fixed(units::m_to_mm(r.clearance.distance), 2) : "-",
+               r.reached && r.held ? fixed(r.peak_tension, 1) : "-"});
+  }
+  return t.render() +
+         fmt::format("Reach coverage: {} of {} points ({:.0f} %) of the {:.0f} mm patch centred {:.0f} mm along the liner "
+                     "from above the tool at full insertion\n"
+                     "(error and angle: the loaded nozzle, by the inverse statics with the tool's mass; statics: how far "
+                     "the statics' joint split moves it from the even split the search starts from)\n",
+                     m.reachable, m.points.size(), 100.0 * m.reachable / static_cast<double>(m.points.size()),
+                     units::m_to_mm(m.size), units::m_to_mm(m.offset));
+}
+
+std::string patch_csv(const planning::PatchMap& m) {
+  std::string out =
+      "axial_mm,circumferential_mm,status,reached,held,clear,position_error_mm,angle_error_deg,statics_offset_mm,"
+      "clearance_mm,peak_tension_n\n";
+  for (const auto& p : m.points) {
+    const auto& r = p.result;
+    out += fmt::format("{:.2f},{:.2f},{},{},{},{},{:.4f},{:.4f},{:.3f},{},{:.3f}\n", m_to_mm(p.axial), m_to_mm(p.circumferential),
+                       planning::to_string(r.status), r.reached ? 1 : 0, r.held ? 1 : 0, r.clear ? 1 : 0,
+                       units::m_to_mm(r.position_error), units::rad_to_deg(r.angle_error),
+                       units::m_to_mm(r.statics_offset),
+                       r.clearance.distance < 1e8 ? fmt::format("{:.3f}", units::m_to_mm(r.clearance.distance)) : "",
+                       r.peak_tension);
+  }
+  return out;
+}
+
+nlohmann::json patch_to_json(const planning::PatchMap& m) {
+  nlohmann::json j;
+  j["schema"] = "slender.reach-patch/1";
+  j["reachable"] = m.reachable;
+  j["points"] = m.points.size();
+  j["coverage"] = static_cast<double>(m.reachable) / static_cast<double>(m.points.size());
+  j["size_m"] = m.size;
+  j["circumferential_offset_m"] = m.offset;
+  j["targets"] = nlohmann::json::array();
+  for (const auto& p : m.points) {
+    auto r = reach_to_json(p.result);
+    r["axial_mm"] = m_to_mm(p.axial);
+    r["circumferential_mm"] = m_to_mm(p.circumferential);
+    j["targets"].push_back(r);
+  }
+  return j;
+}
+
+std::string patch_svg(const planning::PatchMap& m) {
+  Plot p;
+  p.title = "Reach over the repair patch (outer liner)";
+  p.x = {"circumferential", "mm"};
+  p.y = {"axial", "mm"};
+  p.equal_aspect = true;
+  PlotSeries yes, no;
+  yes.label = "reached and held";
+  yes.color = "#22aa44";
+  no.label = "not";
+  no.color = "#cc2222";
+  for (const auto& pt : m.points) {
+    auto& s = pt.result.is_success() ? yes : no;
+    s.x.push_back(m_to_mm(pt.circumferential));
+    s.y.push_back(m_to_mm(pt.axial));
+  }
+  if (!yes.x.empty()) p.series.push_back(yes);
+  if (!no.x.empty()) p.series.push_back(no);
+  return render_svg(p);
+}
+
+}  // namespace slender::io
