@@ -2,6 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_fixture.hpp"
+#include "slender/core/paper.hpp"
 #include "slender/kinematics/cable_kinematics.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "slender/kinematics/forward_kinematics.hpp"
@@ -11,7 +12,7 @@ namespace {
 
 VectorX cc_joints() {
   const auto& model = default_robot();
-  return kinematics::joints_from_sections(model, kinematics::cc_configuration(model, 0.56414));
+  return kinematics::joints_from_sections(model, kinematics::cc_configuration(model, paper::kCcRadius));
 }
 
 void BM_ForwardKinematics(benchmark::State& state) {

@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_fixture.hpp"
+#include "slender/core/paper.hpp"
 #include "slender/io/robot_file.hpp"
 #include "slender/core/units.hpp"
 #include "slender/kinematics/configuration.hpp"
@@ -25,7 +26,7 @@ const StaticsCase& statics_case() {
   static const StaticsCase c = [] {
     const auto& model = default_robot();
     StaticsCase s;
-    s.target = kinematics::cc_configuration(model, 0.56414);
+    s.target = kinematics::cc_configuration(model, paper::kCcRadius);
     s.nearby = s.target;
     for (int i = 1; i < model.section_count(); ++i)
       s.nearby[i].theta += units::deg_to_rad(model.sections()[i].dof == 1 ? -1.0 : 1.0);

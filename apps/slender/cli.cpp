@@ -8,6 +8,7 @@
 #include <limits>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "slender/core/error.hpp"
 #include "slender/core/units.hpp"
@@ -18,6 +19,8 @@
 #include "version.hpp"
 
 namespace slender::cli {
+
+std::string stiffness_test_payloads_text() { return fmt::format("{}", fmt::join(paper::kStiffnessTestPayloadsG, ",")); }
 
 namespace {
 

@@ -10,7 +10,9 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "slender/core/paper.hpp"
 #include "slender/core/types.hpp"
+#include "slender/core/units.hpp"
 #include "slender/model/robot_model.hpp"
 #include "slender/statics/statics_types.hpp"
 
@@ -48,12 +50,15 @@ struct ConfigurationOptions {
   std::string joints_deg;
   std::string config_file;
   std::string shape;        ///< straight | cc
-  double cc_radius_mm = 564.14;
+  double cc_radius_mm = units::m_to_mm(paper::kCcRadius);
 };
 void add_configuration_options(CLI::App& app, ConfigurationOptions& options);
 /// Resolves the given options to joint coordinates q [rad]; straight when none is given.
 /// @throws InvalidArgument / ParseError for a malformed or out-of-range configuration.
 VectorX resolve_configuration(const model::RobotModel& model, const ConfigurationOptions& options);
+
+/// The paper's test-iv payloads as --payloads-g takes them: "0,45.4,90.8,136.2".
+std::string stiffness_test_payloads_text();
 
 /// Loads and friction, as the static solves take them.
 struct LoadOptions {

@@ -193,7 +193,7 @@ void register_control_command(CLI::App& app, Action& action) {
   control->require_subcommand(1);
 
   auto h = std::make_shared<HoldOptions>();
-  h->load.payload_g = 125.0;
+  h->load.payload_g = units::kg_to_g(paper::kToolMass);
   auto* hold = control->add_subcommand(
       "hold", "Hold a shape under a load in closed loop: the open-loop arm (the inverse statics' displacements), then "
               "control cycles until the measured disks are on the shape; exit 1 when the loop does not get there");

@@ -20,8 +20,8 @@ struct FitRequest {
   std::vector<std::string> measured;
   std::string params = "cable_EA,mu,E_backbone";
   std::string write_robot;
-  double radius_mm = 564.14;
-  int max_iterations = 30;
+  double radius_mm = units::m_to_mm(calibration::CcTestOptions{}.radius);
+  int max_iterations = calibration::ParameterFitOptions{}.max_iterations;
 };
 
 int run_fit(const FitRequest& o, std::ostream& out, std::ostream& err) {

@@ -24,8 +24,8 @@ struct MissionOptions {
   PlanningOptions planning;
   ProgressOptions progress;
   std::string out_dir = "out/mission";
-  double patch_size_mm = 40.0;
-  int patch_points = 5;
+  double patch_size_mm = units::m_to_mm(planning::PatchOptions{}.size);
+  int patch_points = planning::PatchOptions{}.points;
   std::optional<double> patch_offset_mm;  ///< default: the scene's repair_patch
 };
 

@@ -19,8 +19,8 @@ struct ReachCommandOptions {
   PlanningOptions planning;
   std::string target_mm;
   bool patch = false;
-  double patch_size_mm = 40.0;
-  int patch_points = 5;
+  double patch_size_mm = units::m_to_mm(planning::PatchOptions{}.size);
+  int patch_points = planning::PatchOptions{}.points;
   std::optional<double> patch_offset_mm;  ///< default: the scene's repair_patch
   std::string out_dir;
 };

@@ -23,7 +23,7 @@ struct StaticsOptions {
   std::string displacements_mm;
   std::string hold;  ///< forward: each cable on displacement or tension; empty: the given values' kind
   std::string plot;  ///< reversal: the bar chart's SVG file
-  int max_iterations = 200;
+  int max_iterations = statics::Options{}.max_iterations;
   bool accept_sticking = false;  ///< statics::Options::accept_sticking
 };
 

@@ -19,8 +19,8 @@ namespace {
 struct StiffnessOptions {
   RobotOptions robot;
   std::string shape = "straight";
-  double cc_radius_mm = 564.14;
-  std::string payloads_g = "0,45.4,90.8,136.2";
+  double cc_radius_mm = units::m_to_mm(paper::kCcRadius);
+  std::string payloads_g = stiffness_test_payloads_text();
   std::string hold = "displacement";
   std::string friction = "pull";
   bool file_base = false;

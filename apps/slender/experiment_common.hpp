@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
+#include "slender/calibration/experiments.hpp"
 #include "slender/calibration/parameter_fit.hpp"
 #include "slender/io/experiment_report.hpp"
 #include "slender/model/robot_description.hpp"
@@ -96,7 +97,7 @@ struct SectionRequest {
   std::string measured;
   int steps = 9;
   bool steps_given = false;
-  double payload_g = 90.8;
+  double payload_g = paper::kSectionTestPayloadG;
   SyntheticOptions synthetic;
 };
 Report run_section(const SectionRequest& request, std::ostream& err);
@@ -104,8 +105,8 @@ Report run_section(const SectionRequest& request, std::ostream& err);
 struct CcRequest {
   CommonOptions common;
   std::string measured;
-  double radius_mm = 564.14;
-  double payload_g = 0.0;
+  double radius_mm = units::m_to_mm(calibration::CcTestOptions{}.radius);
+  double payload_g = units::kg_to_g(calibration::CcTestOptions{}.payload_mass);
   SyntheticOptions synthetic;
 };
 Report run_cc(const CcRequest& request, std::ostream& err);
@@ -113,8 +114,8 @@ Report run_cc(const CcRequest& request, std::ostream& err);
 struct StiffnessRequest {
   CommonOptions common;
   std::string measured;
-  double radius_mm = 564.14;
-  std::string payloads_g = "0,45.4,90.8,136.2";
+  double radius_mm = units::m_to_mm(calibration::StiffnessTestOptions{}.cc_radius);
+  std::string payloads_g = stiffness_test_payloads_text();
   SyntheticOptions synthetic;
 };
 Report run_stiffness(const StiffnessRequest& request, std::ostream& err);

@@ -28,14 +28,14 @@ struct PlanningOptions {
   RobotOptions robot;
   std::string scene_path;  ///< empty: scenes/combustor.yaml
   std::string path_csv;    ///< waypoints instead of the scene's path
-  double step_mm = 1.0;
-  double statics_every_mm = 1.0;  // every step (the whole default insertion: about 4 s)
+  double step_mm = units::m_to_mm(planning::InsertionOptions{}.step);
+  double statics_every_mm = step_mm;  // every step (the whole default insertion: about 4 s)
   bool no_statics = false;
   bool port_contact = false;  ///< the port's wall carries the loaded arm in the statics
   std::string follow = "even";  ///< the shape planned on: "even" (split) or "loaded" (the statics')
-  double feed_speed_mm_s = 5.0;
-  double max_cable_speed_mm_s = 5.0;
-  double rate_hz = 1000.0;
+  double feed_speed_mm_s = units::m_to_mm(planning::TrajectoryOptions{}.feed_speed);
+  double max_cable_speed_mm_s = units::m_to_mm(planning::TrajectoryOptions{}.max_cable_speed);
+  double rate_hz = planning::TrajectoryOptions{}.rate;
   double to_feed_mm = std::numeric_limits<double>::quiet_NaN();  ///< NaN: full insertion
   std::function<void(int, int)> progress;  ///< the planner's, when set by the command
   bool midline_c = false;  ///< plan the C on the liner mid-line whatever the scene's c_path offset

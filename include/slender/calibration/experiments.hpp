@@ -42,7 +42,9 @@
 
 #include <Eigen/Core>
 
+#include "slender/core/paper.hpp"
 #include "slender/core/types.hpp"
+#include "slender/core/units.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "slender/model/robot_model.hpp"
 #include "slender/statics/statics_types.hpp"
@@ -85,7 +87,8 @@ struct SectionTestOptions {
   std::string cable = "s1+";        ///< the one cable, by name
   int steps = 9;                    ///< equal steps from 0 to final_bend (steps + 1 poses)
   double final_bend = 1.5707963267948966;  ///< [rad] (90°)
-  std::vector<double> payload_masses{0.0, 0.0908};  ///< on the end disk [kg], one run each
+  /// On the end disk [kg], one run each: none and the paper's.
+  std::vector<double> payload_masses{0.0, units::g_to_kg(paper::kSectionTestPayloadG)};
   statics::FrictionDirection friction = statics::FrictionDirection::Pulling;
   statics::Options solver;
   /// @throws InvalidArgument for steps < 1, a non-positive length or bend, a negative payload.
@@ -205,7 +208,7 @@ CircleFit fit_circle_from_normals(const std::vector<PlanarPoint>& points, const 
 std::vector<double> section_curvatures(const std::vector<PlanarFrame>& frames);
 
 struct CcTestOptions {
-  double radius = 0.56414;       ///< radius of the C [m]
+  double radius = paper::kCcRadius;  ///< radius of the C [m]
   int first_circle_section = 2;  ///< the C's frames: the distal frames of sections first..last (1-based)
   bool straight = true;          ///< also predict the straight pose
   double payload_mass = 0.0;     ///< on the tool, in both poses [kg]
@@ -279,8 +282,10 @@ CcComparison compare_cc_test(const CcPrediction& prediction, const CcMeasurement
 // Test iv: stiffness
 
 struct StiffnessTestOptions {
-  std::vector<double> payload_masses{0.0, 0.0454, 0.0908, 0.1362};  ///< [kg]
-  double cc_radius = 0.56414;  ///< [m]
+  std::vector<double> payload_masses{  ///< [kg]
+      units::g_to_kg(paper::kStiffnessTestPayloadsG[0]), units::g_to_kg(paper::kStiffnessTestPayloadsG[1]),
+      units::g_to_kg(paper::kStiffnessTestPayloadsG[2]), units::g_to_kg(paper::kStiffnessTestPayloadsG[3])};
+  double cc_radius = paper::kCcRadius;  ///< [m]
   std::vector<TestShape> shapes{TestShape::Straight, TestShape::Cc};
   std::vector<statics::Hold> holds{statics::Hold::Displacement, statics::Hold::Tension};
   statics::FrictionDirection friction = statics::FrictionDirection::Pulling;

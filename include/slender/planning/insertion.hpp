@@ -45,7 +45,7 @@ namespace slender::planning {
 
 struct InsertionOptions {
   double step = 0.001;          ///< feed step [m]
-  double payload_mass = 0.125;  ///< tool payload carried through the insertion [kg]
+  double payload_mass = paper::kToolMass;  ///< tool payload carried through the insertion [kg]
   bool with_statics = true;     ///< solve the tensions
   /// Solve the statics every this many steps (and at the last): 1 = every step. The steps between
   /// carry the shape and clearance only; the trajectory interpolates the displacements between.

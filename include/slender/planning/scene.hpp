@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "slender/core/paper.hpp"
 #include "slender/core/types.hpp"
 #include "slender/model/robot_model.hpp"
 
@@ -41,7 +42,7 @@ struct FeedStage {
 struct ToolGeometry {
   double nozzle_offset = 0.030;  ///< nozzle ahead of the tool frame along its z axis [m]
   double stand_off = 0.020;      ///< nozzle to liner surface [m]
-  double mass = 0.125;           ///< flame-spray unit, carried as the payload [kg]
+  double mass = paper::kToolMass;  ///< flame-spray unit, carried as the payload [kg]
 };
 
 /// Where the default repair patch lies on the outer liner (docs/planning.md, "Tool placement").
