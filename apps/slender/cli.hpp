@@ -59,6 +59,8 @@ VectorX resolve_configuration(const model::RobotModel& model, const Configuratio
 
 /// The paper's test-iv payloads as --payloads-g takes them: "0,45.4,90.8,136.2".
 std::string stiffness_test_payloads_text();
+/// --payloads-g as masses [kg]. @throws InvalidArgument for a malformed list or a negative payload.
+std::vector<double> parse_payloads_g(const std::string& text);
 
 /// Loads and friction, as the static solves take them.
 struct LoadOptions {

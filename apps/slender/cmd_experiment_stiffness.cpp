@@ -8,9 +8,7 @@
 #include "experiment_common.hpp"
 #include "slender/calibration/experiments.hpp"
 #include "slender/calibration/parameter_fit.hpp"
-#include "slender/core/error.hpp"
 #include "slender/core/units.hpp"
-#include "slender/io/configuration_input.hpp"
 #include "slender/io/experiment_csv.hpp"
 #include "slender/io/experiment_report.hpp"
 
@@ -53,11 +51,7 @@ Report run_stiffness(const StiffnessRequest& r, std::ostream& err) {
   auto robot = load_description(r.common.robot, &robot_path);
   calibration::StiffnessTestOptions o;
   o.cc_radius = units::mm_to_m(r.radius_mm);
-  o.payload_masses.clear();
-  for (double g : io::parse_number_list(r.payloads_g, "--payloads-g")) {
-    if (!(g >= 0)) throw InvalidArgument(fmt::format("--payloads-g: payload {} g is negative", g));
-    o.payload_masses.push_back(units::g_to_kg(g));
-  }
+  o.payload_masses = parse_payloads_g(r.payloads_g);
   robot.base = rig_base(r.common, robot);
   if (!r.synthetic.file.empty()) return write_stiffness_synthetic(r, robot, robot_path, o, err);
   std::optional<calibration::StiffnessMeasurement> measured;

@@ -8,7 +8,6 @@
 #include "slender/io/statics_input.hpp"
 #include "slender/io/patch_output.hpp"
 #include "slender/io/planning_output.hpp"
-#include "slender/io/text_table.hpp"
 #include "slender/planning/work_site.hpp"
 
 namespace slender::cli {
@@ -28,21 +27,17 @@ struct ReachCommandOptions {
 // How far a --target-mm may lie off a liner's surface [m]: the rounding of coordinates typed in mm.
 constexpr double kOnLinerTolerance = 0.001;
 
-/// A target is a point on a liner (the spray lands there, the nozzle stands off along its normal):
-/// a point off both liners (on the engine axis, behind the port, in the casing) is a malformed
-/// request, refused before any search. `r`, `axial`: its distance from the engine axis and its
-/// coordinate along it from the axis point [m].
-void check_on_liner(const planning::Combustor& c, const std::string& text, double r, double axial) {
-  const double off = std::min(std::abs(r - c.inner_radius()), std::abs(r - c.outer_radius()));
-  const double half_depth = 0.5 * c.axial_depth;
-  if (off > kOnLinerTolerance || std::abs(axial) > half_depth + kOnLinerTolerance)
-    throw InvalidArgument(fmt::format(
-        "--target-mm {}: not a point on a liner: it is {:.1f} mm from the engine axis and {:.1f} mm along it, the "
-        "liners are at {:.1f} mm (inner) and {:.1f} mm (outer) from the axis, between {:.1f} and {:.1f} mm along it "
-        "(within {:.0f} mm)",
-        text, units::m_to_mm(r), units::m_to_mm(axial), units::m_to_mm(c.inner_radius()),
-        units::m_to_mm(c.outer_radius()), -units::m_to_mm(half_depth), units::m_to_mm(half_depth),
-        units::m_to_mm(kOnLinerTolerance)));
+/// --patch: every point of the grid, as a table or JSON, and the CSV and SVG with --out.
+int reach_patch(const PlanningSetup& s, const planning::WorkSite& site, const planning::PatchOptions& patch,
+                const ReachCommandOptions& o, std::ostream& out) {
+  const auto map = planning::map_patch(*s.planner, s.scene, site, patch);
+  if (o.planning.robot.json) write_json(out, io::patch_to_json(map));
+  else out << io::patch_table(map);
+  if (!o.out_dir.empty()) {
+    write_text_file(std::filesystem::path(o.out_dir) / "reach-patch.svg", io::patch_svg(map));
+    write_text_file(std::filesystem::path(o.out_dir) / "reach-patch.csv", io::patch_csv(map));
+  }
+  return map.reachable > 0 ? kExitDone : kExitAnswerNo;
 }
 
 int reach_command(const ReachCommandOptions& o, std::ostream& out, std::ostream& err) {
@@ -52,58 +47,16 @@ int reach_command(const ReachCommandOptions& o, std::ostream& out, std::ostream&
   const double offset = patch_offset(s->scene, o.patch_offset_mm);
   // A given target is checked before the work site is planned (a malformed one costs nothing).
   planning::ReachTarget target;
-  if (!o.target_mm.empty()) {
-    target.point_W = io::parse_vector3(o.target_mm, "--target-mm") * 1e-3;
-    // The normal of the nearer liner, into the annulus.
-    const auto& c = s->scene.combustor;
-    const Vector3 w = target.point_W - c.axis_point_W;
-    const Vector3 radial = (w - c.axis_direction_W.dot(w) * c.axis_direction_W).normalized();
-    const double r = (w - c.axis_direction_W.dot(w) * c.axis_direction_W).norm();
-    check_on_liner(c, o.target_mm, r, c.axis_direction_W.dot(w));
-    target.normal_W = std::abs(r - c.outer_radius()) < std::abs(r - c.inner_radius()) ? Vector3(-radial) : radial;
-  }
+  if (!o.target_mm.empty())
+    target = planning::liner_target(s->scene.combustor, io::parse_vector3(o.target_mm, "--target-mm") * 1e-3,
+                                    kOnLinerTolerance, "--target-mm " + o.target_mm);
   const auto site = planning::work_site(*s->planner);
   planning::PatchOptions patch{units::mm_to_m(o.patch_size_mm), o.patch_points, offset, {}};
-  if (o.patch) {
-    const auto map = planning::map_patch(*s->planner, s->scene, site, patch);
-    if (o.planning.robot.json) {
-      write_json(out, io::patch_to_json(map));
-    } else {
-      out << io::patch_table(map);
-    }
-    if (!o.out_dir.empty()) {
-      write_text_file(std::filesystem::path(o.out_dir) / "reach-patch.svg", io::patch_svg(map));
-      write_text_file(std::filesystem::path(o.out_dir) / "reach-patch.csv", io::patch_csv(map));
-    }
-    return map.reachable > 0 ? kExitDone : kExitAnswerNo;
-  }
+  if (o.patch) return reach_patch(*s, site, patch, o, out);
   if (o.target_mm.empty()) target = planning::patch_targets(s->scene, site, {0.0, 1, offset, {}}).front();
   const auto r = planning::reach(*s->planner, site.feed, site.configuration, target, s->scene.tool);
-  if (o.planning.robot.json) {
-    write_json(out, io::reach_to_json(r));
-  } else {
-    out << fmt::format("Target {:.1f}, {:.1f}, {:.1f} mm (normal {:.3f}, {:.3f}, {:.3f}), stand-off {:.0f} mm\n",
-                       units::m_to_mm(target.point_W.x()), units::m_to_mm(target.point_W.y()),
-                       units::m_to_mm(target.point_W.z()), target.normal_W.x(), target.normal_W.y(), target.normal_W.z(),
-                       units::m_to_mm(s->scene.tool.stand_off));
-    const bool loaded = r.has_statics && r.statics.is_converged();
-    out << fmt::format("{}: nozzle {:.2f} mm from its goal, {:.2f}° off the normal{}",
-                       r.is_success() ? "REACHED" : fmt::format("NOT REACHED ({})", planning::to_string(r.status)),
-                       units::m_to_mm(r.position_error), units::rad_to_deg(r.angle_error),
-                       loaded ? fmt::format(" under load (the statics moves it {:.1f} mm from the even split)",
-                                            units::m_to_mm(r.statics_offset))
-                              : "");
-    if (r.reached && r.held) out << fmt::format("; held, peak tension {:.1f} N ({})", r.peak_tension, r.peak_cable);
-    if (r.reached && r.clearance.distance < 1e8)
-      out << fmt::format("; clearance {:.2f} mm ({} to the {})", units::m_to_mm(r.clearance.distance),
-                         r.clearance.robot_part(), r.clearance.surface);
-    out << fmt::format("; {} start(s), {} statics solve(s)\n", r.starts, r.statics_solves);
-    io::TextTable t({"section", "θ deg", "φ deg"});
-    for (size_t k = 10; k < r.configuration.size(); ++k)
-      t.add_row({std::to_string(k + 1), io::fixed(units::rad_to_deg(r.configuration[k].theta), 2),
-                 io::fixed(units::rad_to_deg(r.configuration[k].phi), 1)});
-    out << t.render();
-  }
+  if (o.planning.robot.json) write_json(out, io::reach_to_json(r));
+  else out << io::reach_text(target, r, s->scene.tool.stand_off);
   if (!r.is_success()) {
     err << "slender: " << r.message << "\n";
     return kExitAnswerNo;

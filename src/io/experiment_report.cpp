@@ -882,6 +882,71 @@ ExperimentReport stiffness_report(const ExperimentSetting& setting, double radiu
   return report;
 }
 
+std::string experiment_index_html(const std::vector<ExperimentReport>& reports, const std::string& robot) {
+  const auto e = xml_escape;
+  std::string h;
+  h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+  h += "<title>slender: the paper's validation tests</title>\n";
+  h += "<style>body{font-family:sans-serif;max-width:1000px;margin:2em auto;padding:0 1em;color:#222}"
+       "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:4px 8px;text-align:left}"
+       ".ok{color:#2a7a2a;font-weight:bold}.fail{color:#b00;font-weight:bold}img{max-width:100%;border:1px solid #eee}"
+       "pre{background:#f7f7f7;padding:8px;overflow-x:auto;font-size:12px}</style>\n</head>\n<body>\n";
+  h += "<h1>The paper's validation tests (Sec. IV) in model form</h1>\n";
+  h += "<p>Robot: " + e(robot) +
+       ". Made by <code>slender experiment all</code>. Model predictions; a comparison only where a measurement file "
+       "was given. See docs/experiments.md and docs/validation.md.</p>\n";
+  h += "<table>\n<tr><th>test</th><th>status</th><th>result</th><th>files</th></tr>\n";
+  for (const auto& r : reports) {
+    h += "<tr><td><a href=\"#" + e(r.name) + "\">" + e(r.title) + "</a></td>";
+    h += r.ok ? "<td class=\"ok\">ok</td>" : "<td class=\"fail\">FAILED</td>";
+    h += "<td>" + e(r.ok ? r.headline : r.message) + "</td>";
+    h += "<td><a href=\"" + e(r.name) + ".txt\">table</a> · <a href=\"" + e(r.name) + ".json\">JSON</a>";
+    for (const auto& [file, svg] : r.plots) h += " · <a href=\"" + e(file) + "\">" + e(file) + "</a>";
+    h += "</td></tr>\n";
+  }
+  h += "</table>\n";
+  for (const auto& r : reports) {
+    h += "<h2 id=\"" + e(r.name) + "\">" + e(r.title) + "</h2>\n";
+    if (!r.ok) h += "<p class=\"fail\">FAILED: " + e(r.message) + "</p>\n";
+    for (const auto& [file, svg] : r.plots) h += "<p><img src=\"" + e(file) + "\" alt=\"" + e(file) + "\"></p>\n";
+    h += "<pre>" + e(r.text) + "</pre>\n";
+  }
+  h += "</body>\n</html>\n";
+  return h;
+}
+
+std::string experiments_summary_text(const std::vector<ExperimentReport>& reports, const std::vector<double>& seconds) {
+  std::string summary;
+  for (size_t i = 0; i < reports.size(); ++i) {
+    const auto& r = reports[i];
+    summary += fmt::format("{:<27} {:<6} {:>5.2f} s  {}\n", r.title, r.ok ? "ok" : "FAILED", seconds[i],
+                           r.ok ? r.headline : r.message);
+  }
+  return summary;
+}
+
+nlohmann::json experiments_to_json(const std::vector<ExperimentReport>& reports, const std::vector<double>& seconds,
+                                   const std::string& dir_name) {
+  const fs::path dir(dir_name);
+  bool ok = true;
+  nlohmann::json j;
+  j["schema"] = "slender.experiment.all/1";
+  j["out"] = dir.string();
+  j["experiments"] = nlohmann::json::array();
+  for (size_t i = 0; i < reports.size(); ++i) {
+    const auto& r = reports[i];
+    ok = ok && r.ok;
+    nlohmann::json je{{"name", r.name},     {"title", r.title},     {"ok", r.ok},
+                      {"headline", r.headline}, {"message", r.message}, {"seconds", seconds[i]},
+                      {"table", (dir / (r.name + ".txt")).string()}, {"json", (dir / (r.name + ".json")).string()},
+                      {"plots", r.json.contains("plots") ? r.json["plots"] : nlohmann::json::array()}};
+    j["experiments"].push_back(je);
+  }
+  j["index"] = (dir / "index.html").string();
+  j["ok"] = ok;
+  return j;
+}
+
 ExperimentReport fit_report(const std::string& robot_path, const model::RobotDescription& robot, bool file_base,
                             const std::vector<FitFile>& files, const calibration::ParameterFit& fit) {
   std::ostringstream text;

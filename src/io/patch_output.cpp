@@ -11,6 +11,32 @@ namespace slender::io {
 
 using units::m_to_mm;
 
+std::string reach_text(const planning::ReachTarget& target, const planning::ReachResult& r, double stand_off) {
+  std::string out;
+  out += fmt::format("Target {:.1f}, {:.1f}, {:.1f} mm (normal {:.3f}, {:.3f}, {:.3f}), stand-off {:.0f} mm\n",
+                     units::m_to_mm(target.point_W.x()), units::m_to_mm(target.point_W.y()),
+                     units::m_to_mm(target.point_W.z()), target.normal_W.x(), target.normal_W.y(), target.normal_W.z(),
+                     units::m_to_mm(stand_off));
+  const bool loaded = r.has_statics && r.statics.is_converged();
+  out += fmt::format("{}: nozzle {:.2f} mm from its goal, {:.2f}° off the normal{}",
+                     r.is_success() ? "REACHED" : fmt::format("NOT REACHED ({})", planning::to_string(r.status)),
+                     units::m_to_mm(r.position_error), units::rad_to_deg(r.angle_error),
+                     loaded ? fmt::format(" under load (the statics moves it {:.1f} mm from the even split)",
+                                          units::m_to_mm(r.statics_offset))
+                            : "");
+  if (r.reached && r.held) out += fmt::format("; held, peak tension {:.1f} N ({})", r.peak_tension, r.peak_cable);
+  if (r.reached && r.clearance.distance < 1e8)
+    out += fmt::format("; clearance {:.2f} mm ({} to the {})", units::m_to_mm(r.clearance.distance),
+                       r.clearance.robot_part(), r.clearance.surface);
+  out += fmt::format("; {} start(s), {} statics solve(s)\n", r.starts, r.statics_solves);
+  TextTable t({"section", "θ deg", "φ deg"});
+  for (size_t k = 10; k < r.configuration.size(); ++k)
+    t.add_row({std::to_string(k + 1), fixed(units::rad_to_deg(r.configuration[k].theta), 2),
+               fixed(units::rad_to_deg(r.configuration[k].phi), 1)});
+  out += t.render();
+  return out;
+}
+
 std::string patch_table(const planning::PatchMap& m) {
   TextTable t({"axial mm", "circ. mm", "status", "error mm", "angle °", "statics mm", "clear. mm", "peak T N"});
   for (const auto& p : m.points) {

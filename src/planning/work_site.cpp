@@ -1,6 +1,12 @@
 #include "slender/planning/work_site.hpp"
 
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
 #include "slender/core/error.hpp"
+#include "slender/core/units.hpp"
 
 namespace slender::planning {
 
@@ -11,6 +17,28 @@ WorkSite work_site(const InsertionPlanner& planner, const InsertionResult& plan)
 }
 
 WorkSite work_site(const InsertionPlanner& planner) { return work_site(planner, planner.insert()); }
+
+ReachTarget liner_target(const Combustor& c, const Vector3& point_W, double tolerance, const std::string& what) {
+  const Vector3 w = point_W - c.axis_point_W;
+  const Vector3 across = w - c.axis_direction_W.dot(w) * c.axis_direction_W;
+  const double r = across.norm();
+  const double axial = c.axis_direction_W.dot(w);
+  const double off = std::min(std::abs(r - c.inner_radius()), std::abs(r - c.outer_radius()));
+  const double half_depth = 0.5 * c.axial_depth;
+  if (off > tolerance || std::abs(axial) > half_depth + tolerance)
+    throw InvalidArgument(fmt::format(
+        "{}: not a point on a liner: it is {:.1f} mm from the engine axis and {:.1f} mm along it, the "
+        "liners are at {:.1f} mm (inner) and {:.1f} mm (outer) from the axis, between {:.1f} and {:.1f} mm along it "
+        "(within {:.0f} mm)",
+        what, units::m_to_mm(r), units::m_to_mm(axial), units::m_to_mm(c.inner_radius()),
+        units::m_to_mm(c.outer_radius()), -units::m_to_mm(half_depth), units::m_to_mm(half_depth),
+        units::m_to_mm(tolerance)));
+  const Vector3 radial = across.normalized();
+  ReachTarget target;
+  target.point_W = point_W;
+  target.normal_W = std::abs(r - c.outer_radius()) < std::abs(r - c.inner_radius()) ? Vector3(-radial) : radial;
+  return target;
+}
 
 std::vector<ReachTarget> patch_targets(const Scene& scene, const WorkSite& site, const PatchOptions& options) {
   return liner_patch(scene, site.p_WT, options.size, options.points, options.offset, site.heading_W);

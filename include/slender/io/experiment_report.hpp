@@ -85,6 +85,15 @@ ExperimentReport stiffness_report(const ExperimentSetting& setting, double radiu
 ExperimentReport synthetic_report(const std::string& name, const std::string& title, const std::string& file,
                                   size_t samples, const std::vector<std::string>& comments, const std::string& text);
 
+/// `slender experiment all`'s index page: a table of the reports (status, headline, files
+/// DIR/<name>.txt, DIR/<name>.json and the plots), then each one's plots and table. `robot`: its path.
+std::string experiment_index_html(const std::vector<ExperimentReport>& reports, const std::string& robot);
+/// One line per report: title, ok or FAILED, `seconds` it took, headline or message.
+std::string experiments_summary_text(const std::vector<ExperimentReport>& reports, const std::vector<double>& seconds);
+/// "slender.experiment.all/1": each report's name, title, status, time and files in `dir`.
+nlohmann::json experiments_to_json(const std::vector<ExperimentReport>& reports, const std::vector<double>& seconds,
+                                   const std::string& dir);
+
 /// One measurement file of a parameter fit, as its report lists it.
 struct FitFile {
   std::string path;

@@ -1,6 +1,7 @@
 #pragma once
-/// The repair patch's reach map (planning/work_site.hpp) as a table, CSV, JSON and SVG; grid
-/// places and lengths in mm, angles in degrees.
+/// Tool placement as text: one target's placement, and the repair patch's reach map
+/// (planning/work_site.hpp) as a table, CSV, JSON and SVG; grid places and lengths in mm, angles
+/// in degrees.
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -8,6 +9,10 @@
 #include "slender/planning/work_site.hpp"
 
 namespace slender::io {
+
+/// One placement: the target, reached or not and how far off, held and clear, the tip sections'
+/// configuration. `stand_off`: the tool's [m].
+std::string reach_text(const planning::ReachTarget& target, const planning::ReachResult& result, double stand_off);
 
 /// One row per point, then the coverage and what the columns mean.
 std::string patch_table(const planning::PatchMap& map);

@@ -3,6 +3,7 @@
 /// at full insertion, and every point of a square grid on the outer liner tried by one
 /// ReachSolver. Shared by `slender reach --patch` and the mission.
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "slender/kinematics/configuration.hpp"
@@ -23,6 +24,12 @@ struct WorkSite {
 WorkSite work_site(const InsertionPlanner& planner, const InsertionResult& plan);
 /// The work site of a fresh insertion by `planner` (planner.insert()).
 WorkSite work_site(const InsertionPlanner& planner);
+
+/// A target at a point on a liner (the spray lands there, the nozzle stands off along its normal):
+/// the normal of the nearer liner, into the annulus. A point farther than `tolerance` [m] off both
+/// liners or beyond the axial walls (on the engine axis, behind the port, in the casing) is a
+/// malformed request. @throws InvalidArgument, its message starting with `what`.
+ReachTarget liner_target(const Combustor& combustor, const Vector3& point_W, double tolerance, const std::string& what);
 
 /// The patch as a grid: `size` square, `points` a side, its centre `offset` along the outer liner
 /// from radially above the tool at the work site (the scene's repair_patch by default).

@@ -1,0 +1,62 @@
+#include "slender/io/stiffness_output.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "slender/core/units.hpp"
+#include "slender/io/json_output.hpp"
+#include "slender/io/text_table.hpp"
+
+namespace slender::io {
+
+bool is_all_stable(const statics::StiffnessSweep& sweep) {
+  return std::all_of(sweep.points.begin(), sweep.points.end(),
+                     [](const auto& p) { return !p.result.is_converged() || p.result.stable; });
+}
+
+std::string stiffness_sweep_text(const StiffnessSweepSetting& s, const statics::StiffnessSweep& sweep) {
+  // An unstable equilibrium is a result, not a deflection the arm would show: the smallest
+  // disturbance takes it elsewhere (under a tension hold the C-c shape is one). Marked, never
+  // plain "converged".
+  const auto status_text = [](const statics::StaticsResult& r) {
+    const std::string status = statics::to_string(r.status);
+    return r.is_converged() && !r.stable ? status + ", unstable" : status;
+  };
+  std::string out;
+  out += fmt::format("Tool deflection, {} shape, motors holding {} ({}), friction {}\n", s.shape,
+                     statics::to_string(s.hold), s.file_base ? "robot file's base" : "test-rig base", s.friction);
+  TextTable t({"payload [g]", "deflection [mm]", "ΔY [mm]", "ΔZ [mm]", "max tension [N]", "start", "status"});
+  for (const auto& p : sweep.points)
+    t.add_row({fixed(units::kg_to_g(p.payload_mass), 1), fixed(units::m_to_mm(p.deflection), 3),
+               fixed(units::m_to_mm(p.displacement_W.y()), 3), fixed(units::m_to_mm(p.displacement_W.z()), 3),
+               fixed(p.max_tension, 2), p.start, status_text(p.result)});
+  out += t.render();
+  if (!is_all_stable(sweep))
+    out += "Unstable: the stiffness at those equilibria is not positive definite, so the arm does not stay "
+           "there — the deflections are of an equilibrium the hold cannot keep (docs/statics.md; "
+           "--hold displacement holds the shape).\n";
+  return out;
+}
+
+nlohmann::json stiffness_sweep_to_json(const model::RobotModel& model, const StiffnessSweepSetting& s,
+                                       const statics::StiffnessSweep& sweep) {
+  const bool all_stable = is_all_stable(sweep);
+  nlohmann::json j;
+  j["robot"] = model.description().name;
+  j["shape"] = s.shape;
+  j["hold"] = statics::to_string(s.hold);
+  j["base"] = s.file_base ? "robot file" : "test rig (model-notes §5)";
+  j["ok"] = sweep.ok;
+  j["message"] = sweep.message;
+  j["all_stable"] = all_stable;
+  j["unloaded_tool_W"] = transform_to_json(sweep.unloaded.X_WT);
+  for (const auto& p : sweep.points)
+    j["points"].push_back({{"payload_kg", p.payload_mass}, {"deflection_m", p.deflection},
+                           {"displacement_W_m", {p.displacement_W.x(), p.displacement_W.y(), p.displacement_W.z()}},
+                           {"max_tension_n", p.max_tension}, {"status", statics::to_string(p.result.status)},
+                           {"stable", p.result.stable}, {"start", p.start}});
+  return j;
+}
+
+}  // namespace slender::io
