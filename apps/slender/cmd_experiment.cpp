@@ -139,6 +139,14 @@ std::pair<std::vector<calibration::FitParameter>, std::vector<double>> parse_per
   return {parameters, scales};
 }
 
+std::string synthetic_command(const std::string& test, const CommonOptions& common, const SyntheticOptions& options,
+                              bool heading_noise) {
+  return fmt::format("slender experiment {}{} --write-synthetic {} --noise-mm {:g}{} --seed {}{}", test,
+                     common.file_base ? " --file-base" : "", fs::path(options.file).filename().string(),
+                     options.noise_mm, heading_noise ? fmt::format(" --noise-deg {:g}", options.noise_deg) : "",
+                     options.seed, options.perturb.empty() ? "" : " --perturb " + options.perturb);
+}
+
 std::vector<std::string> synthetic_comments(const std::string& test, const std::string& robot_path,
                                             const SyntheticOptions& options, const std::string& noise_text,
                                             const std::string& command) {

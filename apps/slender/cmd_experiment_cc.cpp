@@ -29,12 +29,9 @@ Report write_cc_synthetic(const CcRequest& r, model::RobotDescription truth, con
       "test-iii", robot_path, r.synthetic,
       fmt::format("Gaussian, sigma {:g} mm on y and z, {:g} deg on the heading of every frame", r.synthetic.noise_mm,
                   r.synthetic.noise_deg),
-      fmt::format("slender experiment cc --radius-mm {:g}{}{} --write-synthetic {} --noise-mm {:g} --noise-deg {:g} "
-                  "--seed {}{}",
-                  r.radius_mm, r.payload_g > 0 ? fmt::format(" --payload-g {:g}", r.payload_g) : "",
-                  r.common.file_base ? " --file-base" : "", fs::path(r.synthetic.file).filename().string(),
-                  r.synthetic.noise_mm, r.synthetic.noise_deg, r.synthetic.seed,
-                  r.synthetic.perturb.empty() ? "" : " --perturb " + r.synthetic.perturb));
+      synthetic_command(fmt::format("cc --radius-mm {:g}{}", r.radius_mm,
+                                    r.payload_g > 0 ? fmt::format(" --payload-g {:g}", r.payload_g) : ""),
+                        r.common, r.synthetic, true));
   m.comments.push_back(
       "Columns: pose (0 straight, 1 C-c), frame (0 base disk, i = distal disk of section i), y_mm, z_mm, heading_deg "
       "(direction of the frame's z axis from +y towards +z)");

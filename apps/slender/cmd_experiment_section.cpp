@@ -29,10 +29,8 @@ Report write_section_synthetic(const SectionRequest& r, const model::RobotDescri
   auto m = calibration::synthetic_section_measurement(p, units::mm_to_m(r.synthetic.noise_mm), rng);
   m.comments = synthetic_comments(
       "test-ii", robot_path, r.synthetic, fmt::format("Gaussian, sigma {:g} mm on y and z of every disk", r.synthetic.noise_mm),
-      fmt::format("slender experiment section --steps {} --payload-g {:g}{} --write-synthetic {} --noise-mm {:g} "
-                  "--seed {}{}",
-                  o.steps, r.payload_g, r.common.file_base ? " --file-base" : "", fs::path(r.synthetic.file).filename().string(),
-                  r.synthetic.noise_mm, r.synthetic.seed, r.synthetic.perturb.empty() ? "" : " --perturb " + r.synthetic.perturb));
+      synthetic_command(fmt::format("section --steps {} --payload-g {:g}", o.steps, r.payload_g), r.common, r.synthetic,
+                        false));
   m.comments.push_back(fmt::format("Columns: step (0..{}, bend = 90 deg * step / {}), payload_g, bend_deg, disk (1..{}; 0 = base "
                                    "disk), y_mm, z_mm",
                                    o.steps, o.steps, p.disk_count - 1));

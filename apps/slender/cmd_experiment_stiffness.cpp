@@ -30,11 +30,8 @@ Report write_stiffness_synthetic(const StiffnessRequest& r, const model::RobotDe
   m.comments = synthetic_comments(
       "test-iv", robot_path, r.synthetic,
       fmt::format("Gaussian, sigma {:g} mm on every deflection (then |.|)", r.synthetic.noise_mm),
-      fmt::format("slender experiment stiffness --radius-mm {:g} --payloads-g {}{} --write-synthetic {} --noise-mm {:g} "
-                  "--seed {}{}",
-                  r.radius_mm, r.payloads_g, r.common.file_base ? " --file-base" : "",
-                  fs::path(r.synthetic.file).filename().string(), r.synthetic.noise_mm, r.synthetic.seed,
-                  r.synthetic.perturb.empty() ? "" : " --perturb " + r.synthetic.perturb));
+      synthetic_command(fmt::format("stiffness --radius-mm {:g} --payloads-g {}", r.radius_mm, r.payloads_g), r.common,
+                        r.synthetic, false));
   m.comments.push_back(
       "Columns: pose (0 straight, 1 C-c), payload_g (on the tool), deflection_mm (|tool displacement| from the "
       "unloaded pose, motors holding their displacements)");

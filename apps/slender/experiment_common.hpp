@@ -78,6 +78,11 @@ std::pair<std::vector<calibration::FitParameter>, std::vector<double>> parse_per
 /// and what they are ("disk centres").
 void write_synthetic(const SyntheticOptions& options, const std::string& csv, size_t samples, const std::string& what,
                      std::ostream& err);
+/// The command that remakes a synthetic file: "slender experiment " + `test` (the test and its
+/// own flags), then --file-base, --write-synthetic, the noise (--noise-deg with `heading_noise`),
+/// --seed and --perturb as given.
+std::string synthetic_command(const std::string& test, const CommonOptions& common, const SyntheticOptions& options,
+                              bool heading_noise);
 /// The header comments of a synthetic file: SYNTHETIC, how it was made, how to remake it.
 std::vector<std::string> synthetic_comments(const std::string& test, const std::string& robot_path,
                                             const SyntheticOptions& options, const std::string& noise_text,
