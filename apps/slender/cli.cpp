@@ -200,6 +200,40 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
   if (!file) throw InvalidArgument(fmt::format("cannot write '{}'", path.string()));
 }
 
+namespace {
+
+/// What a parse error says: about the subcommand chain when that is what went wrong, the
+/// unexpected arguments in the order they were typed, a range with its flag's unit.
+std::string parse_error_message(CLI::App& app, const CLI::ParseError& e, const std::vector<const CLI::App*>& chain,
+                                int argc, const char* const* argv) {
+  const std::string about_subcommand = subcommand_message(chain);
+  std::string message = about_subcommand.empty() ? e.what() : about_subcommand;
+  // CLI11 lists the unexpected arguments last first; in the order they were typed instead.
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) && about_subcommand.empty()) {
+    std::vector<std::string> extras = app.remaining(true);
+    std::vector<std::string> in_order;
+    for (int i = 1; i < argc; ++i) {
+      const auto it = std::find(extras.begin(), extras.end(), argv[i]);
+      if (it == extras.end()) continue;
+      in_order.push_back(*it);
+      extras.erase(it);
+    }
+    in_order.insert(in_order.end(), extras.begin(), extras.end());
+    if (!in_order.empty()) {
+      message = in_order.size() == 1 ? "an argument was not expected:" : "these arguments were not expected:";
+      for (const auto& a : in_order) message += " " + a;
+    }
+  }
+  // A flag's value out of range: its unit, from the flag's name.
+  if (dynamic_cast<const CLI::ValidationError*>(&e) && message.rfind("--", 0) == 0) {
+    const std::string unit = unit_of_flag(message.substr(0, message.find(':')));
+    if (!unit.empty()) message += " [" + unit + "]";
+  }
+  return message;
+}
+
+}  // namespace
+
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CLI::App app{"slender: models, plans and controls extra-slender tendon-driven continuum robots.\n"
                "SI inside; flags and files name their units. Exit codes: 0 done, 1 the answer is no\n"
@@ -242,29 +276,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       return kExitDone;
     }
     const auto chain = command_chain(app);
-    const std::string about_subcommand = subcommand_message(chain);
-    std::string message = about_subcommand.empty() ? e.what() : about_subcommand;
-    // CLI11 lists the unexpected arguments last first; in the order they were typed instead.
-    if (dynamic_cast<const CLI::ExtrasError*>(&e) && about_subcommand.empty()) {
-      std::vector<std::string> extras = app.remaining(true);
-      std::vector<std::string> in_order;
-      for (int i = 1; i < argc; ++i) {
-        const auto it = std::find(extras.begin(), extras.end(), argv[i]);
-        if (it == extras.end()) continue;
-        in_order.push_back(*it);
-        extras.erase(it);
-      }
-      in_order.insert(in_order.end(), extras.begin(), extras.end());
-      if (!in_order.empty()) {
-        message = in_order.size() == 1 ? "an argument was not expected:" : "these arguments were not expected:";
-        for (const auto& a : in_order) message += " " + a;
-      }
-    }
-    // A flag's value out of range: its unit, from the flag's name.
-    if (dynamic_cast<const CLI::ValidationError*>(&e) && message.rfind("--", 0) == 0) {
-      const std::string unit = unit_of_flag(message.substr(0, message.find(':')));
-      if (!unit.empty()) message += " [" + unit + "]";
-    }
+    const std::string message = parse_error_message(app, e, chain, argc, argv);
     err << "slender: " << message << "\n";
     err << "Run '" << command_path(chain) << " --help' for usage.\n";
     return kExitBadRequest;

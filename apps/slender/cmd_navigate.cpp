@@ -8,7 +8,6 @@
 #include "progress.hpp"
 #include "staged_directory.hpp"
 #include "slender/io/planning_output.hpp"
-#include "slender/io/text_table.hpp"
 #include "slender/planning/plan_check.hpp"
 
 namespace slender::cli {
@@ -23,23 +22,6 @@ struct NavigateOptions {
   double table_every_mm = 50.0;
 };
 
-std::string steps_table(const model::RobotModel& model, const planning::InsertionResult& plan, double every) {
-  io::TextTable t({"step", "feed mm", "max dev mm", "where", "clearance mm", "closest", "peak T N"});
-  double next = 0.0;
-  for (size_t i = 0; i < plan.steps.size(); ++i) {
-    const auto& st = plan.steps[i];
-    const double travelled = std::abs(st.feed - plan.steps.front().feed);
-    if (i + 1 != plan.steps.size() && travelled + 1e-9 < next) continue;
-    next = travelled + every * 1e-3;
-    t.add_row({std::to_string(st.index), io::fixed(units::m_to_mm(st.feed), 1), io::fixed(units::m_to_mm(st.max_deviation), 3),
-               fmt::format("disk {} (s{})", st.deviation_disk, st.deviation_section + 1),
-               io::fixed(units::m_to_mm(st.clearance.distance), 3), st.clearance.surface,
-               st.has_statics ? io::fixed(st.tensions.maxCoeff(), 1) : "-"});
-  }
-  (void)model;
-  return t.render();
-}
-
 void write_outputs(const std::filesystem::path& dir, const std::string& name, const PlanningSetup& s,
                    const planning::InsertionResult& plan, const planning::PlanSummary& summary, const PlanningOptions& o) {
   const auto& model = s.planner->model();
@@ -47,9 +29,7 @@ void write_outputs(const std::filesystem::path& dir, const std::string& name, co
   nlohmann::json j = io::plan_summary_to_json(model, plan, summary);
   j["step_details"] = io::plan_steps_to_json(model, plan);
   write_text_file(dir / (name + ".json"), j.dump(1) + "\n");
-  int knots = 0;
-  for (const auto& st : plan.steps) knots += st.has_statics;
-  if (knots >= 2) {
+  if (planning::can_time_parametrise(plan)) {
     const auto topt = trajectory_options(o);
     const auto traj = planning::time_parametrise(plan, topt);
     write_text_file(dir / (name + "-trajectory.csv"), io::trajectory_csv(model, traj));
@@ -88,7 +68,7 @@ int navigate(const NavigateOptions& o_in, std::ostream& out, std::ostream& err) 
     if (o.planning.robot.json) {
       j[name] = io::plan_summary_to_json(model, p, summary);
     } else {
-      out << io::plan_summary_text(model, p, summary) << "\n" << steps_table(model, p, o.table_every_mm) << "\n";
+      out << io::plan_summary_text(model, p, summary) << "\n" << io::plan_steps_table(p, o.table_every_mm) << "\n";
     }
     if (staged) write_outputs(staged->path(), name, *s, p, summary, o.planning);
   }

@@ -393,4 +393,20 @@ std::string plot_scene_svg(const planning::Scene& scene, const planning::Inserti
   return render_svg(p);
 }
 
+std::string plan_steps_table(const planning::InsertionResult& plan, double every_mm) {
+  TextTable t({"step", "feed mm", "max dev mm", "where", "clearance mm", "closest", "peak T N"});
+  double next = 0.0;
+  for (size_t i = 0; i < plan.steps.size(); ++i) {
+    const auto& st = plan.steps[i];
+    const double travelled = std::abs(st.feed - plan.steps.front().feed);
+    if (i + 1 != plan.steps.size() && travelled + 1e-9 < next) continue;
+    next = travelled + units::mm_to_m(every_mm);
+    t.add_row({std::to_string(st.index), fixed(units::m_to_mm(st.feed), 1), fixed(units::m_to_mm(st.max_deviation), 3),
+               fmt::format("disk {} (s{})", st.deviation_disk, st.deviation_section + 1),
+               fixed(units::m_to_mm(st.clearance.distance), 3), st.clearance.surface,
+               st.has_statics ? fixed(st.tensions.maxCoeff(), 1) : "-"});
+  }
+  return t.render();
+}
+
 }  // namespace slender::io

@@ -23,9 +23,7 @@ MissionResult run_mission(const InsertionPlanner& planner, const Scene& scene, c
   stage(MissionStage::Insertion, true);
   r.summary = summarize(planner.model(), r.plan);
   r.planning_time = seconds_since(t0);
-  int knots = 0;
-  for (const auto& step : r.plan.steps) knots += step.has_statics;
-  if (knots >= 2) r.trajectory = time_parametrise(r.plan, options.trajectory);
+  if (can_time_parametrise(r.plan)) r.trajectory = time_parametrise(r.plan, options.trajectory);
   r.check = check_plan(planner.model(), r.plan, r.summary);
   if (!r.plan.is_complete()) return r;
   const auto site = work_site(planner, r.plan);

@@ -14,6 +14,12 @@ void TrajectoryOptions::validate() const {
   if (!(rate > 0.0) || !std::isfinite(rate) || rate > 1e5) throw InvalidArgument("trajectory: the rate must be in (0, 100000] Hz");
 }
 
+bool can_time_parametrise(const InsertionResult& plan) {
+  int knots = 0;
+  for (const auto& step : plan.steps) knots += step.has_statics;
+  return knots >= 2;
+}
+
 Trajectory time_parametrise(const InsertionResult& plan, const TrajectoryOptions& options) {
   options.validate();
   std::vector<const InsertionStep*> knots;

@@ -25,6 +25,9 @@ std::string trajectory_csv(const model::RobotModel& model, const planning::Traje
 nlohmann::json trajectory_to_json(const model::RobotModel& model, const planning::InsertionResult& plan,
                                   const planning::Trajectory& trajectory, const planning::TrajectoryOptions& options);
 /// The human table of a plan's summary.
+/// A table of the plan's steps, one row every `every_mm` of travel and the last: feed, the largest
+/// deviation and where, the clearance and to what, the peak tension.
+std::string plan_steps_table(const planning::InsertionResult& plan, double every_mm);
 std::string plan_summary_text(const model::RobotModel& model, const planning::InsertionResult& plan,
                               const planning::PlanSummary& summary);
 nlohmann::json reach_to_json(const planning::ReachResult& r);

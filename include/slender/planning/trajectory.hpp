@@ -33,6 +33,9 @@ struct Trajectory {
   double peak_cable_speed = 0.0;   ///< [m/s]
 };
 
+/// Whether `plan` has the two or more steps with statics that time_parametrise() needs.
+bool can_time_parametrise(const InsertionResult& plan);
+
 /// @throws InvalidArgument when the plan has fewer than two steps with statics.
 Trajectory time_parametrise(const InsertionResult& plan, const TrajectoryOptions& options = {});
 
