@@ -244,20 +244,12 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                        "The project's version and the git revision it was built from");
   app.set_help_all_flag("--help-all", "Help for every subcommand");
   Action action;
-  register_robot_command(app, action);
-  register_check_command(app, action);
-  register_fk_command(app, action);
-  register_cables_command(app, action);
-  register_statics_command(app, action);
-  register_stiffness_command(app, action);
-  register_experiment_command(app, action);
-  register_navigate_command(app, action);
-  register_reach_command(app, action);
-  register_mission_command(app, action);
-  register_control_command(app, action);
-  register_fit_command(app, action);
-  register_export_command(app, action);
-  register_doctor_command(app, action);
+  // In the order `slender --help` lists them.
+  for (auto* add : {register_robot_command, register_check_command, register_fk_command, register_cables_command,
+                    register_statics_command, register_stiffness_command, register_experiment_command,
+                    register_navigate_command, register_reach_command, register_mission_command,
+                    register_control_command, register_fit_command, register_export_command, register_doctor_command})
+    add(app, action);
   check_every_value(app);
   try {
     app.parse(argc, argv);
