@@ -34,8 +34,9 @@ Report run_friction(const FrictionRequest& o, std::ostream& err) {
     write_text_file(o.write_robot, yaml);
     err << "slender: wrote " << o.write_robot << " (" << robot_path << " with the fitted μ(ψ))\n";
   }
-  auto report = io::friction_report(data_path, data, fit, robot_path, robot ? robot->friction : model::FrictionDescription{},
-                                    refused ? "" : o.write_robot, non_physical, o.common.out_dir);
+  auto report = io::friction_report(data_path, data, fit, robot_path,
+                                    robot ? robot->friction : model::FrictionDescription{}, refused ? "" : o.write_robot,
+                                    non_physical, o.common.out_dir);
   if (refused) {
     report.ok = false;
     report.message = fmt::format("not writing {}: {}; a friction coefficient must be ≥ 0", o.write_robot, non_physical);

@@ -37,11 +37,13 @@ std::vector<std::pair<std::string, std::string>> mission_files(const PlanningSet
   std::vector<std::pair<std::string, std::string>> files{{"insertion-steps.csv", io::plan_steps_csv(model, r.plan)}};
   if (r.trajectory) {
     files.emplace_back("trajectory.csv", io::trajectory_csv(model, *r.trajectory));
-    files.emplace_back("trajectory.json", io::trajectory_to_json(model, r.plan, *r.trajectory, options.trajectory).dump(1) + "\n");
+    files.emplace_back("trajectory.json",
+                       io::trajectory_to_json(model, r.plan, *r.trajectory, options.trajectory).dump(1) + "\n");
   }
   for (const char* plot : {"deviation", "clearance", "tension"})
     files.emplace_back(std::string(plot) + ".svg", io::plot_plan_svg(model, r.plan, plot));
-  if (!r.plan.steps.empty()) files.emplace_back("shape.svg", io::plot_scene_svg(s.scene, *s.planner, r.plan.steps.back(), s.path));
+  if (!r.plan.steps.empty())
+    files.emplace_back("shape.svg", io::plot_scene_svg(s.scene, *s.planner, r.plan.steps.back(), s.path));
   if (r.patch) {
     files.emplace_back("reach-patch.csv", io::patch_csv(*r.patch));
     files.emplace_back("reach-patch.svg", io::patch_svg(*r.patch));

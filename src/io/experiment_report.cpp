@@ -413,7 +413,8 @@ std::string friction_non_physical(const calibration::FrictionFit& fit) {
   const double psi_max = fit.angles.back().cable_angle;
   for (int i = 0; i <= kChecks; ++i) {
     const double psi = psi_max * i / kChecks;
-    if (fit.mu(psi) < 0) return fmt::format("the fitted μ(ψ) is {:.4g} at ψ = {:.3g}°", fit.mu(psi), units::rad_to_deg(psi));
+    if (fit.mu(psi) < 0)
+      return fmt::format("the fitted μ(ψ) is {:.4g} at ψ = {:.3g}°", fit.mu(psi), units::rad_to_deg(psi));
   }
   return "";
 }
