@@ -1,11 +1,13 @@
 #pragma once
-// Shared set-up of the planning commands (navigate, reach, mission): scene, path, planner options.
+// Shared set-up of the planning commands (navigate, reach, mission): scene, path, planner options,
+// the repair patch's flags.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -26,14 +28,14 @@ struct PlanningOptions {
   RobotOptions robot;
   std::string scene_path;  ///< empty: scenes/combustor.yaml
   std::string path_csv;    ///< waypoints instead of the scene's path
-  double step_mm = 1.0;
-  double statics_every_mm = 1.0;  // every step (the whole default insertion: about 4 s)
+  double step_mm = units::m_to_mm(planning::InsertionOptions{}.step);
+  double statics_every_mm = step_mm;  // every step (the whole default insertion: about 4 s)
   bool no_statics = false;
   bool port_contact = false;  ///< the port's wall carries the loaded arm in the statics
   std::string follow = "even";  ///< the shape planned on: "even" (split) or "loaded" (the statics')
-  double feed_speed_mm_s = 5.0;
-  double max_cable_speed_mm_s = 5.0;
-  double rate_hz = 1000.0;
+  double feed_speed_mm_s = units::m_to_mm(planning::TrajectoryOptions{}.feed_speed);
+  double max_cable_speed_mm_s = units::m_to_mm(planning::TrajectoryOptions{}.max_cable_speed);
+  double rate_hz = planning::TrajectoryOptions{}.rate;
   double to_feed_mm = std::numeric_limits<double>::quiet_NaN();  ///< NaN: full insertion
   std::function<void(int, int)> progress;  ///< the planner's, when set by the command
   bool midline_c = false;  ///< plan the C on the liner mid-line whatever the scene's c_path offset
@@ -138,6 +140,18 @@ inline planning::TrajectoryOptions trajectory_options(const PlanningOptions& o) 
   t.max_cable_speed = units::mm_to_m(o.max_cable_speed_mm_s);
   t.rate = o.rate_hz;
   return t;
+}
+
+/// The patch centre's offset along the liner: the flag's [mm] when given, else the scene's.
+/// @throws InvalidArgument for an offset beyond half the outer liner's circumference.
+inline double patch_offset(const planning::Scene& scene, const std::optional<double>& offset_mm) {
+  if (!offset_mm) return scene.repair_patch.circumferential_offset;
+  const double half_round = units::kPi * scene.combustor.outer_radius();
+  const double offset = units::mm_to_m(*offset_mm);
+  if (!(std::abs(offset) <= half_round))
+    throw InvalidArgument(fmt::format("--patch-offset-mm {} must lie within half the outer liner's circumference "
+                                      "(±{:.1f} mm)", *offset_mm, units::m_to_mm(half_round)));
+  return offset;
 }
 
 }  // namespace slender::cli
