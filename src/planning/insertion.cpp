@@ -551,8 +551,8 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
       if (auto continued = fallback(dirs)) out = std::move(*continued);
     }
     if (!out.is_converged() && out.status != statics::Status::Infeasible && options.pseudo_time_steps > 0) {
-      auto last = attempt(dirs, warm, true);
-      if (usable(last)) out = std::move(last);
+      // Its failure too is the one to report: the whole budget's, not a capped attempt's.
+      out = attempt(dirs, warm, true);
     }
     if (previous && out.is_converged()) {
       const auto checked = directions_from_rate(out.displacements - previous->displacements, dirs);
