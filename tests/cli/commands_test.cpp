@@ -1,4 +1,4 @@
-// The CLI end to end: help, tables, JSON, and the exit codes 0 (done), 1 (answer is no), 2 (malformed).
+// The CLI: help, tables, JSON (in process) and the exit codes 0 (done), 1 (answer is no), 2 (malformed), end to end.
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -16,6 +16,7 @@ namespace {
 using ::testing::HasSubstr;
 using test::expect_refused;
 using test::run_cli;
+using test::run_in_process;
 
 const std::string kCcSections = "90,-5.586,-5.586,-5.586,-5.586,-5.586,-5.586,-5.586,-5.586,-5.586,5.586:270,5.586:270,5.586:270";
 
@@ -26,10 +27,10 @@ std::string write_temp(const std::string& name, const std::string& text) {
 }
 
 TEST(Cli, HelpExplainsEveryCommand) {
-  const auto r = run_cli("--help");
+  const auto r = run_in_process("--help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* cmd : {"robot", "check", "fk", "cables", "statics", "stiffness"}) EXPECT_THAT(r.output, HasSubstr(cmd));
-  const auto sub = run_cli("statics inverse --help");
+  const auto sub = run_in_process("statics inverse --help");
   EXPECT_EQ(sub.exit_code, 0);
   EXPECT_THAT(sub.output, HasSubstr("--payload-g"));
   EXPECT_THAT(sub.output, HasSubstr("--friction"));
@@ -74,7 +75,7 @@ TEST(Cli, MalformedRequestsExitTwoWithAMessage) {
 
 TEST(Cli, StaticsReversalReportsEveryCableAndWritesItsPlot) {
   const auto svg = std::filesystem::temp_directory_path() / ("slender-reversal-" + std::to_string(::getpid()) + ".svg");
-  const auto r = run_cli("statics reversal --shape cc --payload-g 125 --json --plot '" + svg.string() + "'");
+  const auto r = run_in_process("statics reversal --shape cc --payload-g 125 --json --plot '" + svg.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
   EXPECT_EQ(j["schema"], "slender.statics-reversal/1");
@@ -90,21 +91,21 @@ TEST(Cli, StaticsReversalReportsEveryCableAndWritesItsPlot) {
 }
 
 TEST(Cli, FkAndCablesAgreeWithTheLibrary) {
-  const auto j = nlohmann::json::parse(run_cli("fk --shape cc --json").output);
+  const auto j = nlohmann::json::parse(run_in_process("fk --shape cc --json").output);
   ASSERT_EQ(j["X_WD"].size(), 111u);
   const auto p = j["X_WT"]["position_m"];
   EXPECT_NEAR(p[1].get<double>(), -0.555112352948, 1e-9);  // base R_X(180°): y_B → −Y_W
-  const auto c = nlohmann::json::parse(run_cli("cables --sections-deg " + kCcSections + " --json").output);
+  const auto c = nlohmann::json::parse(run_in_process("cables --sections-deg " + kCcSections + " --json").output);
   ASSERT_EQ(c["cables"].size(), 29u);
   EXPECT_LT(c["cables"][0]["length_change_m"].get<double>(), 0.0);  // s1+ shortens in the c-turn
 }
 
 TEST(Cli, StaticsInverseThenForwardDisplacementReturnsTheShape) {
-  const auto inv = nlohmann::json::parse(run_cli("statics inverse --shape cc --payload-g 125 --json").output);
+  const auto inv = nlohmann::json::parse(run_in_process("statics inverse --shape cc --payload-g 125 --json").output);
   ASSERT_TRUE(inv["converged"].get<bool>()) << inv["message"];
   std::string u;
   for (const auto& cable : inv["cables"]) u += (u.empty() ? "" : ",") + std::to_string(cable["displacement_m"].get<double>() * 1e3);
-  const auto fwd = nlohmann::json::parse(run_cli("statics forward --payload-g 125 --json --displacements-mm " + u).output);
+  const auto fwd = nlohmann::json::parse(run_in_process("statics forward --payload-g 125 --json --displacements-mm " + u).output);
   ASSERT_TRUE(fwd["converged"].get<bool>()) << fwd["message"];
   // The displacements were printed to 6 decimals in mm: agreement to about a micrometre of cable.
   EXPECT_NEAR(fwd["X_WT"]["position_m"][1].get<double>(), inv["X_WT"]["position_m"][1].get<double>(), 2e-4);
@@ -114,7 +115,7 @@ TEST(Cli, StaticsInverseThenForwardDisplacementReturnsTheShape) {
 // --accept-sticking (which changes only what a fold of the sliding model answers).
 TEST(Cli, StaticsReportsItsFrictionFraction) {
   for (const std::string flag : {"", " --accept-sticking"}) {
-    const auto r = run_cli("statics inverse --shape cc --payload-g 125 --json" + flag);
+    const auto r = run_in_process("statics inverse --shape cc --payload-g 125 --json" + flag);
     ASSERT_EQ(r.exit_code, 0) << flag;
     const auto j = nlohmann::json::parse(r.output);
     EXPECT_EQ(j["friction_fraction"].get<double>(), 1.0) << flag;
@@ -128,7 +129,7 @@ TEST(Cli, InfeasibleShapeExitsOneAndSaysWhy) {
 }
 
 TEST(Cli, StiffnessReportsADeflectionPerPayload) {
-  const auto j = nlohmann::json::parse(run_cli("stiffness --shape straight --payloads-g 0,45.4 --json").output);
+  const auto j = nlohmann::json::parse(run_in_process("stiffness --shape straight --payloads-g 0,45.4 --json").output);
   ASSERT_TRUE(j["ok"].get<bool>()) << j["message"];
   ASSERT_EQ(j["points"].size(), 2u);
   EXPECT_NEAR(j["points"][0]["deflection_m"].get<double>(), 0.0, 1e-9);
@@ -138,22 +139,22 @@ TEST(Cli, StiffnessReportsADeflectionPerPayload) {
 TEST(Cli, StiffnessMarksAnUnstableEquilibriumUnstable) {
   // Under a tension hold the C-c shape is an unstable equilibrium (its stiffness is not positive
   // definite): the sweep reports it, marked, never as plain "converged".
-  const auto table = run_cli("stiffness --shape cc --hold tension --payloads-g 0,45.4");
+  const auto table = run_in_process("stiffness --shape cc --hold tension --payloads-g 0,45.4");
   EXPECT_THAT(table.output, HasSubstr("converged, unstable")) << table.output;
   EXPECT_THAT(table.output, HasSubstr("Unstable:"));
-  const auto j = nlohmann::json::parse(run_cli("stiffness --shape cc --hold tension --payloads-g 0,45.4 --json").output);
+  const auto j = nlohmann::json::parse(run_in_process("stiffness --shape cc --hold tension --payloads-g 0,45.4 --json").output);
   EXPECT_FALSE(j["all_stable"].get<bool>());
   EXPECT_FALSE(j["points"][0]["stable"].get<bool>());
-  const auto held = nlohmann::json::parse(run_cli("stiffness --shape straight --payloads-g 0,45.4 --json").output);
+  const auto held = nlohmann::json::parse(run_in_process("stiffness --shape straight --payloads-g 0,45.4 --json").output);
   EXPECT_TRUE(held["all_stable"].get<bool>()) << held.dump();
 }
 
 TEST(Cli, StiffnessAndExperimentStiffnessGiveTheSameCurve) {
   // One restart policy (statics::stiffness_sweep) for both: the C-c shape under tension hold,
   // where the unloaded start finds unstable equilibria and the sweep solves again.
-  const auto mine = nlohmann::json::parse(run_cli("stiffness --shape cc --hold tension --json").output);
+  const auto mine = nlohmann::json::parse(run_in_process("stiffness --shape cc --hold tension --json").output);
   const auto out = test::scratch_directory("stiffness").string();
-  const auto experiment = nlohmann::json::parse(run_cli("experiment stiffness --json --out '" + out + "'").output);
+  const auto experiment = nlohmann::json::parse(run_in_process("experiment stiffness --json --out '" + out + "'").output);
   std::filesystem::remove_all(out);
   const nlohmann::json* curve = nullptr;
   for (const auto& c : experiment["curves"])
@@ -168,7 +169,7 @@ TEST(Cli, StiffnessAndExperimentStiffnessGiveTheSameCurve) {
 }
 
 TEST(Cli, RobotShowJsonHasTheStableSchema) {
-  const auto j = nlohmann::json::parse(run_cli("robot show --json").output);
+  const auto j = nlohmann::json::parse(run_in_process("robot show --json").output);
   EXPECT_EQ(j["schema"], "slender.robot/1");
   EXPECT_EQ(j["joints"].size(), 110u);
   EXPECT_EQ(j["cables"].size(), 29u);

@@ -15,10 +15,11 @@ namespace {
 using ::testing::HasSubstr;
 using test::expect_refused;
 using test::run_cli;
+using test::run_in_process;
 
 TEST(CliControl, HoldBringsTheSaggingToolBackAndSaysSoInJson) {
   const auto svg = std::filesystem::temp_directory_path() / ("slender-hold-" + std::to_string(::getpid()) + ".svg");
-  const auto r = run_cli("control hold --json --plot '" + svg.string() + "'");
+  const auto r = run_in_process("control hold --json --plot '" + svg.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
   EXPECT_EQ(j["schema"], "slender.control-hold/1");
@@ -29,7 +30,7 @@ TEST(CliControl, HoldBringsTheSaggingToolBackAndSaysSoInJson) {
   EXPECT_EQ(j["arm"]["tensions_n"].size(), 29u);
   EXPECT_TRUE(std::filesystem::exists(svg));
   std::filesystem::remove(svg);
-  const auto text = run_cli("control hold --measure section-ends");
+  const auto text = run_in_process("control hold --measure section-ends");
   EXPECT_EQ(text.exit_code, 0) << text.output;
   EXPECT_THAT(text.output, HasSubstr("Closed-loop hold: met"));
   EXPECT_THAT(text.output, HasSubstr("disk 90, disk 100, disk 110"));
@@ -44,7 +45,7 @@ TEST(CliControl, AHoldTheLoopCannotMeetIsAnAnswerNo) {
 
 TEST(CliControl, InsertWritesItsStepsAndComparesWithThePlan) {
   const auto dir = std::filesystem::temp_directory_path() / ("slender-control-" + std::to_string(::getpid()));
-  const auto r = run_cli("control insert --to-feed-mm 60 --json --out '" + dir.string() + "'");
+  const auto r = run_in_process("control insert --to-feed-mm 60 --json --out '" + dir.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
   EXPECT_EQ(j["schema"], "slender.control-insert/1");

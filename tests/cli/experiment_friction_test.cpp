@@ -30,6 +30,7 @@ using ::testing::Not;
 
 using test::CliRun;
 using test::run_cli;
+using test::run_in_process;
 
 fs::path scratch(const std::string& name) { return test::scratch_directory("experiment-friction-" + name); }
 
@@ -38,7 +39,7 @@ const std::string kHeader = "cable_angle_deg,weight_kg,load_cell_n\n";
 TEST(ExperimentFriction, FitsTheDefaultDataSetAsJson) {
   ASSERT_STRNE(SLENDER_CLI_PATH, "") << "the slender CLI was not built";
   const fs::path out = scratch("json");
-  const CliRun run = run_cli("experiment friction --json --out '" + out.string() + "'");
+  const CliRun run = run_in_process("experiment friction --json --out '" + out.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto j = nlohmann::json::parse(run.output);
   EXPECT_EQ(j["schema"], "slender.experiment.friction/1");
@@ -76,7 +77,7 @@ TEST(ExperimentFriction, FitsTheDefaultDataSetAsJson) {
 
 TEST(ExperimentFriction, PrintsATable) {
   const fs::path out = scratch("table");
-  const CliRun run = run_cli("experiment friction --out '" + out.string() + "'");
+  const CliRun run = run_in_process("experiment friction --out '" + out.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("SYNTHETIC"));
   EXPECT_THAT(run.output, HasSubstr("angle θ [°]"));
@@ -91,7 +92,7 @@ TEST(ExperimentFriction, PrintsATable) {
 TEST(ExperimentFriction, WritesTheRobotWithTheFittedFriction) {
   const fs::path out = scratch("robot");
   const fs::path robot = out / "fitted" / "robot.yaml";
-  const CliRun run = run_cli("experiment friction --json --out '" + out.string() + "' --write-robot '" + robot.string() + "'");
+  const CliRun run = run_in_process("experiment friction --json --out '" + out.string() + "' --write-robot '" + robot.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto j = nlohmann::json::parse(run.output);
   EXPECT_EQ(j["robot_written"], robot.string());

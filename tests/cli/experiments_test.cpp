@@ -27,6 +27,7 @@ using test::write_file;
 using ::testing::HasSubstr;
 using test::CliRun;
 using test::run_cli;
+using test::run_in_process;
 
 fs::path scratch(const std::string& name) { return test::scratch_directory("experiments-" + name); }
 
@@ -40,7 +41,7 @@ std::string data(const std::string& name) { return "'" + test::source_path("data
 TEST(ExperimentSection, PredictsAndComparesWithTheShippedData) {
   ASSERT_STRNE(SLENDER_CLI_PATH, "") << "the slender CLI was not built";
   const fs::path out = scratch("section");
-  CliRun run = run_cli("experiment section --json --out '" + out.string() + "'");
+  CliRun run = run_in_process("experiment section --json --out '" + out.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   auto j = nlohmann::json::parse(run.output);
   EXPECT_EQ(j["schema"], "slender.experiment.section/1");
@@ -56,7 +57,7 @@ TEST(ExperimentSection, PredictsAndComparesWithTheShippedData) {
   EXPECT_TRUE(fs::exists(out / "section-90.8g.svg"));
   EXPECT_THAT(read_file(out / "section-0g.svg"), HasSubstr("y, along the base axis [mm]"));
 
-  run = run_cli("experiment section --measured " + data("section-test-ii.csv") + " --out '" + out.string() + "'");
+  run = run_in_process("experiment section --measured " + data("section-test-ii.csv") + " --out '" + out.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("SYNTHETIC"));
   EXPECT_THAT(run.output, HasSubstr("mean [% of 54 mm]"));
@@ -100,7 +101,7 @@ TEST(ExperimentSection, BadMeasurementsExitTwoNamingTheProblem) {
 
 TEST(ExperimentCc, PredictsTheRadiusAndComparesWithTheShippedData) {
   const fs::path out = scratch("cc");
-  CliRun run = run_cli("experiment cc --json --measured " + data("cc-test-iii.csv") + " --out '" + out.string() + "'");
+  CliRun run = run_in_process("experiment cc --json --measured " + data("cc-test-iii.csv") + " --out '" + out.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto j = nlohmann::json::parse(run.output);
   EXPECT_EQ(j["schema"], "slender.experiment.cc/1");
@@ -115,7 +116,7 @@ TEST(ExperimentCc, PredictsTheRadiusAndComparesWithTheShippedData) {
 TEST(ExperimentStiffness, FourCurvesAndTheComparison) {
   const fs::path out = scratch("stiffness");
   CliRun run =
-      run_cli("experiment stiffness --json --measured " + data("stiffness-test-iv.csv") + " --out '" + out.string() + "'");
+      run_in_process("experiment stiffness --json --measured " + data("stiffness-test-iv.csv") + " --out '" + out.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto j = nlohmann::json::parse(run.output);
   EXPECT_EQ(j["schema"], "slender.experiment.stiffness/1");
@@ -137,7 +138,7 @@ TEST(ExperimentStiffness, FourCurvesAndTheComparison) {
 
 TEST(ExperimentAll, WritesEveryTableAndPlotAndAnIndex) {
   const fs::path out = scratch("all");
-  const CliRun run = run_cli("experiment all --json --out '" + out.string() + "'");
+  const CliRun run = run_in_process("experiment all --json --out '" + out.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto j = nlohmann::json::parse(run.output);
   EXPECT_TRUE(j["ok"].get<bool>());
@@ -159,7 +160,7 @@ TEST(ExperimentSynthetic, TheGeneratorIsReproducibleAndMarksItsFiles) {
   const fs::path out = scratch("synthetic");
   const std::string a = (out / "a.csv").string(), b = (out / "b.csv").string();
   for (const auto& f : {a, b}) {
-    const CliRun run = run_cli("experiment section --write-synthetic '" + f +
+    const CliRun run = run_in_process("experiment section --write-synthetic '" + f +
                                "' --noise-mm 0.05 --seed 1 --perturb cable_EA=0.8,mu=1.3");
     ASSERT_EQ(run.exit_code, 0) << run.output;
   }
@@ -182,7 +183,7 @@ TEST(Fit, RecoversTheShippedDataSetsTruthAndWritesTheRobot) {
   const fs::path out = scratch("fit");
   const fs::path robot = out / "fitted.yaml";
   // Test ii alone: its shape is set by the inverse statics, so it sees friction but not the cables' EA.
-  const CliRun run = run_cli("fit --json --measured " + data("section-test-ii.csv") +
+  const CliRun run = run_in_process("fit --json --measured " + data("section-test-ii.csv") +
                              " --params mu,cable_EA --write-robot '" + robot.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto j = nlohmann::json::parse(run.output);
@@ -202,7 +203,7 @@ TEST(Fit, RecoversTheShippedDataSetsTruthAndWritesTheRobot) {
   EXPECT_DOUBLE_EQ(fitted.cables.front().axial_stiffness, original.cables.front().axial_stiffness);  // not written
   EXPECT_NEAR(fitted.friction.coefficients[0], original.friction.coefficients[0] * mu["scale"].get<double>(), 1e-6);
 
-  const CliRun text = run_cli("fit --measured " + data("section-test-ii.csv") + " --params mu,cable_EA");
+  const CliRun text = run_in_process("fit --measured " + data("section-test-ii.csv") + " --params mu,cable_EA");
   ASSERT_EQ(text.exit_code, 0) << text.output;
   EXPECT_THAT(text.output, HasSubstr("NOT IDENTIFIABLE"));
   fs::remove_all(out);

@@ -19,6 +19,7 @@ namespace {
 using ::testing::HasSubstr;
 using test::expect_refused;
 using test::run_cli;
+using test::run_in_process;
 
 std::filesystem::path temp_path(const std::string& name) {
   return std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
@@ -27,35 +28,35 @@ std::filesystem::path temp_path(const std::string& name) {
 TEST(CliExport, CheckUrdfAcceptsTheExportOfEveryShippedRobot) {
   for (const std::string robot : {std::string(), "--robot '" + std::string(SLENDER_SOURCE_DIR) + "/robots/tdcr-two-segment.yaml'"}) {
     const auto path = temp_path("slender.urdf");
-    const auto r = run_cli("export urdf " + robot + " --out '" + path.string() + "'", true);
+    const auto r = run_in_process("export urdf " + robot + " --out '" + path.string() + "'", true);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     // check_urdf (Debian's liburdfdom-tools) exits 0 on a valid URDF.
     const std::string cmd = "check_urdf '" + path.string() + "' > /dev/null 2>&1";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << "check_urdf refused " << robot;
     std::filesystem::remove(path);
   }
-  const auto urdf = run_cli("export urdf");
+  const auto urdf = run_in_process("export urdf");
   EXPECT_EQ(urdf.exit_code, 0);
   EXPECT_THAT(urdf.output, HasSubstr("<robot name=\"aeroengine-16dof\">"));
   EXPECT_THAT(urdf.output, HasSubstr("<joint name=\"s13_j05\" type=\"revolute\">"));
 }
 
 TEST(CliExport, TheReportGivesTheHingeChainsDistanceFromTheArcChain) {
-  const auto r = run_cli("export urdf --report --samples 200 --json");
+  const auto r = run_in_process("export urdf --report --samples 200 --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
   EXPECT_EQ(j["schema"], "slender.export-urdf-report/1");
   EXPECT_EQ(j["samples"], 200);
   EXPECT_GT(j["worst_tool_distance_m"].get<double>(), 0.0);
   EXPECT_LT(j["worst_tool_distance_m"].get<double>(), 2e-3);
-  const auto table = run_cli("export urdf --report --samples 20");
+  const auto table = run_in_process("export urdf --report --samples 20");
   EXPECT_EQ(table.exit_code, 0);
   EXPECT_THAT(table.output, HasSubstr("worst tool position difference [mm]"));
 }
 
 TEST(CliExport, FramesAreFksFramesColumnByColumn) {
-  const auto fk = nlohmann::json::parse(run_cli("fk --shape cc --json").output);
-  const auto r = run_cli("export frames --shape cc --with-tool");
+  const auto fk = nlohmann::json::parse(run_in_process("fk --shape cc --json").output);
+  const auto r = run_in_process("export frames --shape cc --with-tool");
   ASSERT_EQ(r.exit_code, 0);
   std::istringstream lines(r.output);
   std::string header, line;
@@ -84,8 +85,8 @@ TEST(CliExport, FramesAreFksFramesColumnByColumn) {
 
 TEST(CliExport, FramesOfAStaticsResultAreItsShape) {
   const auto result = temp_path("slender-statics.json");
-  std::ofstream(result) << run_cli("statics inverse --shape cc --payload-g 125 --json").output;
-  const auto j = nlohmann::json::parse(run_cli("export frames --json --with-tool --statics '" + result.string() + "'").output);
+  std::ofstream(result) << run_in_process("statics inverse --shape cc --payload-g 125 --json").output;
+  const auto j = nlohmann::json::parse(run_in_process("export frames --json --with-tool --statics '" + result.string() + "'").output);
   const auto s = nlohmann::json::parse(std::ifstream(result));
   EXPECT_EQ(j["schema"], "slender.export-frames/1");
   const auto& tool = j["frames"].back();
@@ -108,7 +109,7 @@ TEST(CliExport, BadRequestsAreRefusedNamingWhat) {
 }
 
 TEST(CliVersion, NamesTheVersionAndTheRevision) {
-  const auto r = run_cli("--version");
+  const auto r = run_in_process("--version");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_THAT(r.output, ::testing::MatchesRegex("slender [0-9]+\\.[0-9]+\\.[0-9]+ \\((git [0-9a-f]+.*|not built from a git checkout)\\)\n"));
 }

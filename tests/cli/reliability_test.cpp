@@ -25,6 +25,7 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 using test::expect_refused;
 using test::run_cli;
+using test::run_in_process;
 
 fs::path scratch(const std::string& name) { return test::scratch_directory("reliability-" + name); }
 
@@ -54,7 +55,7 @@ TEST(Reliability, NavigateWithTheLoadedArmInCollisionIsNotComplete) {
   EXPECT_FALSE(fs::exists(root / "run"));
   EXPECT_TRUE(fs::exists(root / "run.partial" / "retraction-steps.csv"));
   fs::remove_all(root);
-  const auto j = run_cli("navigate --step-mm 5 --to-feed-mm 400 --json");
+  const auto j = run_in_process("navigate --step-mm 5 --to-feed-mm 400 --json");
   EXPECT_EQ(j.exit_code, 1);
   const auto doc = nlohmann::json::parse(j.output);
   EXPECT_FALSE(doc["insertion"]["complete"].get<bool>());
@@ -91,7 +92,7 @@ TEST(Reliability, NonFiniteFlagValuesAreRefusedAtTheFlag) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("--payload-g: -1 is out of range (must be ≥ 0) [g]"));
   EXPECT_THAT(r.output, Not(HasSubstr("179769")));
-  const auto help = run_cli("navigate --help");
+  const auto help = run_in_process("navigate --help");
   EXPECT_THAT(help.output, Not(HasSubstr("179769")));
   EXPECT_THAT(help.output, HasSubstr("FLOAT:> 0"));
 }
@@ -111,7 +112,7 @@ TEST(Reliability, UnknownSubcommandIsNamed) {
 TEST(Reliability, UnexpectedArgumentsInTheirOrderAndHelpColumnsAligned) {
   expect_refused("fk --sections-deg 0 foo bar baz", "these arguments were not expected: foo bar baz");
   expect_refused("fk --sections-deg 0 foo", "an argument was not expected: foo");
-  const auto help = run_cli("navigate --help");
+  const auto help = run_in_process("navigate --help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_THAT(help.output, HasSubstr("--step-mm FLOAT:>= 0.05"));
   EXPECT_THAT(help.output, Not(HasSubstr("≥")));
@@ -132,7 +133,7 @@ TEST(Reliability, ReachOffersOnlyTheFlagsItUses) {
 TEST(Reliability, StepHasALowerBoundAndAWeightlessPayloadIsNamed) {
   expect_refused("navigate --step-mm 0.001", "--step-mm: 0.001 is out of range (must be ≥ 0.05) [mm]");
   expect_refused("mission --step-mm 0.01", "--step-mm: 0.01 is out of range (must be ≥ 0.05) [mm]");
-  EXPECT_THAT(run_cli("navigate --help").output, HasSubstr("at least 0.05 mm"));
+  EXPECT_THAT(run_in_process("navigate --help").output, HasSubstr("at least 0.05 mm"));
   const std::string robot = (fs::path(SLENDER_SOURCE_DIR) / "robots/tdcr-two-segment.yaml").string();
   const auto r = run_cli("statics inverse --robot '" + robot + "' --payload-g 100", true);
   EXPECT_THAT(r.output, HasSubstr("warning: --payload-g 100 has no effect: the robot file's gravity_m_s2 is zero"));
@@ -157,7 +158,7 @@ TEST(Reliability, NavigateShowsProgressOnRequest) {
 // Item 8: steps without statics have empty tension fields in the steps CSV, never `nan`.
 TEST(Reliability, StepsCsvHasEmptyFieldsWithoutStatics) {
   const fs::path dir = scratch("steps-csv");
-  const auto r = run_cli("navigate --no-statics --step-mm 10 --to-feed-mm 100 --out '" + dir.string() + "'");
+  const auto r = run_in_process("navigate --no-statics --step-mm 10 --to-feed-mm 100 --out '" + dir.string() + "'");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const std::string csv = read_file(dir / "insertion-steps.csv");
   EXPECT_THAT(csv, HasSubstr(",0,,"));

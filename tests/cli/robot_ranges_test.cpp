@@ -20,6 +20,7 @@ namespace {
 
 using ::testing::HasSubstr;
 using test::run_cli;
+using test::run_in_process;
 
 /// One row of the key table: key path (sections[].disk.mass_g), unit and range columns.
 struct KeyRow {
@@ -104,7 +105,7 @@ TEST(CliRobotRanges, EveryKeyOutOfItsRangeIsRefusedByKey) {
     YAML::Emitter emitter;
     emitter << root;
     std::ofstream(path) << emitter.c_str() << "\n";
-    const auto r = run_cli("robot show --robot '" + path.string() + "'", true);
+    const auto r = run_in_process("robot show --robot '" + path.string() + "'", true);
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_THAT(r.output, HasSubstr(path.string() + ":")) << "names the file";
     EXPECT_THAT(r.output, HasSubstr(key)) << "names the key";
