@@ -110,9 +110,11 @@ void register_mission_command(CLI::App& app, Action& action) {
   // The main job models the arm as it is: pressing on the port's wall, which carries it.
   o->planning.port_contact = true;
   auto* cmd = app.add_subcommand(
-      "mission", "The main job: the default insertion to full C-c with the 125 g tool, then the tool placed over the "
-                 "default repair patch; prints a summary and writes out/mission/; exit 1 when the insertion stops "
-                 "or fails a check or no point of the patch is reachable (the outputs then go to DIR.partial)");
+      "mission", fmt::format("The main job: the default insertion to full C-c with the {:g} g tool, then the tool "
+                             "placed over the default repair patch; prints a summary and writes out/mission/; exit 1 "
+                             "when the insertion stops or fails a check or no point of the patch is reachable (the "
+                             "outputs then go to DIR.partial)",
+                             units::kg_to_g(paper::kToolMass)));
   add_planning_options(*cmd, o->planning);
   add_progress_options(*cmd, o->progress);
   cmd->add_option("--out", o->out_dir, "Output directory (default out/mission): written to a temporary folder beside it and renamed into place "

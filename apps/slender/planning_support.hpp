@@ -15,6 +15,7 @@
 
 #include "cli.hpp"
 #include "slender/core/error.hpp"
+#include "slender/core/paper.hpp"
 #include "slender/core/units.hpp"
 #include "slender/io/scene_file.hpp"
 #include "slender/planning/distance.hpp"
@@ -63,7 +64,8 @@ inline void add_planning_options(CLI::App& app, PlanningOptions& o, PlanningFlag
   app.add_option("--to-feed-mm", o.to_feed_mm, "Stop the insertion at this feed [mm] (default: full insertion)")
       ->check(positive());
   app.add_option("--payload-g", o.payload_g,
-                 "Payload at the tool in the statics [g] (default: the scene's tool mass, 125 g)")
+                 fmt::format("Payload at the tool in the statics [g] (default: the scene's tool mass, {:g} g)",
+                             units::kg_to_g(paper::kToolMass)))
       ->check(non_negative());
   if (flags == PlanningFlags::Placement) return;
   app.add_option("--step-mm", o.step_mm,
