@@ -8,22 +8,21 @@
 #include "slender/control/closed_loop.hpp"
 #include "slender/io/control_output.hpp"
 #include "slender/io/planning_output.hpp"
-#include "slender/io/text_table.hpp"
 #include "slender/kinematics/configuration.hpp"
 
 namespace slender::cli {
 
 namespace {
 
-/// The loop's settings as the user gives them.
+/// The loop's settings as the user gives them; the defaults are the controller's.
 struct LoopOptions {
   std::string measure = "tool";  ///< tool | tip | section-ends
   std::string correct = "all";   ///< all | tip
-  int cycles = 8;
-  double tolerance_mm = 0.5;
-  double gain = 0.8;
-  double posture_gain = 0.2;
-  double tension_floor = 0.5;
+  int cycles = control::ControllerOptions{}.max_cycles;
+  double tolerance_mm = units::m_to_mm(control::ControllerOptions{}.tolerance);
+  double gain = control::ControllerOptions{}.gain;
+  double posture_gain = control::ControllerOptions{}.posture_gain;
+  double tension_floor = control::ControllerOptions{}.tension_floor;
 };
 
 void add_loop_options(CLI::App& app, LoopOptions& o, int default_cycles) {
@@ -116,28 +115,6 @@ struct InsertOptions {
   double table_every_mm = 50.0;
 };
 
-std::string steps_table(const control::ClosedLoopResult& r, double every_mm) {
-  io::TextTable t({"step", "feed mm", "first-move err mm", "err mm", "cycles", "reversals", "deviation mm",
-                   "clearance mm", "closest"});
-  double next = 0.0;
-  for (size_t i = 0; i < r.steps.size(); ++i) {
-    const auto& st = r.steps[i];
-    if (i + 1 != r.steps.size() && st.feed + 1e-9 < next) continue;
-    next = st.feed + units::mm_to_m(every_mm);
-    if (st.tracking.cycles == 0) {  // the arm found no equilibrium at this step's first move
-      t.add_row({std::to_string(st.index), io::fixed(units::m_to_mm(st.feed), 1), "-", "-", "0", "-", "-", "-",
-                 "no equilibrium"});
-      continue;
-    }
-    t.add_row({std::to_string(st.index), io::fixed(units::m_to_mm(st.feed), 1),
-               io::fixed(units::m_to_mm(st.tracking.first_error), 3), io::fixed(units::m_to_mm(st.tracking.error), 3),
-               std::to_string(st.tracking.cycles), std::to_string(st.reversals),
-               io::fixed(units::m_to_mm(st.deviation), 3), io::fixed(units::m_to_mm(st.clearance.distance), 3),
-               st.clearance.surface});
-  }
-  return t.render();
-}
-
 int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& err) {
   InsertOptions o = o_in;
   // The loop's feedforward is the plan's statics at every step (no --no-statics or
@@ -165,14 +142,11 @@ int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& e
     write_json(out, j);
   } else {
     if (!plan.is_complete()) out << "The open-loop plan stopped early: " << plan.message << "\n";
-    out << io::closed_loop_text(plan, open_loop, result, summary) << "\n" << steps_table(result, o.table_every_mm);
+    out << io::closed_loop_text(plan, open_loop, result, summary) << "\n" << io::closed_loop_steps_table(result, o.table_every_mm);
   }
   if (!o.out_dir.empty()) {
-    const std::filesystem::path dir = o.out_dir;
-    write_text_file(dir / "closed-loop-steps.csv", io::closed_loop_steps_csv(model, plan, result));
-    write_text_file(dir / "closed-loop.json", io::closed_loop_to_json(model, plan, open_loop, result, summary).dump(1) + "\n");
-    write_text_file(dir / "closed-loop-deviation.svg", io::closed_loop_svg(plan, result, "deviation"));
-    write_text_file(dir / "closed-loop-clearance.svg", io::closed_loop_svg(plan, result, "clearance"));
+    for (const auto& [name, text] : io::closed_loop_files(model, plan, open_loop, result, summary))
+      write_text_file(std::filesystem::path(o.out_dir) / name, text);
     if (!o.planning.robot.json) out << "Wrote " << o.out_dir << "/\n";
   }
   if (!plan.is_complete()) {
@@ -210,7 +184,7 @@ void register_control_command(CLI::App& app, Action& action) {
                 "feedforward corrected from the measured disks; exit 1 on a collision, a rated load exceeded or an arm "
                 "that finds no equilibrium (the steps up to there are still written)");
   add_planning_options(*insert, i->planning, PlanningFlags::ClosedLoop);
-  add_loop_options(*insert, i->loop, 8);
+  add_loop_options(*insert, i->loop, control::ControllerOptions{}.max_cycles);
   insert->add_option("--from-feed-mm", i->from_feed_mm,
                      "Start the loop at this feed [mm], the arm at rest in the plan's open-loop equilibrium there (the "
                      "plan is still made from 0)")

@@ -248,4 +248,36 @@ std::string closed_loop_svg(const planning::InsertionResult& plan, const control
   return render_svg(p);
 }
 
+std::string closed_loop_steps_table(const control::ClosedLoopResult& r, double every_mm) {
+  TextTable t({"step", "feed mm", "first-move err mm", "err mm", "cycles", "reversals", "deviation mm",
+                "clearance mm", "closest"});
+  double next = 0.0;
+  for (size_t i = 0; i < r.steps.size(); ++i) {
+    const auto& st = r.steps[i];
+    if (i + 1 != r.steps.size() && st.feed + 1e-9 < next) continue;
+    next = st.feed + units::mm_to_m(every_mm);
+    if (st.tracking.cycles == 0) {  // the arm found no equilibrium at this step's first move
+      t.add_row({std::to_string(st.index), fixed(m_to_mm(st.feed), 1), "-", "-", "0", "-", "-", "-", "no equilibrium"});
+      continue;
+    }
+    t.add_row({std::to_string(st.index), fixed(m_to_mm(st.feed), 1),
+               fixed(m_to_mm(st.tracking.first_error), 3), fixed(m_to_mm(st.tracking.error), 3),
+               std::to_string(st.tracking.cycles), std::to_string(st.reversals),
+               fixed(m_to_mm(st.deviation), 3), fixed(m_to_mm(st.clearance.distance), 3),
+               st.clearance.surface});
+  }
+  return t.render();
+}
+
+std::vector<std::pair<std::string, std::string>> closed_loop_files(const model::RobotModel& model,
+                                                                   const planning::InsertionResult& plan,
+                                                                   const planning::PlanSummary& open_loop,
+                                                                   const control::ClosedLoopResult& result,
+                                                                   const control::ClosedLoopSummary& summary) {
+  return {{"closed-loop-steps.csv", closed_loop_steps_csv(model, plan, result)},
+          {"closed-loop.json", closed_loop_to_json(model, plan, open_loop, result, summary).dump(1) + "\n"},
+          {"closed-loop-deviation.svg", closed_loop_svg(plan, result, "deviation")},
+          {"closed-loop-clearance.svg", closed_loop_svg(plan, result, "clearance")}};
+}
+
 }  // namespace slender::io

@@ -2,6 +2,8 @@
 /// Text, CSV, JSON and SVG forms of the closed loops (docs/control.md, docs/cli.md). Lengths in mm
 /// in text and CSV column names (`error_mm`), SI in JSON keys that carry a unit suffix (`error_m`).
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -31,5 +33,16 @@ std::string closed_loop_steps_csv(const model::RobotModel& model, const planning
 /// Deviation from the path and least clearance against feed, open-loop loaded arm and closed loop.
 std::string closed_loop_svg(const planning::InsertionResult& plan, const control::ClosedLoopResult& result,
                             const std::string& what);
+
+/// The step table of `control insert`: a row every `every_mm` of feed and the last step; a step
+/// whose first move found no equilibrium says so instead of errors.
+std::string closed_loop_steps_table(const control::ClosedLoopResult& result, double every_mm);
+/// What `control insert --out DIR` writes: file name → contents (the steps CSV, the JSON, the
+/// deviation and clearance plots), so that every front end writes the same set.
+std::vector<std::pair<std::string, std::string>> closed_loop_files(const model::RobotModel& model,
+                                                                   const planning::InsertionResult& plan,
+                                                                   const planning::PlanSummary& open_loop,
+                                                                   const control::ClosedLoopResult& result,
+                                                                   const control::ClosedLoopSummary& summary);
 
 }  // namespace slender::io
