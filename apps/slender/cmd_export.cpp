@@ -8,8 +8,6 @@
 #include "slender/core/error.hpp"
 #include "slender/core/units.hpp"
 #include "slender/io/frame_export.hpp"
-#include "slender/io/json_output.hpp"
-#include "slender/io/text_table.hpp"
 #include "slender/io/urdf.hpp"
 #include "slender/kinematics/forward_kinematics.hpp"
 #include "slender/kinematics/hinge_chain.hpp"
@@ -49,28 +47,10 @@ int export_urdf(const UrdfOptions& o, std::ostream& out, std::ostream& err) {
   // How far the URDF's hinge chain puts the tool from the model's arc chain.
   std::mt19937_64 rng(o.seed);
   const auto d = kinematics::hinge_arc_difference(model, o.samples, rng, units::deg_to_rad(o.unlimited_deg));
-  if (o.robot.json) {
-    nlohmann::json j;
-    j["schema"] = "slender.export-urdf-report/1";
-    j["robot"] = model.description().name;
-    j["samples"] = d.samples;
-    j["seed"] = o.seed;
-    j["unlimited_bound_rad"] = units::deg_to_rad(o.unlimited_deg);
-    j["worst_tool_distance_m"] = d.worst_tool_distance;
-    j["mean_tool_distance_m"] = d.mean_tool_distance;
-    j["worst_tool_angle_rad"] = d.worst_tool_angle;
-    j["worst_joint_angles_rad"] = io::vector_to_json(d.worst_q);
-    j["urdf_written"] = o.out_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.out_path);
-    write_json(out, j);
-    return kExitDone;
-  }
-  io::TextTable t({"quantity", "value"});
-  t.add_row({"shapes (uniform within the interlocks)", fmt::format("{} (seed {})", d.samples, o.seed)});
-  t.add_row({"bound of coordinates without limits [deg]", io::fixed(o.unlimited_deg, 3)});
-  t.add_row({"worst tool position difference [mm]", io::fixed(units::m_to_mm(d.worst_tool_distance), 4)});
-  t.add_row({"mean tool position difference [mm]", io::fixed(units::m_to_mm(d.mean_tool_distance), 4)});
-  t.add_row({"worst tool rotation difference [deg]", io::fixed(d.worst_tool_angle * units::kDegPerRad, 5)});
-  out << "The URDF's hinge chain against the model's arc chain (" << model.description().name << ")\n" << t.render();
+  if (o.robot.json)
+    write_json(out, io::hinge_arc_report_json(model, d, o.seed, units::deg_to_rad(o.unlimited_deg), o.out_path));
+  else
+    out << io::hinge_arc_report_text(model, d, o.seed, o.unlimited_deg);
   return kExitDone;
 }
 
@@ -82,20 +62,7 @@ int export_frames(const FramesOptions& o, std::ostream& out, std::ostream& err) 
   std::vector<Isometry3> frames = kin.X_WD;
   if (o.with_tool) frames.push_back(kin.X_WT);
   if (o.robot.json) {
-    // The same rows as the CSV, as JSON: one array of 16 numbers (column by column) per frame.
-    nlohmann::json j;
-    j["schema"] = "slender.export-frames/1";
-    j["robot"] = model.description().name;
-    j["layout"] = "n x 16, each 4x4 frame in W flattened column by column, metres";
-    j["rows"] = frames.size();
-    j["with_tool"] = o.with_tool;
-    j["joint_angles_rad"] = io::vector_to_json(q);
-    j["frames"] = nlohmann::json::array();
-    for (const auto& X : frames) {
-      const Eigen::Matrix4d g = X.matrix();
-      j["frames"].push_back(std::vector<double>(g.data(), g.data() + 16));
-    }
-    write_json(out, j);
+    write_json(out, io::frames_to_json(model, q, frames, o.with_tool));
     return kExitDone;
   }
   const std::string csv = io::frames_n16_csv(frames);

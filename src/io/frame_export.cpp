@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "slender/core/error.hpp"
+#include "slender/io/json_output.hpp"
 
 namespace slender::io {
 
@@ -50,6 +51,23 @@ VectorX joint_angles_from_result_file(const model::RobotModel& model, const std:
     q[i] = a[i].get<double>();
   }
   return q;
+}
+
+nlohmann::json frames_to_json(const model::RobotModel& model, const VectorX& q, const std::vector<Isometry3>& frames,
+                              bool with_tool) {
+  nlohmann::json j;
+  j["schema"] = "slender.export-frames/1";
+  j["robot"] = model.description().name;
+  j["layout"] = "n x 16, each 4x4 frame in W flattened column by column, metres";
+  j["rows"] = frames.size();
+  j["with_tool"] = with_tool;
+  j["joint_angles_rad"] = vector_to_json(q);
+  j["frames"] = nlohmann::json::array();
+  for (const auto& X : frames) {
+    const Eigen::Matrix4d g = X.matrix();
+    j["frames"].push_back(std::vector<double>(g.data(), g.data() + 16));
+  }
+  return j;
 }
 
 }  // namespace slender::io

@@ -8,6 +8,10 @@
 
 #include <fmt/format.h>
 
+#include "slender/core/units.hpp"
+#include "slender/io/json_output.hpp"
+#include "slender/io/text_table.hpp"
+
 namespace slender::io {
 
 namespace {
@@ -137,6 +141,33 @@ std::string robot_to_urdf(const model::RobotModel& model) {
                        origin(Vector3::Zero(), Vector3::Zero()), num(model.tool_mass()));
   out << "  </link>\n</robot>\n";
   return out.str();
+}
+
+nlohmann::json hinge_arc_report_json(const model::RobotModel& model, const kinematics::HingeArcDifference& d,
+                                     unsigned seed, double unlimited_bound, const std::string& urdf_written) {
+  nlohmann::json j;
+  j["schema"] = "slender.export-urdf-report/1";
+  j["robot"] = model.description().name;
+  j["samples"] = d.samples;
+  j["seed"] = seed;
+  j["unlimited_bound_rad"] = unlimited_bound;
+  j["worst_tool_distance_m"] = d.worst_tool_distance;
+  j["mean_tool_distance_m"] = d.mean_tool_distance;
+  j["worst_tool_angle_rad"] = d.worst_tool_angle;
+  j["worst_joint_angles_rad"] = vector_to_json(d.worst_q);
+  j["urdf_written"] = urdf_written.empty() ? nlohmann::json(nullptr) : nlohmann::json(urdf_written);
+  return j;
+}
+
+std::string hinge_arc_report_text(const model::RobotModel& model, const kinematics::HingeArcDifference& d,
+                                  unsigned seed, double unlimited_deg) {
+  TextTable t({"quantity", "value"});
+  t.add_row({"shapes (uniform within the interlocks)", fmt::format("{} (seed {})", d.samples, seed)});
+  t.add_row({"bound of coordinates without limits [deg]", fixed(unlimited_deg, 3)});
+  t.add_row({"worst tool position difference [mm]", fixed(units::m_to_mm(d.worst_tool_distance), 4)});
+  t.add_row({"mean tool position difference [mm]", fixed(units::m_to_mm(d.mean_tool_distance), 4)});
+  t.add_row({"worst tool rotation difference [deg]", fixed(d.worst_tool_angle * units::kDegPerRad, 5)});
+  return "The URDF's hinge chain against the model's arc chain (" + model.description().name + ")\n" + t.render();
 }
 
 }  // namespace slender::io

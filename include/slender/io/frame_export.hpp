@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "slender/core/types.hpp"
 #include "slender/model/robot_model.hpp"
 
@@ -18,5 +20,10 @@ std::string frames_n16_csv(const std::vector<Isometry3>& frames);
 /// @throws ParseError naming the file and key when it cannot be read, is another robot's
 /// (its `robot` differs from the model's name) or has the wrong number of coordinates.
 VectorX joint_angles_from_result_file(const model::RobotModel& model, const std::string& path);
+
+/// The same rows as frames_n16_csv, as JSON: one array of 16 numbers (column by column) per
+/// frame, with the joint coordinates `q` they are of (schema "slender.export-frames/1").
+nlohmann::json frames_to_json(const model::RobotModel& model, const VectorX& q, const std::vector<Isometry3>& frames,
+                              bool with_tool);
 
 }  // namespace slender::io

@@ -12,6 +12,9 @@
 /// tool's.
 #include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "slender/kinematics/hinge_chain.hpp"
 #include "slender/model/robot_model.hpp"
 
 namespace slender::io {
@@ -21,5 +24,14 @@ std::string robot_to_urdf(const model::RobotModel& model);
 
 /// URDF's roll-pitch-yaw of a rotation: R = R_z(yaw)·R_y(pitch)·R_x(roll) [rad].
 Vector3 urdf_rpy(const Matrix3& R);
+
+/// How far the URDF's hinge chain puts the tool from the model's arc chain (`export urdf
+/// --report`): `seed` and `unlimited_bound` [rad] are the sampling's settings, `urdf_written`
+/// the file the URDF went to (empty: none; JSON null) (schema "slender.export-urdf-report/1").
+nlohmann::json hinge_arc_report_json(const model::RobotModel& model, const kinematics::HingeArcDifference& d,
+                                     unsigned seed, double unlimited_bound, const std::string& urdf_written);
+/// The same as a table; `unlimited_deg` as the user gave it [deg].
+std::string hinge_arc_report_text(const model::RobotModel& model, const kinematics::HingeArcDifference& d,
+                                  unsigned seed, double unlimited_deg);
 
 }  // namespace slender::io
