@@ -1,0 +1,25 @@
+#pragma once
+/// Text and JSON of the robot and of its forward kinematics, as `slender robot show` and
+/// `slender fk` print them (docs/cli.md). The robot's JSON is robot_to_json (json_output.hpp).
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "slender/core/types.hpp"
+#include "slender/kinematics/forward_kinematics.hpp"
+#include "slender/model/robot_model.hpp"
+
+namespace slender::io {
+
+/// The resolved robot in SI: a summary line, every joint, every cable (the hole in the cable's
+/// own section; the JSON lists it at every gap), friction, base, tool and gravity.
+std::string robot_to_text(const model::RobotModel& model);
+
+/// The tool pose of `kin`, and every disk frame unless
+/// `tool_only`: the tool's position, rotation and z axis, then a table of the disk frames.
+std::string fk_to_text(const model::RobotModel& model, const kinematics::KinematicsResult& kin, bool tool_only);
+/// The same as JSON: robot, joint_angles_rad, configuration, X_WT and (unless `tool_only`) X_WD.
+nlohmann::json fk_to_json(const model::RobotModel& model, const VectorX& q, const kinematics::KinematicsResult& kin,
+                          bool tool_only);
+
+}  // namespace slender::io

@@ -1,0 +1,106 @@
+#include "slender/io/robot_output.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "slender/core/units.hpp"
+#include "slender/io/json_output.hpp"
+#include "slender/io/text_table.hpp"
+
+namespace slender::io {
+
+namespace {
+
+std::string limit_deg(double v) { return std::isfinite(v) ? fixed(units::rad_to_deg(v), 3) : "none"; }
+
+std::string pose_line(const char* what, const Isometry3& X) {
+  const Vector3 p = X.translation() * 1e3;
+  const Vector3 r = rotation_to_xyz(X.linear()) * units::kDegPerRad;
+  return fmt::format("{}: position [{}, {}, {}] mm, rotation R_X·R_Y·R_Z [{}, {}, {}]°\n", what, fixed(p.x(), 3),
+                     fixed(p.y(), 3), fixed(p.z(), 3), fixed(r.x(), 3), fixed(r.y(), 3), fixed(r.z(), 3));
+}
+
+std::string mm3(const Vector3& p) {
+  return fmt::format("[{}, {}, {}]", fixed(p.x() * 1e3, 3), fixed(p.y() * 1e3, 3), fixed(p.z() * 1e3, 3));
+}
+
+}  // namespace
+
+std::string robot_to_text(const model::RobotModel& model) {
+  const auto& d = model.description();
+  std::string text =
+      fmt::format("robot {}: {} sections, {} joints, {} coordinates, {} section DoF, {} cables, length {:.1f} mm\n\n",
+                  d.name, model.section_count(), model.joint_count(), model.coordinate_count(), model.dof(),
+                  model.cable_count(), units::m_to_mm(model.total_length()));
+  TextTable joints({"joint", "section", "#", "axis", "Δℓ [mm]", "K [N·m/rad]", "lower [°]", "upper [°]", "θs+ [°]",
+                    "θs− [°]", "disk [g]"});
+  for (int i = 0; i < model.joint_count(); ++i) {
+    const auto& j = model.joints()[i];
+    const char* axis = j.axis == model::JointAxis::X ? "x" : j.axis == model::JointAxis::Y ? "y" : "xy";
+    joints.add_row({std::to_string(i + 1), std::to_string(j.section + 1), std::to_string(j.index_in_section + 1), axis,
+                    fixed(units::m_to_mm(j.segment_length), 3), fmt::format("{:.5f}", j.stiffness), limit_deg(j.lower),
+                    limit_deg(j.upper), fixed(units::rad_to_deg(j.face_slope_positive), 3),
+                    fixed(units::rad_to_deg(j.face_slope_negative), 3), fixed(units::kg_to_g(j.disk_mass), 4)});
+  }
+  text += "Joints (from the base)\n" + joints.render() + "\n";
+  TextTable cables({"cable", "section", "anchor joint", "gaps", "hole x [mm]", "hole y [mm]", "ø hole [mm]", "EA [N]",
+                    "rated [N]", "pretension [N]", "outside [mm]"});
+  for (const auto& c : model.cables()) {
+    // The hole in the cable's own section; robot show --json lists it at every gap.
+    const auto& h = c.pieces.back().hole_xy;
+    cables.add_row({c.name, std::to_string(c.section + 1), std::to_string(c.anchor_joint + 1),
+                    std::to_string(c.pieces.size()), fixed(units::m_to_mm(h.x()), 3), fixed(units::m_to_mm(h.y()), 3),
+                    fixed(units::m_to_mm(c.hole_diameter), 3), fmt::format("{:.0f}", c.axial_stiffness),
+                    fixed(c.rated_load, 1), fixed(c.pretension, 1), fixed(units::m_to_mm(c.outside_length), 1)});
+  }
+  text += "Cables (hole in the disk frame of the cable's own section; --json gives every gap)\n" + cables.render() + "\n";
+  const auto& f = d.friction.coefficients;
+  text += fmt::format("Friction μ(ψ) = {:.6g} + {:.6g}·ψ + {:.6g}·ψ²  (ψ in rad)\n", f[0], f[1], f[2]);
+  text += pose_line("Base X_WB", model.X_WB()) + pose_line("Tool X_LT", model.X_LT());
+  text += fmt::format("Tool mass {:.1f} g, gravity [{}, {}, {}] m/s²\n", units::kg_to_g(d.tool_mass), d.gravity_W.x(),
+                      d.gravity_W.y(), d.gravity_W.z());
+  return text;
+}
+
+std::string fk_to_text(const model::RobotModel& model, const kinematics::KinematicsResult& kin, bool tool_only) {
+  const Vector3 rpy = rotation_to_xyz(kin.X_WT.linear()) * units::kDegPerRad;
+  const Vector3 z_axis = kin.X_WT.linear().col(2);
+  std::string text =
+      fmt::format("Tool in W: position {} mm, rotation R_X·R_Y·R_Z [{}, {}, {}]°, z axis [{:.4f}, {:.4f}, {:.4f}]\n",
+                  mm3(kin.X_WT.translation()), fixed(rpy.x(), 3), fixed(rpy.y(), 3), fixed(rpy.z(), 3),
+                  z_axis.x() + 0.0, z_axis.y() + 0.0, z_axis.z() + 0.0);
+  if (tool_only) return text;
+  TextTable t({"disk", "section", "joint", "x [mm]", "y [mm]", "z [mm]", "z axis x", "z axis y", "z axis z"});
+  for (size_t i = 0; i < kin.X_WD.size(); ++i) {
+    const Vector3 p = kin.X_WD[i].translation() * 1e3;
+    const Vector3 z = kin.X_WD[i].linear().col(2);
+    const bool base = i == 0;
+    const auto& j = model.joints()[base ? 0 : i - 1];
+    t.add_row({std::to_string(i), base ? "base" : std::to_string(j.section + 1),
+               base ? "-" : std::to_string(j.index_in_section + 1), fixed(p.x(), 3), fixed(p.y(), 3), fixed(p.z(), 3),
+               fixed(z.x(), 4), fixed(z.y(), 4), fixed(z.z(), 4)});
+  }
+  return text + "Disk frames in W (disk 0 is the base disk {O_1,1})\n" + t.render();
+}
+
+nlohmann::json fk_to_json(const model::RobotModel& model, const VectorX& q, const kinematics::KinematicsResult& kin,
+                          bool tool_only) {
+  nlohmann::json j;
+  j["robot"] = model.description().name;
+  j["joint_angles_rad"] = vector_to_json(q);
+  j["configuration"] = configuration_to_json(model, q);
+  j["X_WT"] = transform_to_json(kin.X_WT);
+  if (!tool_only) {
+    nlohmann::json frames = nlohmann::json::array();
+    for (size_t i = 0; i < kin.X_WD.size(); ++i) {
+      nlohmann::json f = transform_to_json(kin.X_WD[i]);
+      f["disk"] = i;
+      frames.push_back(f);
+    }
+    j["X_WD"] = frames;
+  }
+  return j;
+}
+
+}  // namespace slender::io
