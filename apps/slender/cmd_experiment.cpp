@@ -6,11 +6,6 @@
 //   all        the four, filed into a directory with an index page (cmd_experiment_all.cpp)
 // Each experiment: load → call the library → table or --json to stdout, plots to --out,
 // messages about written files to stderr. This file holds what they share.
-#include <algorithm>
-#include <cmath>
-#include <fstream>
-#include <sstream>
-
 #include <fmt/format.h>
 
 #include "experiment_common.hpp"
@@ -110,59 +105,12 @@ void add_synthetic_options(CLI::App& cmd, SyntheticOptions& options, bool headin
       ->needs(file);
 }
 
-std::pair<std::vector<calibration::FitParameter>, std::vector<double>> parse_perturbation(const std::string& text) {
-  std::vector<calibration::FitParameter> parameters;
-  std::vector<double> scales;
-  if (text.empty()) return {parameters, scales};
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto eq = item.find('=');
-    if (eq == std::string::npos)
-      throw InvalidArgument(fmt::format("--perturb: '{}' is not NAME=SCALE (e.g. cable_EA=0.8)", item));
-    const auto p = calibration::parse_fit_parameters(item.substr(0, eq));
-    double scale = 0;
-    try {
-      size_t used = 0;
-      scale = std::stod(item.substr(eq + 1), &used);
-      if (used != item.size() - eq - 1) throw std::invalid_argument("trailing");
-    } catch (const std::exception&) {
-      throw InvalidArgument(fmt::format("--perturb: '{}' is not a number in '{}'", item.substr(eq + 1), item));
-    }
-    if (!(scale > 0) || !std::isfinite(scale))
-      throw InvalidArgument(fmt::format("--perturb: the scale of {} must be positive, got {}", item.substr(0, eq), scale));
-    if (std::find(parameters.begin(), parameters.end(), p.front()) != parameters.end())
-      throw InvalidArgument(fmt::format("--perturb: {} is given twice", item.substr(0, eq)));
-    parameters.push_back(p.front());
-    scales.push_back(scale);
-  }
-  return {parameters, scales};
-}
-
 std::string synthetic_command(const std::string& test, const CommonOptions& common, const SyntheticOptions& options,
                               bool heading_noise) {
   return fmt::format("slender experiment {}{} --write-synthetic {} --noise-mm {:g}{} --seed {}{}", test,
                      common.file_base ? " --file-base" : "", fs::path(options.file).filename().string(),
                      options.noise_mm, heading_noise ? fmt::format(" --noise-deg {:g}", options.noise_deg) : "",
                      options.seed, options.perturb.empty() ? "" : " --perturb " + options.perturb);
-}
-
-std::vector<std::string> synthetic_comments(const std::string& test, const std::string& robot_path,
-                                            const SyntheticOptions& options, const std::string& noise_text,
-                                            const std::string& command) {
-  const auto [parameters, scales] = parse_perturbation(options.perturb);
-  std::string truth;
-  for (size_t i = 0; i < parameters.size(); ++i)
-    truth += fmt::format("{}{} x {:g}", i ? ", " : "", calibration::parameter_name(parameters[i]), scales[i]);
-  return {
-      fmt::format("SYNTHETIC {} data set: NOT a measurement. Made by the model, for trying the comparison and "
-                  "`slender fit`.",
-                  test),
-      fmt::format("Robot: {} with {}", fs::path(robot_path).filename().string(),
-                  truth.empty() ? "its own parameters" : truth + " (the 'true' values a fit should recover)"),
-      fmt::format("Noise: {}, seed {} (mt19937_64, Box-Muller)", noise_text, options.seed),
-      "Made by: " + command + " (scripts/generate-experiment-data.sh remakes the shipped files)",
-      "Rig frame: origin at the base disk centre, y along the base axis (horizontal), z up [mm]."};
 }
 
 }  // namespace experiment

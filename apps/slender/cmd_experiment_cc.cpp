@@ -8,6 +8,7 @@
 #include "slender/calibration/experiments.hpp"
 #include "slender/calibration/parameter_fit.hpp"
 #include "slender/core/units.hpp"
+#include "slender/io/configuration_input.hpp"
 #include "slender/io/experiment_csv.hpp"
 #include "slender/io/experiment_report.hpp"
 
@@ -18,17 +19,18 @@ namespace {
 /// --write-synthetic: the model's frames of the perturbed robot, with noise, into a test-iii file.
 Report write_cc_synthetic(const CcRequest& r, model::RobotDescription truth, const std::string& robot_path,
                           const calibration::CcTestOptions& o, std::ostream& err) {
-  const auto [parameters, scales] = parse_perturbation(r.synthetic.perturb);
+  const auto [parameters, scales] = io::parse_parameter_scales(r.synthetic.perturb, "--perturb");
   truth = calibration::scale_robot(truth, parameters, scales);
   const auto p = calibration::predict_cc_test(model::RobotModel::compile(truth), o);
   if (!p.ok) return io::failed_report("cc", "Test iii: C-c shape", p.message);
   std::mt19937_64 rng(r.synthetic.seed);
   auto m = calibration::synthetic_cc_measurement(p, units::mm_to_m(r.synthetic.noise_mm),
                                                  units::deg_to_rad(r.synthetic.noise_deg), rng);
-  m.comments = synthetic_comments(
-      "test-iii", robot_path, r.synthetic,
+  m.comments = io::synthetic_comments(
+      "test-iii", robot_path, parameters, scales,
       fmt::format("Gaussian, sigma {:g} mm on y and z, {:g} deg on the heading of every frame", r.synthetic.noise_mm,
                   r.synthetic.noise_deg),
+      r.synthetic.seed,
       synthetic_command(fmt::format("cc --radius-mm {:g}{}", r.radius_mm,
                                     r.payload_g > 0 ? fmt::format(" --payload-g {:g}", r.payload_g) : ""),
                         r.common, r.synthetic, true));

@@ -9,6 +9,7 @@
 #include "slender/calibration/experiments.hpp"
 #include "slender/calibration/parameter_fit.hpp"
 #include "slender/core/units.hpp"
+#include "slender/io/configuration_input.hpp"
 #include "slender/io/experiment_csv.hpp"
 #include "slender/io/experiment_report.hpp"
 
@@ -20,15 +21,16 @@ namespace {
 Report write_section_synthetic(const SectionRequest& r, const model::RobotDescription& robot,
                                const std::string& robot_path, const calibration::SectionTestOptions& o,
                                const model::PoseDescription& base, std::ostream& err) {
-  const auto [parameters, scales] = parse_perturbation(r.synthetic.perturb);
+  const auto [parameters, scales] = io::parse_parameter_scales(r.synthetic.perturb, "--perturb");
   const auto truth = calibration::scale_robot(robot, parameters, scales);
   const auto model = model::RobotModel::compile(calibration::section_test_robot(truth, o, base));
   const auto p = calibration::predict_section_test(model, o);
   if (!p.ok) return io::failed_report("section", "Test ii: one body section", p.message);
   std::mt19937_64 rng(r.synthetic.seed);
   auto m = calibration::synthetic_section_measurement(p, units::mm_to_m(r.synthetic.noise_mm), rng);
-  m.comments = synthetic_comments(
-      "test-ii", robot_path, r.synthetic, fmt::format("Gaussian, sigma {:g} mm on y and z of every disk", r.synthetic.noise_mm),
+  m.comments = io::synthetic_comments(
+      "test-ii", robot_path, parameters, scales,
+      fmt::format("Gaussian, sigma {:g} mm on y and z of every disk", r.synthetic.noise_mm), r.synthetic.seed,
       synthetic_command(fmt::format("section --steps {} --payload-g {:g}", o.steps, r.payload_g), r.common, r.synthetic,
                         false));
   m.comments.push_back(fmt::format("Columns: step (0..{}, bend = 90 deg * step / {}), payload_g, bend_deg, disk (1..{}; 0 = base "

@@ -9,6 +9,7 @@
 #include "slender/calibration/experiments.hpp"
 #include "slender/calibration/parameter_fit.hpp"
 #include "slender/core/units.hpp"
+#include "slender/io/configuration_input.hpp"
 #include "slender/io/experiment_csv.hpp"
 #include "slender/io/experiment_report.hpp"
 
@@ -20,16 +21,17 @@ namespace {
 /// noise, into a test-iv file.
 Report write_stiffness_synthetic(const StiffnessRequest& r, const model::RobotDescription& robot,
                                  const std::string& robot_path, calibration::StiffnessTestOptions o, std::ostream& err) {
-  const auto [parameters, scales] = parse_perturbation(r.synthetic.perturb);
+  const auto [parameters, scales] = io::parse_parameter_scales(r.synthetic.perturb, "--perturb");
   o.holds = {statics::Hold::Displacement};
   const auto p = calibration::predict_stiffness_test(
       model::RobotModel::compile(calibration::scale_robot(robot, parameters, scales)), o);
   if (!p.ok) return io::failed_report("stiffness", "Test iv: stiffness", p.message);
   std::mt19937_64 rng(r.synthetic.seed);
   auto m = calibration::synthetic_stiffness_measurement(p, units::mm_to_m(r.synthetic.noise_mm), rng);
-  m.comments = synthetic_comments(
-      "test-iv", robot_path, r.synthetic,
+  m.comments = io::synthetic_comments(
+      "test-iv", robot_path, parameters, scales,
       fmt::format("Gaussian, sigma {:g} mm on every deflection (then |.|)", r.synthetic.noise_mm),
+      r.synthetic.seed,
       synthetic_command(fmt::format("stiffness --radius-mm {:g} --payloads-g {}", r.radius_mm, r.payloads_g), r.common,
                         r.synthetic, false));
   m.comments.push_back(

@@ -72,8 +72,6 @@ struct SyntheticOptions {
   std::string perturb;  ///< e.g. "cable_EA=0.8,mu=1.3"
 };
 void add_synthetic_options(CLI::App& cmd, SyntheticOptions& options, bool heading_noise);
-/// Parses --perturb. @throws InvalidArgument for an unknown name or a scale that is not positive.
-std::pair<std::vector<calibration::FitParameter>, std::vector<double>> parse_perturbation(const std::string& text);
 /// Writes a synthetic measurement file (its CSV text) and says so on err, with its `samples` count
 /// and what they are ("disk centres").
 void write_synthetic(const SyntheticOptions& options, const std::string& csv, size_t samples, const std::string& what,
@@ -83,10 +81,6 @@ void write_synthetic(const SyntheticOptions& options, const std::string& csv, si
 /// --seed and --perturb as given.
 std::string synthetic_command(const std::string& test, const CommonOptions& common, const SyntheticOptions& options,
                               bool heading_noise);
-/// The header comments of a synthetic file: SYNTHETIC, how it was made, how to remake it.
-std::vector<std::string> synthetic_comments(const std::string& test, const std::string& robot_path,
-                                            const SyntheticOptions& options, const std::string& noise_text,
-                                            const std::string& command);
 
 // The experiments. Each returns its report; files it must write besides plots (a synthetic data
 // set, a robot) it writes itself and names on err.

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -146,6 +147,36 @@ VectorX load_configuration_file(const model::RobotModel& model, const std::strin
     return q;
   }
   c.fail(1, "", "expected sections_deg or joints_deg");
+}
+
+std::pair<std::vector<calibration::FitParameter>, std::vector<double>> parse_parameter_scales(const std::string& text,
+                                                                                              const std::string& what) {
+  std::vector<calibration::FitParameter> parameters;
+  std::vector<double> scales;
+  if (text.empty()) return {parameters, scales};
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos)
+      throw InvalidArgument(fmt::format("{}: '{}' is not NAME=SCALE (e.g. cable_EA=0.8)", what, item));
+    const auto p = calibration::parse_fit_parameters(item.substr(0, eq));
+    double scale = 0;
+    try {
+      size_t used = 0;
+      scale = std::stod(item.substr(eq + 1), &used);
+      if (used != item.size() - eq - 1) throw std::invalid_argument("trailing");
+    } catch (const std::exception&) {
+      throw InvalidArgument(fmt::format("{}: '{}' is not a number in '{}'", what, item.substr(eq + 1), item));
+    }
+    if (!(scale > 0) || !std::isfinite(scale))
+      throw InvalidArgument(fmt::format("{}: the scale of {} must be positive, got {}", what, item.substr(0, eq), scale));
+    if (std::find(parameters.begin(), parameters.end(), p.front()) != parameters.end())
+      throw InvalidArgument(fmt::format("{}: {} is given twice", what, item.substr(0, eq)));
+    parameters.push_back(p.front());
+    scales.push_back(scale);
+  }
+  return {parameters, scales};
 }
 
 }  // namespace slender::io

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -165,6 +166,24 @@ std::string format_stiffness_csv(const calibration::StiffnessMeasurement& m) {
   for (const auto& s : m.samples)
     out += fmt::format("{},{},{}\n", static_cast<int>(s.shape), g(s.payload_mass), mm(s.deflection));
   return out;
+}
+
+std::vector<std::string> synthetic_comments(const std::string& test, const std::string& robot_path,
+                                            const std::vector<calibration::FitParameter>& parameters,
+                                            const std::vector<double>& scales, const std::string& noise_text,
+                                            std::uint64_t seed, const std::string& command) {
+  std::string truth;
+  for (size_t i = 0; i < parameters.size(); ++i)
+    truth += fmt::format("{}{} x {:g}", i ? ", " : "", calibration::parameter_name(parameters[i]), scales[i]);
+  return {
+      fmt::format("SYNTHETIC {} data set: NOT a measurement. Made by the model, for trying the comparison and "
+                  "`slender fit`.",
+                  test),
+      fmt::format("Robot: {} with {}", std::filesystem::path(robot_path).filename().string(),
+                  truth.empty() ? "its own parameters" : truth + " (the 'true' values a fit should recover)"),
+      fmt::format("Noise: {}, seed {} (mt19937_64, Box-Muller)", noise_text, seed),
+      "Made by: " + command + " (scripts/generate-experiment-data.sh remakes the shipped files)",
+      "Rig frame: origin at the base disk centre, y along the base axis (horizontal), z up [mm]."};
 }
 
 }  // namespace slender::io

@@ -4,8 +4,10 @@
 ///   joints:   "1.2,0.5,..." — every joint coordinate
 ///   file:     YAML or JSON with `sections_deg: [90, -5.6, ..., [30, 45], ...]` or `joints_deg: [...]`
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "slender/calibration/parameter_fit.hpp"
 #include "slender/core/types.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "slender/model/robot_model.hpp"
@@ -14,6 +16,13 @@ namespace slender::io {
 
 /// Splits "a,b,c" into numbers. @throws InvalidArgument naming `what` and the bad item.
 std::vector<double> parse_number_list(const std::string& text, const std::string& what);
+
+/// Parses scales on fit parameters, "cable_EA=0.8,mu=1.3" (names as calibration::parse_fit_parameters
+/// takes them): the parameters and their scales, in the order given; empty text, none.
+/// @throws InvalidArgument naming `what` for an item that is not NAME=SCALE, an unknown or
+/// repeated name, or a scale that is not a positive finite number.
+std::pair<std::vector<calibration::FitParameter>, std::vector<double>> parse_parameter_scales(const std::string& text,
+                                                                                              const std::string& what);
 
 /// Parses a --sections-deg list. @throws InvalidArgument for a wrong count or a bad item.
 kinematics::SectionConfiguration parse_sections_deg(const model::RobotModel& model, const std::string& text,

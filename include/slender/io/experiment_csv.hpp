@@ -12,10 +12,12 @@
 /// are ≥ 0. Each sample's row is its line in the file, so the experiments' messages name it.
 /// Errors are ParseError(file, line, column, what); whether the rows fit the experiment (steps,
 /// disks, frames, payloads) is checked by the calibration::compare_*() functions.
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "slender/calibration/experiments.hpp"
+#include "slender/calibration/parameter_fit.hpp"
 #include "slender/io/csv.hpp"
 
 namespace slender::io {
@@ -51,5 +53,13 @@ AnyMeasurement load_measurement_csv(const std::string& path);
 std::string format_section_csv(const calibration::SectionMeasurement& measurement);
 std::string format_cc_csv(const calibration::CcMeasurement& measurement);
 std::string format_stiffness_csv(const calibration::StiffnessMeasurement& measurement);
+
+/// The header comments of a synthetic measurement file: SYNTHETIC, the robot (`robot_path`'s file
+/// name) with the `parameters` scaled by `scales` (the truth a fit should recover), the noise and
+/// its `seed`, the `command` that remakes it, the rig frame. `test`: "test-ii" and so on.
+std::vector<std::string> synthetic_comments(const std::string& test, const std::string& robot_path,
+                                            const std::vector<calibration::FitParameter>& parameters,
+                                            const std::vector<double>& scales, const std::string& noise_text,
+                                            std::uint64_t seed, const std::string& command);
 
 }  // namespace slender::io
