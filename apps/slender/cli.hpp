@@ -4,8 +4,10 @@
 // Exit codes: 0 done; 1 the computation ran and the answer is no; 2 the request is malformed.
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -27,6 +29,21 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
 
 /// What a subcommand's callback returns: its exit code (kExitDone or kExitAnswerNo).
 using Action = std::function<int(std::ostream& out, std::ostream& err)>;
+
+/// When `cmd` is chosen, `action` becomes `run(*options, out, err)` — or `run(*options, out)` for
+/// a command with no messages. CLI11 calls back after parsing, so `options` is filled by then; it
+/// is shared because the callback outlives the registering function.
+template <class Options, class Run>
+void on_chosen(CLI::App& cmd, Action& action, std::shared_ptr<Options> options, Run run) {
+  cmd.callback([&action, options, run] {
+    action = [options, run](std::ostream& out, std::ostream& err) {
+      if constexpr (std::is_invocable_v<Run, const Options&, std::ostream&, std::ostream&>)
+        return run(*options, out, err);
+      else
+        return run(*options, out);
+    };
+  });
+}
 
 /// Checks of numeric flags. Each refuses a value that is not a finite number (nan, inf, -inf,
 /// 1e999) and names its range compactly ("> 0", "≥ 0.05", "1 to 41"), never as 309 digits of

@@ -52,7 +52,7 @@ void register_cables_command(CLI::App& app, Action& action) {
                                            "matching motor displacement (geometric, eq. 3–5)");
   add_robot_options(*cmd, options->robot);
   add_configuration_options(*cmd, options->configuration);
-  cmd->callback([&action, options] { action = [options](std::ostream& out, std::ostream&) { return cables(*options, out); }; });
+  on_chosen(*cmd, action, options, cables);
 }
 
 }  // namespace slender::cli

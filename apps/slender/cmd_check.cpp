@@ -28,7 +28,7 @@ void register_check_command(CLI::App& app, Action& action) {
                                  "Check the robot against the paper's requirements (Sec. II) and reproduce Table I; "
                                  "exit 1 if a requirement fails");
   add_robot_options(*cmd, options->robot);
-  cmd->callback([&action, options] { action = [options](std::ostream& out, std::ostream&) { return check(*options, out); }; });
+  on_chosen(*cmd, action, options, check);
 }
 
 }  // namespace slender::cli

@@ -176,7 +176,7 @@ void register_control_command(CLI::App& app, Action& action) {
   add_load_options(*hold, h->load);
   add_loop_options(*hold, h->loop, 30);
   hold->add_option("--plot", h->plot, "Write the error against the control cycle as SVG here");
-  hold->callback([&action, h] { action = [h](std::ostream& out, std::ostream& err) { return control_hold(*h, out, err); }; });
+  on_chosen(*hold, action, h, control_hold);
 
   auto i = std::make_shared<InsertOptions>();
   auto* insert = control->add_subcommand(
@@ -195,7 +195,7 @@ void register_control_command(CLI::App& app, Action& action) {
   insert->add_option("--out", i->out_dir, "Write the closed loop's steps CSV, summary JSON and SVG plots here");
   insert->add_option("--table-every-mm", i->table_every_mm, "Rows of the step table every this many mm")
       ->check(positive());
-  insert->callback([&action, i] { action = [i](std::ostream& out, std::ostream& err) { return control_insert(*i, out, err); }; });
+  on_chosen(*insert, action, i, control_insert);
 }
 
 }  // namespace slender::cli

@@ -47,7 +47,7 @@ void register_doctor_command(CLI::App& app, Action& action) {
                                  "was found, and whether every shipped robot, scene and data file there loads; exit 1 "
                                  "when one does not or the data directory is not found");
   cmd->add_flag("--json", o->json, "Write JSON to stdout instead of a table");
-  cmd->callback([&action, o] { action = [o](std::ostream& out, std::ostream&) { return doctor(*o, out); }; });
+  on_chosen(*cmd, action, o, doctor);
 }
 
 }  // namespace slender::cli

@@ -67,9 +67,7 @@ void register_all(CLI::App& experiment, Action& action) {
   cmd->add_option("--section-measured", o->section_measured, "Test-ii measurement to compare with");
   cmd->add_option("--cc-measured", o->cc_measured, "Test-iii measurement to compare with");
   cmd->add_option("--stiffness-measured", o->stiffness_measured, "Test-iv measurement to compare with");
-  cmd->callback([&action, o] {
-    action = [o](std::ostream& out, std::ostream& err) { return run_all(*o, out, err); };
-  });
+  on_chosen(*cmd, action, o, run_all);
 }
 
 }  // namespace slender::cli::experiment

@@ -114,9 +114,7 @@ void register_export_command(CLI::App& app, Action& action) {
   for (const char* name : {"--sections-deg", "--joints-deg", "--config", "--shape"}) statics->excludes(name);
   f->add_flag("--with-tool", frames->with_tool, "Add the tool frame as the last row");
   f->add_option("--out", frames->out_path, "Write the CSV to this file instead of stdout");
-  f->callback([&action, frames] {
-    action = [frames](std::ostream& out, std::ostream& err) { return export_frames(*frames, out, err); };
-  });
+  on_chosen(*f, action, frames, export_frames);
 }
 
 }  // namespace slender::cli

@@ -89,7 +89,7 @@ void register_fit_command(CLI::App& app, Action& action) {
       ->check(in_range(1, 1000))
       ->capture_default_str();
   cmd->add_flag("--file-base", o->common.file_base, "Keep the robot file's base pose instead of the test rig's");
-  cmd->callback([&action, o] { action = [o](std::ostream& out, std::ostream& err) { return run_fit(*o, out, err); }; });
+  on_chosen(*cmd, action, o, run_fit);
 }
 
 }  // namespace slender::cli

@@ -34,7 +34,7 @@ void register_fk_command(CLI::App& app, Action& action) {
   add_robot_options(*cmd, options->robot);
   add_configuration_options(*cmd, options->configuration);
   cmd->add_flag("--tool-only", options->tool_only, "Print only the tool pose");
-  cmd->callback([&action, options] { action = [options](std::ostream& out, std::ostream&) { return fk(*options, out); }; });
+  on_chosen(*cmd, action, options, fk);
 }
 
 }  // namespace slender::cli

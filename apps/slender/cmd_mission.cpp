@@ -124,7 +124,7 @@ void register_mission_command(CLI::App& app, Action& action) {
   cmd->add_option("--patch-offset-mm", o->patch_offset_mm,
                   "Arc along the outer liner from above the tool at full insertion to the patch centre, + towards the "
                   "tip [mm]; default the scene's repair_patch.circumferential_offset_mm");
-  cmd->callback([&action, o] { action = [o](std::ostream& out, std::ostream& err) { return mission(*o, out, err); }; });
+  on_chosen(*cmd, action, o, mission);
 }
 
 }  // namespace slender::cli

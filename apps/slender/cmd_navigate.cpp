@@ -103,7 +103,7 @@ void register_navigate_command(CLI::App& app, Action& action) {
                   "folder beside it, renamed into place when the plans are complete, else kept as DIR.partial");
   cmd->add_option("--table-every-mm", o->table_every_mm, "Rows of the step table every this many mm")
       ->check(positive());
-  cmd->callback([&action, o] { action = [o](std::ostream& out, std::ostream& err) { return navigate(*o, out, err); }; });
+  on_chosen(*cmd, action, o, navigate);
 }
 
 }  // namespace slender::cli

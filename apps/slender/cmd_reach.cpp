@@ -87,7 +87,7 @@ void register_reach_command(CLI::App& app, Action& action) {
                   "Arc along the outer liner from above the tool at full insertion to the patch centre, + towards the "
                   "tip [mm]; default the scene's repair_patch.circumferential_offset_mm");
   cmd->add_option("--out", o->out_dir, "Write reach-patch.csv and reach-patch.svg here (with --patch)")->needs(patch);
-  cmd->callback([&action, o] { action = [o](std::ostream& out, std::ostream& err) { return reach_command(*o, out, err); }; });
+  on_chosen(*cmd, action, o, reach_command);
 }
 
 }  // namespace slender::cli

@@ -31,7 +31,7 @@ void register_robot_command(CLI::App& app, Action& action) {
       "show", "Print the resolved robot in SI: every joint (section, axis, Δℓ, stiffness E·I/Δℓ, limits, face slopes, "
               "disk mass), every cable (section, anchor, holes, EA, loads), friction, base and tool");
   add_robot_options(*show, options->robot);
-  show->callback([&action, options] { action = [options](std::ostream& out, std::ostream&) { return robot_show(*options, out); }; });
+  on_chosen(*show, action, options, robot_show);
 }
 
 }  // namespace slender::cli

@@ -135,9 +135,7 @@ void register_statics_command(CLI::App& app, Action& action) {
                  "solve does not converge");
   add_common(*inverse, *inv);
   add_configuration_options(*inverse, inv->configuration);
-  inverse->callback([&action, inv] {
-    action = [inv](std::ostream& out, std::ostream& err) { return statics_inverse(*inv, out, err); };
-  });
+  on_chosen(*inverse, action, inv, statics_inverse);
   auto fwd = std::make_shared<StaticsOptions>();
   auto* forward = statics->add_subcommand(
       "forward", "Tensions or motor displacements + load → joint angles, tool pose (and tensions under displacement "
@@ -151,9 +149,7 @@ void register_statics_command(CLI::App& app, Action& action) {
                       "Each cable on displacement or on tension, e.g. s1+=displacement,s3-=tension (a bare word sets "
                       "the rest); the held values from --displacements-mm and --tensions-n. Default: every cable on "
                       "the kind of value given");
-  forward->callback([&action, fwd] {
-    action = [fwd](std::ostream& out, std::ostream& err) { return statics_forward(*fwd, out, err); };
-  });
+  on_chosen(*forward, action, fwd, statics_forward);
   auto rev = std::make_shared<StaticsOptions>();
   auto* reversal = statics->add_subcommand(
       "reversal", "How far the loaded arm moves when one cable's friction reverses: the inverse at the configuration "
@@ -163,9 +159,7 @@ void register_statics_command(CLI::App& app, Action& action) {
   add_common(*reversal, *rev);
   add_configuration_options(*reversal, rev->configuration);
   reversal->add_option("--plot", rev->plot, "Also write a bar chart of the tool's displacement per cable (SVG)");
-  reversal->callback([&action, rev] {
-    action = [rev](std::ostream& out, std::ostream& err) { return statics_reversal(*rev, out, err); };
-  });
+  on_chosen(*reversal, action, rev, statics_reversal);
 }
 
 }  // namespace slender::cli

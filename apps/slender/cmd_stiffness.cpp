@@ -62,7 +62,7 @@ void register_stiffness_command(CLI::App& app, Action& action) {
   cmd->add_option("--friction", o->friction, "Friction direction while the shape was set (see statics)");
   cmd->add_flag("--file-base", o->file_base,
                 "Keep the robot file's base pose instead of the test rig's (base horizontal, bending plane vertical)");
-  cmd->callback([&action, o] { action = [o](std::ostream& out, std::ostream& err) { return stiffness(*o, out, err); }; });
+  on_chosen(*cmd, action, o, stiffness);
 }
 
 }  // namespace slender::cli
