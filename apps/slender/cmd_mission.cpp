@@ -110,9 +110,11 @@ void register_mission_command(CLI::App& app, Action& action) {
   // The main job models the arm as it is: pressing on the port's wall, which carries it.
   o->planning.port_contact = true;
   auto* cmd = app.add_subcommand(
-      "mission", "The main job: the default insertion to full C-c with the 125 g tool, then the tool placed over the "
-                 "default repair patch; prints a summary and writes out/mission/; exit 1 when the insertion stops "
-                 "or fails a check or no point of the patch is reachable (the outputs then go to DIR.partial)");
+      "mission", fmt::format("The main job: the default insertion to full C-c with the {:g} g tool, then the tool "
+                             "placed over the default repair patch; prints a summary and writes out/mission/; exit 1 "
+                             "when the insertion stops or fails a check or no point of the patch is reachable (the "
+                             "outputs then go to DIR.partial)",
+                             units::kg_to_g(paper::kToolMass)));
   add_planning_options(*cmd, o->planning);
   add_progress_options(*cmd, o->progress);
   cmd->add_option("--out", o->out_dir, "Output directory (default out/mission): written to a temporary folder beside it and renamed into place "
@@ -122,7 +124,7 @@ void register_mission_command(CLI::App& app, Action& action) {
   cmd->add_option("--patch-offset-mm", o->patch_offset_mm,
                   "Arc along the outer liner from above the tool at full insertion to the patch centre, + towards the "
                   "tip [mm]; default the scene's repair_patch.circumferential_offset_mm");
-  cmd->callback([&action, o] { action = [o](std::ostream& out, std::ostream& err) { return mission(*o, out, err); }; });
+  on_chosen(*cmd, action, o, mission);
 }
 
 }  // namespace slender::cli
