@@ -475,21 +475,13 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
   // solver falls back on the even split and a continuation from straight by itself).
   // Its pseudo-time steps only in the last attempt below: tried in every attempt that fails (and
   // the first direction guess often does) they made the planner several times slower.
-  // A probe is one Newton solve from the start without the solver's own fallbacks: a guess of the
-  // directions that is wrong fails in a few milliseconds instead of the ~150 ms of a cold restart
-  // and continuations that end in the same failure (BM_PlanInsertion/1: 6.2 → s).
   auto attempt = [&](const std::vector<statics::FrictionDirection>& d, const statics::StaticsResult* start,
-                     bool pseudo_time = false, bool probe = false) {
+                     bool pseudo_time = false) {
     statics::Options warm_options = options;
-    if (probe) warm_options.fallbacks = false;
     // The last attempt (pseudo_time) has the solver's whole iteration budget: its friction
     // continuation can meet a snap, where the equilibrium jumps by degrees in one step of μ.
     if (start && !pseudo_time) warm_options.max_iterations = std::min(options.max_iterations, kWarmIterations);
     if (!pseudo_time) warm_options.pseudo_time_steps = 0;
-    // Their continuation from straight in 4 and then 8 steps, not also 16: a step that one of
-    // these reaches needed at most 8 along the default insertion, and a reversal that no
-    // continuation reaches (its flip deferred) cost 30 solves instead of 14.
-    if (!pseudo_time) warm_options.continuation_most = std::min(options.continuation_most, 2 * options.continuation_first);
     // Only the last attempt may settle for friction short of sliding: an earlier one, capped,
     // can end its friction continuation at a snap that the whole budget gets through.
     warm_options.accept_sticking = pseudo_time;
@@ -513,31 +505,12 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
     return r.is_converged() || r.status == statics::Status::Infeasible;
   };
   try {
-    std::vector<statics::FrictionDirection> geometric = dirs;
-    if (previous) {
+    out = attempt(dirs, warm);
+    if (!out.is_converged() && previous) {
       const VectorX du = kinematics::cable_length_changes(model, previous->joint_angles) -
                          kinematics::cable_length_changes(model, step.joint_angles);
-      geometric = directions_from_rate(du, previous->directions);
-    }
-    // Probes from the warm start first, with the last step's directions and then the geometric
-    // ones; only when neither converges, the same two with the solver's fallbacks (which also
-    // decide an infeasible request as before).
-    bool found = false;
-    if (warm) {
-      out = attempt(dirs, warm, false, true);
-      found = out.is_converged();
-      if (!found && geometric != dirs) {
-        auto again = attempt(geometric, warm, false, true);
-        if (again.is_converged()) {
-          out = std::move(again);
-          dirs = geometric;
-          found = true;
-        }
-      }
-    }
-    if (!found) {
-      out = attempt(dirs, warm);
-      if (!out.is_converged() && geometric != dirs) {
+      const auto geometric = directions_from_rate(du, previous->directions);
+      if (geometric != dirs) {
         auto again = attempt(geometric, warm);
         if (usable(again)) {
           out = std::move(again);
@@ -557,10 +530,7 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
     if (previous && out.is_converged()) {
       const auto checked = directions_from_rate(out.displacements - previous->displacements, dirs);
       if (checked != dirs) {
-        // After a step that deferred its flips, a probe: the reversal that the whole chain found
-        // no equilibrium for a step before rarely has one a step later (along the default
-        // insertion, runs of up to 7 steps), and each such failure cost about 150 ms.
-        auto flipped = attempt(checked, &out, false, previous->deferred_flips);
+        auto flipped = attempt(checked, &out);
         if (flipped.is_converged()) {
           out = std::move(flipped);
           dirs = checked;

@@ -262,6 +262,31 @@ TEST(StaticsInverse, ShapeBeyondTheRatedLoadsIsInfeasibleAndNamesTheCable) {
   EXPECT_THAT(r.message, testing::HasSubstr("section"));
 }
 
+// Options::fallbacks = false: one Newton solve from the start and nothing after it, for a caller
+// with its own fallbacks or a time budget (a control cycle). The cold tension solve from straight
+// to the loaded C-c shape needs the tension continuation; without fallbacks it takes none of
+// them and says it did not converge.
+TEST(StaticsOptions, WithoutFallbacksASolveIsOneNewtonSolve) {
+  const auto& model = default_robot();
+  const auto dirs = uniform_directions(model, FrictionDirection::Pulling);
+  Load load;
+  load.payload_mass = 0.125;
+  const auto held = solve_inverse(model, kinematics::cc_configuration(model, 0.56414), load, dirs);
+  ASSERT_TRUE(held.is_converged()) << held.brief_report();
+  const VectorX straight = VectorX::Zero(model.coordinate_count());
+  const auto full = solve_forward_tension(model, held.tensions, load, dirs, straight);
+  ASSERT_TRUE(full.is_converged()) << full.full_report();
+  ASSERT_GT(full.summary.continuation_steps, 0) << "the case no longer needs a fallback: " << full.full_report();
+  Options one;
+  one.fallbacks = false;
+  const auto alone = solve_forward_tension(model, held.tensions, load, dirs, straight, one);
+  EXPECT_FALSE(alone.is_converged()) << alone.full_report();
+  EXPECT_EQ(alone.summary.continuation_steps, 0);
+  EXPECT_EQ(alone.summary.friction_continuation_steps, 0);
+  EXPECT_EQ(alone.summary.pseudo_time_steps, 0);
+  EXPECT_LT(alone.iterations, full.iterations);
+}
+
 TEST(StaticsInputs, BadInputsAreRefusedWithMessages) {
   const auto& model = default_robot();
   const auto dirs = uniform_directions(model, FrictionDirection::None);

@@ -156,9 +156,9 @@ struct Options {
   /// pretension below it (every cable still taut); further below, Infeasible. 0: never.
   double pretension_shortfall = 0.25;
   /// false: one Newton solve from the start and nothing after it (no cold restart, load,
-  /// friction or pseudo-time continuation), for a caller with fallbacks of its own: the planner
-  /// probes other friction directions from its warm start first, and a probe that goes through
-  /// the whole chain only to fail costs about 50 solves (docs/planning.md, "Statics along the plan").
+  /// friction or pseudo-time continuation), for a caller with fallbacks of its own or a time
+  /// budget (a control cycle): a solve that goes through the whole chain only to fail costs
+  /// about 30 solves.
   bool fallbacks = true;
   StabilityCheck stability = StabilityCheck::Eigenvalue;
   /// (inverse) Also return StaticsResult::sum_sensitivity, ∂q/∂(section sums) at the solution.
