@@ -644,8 +644,6 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
       // pretension becomes a spare, a spare of its section drives.
       bool changed = false;
       if (p.mode == Mode::Inverse) {
-        // In every section, the driver furthest below its pretension becomes a spare and a spare
-        // of that section drives.
         {
           // This choice's lowest driver outside the frozen sections, for the case that no choice
           // holds every cable (below).
@@ -664,6 +662,8 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
             best_choice = s;
           }
         }
+        // In every section but the frozen ones, the driver furthest below its pretension becomes
+        // a spare and a spare of that section drives.
         for (int sec = 0; sec < model.section_count() && failure.empty(); ++sec) {
           if (frozen[sec]) continue;
           int low = -1;
