@@ -14,6 +14,7 @@ packages=(
   libfmt-dev
   liburdfdom-dev liburdfdom-tools liborocos-kdl-dev
   clang
+  python3 python3-jsonschema  # /usr/bin/python3 checks every output against docs/schemas (scripts/output-formats.py)
 )
 
 missing=()

@@ -22,6 +22,7 @@ int cables(const CablesOptions& o, std::ostream& out) {
   const VectorX dL = kinematics::cable_length_changes(model, q);
   if (o.robot.json) {
     nlohmann::json j;
+    j["schema"] = "slender.cables/1";
     j["robot"] = model.description().name;
     j["configuration"] = io::configuration_to_json(model, q);
     for (int k = 0; k < model.cable_count(); ++k) {

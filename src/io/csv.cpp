@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "slender/core/error.hpp"
+#include "slender/io/csv_metadata.hpp"
 
 namespace slender::io {
 
@@ -115,7 +116,12 @@ CsvTable read_csv(const std::string& path) {
   if (!in) throw ParseError(path, 0, "", "cannot read the file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_csv(text.str(), path);
+  CsvTable table = parse_csv(text.str(), path);
+  // A file without '#' lines carries its comments in its sidecar (csv_metadata.hpp); one written
+  // with --csv-comments has the same text in both, so the file's own lines win.
+  if (table.comments.empty())
+    if (const auto metadata = read_csv_metadata(path)) table.comments = metadata->comments;
+  return table;
 }
 
 }  // namespace slender::io

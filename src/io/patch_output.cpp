@@ -83,6 +83,7 @@ nlohmann::json patch_to_json(const planning::PatchMap& m) {
   j["targets"] = nlohmann::json::array();
   for (const auto& p : m.points) {
     auto r = reach_to_json(p.result);
+    r.erase("schema");  // a part of this document, not one of its own
     r["axial_mm"] = m_to_mm(p.axial);
     r["circumferential_mm"] = m_to_mm(p.circumferential);
     j["targets"].push_back(r);

@@ -251,7 +251,7 @@ nlohmann::json reach_to_json(const planning::ReachResult& r) {
   nlohmann::json cfg = nlohmann::json::array();
   for (size_t s = 0; s < r.configuration.size(); ++s)
     cfg.push_back({{"section", s + 1}, {"theta_rad", r.configuration[s].theta}, {"phi_rad", r.configuration[s].phi}});
-  nlohmann::json j = {{"status", planning::to_string(r.status)}, {"reached", r.reached}, {"held", r.held},
+  nlohmann::json j = {{"schema", "slender.reach/1"}, {"status", planning::to_string(r.status)}, {"reached", r.reached}, {"held", r.held},
                       {"clear", r.clear}, {"success", r.is_success()},
                       {"position_error_m", r.position_error}, {"angle_error_rad", r.angle_error},
                       {"statics_offset_m", r.statics_offset},

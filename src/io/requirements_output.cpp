@@ -140,6 +140,7 @@ nlohmann::json requirements_to_json(const model::RobotModel& model, const calibr
   const auto stages = summarise_stages(model, order);
   const bool all_pass = check.passed();
   nlohmann::json j;
+  j["schema"] = "slender.check/1";
   j["robot"] = model.description().name;
   j["passed"] = all_pass;
   for (const auto& r : rows(model, requirements, check))

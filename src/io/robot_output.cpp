@@ -87,6 +87,7 @@ std::string fk_to_text(const model::RobotModel& model, const kinematics::Kinemat
 nlohmann::json fk_to_json(const model::RobotModel& model, const VectorX& q, const kinematics::KinematicsResult& kin,
                           bool tool_only) {
   nlohmann::json j;
+  j["schema"] = "slender.fk/1";
   j["robot"] = model.description().name;
   j["joint_angles_rad"] = vector_to_json(q);
   j["configuration"] = configuration_to_json(model, q);

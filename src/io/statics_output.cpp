@@ -32,6 +32,7 @@ SectionSummary summarise(const model::RobotModel& model, const statics::StaticsR
 nlohmann::json statics_to_json(const model::RobotModel& model, const statics::StaticsResult& r,
                                const std::vector<statics::FrictionDirection>& directions) {
   nlohmann::json j;
+  j["schema"] = "slender.statics/1";
   j["status"] = statics::to_string(r.status);
   j["converged"] = r.is_converged();
   j["message"] = r.message;
@@ -126,6 +127,7 @@ nlohmann::json reversal_to_json(const model::RobotModel& model, const statics::R
   nlohmann::json j;
   j["schema"] = "slender.statics-reversal/1";
   j["base"] = statics_to_json(model, report.base, directions);
+  j["base"].erase("schema");  // a part of this document, not one of its own
   if (!report.base.is_converged()) return j;
   j["reversals"] = nlohmann::json::array();
   for (const auto& r : report.cables) j["reversals"].push_back(reversal_entry(model, r, directions));

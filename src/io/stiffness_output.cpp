@@ -43,6 +43,7 @@ nlohmann::json stiffness_sweep_to_json(const model::RobotModel& model, const Sti
                                        const statics::StiffnessSweep& sweep) {
   const bool all_stable = is_all_stable(sweep);
   nlohmann::json j;
+  j["schema"] = "slender.stiffness/1";
   j["robot"] = model.description().name;
   j["shape"] = s.shape;
   j["hold"] = statics::to_string(s.hold);

@@ -35,7 +35,9 @@ struct CsvTable {
 ///   that is not a finite number (key: its column).
 CsvTable parse_csv(const std::string& text, const std::string& file_name);
 
-/// Reads and parses a file. @throws ParseError (also when it cannot be read).
+/// Reads and parses a file; its comments are those of its sidecar FILE-metadata.json when the file
+/// has no '#' lines (csv_metadata.hpp). @throws ParseError (also when it cannot be read, or its
+/// sidecar is malformed).
 CsvTable read_csv(const std::string& path);
 
 }  // namespace slender::io
