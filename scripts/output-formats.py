@@ -32,7 +32,8 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 SCHEMAS = ROOT / "docs" / "schemas"
 TENSIONS_6N = ",".join(["6"] * 29)
 
-# (name, arguments, exit codes accepted, slow). {out} is a fresh directory for the sample's files.
+# (name, arguments, exit codes accepted, slow). {out} is a fresh directory for the sample's files,
+# {work} the directory of all samples' (a sample may read what an earlier one wrote).
 SAMPLES = [
     ("robot", ["robot", "show", "--json"], {0}, False),
     ("check", ["check", "--json"], {0}, False),
@@ -62,6 +63,8 @@ SAMPLES = [
     ("urdf-report", ["export", "urdf", "--report", "--json"], {0}, False),
     ("frames", ["export", "frames", "--shape", "cc", "--json"], {0}, False),
     ("frames-csv", ["export", "frames", "--shape", "cc", "--out", "{out}/frames.csv"], {0}, False),
+    ("plan-frames", ["export", "frames", "--plan", "{work}/navigate/plan/insertion.json", "--loaded", "--json"], {0}, False),
+    ("plan-frames-csv", ["export", "frames", "--plan", "{work}/navigate/plan/insertion.json", "--out", "{out}/plan-frames.csv"], {0}, False),
     ("doctor", ["doctor", "--json"], {0}, False),
 ]
 
@@ -90,6 +93,7 @@ TITLES = {  # schema → what writes it
     "slender.control-insert/1": "slender control insert --json and --out DIR/closed-loop.json",
     "slender.export-urdf-report/1": "slender export urdf --report --json: hinge chain against the arc step",
     "slender.export-frames/1": "slender export frames --json: disk frames, n×16",
+    "slender.export-plan-frames/1": "slender export frames --plan FILE --json: every step's disk frames",
     "slender.doctor/1": "slender doctor --json: what a bug report needs",
 }
 
@@ -117,7 +121,7 @@ def run_samples(slender, slow, work):
             continue
         out = work / name
         out.mkdir()
-        argv = [slender] + [a.replace("{out}", str(out)) for a in args]
+        argv = [slender] + [a.replace("{out}", str(out)).replace("{work}", str(work)) for a in args]
         p = subprocess.run(argv, capture_output=True, text=True, env=env)
         if p.returncode not in codes:
             failures.append(f"{name}: exit {p.returncode}, expected {sorted(codes)}: {p.stderr.strip()[-300:]}")

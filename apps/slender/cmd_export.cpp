@@ -29,6 +29,9 @@ struct FramesOptions {
   RobotOptions robot;
   ConfigurationOptions configuration;
   std::string statics_path;
+  std::string plan_path;
+  bool loaded = false;
+  int step = -1;
   bool with_tool = false;
   std::string out_path;
 };
@@ -54,8 +57,27 @@ int export_urdf(const UrdfOptions& o, std::ostream& out, std::ostream& err) {
   return kExitDone;
 }
 
+// Every step of a plan (or --step N alone, as a plain n×16 block).
+int export_plan_frames(const FramesOptions& o, const model::RobotModel& model, std::ostream& out, std::ostream& err) {
+  const auto steps = io::plan_frames_from_file(model, o.plan_path, o.loaded, o.with_tool, o.step);
+  if (o.robot.json) {
+    write_json(out, io::plan_frames_to_json(model, steps, o.loaded, o.with_tool));
+    return kExitDone;
+  }
+  const std::string csv = o.step >= 0 ? io::frames_n16_csv(steps.front().frames) : io::plan_frames_csv(steps);
+  if (o.out_path.empty()) {
+    out << csv;
+  } else {
+    write_text_file(o.out_path, csv);
+    err << fmt::format("slender: wrote {} ({} step(s) × {} frames × 16)\n", o.out_path, steps.size(),
+                       steps.front().frames.size());
+  }
+  return kExitDone;
+}
+
 int export_frames(const FramesOptions& o, std::ostream& out, std::ostream& err) {
   const auto model = load_model(o.robot);
+  if (!o.plan_path.empty()) return export_plan_frames(o, model, out, err);
   const VectorX q = o.statics_path.empty() ? resolve_configuration(model, o.configuration)
                                            : io::joint_angles_from_result_file(model, o.statics_path);
   const auto kin = kinematics::forward(model, q);
@@ -105,13 +127,24 @@ void register_export_command(CLI::App& app, Action& action) {
 
   auto frames = std::make_shared<FramesOptions>();
   auto* f = group->add_subcommand(
-      "frames", "The backbone's disk frames of a configuration or of a statics result, as n×16 CSV: one row per "
-                "frame, the 4×4 matrix in W flattened column by column (CRVisToolkit's layout), metres");
+      "frames", "The backbone's disk frames of a configuration, a statics result or every step of a plan, as n×16 "
+                "CSV: one row per frame, the 4×4 matrix in W flattened column by column (CRVisToolkit's layout), "
+                "metres");
   add_robot_options(*f, frames->robot);
   add_configuration_options(*f, frames->configuration);
   auto* statics = f->add_option("--statics", frames->statics_path,
                                 "A statics result (`slender statics … --json` written to a file): its joint angles");
-  for (const char* name : {"--sections-deg", "--joints-deg", "--config", "--shape"}) statics->excludes(name);
+  auto* plan = f->add_option("--plan", frames->plan_path,
+                             "A plan (`slender navigate --out DIR` writes DIR/insertion.json): every step's frames at "
+                             "its feed, after a `step` column (or --step N alone)");
+  for (const char* name : {"--sections-deg", "--joints-deg", "--config", "--shape"}) {
+    statics->excludes(name);
+    plan->excludes(name);
+  }
+  plan->excludes(statics);
+  f->add_flag("--loaded", frames->loaded, "With --plan: the statics' loaded shape of each step that has one, not the planned even split")
+      ->needs(plan);
+  f->add_option("--step", frames->step, "With --plan: only this step, as a plain n×16 block")->check(non_negative())->needs(plan);
   f->add_flag("--with-tool", frames->with_tool, "Add the tool frame as the last row");
   f->add_option("--out", frames->out_path, "Write the CSV to this file instead of stdout");
   on_chosen(*f, action, frames, export_frames);

@@ -9,6 +9,7 @@
 
 #include "slender/core/error.hpp"
 #include "slender/io/json_output.hpp"
+#include "slender/kinematics/forward_kinematics.hpp"
 
 namespace slender::io {
 
@@ -25,32 +26,128 @@ std::string frames_n16_csv(const std::vector<Isometry3>& frames) {
   return out.str();
 }
 
-VectorX joint_angles_from_result_file(const model::RobotModel& model, const std::string& path) {
+namespace {
+
+nlohmann::json read_json_file(const std::string& path, const char* what) {
   std::ifstream in(path);
-  if (!in) throw ParseError(path, 0, "", "cannot open the statics result");
-  nlohmann::json j;
+  if (!in) throw ParseError(path, 0, "", fmt::format("cannot open the {}", what));
   try {
-    j = nlohmann::json::parse(in);
+    return nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
     throw ParseError(path, 0, "", fmt::format("not JSON: {}", e.what()));
   }
+}
+
+void check_robot(const model::RobotModel& model, const nlohmann::json& j, const std::string& path, const char* what) {
   if (j.contains("robot") && j["robot"].is_string() && j["robot"].get<std::string>() != model.description().name)
     throw ParseError(path, 0, "robot",
-                     fmt::format("the result is of robot '{}', not of '{}'", j["robot"].get<std::string>(),
+                     fmt::format("the {} is of robot '{}', not of '{}'", what, j["robot"].get<std::string>(),
                                  model.description().name));
-  if (!j.contains("joint_angles_rad") || !j["joint_angles_rad"].is_array())
-    throw ParseError(path, 0, "joint_angles_rad", "missing: write the result with `slender statics … --json`");
-  const auto& a = j["joint_angles_rad"];
-  if (static_cast<int>(a.size()) != model.coordinate_count())
-    throw ParseError(path, 0, "joint_angles_rad",
-                     fmt::format("{} values for a robot of {} joint coordinates", a.size(), model.coordinate_count()));
-  VectorX q(model.coordinate_count());
-  for (int i = 0; i < q.size(); ++i) {
+}
+
+// `count` finite numbers in the array a; `where` names it in messages (e.g. "step_details[3].joint_angles_rad").
+VectorX numbers_of(const nlohmann::json& a, int count, const std::string& path, const std::string& where) {
+  if (!a.is_array()) throw ParseError(path, 0, where, "expected a list of numbers");
+  if (static_cast<int>(a.size()) != count)
+    throw ParseError(path, 0, where, fmt::format("{} values, expected {}", a.size(), count));
+  VectorX v(count);
+  for (int i = 0; i < count; ++i) {
     if (!a[i].is_number() || !std::isfinite(a[i].get<double>()))
-      throw ParseError(path, 0, fmt::format("joint_angles_rad[{}]", i), "not a finite number");
-    q[i] = a[i].get<double>();
+      throw ParseError(path, 0, fmt::format("{}[{}]", where, i), "not a finite number");
+    v[i] = a[i].get<double>();
   }
-  return q;
+  return v;
+}
+
+VectorX numbers_at(const nlohmann::json& j, const char* key, int count, const std::string& path, const std::string& where,
+                   const char* missing) {
+  if (!j.contains(key)) throw ParseError(path, 0, where, missing);
+  return numbers_of(j[key], count, path, where);
+}
+
+// A transform written by transform_to_json: position_m and the rotation's rows.
+Isometry3 transform_at(const nlohmann::json& j, const char* key, const std::string& path, const std::string& where) {
+  if (!j.contains(key) || !j[key].is_object())
+    throw ParseError(path, 0, where, "missing: write the plan with this version's `slender navigate --out`");
+  const auto& t = j[key];
+  Isometry3 X = Isometry3::Identity();
+  X.translation() = numbers_at(t, "position_m", 3, path, where + ".position_m", "missing");
+  if (!t.contains("rotation") || !t["rotation"].is_array() || t["rotation"].size() != 3)
+    throw ParseError(path, 0, where + ".rotation", "expected three rows of three numbers");
+  for (int r = 0; r < 3; ++r)
+    X.linear().row(r) = numbers_of(t["rotation"][r], 3, path, fmt::format("{}.rotation[{}]", where, r)).transpose();
+  return X;
+}
+
+}  // namespace
+
+VectorX joint_angles_from_result_file(const model::RobotModel& model, const std::string& path) {
+  const nlohmann::json j = read_json_file(path, "statics result");
+  check_robot(model, j, path, "result");
+  return numbers_at(j, "joint_angles_rad", model.coordinate_count(), path, "joint_angles_rad",
+                    "missing: write the result with `slender statics … --json`");
+}
+
+std::vector<PlanStepFrames> plan_frames_from_file(const model::RobotModel& model, const std::string& path, bool loaded,
+                                                  bool with_tool, int step) {
+  const nlohmann::json j = read_json_file(path, "plan");
+  check_robot(model, j, path, "plan");
+  if (!j.contains("step_details") || !j["step_details"].is_array())
+    throw ParseError(path, 0, "step_details", "missing: the plan written by `slender navigate --out DIR` (DIR/insertion.json)");
+  const char* key = loaded ? "statics_joint_angles_rad" : "joint_angles_rad";
+  std::vector<PlanStepFrames> out;
+  const auto& steps = j["step_details"];
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const auto& s = steps[i];
+    const std::string where = fmt::format("step_details[{}]", i);
+    if (!s.contains("step") || !s["step"].is_number_integer()) throw ParseError(path, 0, where + ".step", "missing");
+    const int index = s["step"].get<int>();
+    if (step >= 0 && index != step) continue;
+    if (loaded && !s.contains(key)) {
+      if (step >= 0) throw ParseError(path, 0, where, fmt::format("step {} has no statics (--loaded)", index));
+      continue;  // a step between statics solves: no loaded shape of its own
+    }
+    const VectorX q = numbers_at(s, key, model.coordinate_count(), path, where + "." + key, "missing");
+    const Isometry3 X_WB = transform_at(s, "X_WB", path, where + ".X_WB");
+    // The frames at the step's base: the robot's chain moved from its own base to the step's.
+    const Isometry3 rebase = X_WB * model.X_WB().inverse();
+    const auto kin = kinematics::forward(model, q);
+    PlanStepFrames f{index, s.value("feed_m", 0.0), q, {}};
+    for (const auto& X : kin.X_WD) f.frames.push_back(rebase * X);
+    if (with_tool) f.frames.push_back(rebase * kin.X_WT);
+    out.push_back(std::move(f));
+  }
+  if (step >= 0 && out.empty()) throw ParseError(path, 0, "step_details", fmt::format("the plan has no step {}", step));
+  if (out.empty()) throw ParseError(path, 0, "step_details", loaded ? "no step with statics" : "no steps");
+  return out;
+}
+
+std::string plan_frames_csv(const std::vector<PlanStepFrames>& steps) {
+  std::string out = "step," + frames_n16_csv({});
+  for (const auto& s : steps) {
+    const std::string rows = frames_n16_csv(s.frames);
+    std::istringstream lines(rows.substr(rows.find('\n') + 1));
+    for (std::string line; std::getline(lines, line);) out += fmt::format("{},{}\n", s.step, line);
+  }
+  return out;
+}
+
+nlohmann::json plan_frames_to_json(const model::RobotModel& model, const std::vector<PlanStepFrames>& steps, bool loaded,
+                                   bool with_tool) {
+  nlohmann::json j;
+  j["schema"] = "slender.export-plan-frames/1";
+  j["robot"] = model.description().name;
+  j["layout"] = "per step: n x 16, each 4x4 frame in W flattened column by column, metres";
+  j["shape"] = loaded ? "loaded (the statics' joint angles)" : "planned (the even split)";
+  j["with_tool"] = with_tool;
+  j["steps"] = nlohmann::json::array();
+  for (const auto& s : steps) {
+    nlohmann::json f = frames_to_json(model, s.joint_angles, s.frames, with_tool);
+    nlohmann::json step = {{"step", s.step}, {"feed_m", s.feed}, {"joint_angles_rad", f["joint_angles_rad"]},
+                           {"frames", f["frames"]}};
+    j["steps"].push_back(step);
+  }
+  return j;
 }
 
 nlohmann::json frames_to_json(const model::RobotModel& model, const VectorX& q, const std::vector<Isometry3>& frames,

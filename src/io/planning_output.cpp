@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "slender/core/units.hpp"
+#include "slender/io/json_output.hpp"
 #include "slender/io/svg_plot.hpp"
 #include "slender/planning/plan_check.hpp"
 #include "slender/io/text_table.hpp"
@@ -42,6 +43,7 @@ nlohmann::json plan_summary_to_json(const model::RobotModel& model, const planni
   const planning::PlanCheck check = planning::check_plan(model, plan, s);
   nlohmann::json j;
   j["schema"] = "slender.plan/1";
+  j["robot"] = model.description().name;
   j["motion"] = plan.retraction ? "retraction" : "insertion";
   j["status"] = planning::to_string(plan.status);
   // Complete only when the status is and every check the plan reports passed.
@@ -102,6 +104,9 @@ nlohmann::json plan_steps_to_json(const model::RobotModel& model, const planning
     nlohmann::json j;
     j["step"] = st.index;
     j["feed_m"] = st.feed;
+    j["X_WB"] = transform_to_json(st.X_WB);
+    j["joint_angles_rad"] = vector_to_json(st.joint_angles);
+    if (st.has_statics) j["statics_joint_angles_rad"] = vector_to_json(st.statics_joint_angles);
     nlohmann::json cfg = nlohmann::json::array();
     for (size_t s = 0; s < st.configuration.size(); ++s)
       cfg.push_back({{"section", s + 1}, {"theta_rad", st.configuration[s].theta}, {"phi_rad", st.configuration[s].phi}});

@@ -381,6 +381,8 @@ double InsertionPlanner::follow(double feed, VectorX& x, const JointModel* joint
 
 void InsertionPlanner::set_configuration(double feed, const VectorX& x, InsertionStep& step) const {
   step.feed = feed;
+  step.X_WB = model_.X_WB();
+  step.X_WB.translation() += feed * feed_direction_W_;  // as disk_frames() moves the disks
   step.numbers = x;
   step.configuration = configuration_of(x);
   step.joint_angles = joints_of(x);

@@ -21,6 +21,32 @@ std::string frames_n16_csv(const std::vector<Isometry3>& frames);
 /// (its `robot` differs from the model's name) or has the wrong number of coordinates.
 VectorX joint_angles_from_result_file(const model::RobotModel& model, const std::string& path);
 
+/// One step of a plan, its frames.
+struct PlanStepFrames {
+  int step = 0;
+  double feed = 0.0;  ///< [m]
+  VectorX joint_angles;  ///< [rad]
+  std::vector<Isometry3> frames;  ///< the disks' (and the tool's) in W, at the step's base
+};
+
+/// The disk frames (and with `with_tool` the tool frame) of the steps of a plan written by
+/// `slender navigate --out DIR` (DIR/insertion.json, schema slender.plan/1): of the planned shape
+/// (each step's joint_angles_rad, the even split) or with `loaded` of the statics' (its
+/// statics_joint_angles_rad; the steps between statics solves have none and are left out), each
+/// at the step's base X_WB (the feed moves it). `step` ≥ 0: only that step.
+/// @throws ParseError naming the file and key: not such a plan, another robot's, no such step, a
+/// step without statics asked for with `loaded`, a value that is not a finite number.
+std::vector<PlanStepFrames> plan_frames_from_file(const model::RobotModel& model, const std::string& path, bool loaded,
+                                                  bool with_tool, int step = -1);
+
+/// The frames of several steps: frames_n16_csv's columns after a `step` column, each step's rows
+/// in order (a step's rows are its n×16 block).
+std::string plan_frames_csv(const std::vector<PlanStepFrames>& steps);
+
+/// The same as JSON, per step its joint angles and frames (schema "slender.export-plan-frames/1").
+nlohmann::json plan_frames_to_json(const model::RobotModel& model, const std::vector<PlanStepFrames>& steps, bool loaded,
+                                   bool with_tool);
+
 /// The same rows as frames_n16_csv, as JSON: one array of 16 numbers (column by column) per
 /// frame, with the joint coordinates `q` they are of (schema "slender.export-frames/1").
 nlohmann::json frames_to_json(const model::RobotModel& model, const VectorX& q, const std::vector<Isometry3>& frames,

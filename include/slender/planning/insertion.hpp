@@ -81,6 +81,7 @@ struct InsertionOptions {
 struct InsertionStep {
   int index = 0;
   double feed = 0.0;                               ///< [m]
+  Isometry3 X_WB = Isometry3::Identity();          ///< the arm's base at this feed, in W
   kinematics::SectionConfiguration configuration;  ///< the 16 numbers
   VectorX numbers;  ///< the configuration as the optimiser's numbers x (see the header) [rad]
   VectorX joint_angles;                            ///< even split of the configuration [rad]
