@@ -202,9 +202,9 @@ def write_schemas(documents):
         path = schema_file(name)
         old = json.loads(path.read_text()) if path.exists() else {}
         draft = infer(docs)
-        schema = {"$schema": "http://json-schema.org/draft-07/schema#", "$id": name,
-                  "title": old.get("title", TITLES.get(name, name))}
+        schema = {"$schema": "http://json-schema.org/draft-07/schema#", "$id": name}
         schema.update(keep_descriptions(draft, old))
+        schema["title"] = TITLES.get(name, schema.get("title", name))
         path.write_text(json.dumps(schema, indent=1, ensure_ascii=False) + "\n")
         print(f"wrote {path.relative_to(ROOT)} from {len(docs)} document(s)")
 
