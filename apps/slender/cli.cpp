@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <limits>
 
@@ -191,13 +190,12 @@ std::vector<statics::FrictionDirection> resolve_friction(const model::RobotModel
 
 void write_json(std::ostream& out, const nlohmann::json& j) { out << j.dump(2) << "\n"; }
 
-void write_text_file(const std::filesystem::path& path, const std::string& text) {
-  std::error_code ec;
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
-  std::ofstream file(path, std::ios::binary);
-  file << text;
-  file.close();
-  if (!file) throw InvalidArgument(fmt::format("cannot write '{}'", path.string()));
+void add_progress_options(CLI::App& app, io::ProgressOptions& options) {
+  auto* on = app.add_flag("--progress", options.progress,
+                          "Progress on stderr (steps done of the total, time taken, estimate of the rest) also when "
+                          "stderr is not a terminal; on a terminal it is shown anyway");
+  auto* quiet = app.add_flag("--quiet", options.quiet, "No progress on stderr");
+  on->excludes(quiet);
 }
 
 namespace {

@@ -15,6 +15,8 @@
 #include "slender/core/paper.hpp"
 #include "slender/core/types.hpp"
 #include "slender/core/units.hpp"
+#include "slender/io/progress.hpp"
+#include "slender/io/staged_directory.hpp"
 #include "slender/model/robot_model.hpp"
 #include "slender/statics/statics_types.hpp"
 
@@ -99,9 +101,10 @@ std::vector<statics::FrictionDirection> resolve_friction(const model::RobotModel
 
 /// Writes JSON with a trailing newline.
 void write_json(std::ostream& out, const nlohmann::json& j);
-/// Writes a whole file, creating its directory.
-/// @throws InvalidArgument naming the path when it cannot be written.
-void write_text_file(const std::filesystem::path& path, const std::string& text);
+using io::write_text_file;
+
+/// --progress and --quiet (io/progress.hpp).
+void add_progress_options(CLI::App& app, io::ProgressOptions& options);
 
 /// Registers every subcommand. Each sets `action` when it is chosen.
 void register_robot_command(CLI::App& app, Action& action);

@@ -9,8 +9,6 @@
 #include <fmt/ranges.h>
 
 #include "planning_support.hpp"
-#include "progress.hpp"
-#include "staged_directory.hpp"
 #include "slender/io/mission_output.hpp"
 #include "slender/io/patch_output.hpp"
 #include "slender/io/planning_output.hpp"
@@ -22,7 +20,7 @@ namespace {
 
 struct MissionOptions {
   PlanningOptions planning;
-  ProgressOptions progress;
+  io::ProgressOptions progress;
   std::string out_dir = "out/mission";
   double patch_size_mm = units::m_to_mm(planning::PatchOptions{}.size);
   int patch_points = planning::PatchOptions{}.points;
@@ -53,7 +51,7 @@ std::vector<std::pair<std::string, std::string>> mission_files(const PlanningSet
 
 int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
   MissionOptions o = o_in;
-  Progress progress(err, o.progress);
+  io::Progress progress(err, o.progress);
   o.planning.progress = progress.step_callback();
   const auto s = make_planning(o.planning, err);
   planning::MissionOptions options;
@@ -67,7 +65,7 @@ int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
     else progress.start("repair patch", "targets");
   };
   // Written whole into place on success, or kept as DIR.partial.
-  StagedDirectory staged(o.out_dir, "summary.json");
+  io::StagedDirectory staged(o.out_dir, "summary.json");
   const auto r = planning::run_mission(*s->planner, s->scene, options);
   const auto& model = s->planner->model();
   if (!r.check.passed)

@@ -5,8 +5,6 @@
 #include <fmt/format.h>
 
 #include "planning_support.hpp"
-#include "progress.hpp"
-#include "staged_directory.hpp"
 #include "slender/io/planning_output.hpp"
 #include "slender/planning/plan_check.hpp"
 
@@ -16,7 +14,7 @@ namespace {
 
 struct NavigateOptions {
   PlanningOptions planning;
-  ProgressOptions progress;
+  io::ProgressOptions progress;
   bool retract = false;
   std::string out_dir;
   double table_every_mm = 50.0;
@@ -39,12 +37,12 @@ void write_outputs(const std::filesystem::path& dir, const std::string& name, co
 
 int navigate(const NavigateOptions& o_in, std::ostream& out, std::ostream& err) {
   NavigateOptions o = o_in;
-  Progress progress(err, o.progress);
+  io::Progress progress(err, o.progress);
   o.planning.progress = progress.step_callback();
   const auto s = make_planning(o.planning, err);
   const auto& model = s->planner->model();
   // Written whole into place when every plan is complete, else kept as DIR.partial.
-  std::optional<StagedDirectory> staged;
+  std::optional<io::StagedDirectory> staged;
   if (!o.out_dir.empty()) staged.emplace(o.out_dir, "insertion.json");
   progress.start("insertion");
   planning::InsertionResult plan = s->planner->insert();

@@ -1,4 +1,4 @@
-#include "progress.hpp"
+#include "slender/io/progress.hpp"
 
 #include <unistd.h>
 
@@ -7,15 +7,7 @@
 
 #include <fmt/format.h>
 
-namespace slender::cli {
-
-void add_progress_options(CLI::App& app, ProgressOptions& options) {
-  auto* on = app.add_flag("--progress", options.progress,
-                          "Progress on stderr (steps done of the total, time taken, estimate of the rest) also when "
-                          "stderr is not a terminal; on a terminal it is shown anyway");
-  auto* quiet = app.add_flag("--quiet", options.quiet, "No progress on stderr");
-  on->excludes(quiet);
-}
+namespace slender::io {
 
 Progress::Progress(std::ostream& err, const ProgressOptions& options)
     : err_(err), terminal_(isatty(STDERR_FILENO) == 1) {
@@ -65,4 +57,4 @@ std::function<void(int, int)> Progress::step_callback() {
   return [this](int k, int count) { update(k + 1, count); };
 }
 
-}  // namespace slender::cli
+}  // namespace slender::io

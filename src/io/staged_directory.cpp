@@ -1,12 +1,14 @@
-#include "staged_directory.hpp"
+#include "slender/io/staged_directory.hpp"
 
 #include <unistd.h>
+
+#include <fstream>
 
 #include <fmt/format.h>
 
 #include "slender/core/error.hpp"
 
-namespace slender::cli {
+namespace slender::io {
 
 namespace fs = std::filesystem;
 
@@ -19,15 +21,15 @@ fs::path without_trailing_separator(const fs::path& p) {
 }
 
 // What may be replaced: nothing there, an empty directory, or an earlier run's (it has `marker`).
-void check_replaceable(const fs::path& dir, const std::string& marker) {
+void check_replaceable(const fs::path& dir, const std::string& marker, const std::string& what) {
   std::error_code ec;
   if (!fs::exists(dir, ec)) return;
   if (!fs::is_directory(dir, ec))
-    throw InvalidArgument(fmt::format("--out '{}' exists and is not a directory", dir.string()));
+    throw InvalidArgument(fmt::format("{} '{}' exists and is not a directory", what, dir.string()));
   if (fs::is_empty(dir, ec) || fs::exists(dir / marker, ec)) return;
-  throw InvalidArgument(fmt::format("--out '{}' holds files of something else (no {}): it would be replaced; give a new "
+  throw InvalidArgument(fmt::format("{} '{}' holds files of something else (no {}): it would be replaced; give a new "
                                     "or empty directory, or an earlier run's",
-                                    dir.string(), marker));
+                                    what, dir.string(), marker));
 }
 
 fs::path beside(const fs::path& target, const std::string& suffix) {
@@ -43,12 +45,12 @@ void replace(const fs::path& from, const fs::path& to) {
 }
 }  // namespace
 
-StagedDirectory::StagedDirectory(const fs::path& target, const std::string& marker)
+StagedDirectory::StagedDirectory(const fs::path& target, const std::string& marker, const std::string& what)
     : target_(without_trailing_separator(target)) {
   if (!target_.has_parent_path() || target_ == target_.root_path())
-    throw InvalidArgument(fmt::format("--out '{}': give a directory below the root", target.string()));
-  check_replaceable(target_, marker);
-  check_replaceable(beside(target_, ".partial"), marker);
+    throw InvalidArgument(fmt::format("{} '{}': give a directory below the root", what, target.string()));
+  check_replaceable(target_, marker, what);
+  check_replaceable(beside(target_, ".partial"), marker, what);
   staging_ = beside(target_, fmt::format(".tmp-{}", getpid()));
   std::error_code ec;
   fs::remove_all(staging_, ec);
@@ -81,4 +83,21 @@ std::string StagedDirectory::partial_message() const {
                      fs::exists(target_, ec) ? "holds an earlier run, left as it was" : "not written");
 }
 
-}  // namespace slender::cli
+void write_text_file(const fs::path& path, const std::string& text) {
+  std::error_code ec;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  std::ofstream file(path, std::ios::binary);
+  file << text;
+  file.close();
+  if (!file) throw InvalidArgument(fmt::format("cannot write '{}'", path.string()));
+}
+
+fs::path create_output_directory(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw Error(fmt::format("cannot create the output directory '{}': {}", dir, ec ? ec.message() : "not a directory"));
+  return fs::path(dir);
+}
+
+}  // namespace slender::io

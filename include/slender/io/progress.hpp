@@ -1,33 +1,32 @@
 #pragma once
-// Progress of a long computation on stderr: the stage, steps done of the total, the time taken and
-// an estimate of the time left. Shown when stderr is a terminal or with --progress, never with
-// --quiet; on a terminal one line rewritten in place, otherwise a line a second. Used by every
-// command that can take more than a couple of seconds (navigate, mission).
+/// Progress of a long computation on a stream (the CLI's stderr): the stage, steps done of the
+/// total, the time taken and an estimate of the time left. Shown when stderr is a terminal or when
+/// asked for, never when told to be quiet; on a terminal one line rewritten in place, otherwise a
+/// line a second. The CLI's navigate and mission use it; the library's own progress callbacks
+/// (InsertionOptions::progress, ...) feed it through step_callback().
 #include <chrono>
 #include <functional>
 #include <iosfwd>
-#include <memory>
 #include <string>
 
-#include <CLI/CLI.hpp>
+namespace slender::io {
 
-namespace slender::cli {
-
+/// When progress is shown.
 struct ProgressOptions {
-  bool progress = false;  ///< --progress: also when stderr is not a terminal
-  bool quiet = false;     ///< --quiet: never
+  bool progress = false;  ///< also when stderr is not a terminal (the CLI's --progress)
+  bool quiet = false;     ///< never (the CLI's --quiet)
 };
-void add_progress_options(CLI::App& app, ProgressOptions& options);
 
 class Progress {
  public:
+  /// Writes to `err`; whether stderr is a terminal decides the form and, without an option, whether.
   Progress(std::ostream& err, const ProgressOptions& options);
   bool is_enabled() const { return enabled_; }
   /// Starts a stage ("insertion"); its clock starts now. `unit`: what is counted ("steps").
   void start(std::string stage, std::string unit = "steps");
   /// `done` of `total` (1-based: done = total is the last); prints at most every few tenths of a second.
   void update(int done, int total);
-  /// Ends the stage with a last line: what was done and how long it took.
+  /// Ends the stage with a last line: what was done and how long it took [s].
   void finish();
   /// update() as a callback for the library's progress (step index k from 0, count): done = k + 1.
   std::function<void(int, int)> step_callback();
@@ -43,4 +42,4 @@ class Progress {
   bool printed_ = false;
 };
 
-}  // namespace slender::cli
+}  // namespace slender::io
