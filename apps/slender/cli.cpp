@@ -19,17 +19,6 @@
 
 namespace slender::cli {
 
-std::string stiffness_test_payloads_text() { return fmt::format("{}", fmt::join(paper::kStiffnessTestPayloadsG, ",")); }
-
-std::vector<double> parse_payloads_g(const std::string& text) {
-  std::vector<double> masses;
-  for (double g : io::parse_number_list(text, "--payloads-g")) {
-    if (g < 0) throw InvalidArgument(fmt::format("--payloads-g: payload {} g is negative", g));
-    masses.push_back(units::g_to_kg(g));
-  }
-  return masses;
-}
-
 namespace {
 
 // A bound as a person writes it: 0.05, 1, 1e-06, 1000000.

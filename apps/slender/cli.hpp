@@ -76,11 +76,6 @@ void add_configuration_options(CLI::App& app, ConfigurationOptions& options);
 /// @throws InvalidArgument / ParseError for a malformed or out-of-range configuration.
 VectorX resolve_configuration(const model::RobotModel& model, const ConfigurationOptions& options);
 
-/// The paper's test-iv payloads as --payloads-g takes them: "0,45.4,90.8,136.2".
-std::string stiffness_test_payloads_text();
-/// --payloads-g as masses [kg]. @throws InvalidArgument for a malformed list or a negative payload.
-std::vector<double> parse_payloads_g(const std::string& text);
-
 /// Loads and friction, as the static solves take them.
 struct LoadOptions {
   double payload_g = 0.0;

@@ -7,12 +7,9 @@
 // Each experiment: load → call the library → table or --json to stdout, plots to --out,
 // messages about written files to stderr. This file holds what they share.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "experiment_common.hpp"
-#include "slender/core/error.hpp"
-#include "slender/core/units.hpp"
-#include "slender/io/robot_file.hpp"
-#include "slender/model/mounting.hpp"
 
 namespace slender::cli {
 
@@ -28,51 +25,13 @@ void add_common_options(CLI::App& cmd, CommonOptions& options, bool base_option)
                  "bending plane vertical, bending upwards)");
 }
 
-model::RobotDescription load_description(const RobotOptions& options, std::string* path) {
-  const std::string p = options.robot_path.empty() ? io::default_robot_path() : options.robot_path;
-  if (path) *path = p;
-  return io::load_robot_description(p);
-}
-
-model::PoseDescription rig_base(const CommonOptions& options, const model::RobotDescription& robot) {
-  return options.file_base ? robot.base : model::test_rig_base();
-}
-
-io::ExperimentSetting setting_of(const CommonOptions& options, const model::RobotDescription& robot,
-                                 const std::string& robot_path) {
-  return {robot.name, robot_path, options.file_base, options.out_dir};
-}
-
-void write_synthetic(const SyntheticOptions& options, const std::string& csv, size_t samples, const std::string& what,
-                     std::ostream& err) {
-  write_text_file(options.file, csv);
-  err << "slender: wrote " << options.file << " (SYNTHETIC, " << samples << " " << what << ")\n";
-}
-
-fs::path prepare_out_dir(const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw Error(fmt::format("cannot create the output directory '{}': {}", dir, ec ? ec.message() : "not a directory"));
-  return fs::path(dir);
-}
-
-std::string default_data_path(const std::string& name) {
-  return (fs::path(io::data_directory()) / "data" / name).string();
+void say_written(const Report& report, std::ostream& err) {
+  for (const auto& file : report.written) err << "slender: wrote " << file << "\n";
 }
 
 void write_plots(Report& report, const fs::path& dir, std::ostream& err) {
-  if (report.plots.empty()) return;
-  nlohmann::json paths = nlohmann::json::array();
-  std::string names;
-  for (const auto& [file, svg] : report.plots) {
-    const fs::path path = dir / file;
-    write_text_file(path, svg);
-    paths.push_back(path.string());
-    names += (names.empty() ? "" : ", ") + path.string();
-  }
-  report.json["plots"] = paths;
-  err << "slender: wrote " << names << "\n";
+  const auto paths = io::write_plots(report, dir);
+  if (!paths.empty()) err << "slender: wrote " << fmt::format("{}", fmt::join(paths, ", ")) << "\n";
 }
 
 int finish(const Report& report, bool json, std::ostream& out, std::ostream& err) {
@@ -85,7 +44,7 @@ int finish(const Report& report, bool json, std::ostream& out, std::ostream& err
   return kExitDone;
 }
 
-void add_synthetic_options(CLI::App& cmd, SyntheticOptions& options, bool heading_noise) {
+void add_synthetic_options(CLI::App& cmd, io::SyntheticOptions& options, bool heading_noise) {
   auto* file = cmd.add_option("--write-synthetic", options.file,
                               "Instead of running the experiment, write a SYNTHETIC measurement file made by the model "
                               "(with --perturb and --noise-mm) to this CSV file");
@@ -103,14 +62,6 @@ void add_synthetic_options(CLI::App& cmd, SyntheticOptions& options, bool headin
                  "Synthetic data: the 'true' robot, as scales on fit parameters, e.g. cable_EA=0.8,mu=1.3 "
                  "(names as for `slender fit --params`)")
       ->needs(file);
-}
-
-std::string synthetic_command(const std::string& test, const CommonOptions& common, const SyntheticOptions& options,
-                              bool heading_noise) {
-  return fmt::format("slender experiment {}{} --write-synthetic {} --noise-mm {:g}{} --seed {}{}", test,
-                     common.file_base ? " --file-base" : "", fs::path(options.file).filename().string(),
-                     options.noise_mm, heading_noise ? fmt::format(" --noise-deg {:g}", options.noise_deg) : "",
-                     options.seed, options.perturb.empty() ? "" : " --perturb " + options.perturb);
 }
 
 }  // namespace experiment

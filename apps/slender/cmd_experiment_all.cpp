@@ -20,22 +20,21 @@ struct AllRequest {
 };
 
 int run_all(const AllRequest& o, std::ostream& out, std::ostream& err) {
-  const fs::path dir = prepare_out_dir(o.common.out_dir);
+  const fs::path dir = io::create_output_directory(o.common.out_dir);
+  const io::ExperimentRig rig = o.common.rig();
   std::vector<Report> reports;
   std::vector<double> seconds;
-  // Each test with the common options and its data file (`file`: the request's member for it).
-  auto timed = [&](auto request, auto file, const std::string& path, auto run) {
-    request.common = o.common;
-    request.common.robot.json = false;
-    request.*file = path;
+  // Each test on the common rig with its data file.
+  auto timed = [&](auto run, const auto& experiment) {
     const auto t0 = std::chrono::steady_clock::now();
-    reports.push_back(run(request, err));
+    reports.push_back(run(rig, experiment));
     seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    say_written(reports.back(), err);
   };
-  timed(FrictionRequest{}, &FrictionRequest::data_path, o.friction_data, run_friction);
-  timed(SectionRequest{}, &SectionRequest::measured, o.section_measured, run_section);
-  timed(CcRequest{}, &CcRequest::measured, o.cc_measured, run_cc);
-  timed(StiffnessRequest{}, &StiffnessRequest::measured, o.stiffness_measured, run_stiffness);
+  timed(io::run_friction_experiment, io::FrictionExperiment{.data_path = o.friction_data});
+  timed(io::run_section_experiment, io::SectionExperiment{.measured = o.section_measured});
+  timed(io::run_cc_experiment, io::CcExperiment{.measured = o.cc_measured});
+  timed(io::run_stiffness_experiment, io::StiffnessExperiment{.measured = o.stiffness_measured});
   for (auto& r : reports) {
     write_plots(r, dir, err);
     r.json["ok"] = r.ok;
@@ -43,7 +42,7 @@ int run_all(const AllRequest& o, std::ostream& out, std::ostream& err) {
     write_text_file(dir / (r.name + ".json"), r.json.dump(2) + "\n");
   }
   std::string robot_path;
-  (void)load_description(o.common.robot, &robot_path);
+  (void)io::load_experiment_robot(rig.robot_path, &robot_path);
   write_text_file(dir / "index.html", io::experiment_index_html(reports, robot_path));
   err << "slender: wrote " << (dir / "index.html").string() << "\n";
   const auto j = io::experiments_to_json(reports, seconds, dir.string());

@@ -3,6 +3,7 @@
 
 #include "cli.hpp"
 #include "slender/core/units.hpp"
+#include "slender/io/configuration_input.hpp"
 #include "slender/io/stiffness_output.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "slender/model/mounting.hpp"
@@ -16,7 +17,7 @@ struct StiffnessOptions {
   RobotOptions robot;
   std::string shape = "straight";
   double cc_radius_mm = units::m_to_mm(paper::kCcRadius);
-  std::string payloads_g = stiffness_test_payloads_text();
+  std::string payloads_g = io::stiffness_test_payloads_text();
   std::string hold = "displacement";
   std::string friction = "pull";
   bool file_base = false;
@@ -27,7 +28,7 @@ int stiffness(const StiffnessOptions& o, std::ostream& out, std::ostream& err) {
   const auto model = o.file_base ? file_model : model::remount(file_model, model::test_rig_base());
   const auto configuration = o.shape == "cc" ? kinematics::cc_configuration(model, units::mm_to_m(o.cc_radius_mm))
                                              : kinematics::straight_configuration(model);
-  const auto payloads = parse_payloads_g(o.payloads_g);
+  const auto payloads = io::parse_payloads_g(o.payloads_g);
   LoadOptions lo;
   lo.friction = o.friction;
   const auto directions = resolve_friction(model, lo);

@@ -7,9 +7,11 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "io/detail/yaml_reader.hpp"
 #include "slender/core/error.hpp"
+#include "slender/core/paper.hpp"
 #include "slender/core/units.hpp"
 
 namespace slender::io {
@@ -65,6 +67,17 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
   for (size_t i = 0; i < items.size(); ++i) out.push_back(parse_number(items[i], what, i));
   if (out.empty()) throw InvalidArgument(fmt::format("{}: expected a comma-separated list of numbers", what));
   return out;
+}
+
+std::string stiffness_test_payloads_text() { return fmt::format("{}", fmt::join(paper::kStiffnessTestPayloadsG, ",")); }
+
+std::vector<double> parse_payloads_g(const std::string& text, const std::string& what) {
+  std::vector<double> masses;
+  for (double g : parse_number_list(text, what)) {
+    if (g < 0) throw InvalidArgument(fmt::format("{}: payload {} g is negative", what, g));
+    masses.push_back(units::g_to_kg(g));
+  }
+  return masses;
 }
 
 kinematics::SectionConfiguration parse_sections_deg(const model::RobotModel& model, const std::string& text,

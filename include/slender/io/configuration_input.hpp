@@ -17,6 +17,12 @@ namespace slender::io {
 /// Splits "a,b,c" into numbers. @throws InvalidArgument naming `what` and the bad item.
 std::vector<double> parse_number_list(const std::string& text, const std::string& what);
 
+/// The paper's test-iv payloads as a list of grams: "0,45.4,90.8,136.2" (paper::kStiffnessTestPayloadsG).
+std::string stiffness_test_payloads_text();
+/// A list of payloads in grams ("0,45.4,90.8") as masses [kg].
+/// @throws InvalidArgument naming `what` for a malformed list or a negative payload.
+std::vector<double> parse_payloads_g(const std::string& text, const std::string& what = "--payloads-g");
+
 /// Parses scales on fit parameters, "cable_EA=0.8,mu=1.3" (names as calibration::parse_fit_parameters
 /// takes them): the parameters and their scales, in the order given; empty text, none.
 /// @throws InvalidArgument naming `what` for an item that is not NAME=SCALE, an unknown or

@@ -29,6 +29,8 @@ struct ExperimentReport {
   std::vector<std::pair<std::string, std::string>> plots;  ///< file name → SVG document
   bool ok = true;        ///< false: a solve failed (exit 1)
   std::string message;   ///< why, when !ok
+  std::vector<std::string> written;  ///< files written besides the plots, each with what it holds:
+                                     ///< "s.csv (SYNTHETIC, 54 disk centres)"
 };
 
 /// A report of a run that failed before its tables: `message` says why.
