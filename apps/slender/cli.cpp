@@ -14,18 +14,13 @@
 #include "slender/io/configuration_input.hpp"
 #include "slender/io/robot_file.hpp"
 #include "slender/io/statics_input.hpp"
+#include "slender/io/text_table.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "version.hpp"
 
 namespace slender::cli {
 
 namespace {
-
-// A bound as a person writes it: 0.05, 1, 1e-06, 1000000.
-std::string bound_text(double v) {
-  if (v == std::floor(v) && std::abs(v) < 1e15) return fmt::format("{:.0f}", v);
-  return fmt::format("{:g}", v);
-}
 
 // The value of a numeric flag, or the message that refuses it.
 std::string check_number(const std::string& input, double lo, bool lo_open, double hi, const std::string& range) {
@@ -39,8 +34,8 @@ std::string check_number(const std::string& input, double lo, bool lo_open, doub
 
 CLI::Validator range_validator(double lo, bool lo_open, double hi) {
   const double kNone = std::numeric_limits<double>::max();
-  const std::string range = hi >= kNone ? fmt::format("{} {}", lo_open ? ">" : "≥", bound_text(lo))
-                                        : fmt::format("{} to {}", bound_text(lo), bound_text(hi));
+  const std::string range = hi >= kNone ? fmt::format("{} {}", lo_open ? ">" : "≥", io::readable_number(lo))
+                                        : fmt::format("{} to {}", io::readable_number(lo), io::readable_number(hi));
   // --help gets ">=": CLI11 aligns its columns by bytes, and "≥" is three of them in one column.
   std::string help_range = range;
   if (const auto at = help_range.find("≥"); at != std::string::npos) help_range.replace(at, std::string("≥").size(), ">=");

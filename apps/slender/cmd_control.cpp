@@ -64,15 +64,10 @@ control::ClosedLoopOptions loop_options(const model::RobotModel& model, const Lo
   c.controller.gain = o.gain;
   c.controller.posture_gain = o.posture_gain;
   c.controller.tension_floor = o.tension_floor;
-  if (o.correct == "all")
-    for (int s = 0; s < model.section_count(); ++s) c.controller.sections.push_back(s);
-  if (o.measure == "section-ends") {
-    c.controller.markers = control::section_end_markers(model);
-  } else if (o.measure == "tip") {
-    c.controller.markers = {{model.joint_count(), 0.0}};
-  } else {
-    c.controller.markers = control::tool_markers(model);
-  }
+  if (o.correct == "all") c.controller.sections = control::every_section(model);
+  c.controller.markers = o.measure == "section-ends" ? control::section_end_markers(model)
+                         : o.measure == "tip"        ? control::tip_markers(model)
+                                                     : control::tool_markers(model);
   return c;
 }
 

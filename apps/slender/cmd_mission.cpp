@@ -10,8 +10,6 @@
 
 #include "planning_support.hpp"
 #include "slender/io/mission_output.hpp"
-#include "slender/io/patch_output.hpp"
-#include "slender/io/planning_output.hpp"
 #include "slender/planning/mission.hpp"
 
 namespace slender::cli {
@@ -26,28 +24,6 @@ struct MissionOptions {
   int patch_points = planning::PatchOptions{}.points;
   std::optional<double> patch_offset_mm;  ///< default: the scene's repair_patch
 };
-
-/// The mission's files, in order: the trajectory, tables and plots also for a partial plan.
-std::vector<std::pair<std::string, std::string>> mission_files(const PlanningSetup& s,
-                                                              const planning::MissionOptions& options,
-                                                              const planning::MissionResult& r) {
-  const auto& model = s.planner->model();
-  std::vector<std::pair<std::string, std::string>> files{{"insertion-steps.csv", io::plan_steps_csv(model, r.plan)}};
-  if (r.trajectory) {
-    files.emplace_back("trajectory.csv", io::trajectory_csv(model, *r.trajectory));
-    files.emplace_back("trajectory.json",
-                       io::trajectory_to_json(model, r.plan, *r.trajectory, options.trajectory).dump(1) + "\n");
-  }
-  for (const char* plot : {"deviation", "clearance", "tension"})
-    files.emplace_back(std::string(plot) + ".svg", io::plot_plan_svg(model, r.plan, plot));
-  if (!r.plan.steps.empty())
-    files.emplace_back("shape.svg", io::plot_scene_svg(s.scene, *s.planner, r.plan.steps.back(), s.path));
-  if (r.patch) {
-    files.emplace_back("reach-patch.csv", io::patch_csv(*r.patch));
-    files.emplace_back("reach-patch.svg", io::patch_svg(*r.patch));
-  }
-  return files;
-}
 
 int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
   MissionOptions o = o_in;
@@ -73,7 +49,7 @@ int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
     err << "slender: mission " << (r.plan.is_complete() ? "failed a check of the " : "stopped during the ")
         << "insertion: " << r.check.message << "\n";
   if (r.patch && r.patch->reachable == 0) err << "slender: mission failed: no point of the repair patch is reachable\n";
-  auto files = mission_files(*s, options, r);
+  auto files = io::mission_files(*s, options, r);
   auto j = io::mission_to_json(model, r);
   j["complete"] = r.is_done();
   files.emplace_back("summary.json", j.dump(1) + "\n");

@@ -20,21 +20,6 @@ struct NavigateOptions {
   double table_every_mm = 50.0;
 };
 
-void write_outputs(const std::filesystem::path& dir, const std::string& name, const PlanningSetup& s,
-                   const planning::InsertionResult& plan, const planning::PlanSummary& summary, const PlanningOptions& o) {
-  const auto& model = s.planner->model();
-  write_text_file(dir / (name + "-steps.csv"), io::plan_steps_csv(model, plan));
-  nlohmann::json j = io::plan_summary_to_json(model, plan, summary);
-  j["step_details"] = io::plan_steps_to_json(model, plan);
-  write_text_file(dir / (name + ".json"), j.dump(1) + "\n");
-  if (planning::can_time_parametrise(plan)) {
-    const auto topt = trajectory_options(o);
-    const auto traj = planning::time_parametrise(plan, topt);
-    write_text_file(dir / (name + "-trajectory.csv"), io::trajectory_csv(model, traj));
-    write_text_file(dir / (name + "-trajectory.json"), io::trajectory_to_json(model, plan, traj, topt).dump(1) + "\n");
-  }
-}
-
 int navigate(const NavigateOptions& o_in, std::ostream& out, std::ostream& err) {
   NavigateOptions o = o_in;
   io::Progress progress(err, o.progress);
@@ -68,7 +53,9 @@ int navigate(const NavigateOptions& o_in, std::ostream& out, std::ostream& err) 
     } else {
       out << io::plan_summary_text(model, p, summary) << "\n" << io::plan_steps_table(p, o.table_every_mm) << "\n";
     }
-    if (staged) write_outputs(staged->path(), name, *s, p, summary, o.planning);
+    if (staged)
+      for (const auto& [file, text] : io::plan_files(model, name, p, summary, trajectory_options(o.planning)))
+        write_text_file(staged->path() / file, text);
   }
   std::filesystem::path written;
   if (staged && failures.empty()) {

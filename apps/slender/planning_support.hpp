@@ -21,6 +21,7 @@
 #include "slender/planning/distance.hpp"
 #include "slender/planning/insertion.hpp"
 #include "slender/planning/path.hpp"
+#include "slender/planning/setup.hpp"
 #include "slender/planning/trajectory.hpp"
 
 namespace slender::cli {
@@ -92,33 +93,28 @@ inline void add_planning_options(CLI::App& app, PlanningOptions& o, PlanningFlag
   app.add_option("--rate-hz", o.rate_hz, "Trajectory sample rate [Hz]")->check(positive());
 }
 
-/// Everything a planning command needs, built once.
-struct PlanningSetup {
-  model::RobotModel robot;
-  planning::Scene scene;
-  planning::Path path;
-  std::unique_ptr<planning::SceneDistanceChecker> checker;
-  std::unique_ptr<planning::InsertionPlanner> planner;
-};
+using planning::PlanningSetup;
 
+/// The robot, the scene and the path of the flags, and the planner on them (planning/setup.hpp).
+/// @throws InvalidArgument for a file that cannot be read, a flag at odds with another, or a
+/// --to-feed-mm beyond the full insertion.
 inline std::unique_ptr<PlanningSetup> make_planning(const PlanningOptions& o, std::ostream& err) {
-  auto s = std::make_unique<PlanningSetup>(PlanningSetup{load_model(o.robot), {}, {}, nullptr, nullptr});
-  s->scene = io::load_scene(o.scene_path.empty() ? io::default_scene_path() : o.scene_path);
-  if (o.midline_c) s->scene.c_path.offset = 0.0;
+  model::RobotModel robot = load_model(o.robot);
+  planning::Scene scene = io::load_scene(o.scene_path.empty() ? io::default_scene_path() : o.scene_path);
+  if (o.midline_c) scene.c_path.offset = 0.0;
   // --payload-g replaces the scene's tool mass everywhere it is carried (the insertion's statics,
   // the reach solves, the reports); 0 is the bare arm.
-  if (!std::isnan(o.payload_g)) s->scene.tool.mass = units::g_to_kg(o.payload_g);
-  warn_if_weightless(s->robot, s->scene.tool.mass,
-                     std::isnan(o.payload_g) ? fmt::format("the scene's tool mass ({:g} g)", units::kg_to_g(s->scene.tool.mass))
+  if (!std::isnan(o.payload_g)) scene.tool.mass = units::g_to_kg(o.payload_g);
+  warn_if_weightless(robot, scene.tool.mass,
+                     std::isnan(o.payload_g) ? fmt::format("the scene's tool mass ({:g} g)", units::kg_to_g(scene.tool.mass))
                                              : fmt::format("--payload-g {:g}", o.payload_g),
                      "", err);
-  planning::check_robot_fits(s->scene, s->robot);
-  s->path = o.path_csv.empty() ? planning::path_from_scene(s->scene, s->robot.total_length())
-                               : io::load_waypoint_path(o.path_csv);
-  s->checker = std::make_unique<planning::SceneDistanceChecker>(s->scene, s->robot);
+  planning::check_robot_fits(scene, robot);  // before the waypoint file is read, as make_planning() would
+  std::optional<planning::Path> path;
+  if (!o.path_csv.empty()) path = io::load_waypoint_path(o.path_csv);
   planning::InsertionOptions io;
   io.step = units::mm_to_m(o.step_mm);
-  io.payload_mass = s->scene.tool.mass;
+  io.payload_mass = scene.tool.mass;
   io.with_statics = !o.no_statics;
   io.follow_loaded_shape = o.follow == "loaded";
   io.port_contact = o.port_contact;
@@ -129,7 +125,7 @@ inline std::unique_ptr<PlanningSetup> make_planning(const PlanningOptions& o, st
   io.statics_every = std::max(1, static_cast<int>(std::lround(o.statics_every_mm / o.step_mm)));
   io.final_feed = units::mm_to_m(o.to_feed_mm);
   io.progress = o.progress;
-  s->planner = std::make_unique<planning::InsertionPlanner>(s->robot, s->scene, s->path, *s->checker, io);
+  auto s = planning::make_planning(std::move(robot), std::move(scene), std::move(path), io);
   if (!std::isnan(o.to_feed_mm) && units::mm_to_m(o.to_feed_mm) > s->planner->full_feed() + 1e-9)
     throw InvalidArgument(fmt::format("--to-feed-mm {:.1f} is beyond the full insertion at {:.1f} mm", o.to_feed_mm,
                                       units::m_to_mm(s->planner->full_feed())));

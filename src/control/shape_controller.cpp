@@ -29,6 +29,14 @@ std::vector<Marker> section_end_markers(const model::RobotModel& model) {
   return markers;
 }
 
+std::vector<Marker> tip_markers(const model::RobotModel& model) { return {{model.joint_count(), 0.0}}; }
+
+std::vector<int> every_section(const model::RobotModel& model) {
+  std::vector<int> sections;
+  for (int s = 0; s < model.section_count(); ++s) sections.push_back(s);
+  return sections;
+}
+
 void ControllerOptions::validate() const {
   auto positive = [](double v, const char* what) {
     if (!(v > 0.0) || !std::isfinite(v)) throw InvalidArgument(fmt::format("controller: {} must be > 0, got {}", what, v));

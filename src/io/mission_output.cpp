@@ -51,4 +51,25 @@ nlohmann::json mission_to_json(const model::RobotModel& model, const planning::M
   return j;
 }
 
+std::vector<std::pair<std::string, std::string>> mission_files(const planning::PlanningSetup& s,
+                                                               const planning::MissionOptions& options,
+                                                               const planning::MissionResult& r) {
+  const auto& model = s.planner->model();
+  std::vector<std::pair<std::string, std::string>> files{{"insertion-steps.csv", plan_steps_csv(model, r.plan)}};
+  if (r.trajectory) {
+    files.emplace_back("trajectory.csv", trajectory_csv(model, *r.trajectory));
+    files.emplace_back("trajectory.json",
+                       trajectory_to_json(model, r.plan, *r.trajectory, options.trajectory).dump(1) + "\n");
+  }
+  for (const char* plot : {"deviation", "clearance", "tension"})
+    files.emplace_back(std::string(plot) + ".svg", plot_plan_svg(model, r.plan, plot));
+  if (!r.plan.steps.empty())
+    files.emplace_back("shape.svg", plot_scene_svg(s.scene, *s.planner, r.plan.steps.back(), s.path));
+  if (r.patch) {
+    files.emplace_back("reach-patch.csv", patch_csv(*r.patch));
+    files.emplace_back("reach-patch.svg", patch_svg(*r.patch));
+  }
+  return files;
+}
+
 }  // namespace slender::io

@@ -418,4 +418,20 @@ std::string plan_steps_table(const planning::InsertionResult& plan, double every
   return t.render();
 }
 
+std::vector<std::pair<std::string, std::string>> plan_files(const model::RobotModel& model, const std::string& name,
+                                                            const planning::InsertionResult& plan,
+                                                            const planning::PlanSummary& summary,
+                                                            const planning::TrajectoryOptions& trajectory) {
+  std::vector<std::pair<std::string, std::string>> files{{name + "-steps.csv", plan_steps_csv(model, plan)}};
+  nlohmann::json j = plan_summary_to_json(model, plan, summary);
+  j["step_details"] = plan_steps_to_json(model, plan);
+  files.emplace_back(name + ".json", j.dump(1) + "\n");
+  if (planning::can_time_parametrise(plan)) {
+    const auto timed = planning::time_parametrise(plan, trajectory);
+    files.emplace_back(name + "-trajectory.csv", trajectory_csv(model, timed));
+    files.emplace_back(name + "-trajectory.json", trajectory_to_json(model, plan, timed, trajectory).dump(1) + "\n");
+  }
+  return files;
+}
+
 }  // namespace slender::io

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "io/detail/unit_text.hpp"
+
 namespace slender::io {
 
 namespace {
@@ -54,5 +56,7 @@ std::string fixed(double value, int decimals) {
   if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s.erase(0, 1);
   return s;
 }
+
+std::string readable_number(double value) { return detail::readable(value); }
 
 }  // namespace slender::io

@@ -49,6 +49,12 @@ std::vector<Marker> tool_markers(const model::RobotModel& model, double lever = 
 /// A shape sensor's points: the centre of the last disk of every 2-DoF (tip) section.
 std::vector<Marker> section_end_markers(const model::RobotModel& model);
 
+/// The tip alone: the centre of the last disk.
+std::vector<Marker> tip_markers(const model::RobotModel& model);
+
+/// Every section, 0-based, for ControllerOptions::sections (the default corrects the tip sections only).
+std::vector<int> every_section(const model::RobotModel& model);
+
 struct ControllerOptions {
   /// The sections whose numbers the loop corrects (0-based); empty: every 2-DoF section.
   std::vector<int> sections;

@@ -2,6 +2,8 @@
 /// Text, CSV, JSON and SVG forms of plans (docs/planning.md, docs/cli.md). Lengths in mm in CSV
 /// column names (`feed_mm`), SI in JSON keys that carry a unit suffix (`feed_m`).
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -37,5 +39,13 @@ std::string plot_plan_svg(const model::RobotModel& model, const planning::Insert
 /// The final shape in the scene seen along the engine axis (the Y–Z plane of W).
 std::string plot_scene_svg(const planning::Scene& scene, const planning::InsertionPlanner& planner,
                            const planning::InsertionStep& step, const planning::Path& path);
+
+/// What `navigate --out DIR` writes of one plan `name` ("insertion", "retraction"): file name →
+/// contents (NAME-steps.csv, NAME.json with the summary and every step, and, when the plan can be
+/// timed with `trajectory`, NAME-trajectory.csv and NAME-trajectory.json).
+std::vector<std::pair<std::string, std::string>> plan_files(const model::RobotModel& model, const std::string& name,
+                                                            const planning::InsertionResult& plan,
+                                                            const planning::PlanSummary& summary,
+                                                            const planning::TrajectoryOptions& trajectory);
 
 }  // namespace slender::io

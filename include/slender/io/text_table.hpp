@@ -19,4 +19,9 @@ class TextTable {
 /// Fixed-point number with `decimals` digits; "-0.000" is printed as "0.000".
 std::string fixed(double value, int decimals);
 
+/// A number for a message as a person writes it: the shortest exact text when it is short (0.05,
+/// 1, 1e-06, 1000000), else 4 significant digits (1.797e+308, not 309 digits). The files' readers
+/// name their values the same way.
+std::string readable_number(double value);
+
 }  // namespace slender::io
