@@ -7,7 +7,6 @@
 #include <limits>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "slender/core/error.hpp"
 #include "slender/core/units.hpp"

@@ -1,11 +1,9 @@
 #pragma once
-#include <filesystem>
 // The slender command line: shared options, input resolution and exit-code discipline.
 // Exit codes: 0 done; 1 the computation ran and the answer is no; 2 the request is malformed.
 #include <functional>
 #include <iosfwd>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <type_traits>
 

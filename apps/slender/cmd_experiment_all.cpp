@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include "experiment_common.hpp"
-#include "slender/io/experiment_report.hpp"
 
 namespace slender::cli::experiment {
 
@@ -41,9 +40,7 @@ int run_all(const AllRequest& o, std::ostream& out, std::ostream& err) {
     write_text_file(dir / (r.name + ".txt"), r.text);
     write_text_file(dir / (r.name + ".json"), r.json.dump(2) + "\n");
   }
-  std::string robot_path;
-  (void)io::load_experiment_robot(rig.robot_path, &robot_path);
-  write_text_file(dir / "index.html", io::experiment_index_html(reports, robot_path));
+  write_text_file(dir / "index.html", io::experiment_index_html(reports, io::experiment_robot_path(rig.robot_path)));
   err << "slender: wrote " << (dir / "index.html").string() << "\n";
   const auto j = io::experiments_to_json(reports, seconds, dir.string());
   if (o.common.robot.json) write_json(out, j);

@@ -70,11 +70,7 @@ int statics_forward(const StaticsOptions& o, std::ostream& out, std::ostream& er
   statics::StaticsResult r;
   if (!o.hold.empty()) {
     // Each cable on its hold, at the given value of its kind; the default the kind given.
-    statics::MixedHold hold;
-    hold.cables = io::parse_cable_holds(model, o.hold, o.displacements_mm.empty() ? statics::CableHold::Tension
-                                                                                    : statics::CableHold::Displacement);
-    if (!o.displacements_mm.empty()) hold.displacements = io::parse_cable_values(model, o.displacements_mm, 1e-3, "--displacements-mm");
-    if (!o.tensions_n.empty()) hold.tensions = io::parse_cable_values(model, o.tensions_n, 1.0, "--tensions-n");
+    const auto hold = io::parse_mixed_hold(model, o.hold, o.displacements_mm, o.tensions_n);
     r = statics::solve_forward(model, hold, load, directions, q_start, solver_options(o, err));
   } else if (!o.tensions_n.empty()) {
     const VectorX T = io::parse_cable_values(model, o.tensions_n, 1.0, "--tensions-n");

@@ -2,8 +2,6 @@
 // Shared set-up of the planning commands (navigate, reach, mission): scene, path, planner options,
 // the repair patch's flags.
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -18,7 +16,6 @@
 #include "slender/core/paper.hpp"
 #include "slender/core/units.hpp"
 #include "slender/io/scene_file.hpp"
-#include "slender/planning/distance.hpp"
 #include "slender/planning/insertion.hpp"
 #include "slender/planning/path.hpp"
 #include "slender/planning/setup.hpp"

@@ -20,8 +20,12 @@ namespace slender::io {
 
 namespace fs = std::filesystem;
 
+std::string experiment_robot_path(const std::string& robot_path) {
+  return robot_path.empty() ? default_robot_path() : robot_path;
+}
+
 model::RobotDescription load_experiment_robot(const std::string& robot_path, std::string* path) {
-  const std::string p = robot_path.empty() ? default_robot_path() : robot_path;
+  const std::string p = experiment_robot_path(robot_path);
   if (path) *path = p;
   return load_robot_description(p);
 }

@@ -76,4 +76,14 @@ VectorX parse_cable_values(const model::RobotModel& model, const std::string& te
   return out;
 }
 
+statics::MixedHold parse_mixed_hold(const model::RobotModel& model, const std::string& holds,
+                                    const std::string& displacements_mm, const std::string& tensions_n) {
+  statics::MixedHold hold;
+  hold.cables = parse_cable_holds(model, holds, displacements_mm.empty() ? statics::CableHold::Tension
+                                                                         : statics::CableHold::Displacement);
+  if (!displacements_mm.empty()) hold.displacements = parse_cable_values(model, displacements_mm, 1e-3, "--displacements-mm");
+  if (!tensions_n.empty()) hold.tensions = parse_cable_values(model, tensions_n, 1.0, "--tensions-n");
+  return hold;
+}
+
 }  // namespace slender::io

@@ -29,6 +29,8 @@ struct ExperimentRig {
   std::string out_dir;     ///< where the plots go, as the report names it (they are written by write_plots())
 };
 
+/// The robot file an experiment reads: `robot_path`, or the default robot when it is empty.
+std::string experiment_robot_path(const std::string& robot_path);
 /// The robot file's description (`robot_path`; empty: the default robot); `path` gets the file read.
 /// @throws ParseError / InvalidArgument for a file that cannot be read.
 model::RobotDescription load_experiment_robot(const std::string& robot_path, std::string* path = nullptr);
