@@ -51,6 +51,17 @@ int cable_index(const std::string& name) {
   return 0;
 }
 
+// What `control --measure tip` and `--correct all` ask for.
+TEST(ControllerMarkers, TheTipIsTheLastDiskAndEverySectionIsEachOnce) {
+  const auto tip = tip_markers(robot());
+  ASSERT_EQ(tip.size(), 1u);
+  EXPECT_EQ(tip[0].disk, robot().joint_count());
+  EXPECT_EQ(tip[0].ahead, 0.0);
+  const auto sections = every_section(robot());
+  ASSERT_EQ(static_cast<int>(sections.size()), robot().section_count());
+  for (int s = 0; s < robot().section_count(); ++s) EXPECT_EQ(sections[s], s);
+}
+
 TEST(ArmPlant, TheInversesOwnDisplacementsLeaveTheArmWhereTheInversePutIt) {
   // inverse ∘ forward = identity: the motors at the inverse's displacements hold its equilibrium.
   const auto inverse = cc_inverse(pulling());
