@@ -26,16 +26,21 @@ std::string every_cable(const model::RobotModel& model, const std::string& value
 
 TEST(MixedHold, TheDefaultIsTheKindOfValueGivenAndTheValuesAreInSi) {
   const auto& model = test::default_robot();
-  const auto on_displacement = parse_mixed_hold(model, "", every_cable(model, "2"), "");
+  const std::string first = model.cables()[0].name;
+  // Only the first cable named: the rest on the kind of value given.
+  const auto on_displacement = parse_mixed_hold(model, first + "=tension", every_cable(model, "2"), "");
   ASSERT_EQ(on_displacement.cables.size(), static_cast<size_t>(model.cable_count()));
-  EXPECT_EQ(on_displacement.cables.front(), statics::CableHold::Displacement);
+  EXPECT_EQ(on_displacement.cables[0], statics::CableHold::Tension);
+  EXPECT_EQ(on_displacement.cables[1], statics::CableHold::Displacement);
   EXPECT_DOUBLE_EQ(on_displacement.displacements[0], 0.002);
   EXPECT_EQ(on_displacement.tensions.size(), 0);
-  const auto on_tension = parse_mixed_hold(model, "", "", every_cable(model, "3"));
-  EXPECT_EQ(on_tension.cables.back(), statics::CableHold::Tension);
+  const auto on_tension = parse_mixed_hold(model, first + "=displacement", "", every_cable(model, "3"));
+  EXPECT_EQ(on_tension.cables[0], statics::CableHold::Displacement);
+  EXPECT_EQ(on_tension.cables[1], statics::CableHold::Tension);
   EXPECT_DOUBLE_EQ(on_tension.tensions[0], 3.0);
-  const auto mixed = parse_mixed_hold(model, "tension," + model.cables()[0].name + "=displacement",
-                                      every_cable(model, "1"), every_cable(model, "4"));
+  // A bare word sets the rest whatever is given.
+  const auto mixed = parse_mixed_hold(model, "tension," + first + "=displacement", every_cable(model, "1"),
+                                      every_cable(model, "4"));
   EXPECT_EQ(mixed.cables[0], statics::CableHold::Displacement);
   EXPECT_EQ(mixed.cables[1], statics::CableHold::Tension);
 }
@@ -43,7 +48,7 @@ TEST(MixedHold, TheDefaultIsTheKindOfValueGivenAndTheValuesAreInSi) {
 TEST(MixedHold, ABadValueNamesItsFlag) {
   const auto& model = test::default_robot();
   try {
-    (void)parse_mixed_hold(model, "", "1,2", "");
+    (void)parse_mixed_hold(model, "displacement", "1,2", "");
     FAIL() << "expected InvalidArgument";
   } catch (const InvalidArgument& e) {
     EXPECT_THAT(e.what(), HasSubstr("--displacements-mm"));

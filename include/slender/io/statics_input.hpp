@@ -26,9 +26,10 @@ Vector3 parse_vector3(const std::string& text, const std::string& what);
 /// One value per cable, in the robot file's cable order, scaled by `scale` (e.g. 1e-3 for mm).
 VectorX parse_cable_values(const model::RobotModel& model, const std::string& text, double scale, const std::string& what);
 
-/// A mixed hold as `statics forward --hold` takes it: `holds` as parse_cable_holds() reads it, its
-/// default the kind of value given (displacement when `displacements_mm` is given, else tension);
-/// the held values from `displacements_mm` [mm] and `tensions_n` [N] (either may be empty).
+/// A mixed hold as `statics forward --hold` takes it: `holds` (not empty) as parse_cable_holds()
+/// reads it, a cable it does not set on the kind of value given (displacement when
+/// `displacements_mm` is given, else tension); the held values from `displacements_mm` [mm] and
+/// `tensions_n` [N], one per cable (either may be empty).
 /// @throws InvalidArgument naming the flag (--hold, --displacements-mm, --tensions-n) of a bad entry.
 statics::MixedHold parse_mixed_hold(const model::RobotModel& model, const std::string& holds,
                                     const std::string& displacements_mm, const std::string& tensions_n);
