@@ -3,41 +3,23 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <limits>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "slender/core/error.hpp"
 #include "slender/core/units.hpp"
 #include "slender/io/configuration_input.hpp"
 #include "slender/io/robot_file.hpp"
 #include "slender/io/statics_input.hpp"
+#include "slender/io/text_table.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "version.hpp"
 
 namespace slender::cli {
 
-std::string stiffness_test_payloads_text() { return fmt::format("{}", fmt::join(paper::kStiffnessTestPayloadsG, ",")); }
-
-std::vector<double> parse_payloads_g(const std::string& text) {
-  std::vector<double> masses;
-  for (double g : io::parse_number_list(text, "--payloads-g")) {
-    if (g < 0) throw InvalidArgument(fmt::format("--payloads-g: payload {} g is negative", g));
-    masses.push_back(units::g_to_kg(g));
-  }
-  return masses;
-}
-
 namespace {
-
-// A bound as a person writes it: 0.05, 1, 1e-06, 1000000.
-std::string bound_text(double v) {
-  if (v == std::floor(v) && std::abs(v) < 1e15) return fmt::format("{:.0f}", v);
-  return fmt::format("{:g}", v);
-}
 
 // The value of a numeric flag, or the message that refuses it.
 std::string check_number(const std::string& input, double lo, bool lo_open, double hi, const std::string& range) {
@@ -51,8 +33,8 @@ std::string check_number(const std::string& input, double lo, bool lo_open, doub
 
 CLI::Validator range_validator(double lo, bool lo_open, double hi) {
   const double kNone = std::numeric_limits<double>::max();
-  const std::string range = hi >= kNone ? fmt::format("{} {}", lo_open ? ">" : "≥", bound_text(lo))
-                                        : fmt::format("{} to {}", bound_text(lo), bound_text(hi));
+  const std::string range = hi >= kNone ? fmt::format("{} {}", lo_open ? ">" : "≥", io::readable_number(lo))
+                                        : fmt::format("{} to {}", io::readable_number(lo), io::readable_number(hi));
   // --help gets ">=": CLI11 aligns its columns by bytes, and "≥" is three of them in one column.
   std::string help_range = range;
   if (const auto at = help_range.find("≥"); at != std::string::npos) help_range.replace(at, std::string("≥").size(), ">=");
@@ -191,13 +173,12 @@ std::vector<statics::FrictionDirection> resolve_friction(const model::RobotModel
 
 void write_json(std::ostream& out, const nlohmann::json& j) { out << j.dump(2) << "\n"; }
 
-void write_text_file(const std::filesystem::path& path, const std::string& text) {
-  std::error_code ec;
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
-  std::ofstream file(path, std::ios::binary);
-  file << text;
-  file.close();
-  if (!file) throw InvalidArgument(fmt::format("cannot write '{}'", path.string()));
+void add_progress_options(CLI::App& app, io::ProgressOptions& options) {
+  auto* on = app.add_flag("--progress", options.progress,
+                          "Progress on stderr (steps done of the total, time taken, estimate of the rest) also when "
+                          "stderr is not a terminal; on a terminal it is shown anyway");
+  auto* quiet = app.add_flag("--quiet", options.quiet, "No progress on stderr");
+  on->excludes(quiet);
 }
 
 namespace {

@@ -1,11 +1,9 @@
 #pragma once
-#include <filesystem>
 // The slender command line: shared options, input resolution and exit-code discipline.
 // Exit codes: 0 done; 1 the computation ran and the answer is no; 2 the request is malformed.
 #include <functional>
 #include <iosfwd>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <type_traits>
 
@@ -15,6 +13,8 @@
 #include "slender/core/paper.hpp"
 #include "slender/core/types.hpp"
 #include "slender/core/units.hpp"
+#include "slender/io/progress.hpp"
+#include "slender/io/staged_directory.hpp"
 #include "slender/model/robot_model.hpp"
 #include "slender/statics/statics_types.hpp"
 
@@ -74,11 +74,6 @@ void add_configuration_options(CLI::App& app, ConfigurationOptions& options);
 /// @throws InvalidArgument / ParseError for a malformed or out-of-range configuration.
 VectorX resolve_configuration(const model::RobotModel& model, const ConfigurationOptions& options);
 
-/// The paper's test-iv payloads as --payloads-g takes them: "0,45.4,90.8,136.2".
-std::string stiffness_test_payloads_text();
-/// --payloads-g as masses [kg]. @throws InvalidArgument for a malformed list or a negative payload.
-std::vector<double> parse_payloads_g(const std::string& text);
-
 /// Loads and friction, as the static solves take them.
 struct LoadOptions {
   double payload_g = 0.0;
@@ -99,9 +94,10 @@ std::vector<statics::FrictionDirection> resolve_friction(const model::RobotModel
 
 /// Writes JSON with a trailing newline.
 void write_json(std::ostream& out, const nlohmann::json& j);
-/// Writes a whole file, creating its directory.
-/// @throws InvalidArgument naming the path when it cannot be written.
-void write_text_file(const std::filesystem::path& path, const std::string& text);
+using io::write_text_file;
+
+/// --progress and --quiet (io/progress.hpp).
+void add_progress_options(CLI::App& app, io::ProgressOptions& options);
 
 /// Registers every subcommand. Each sets `action` when it is chosen.
 void register_robot_command(CLI::App& app, Action& action);
