@@ -18,7 +18,7 @@ tool:
   rotation_deg: [0, 0, 0]
   mass_g: 0
 # μ(ψ) = c0 + c1·ψ + c2·ψ², ψ the cable's turn angle at a hole, in psi_unit.
-# Fitted by `slender experiment friction` from data/friction-test-i.csv, a SYNTHETIC test-i
+# Fitted by `slender experiment friction` from data/friction-test-i-synthetic.csv, a SYNTHETIC test-i
 # data set (true law 0.12 + 0.004·ψ + 0.0002·ψ², ψ in °; see docs/experiments.md).
 # Refit from measured data before trusting it: --write-robot writes a robot with the fit.
 friction:

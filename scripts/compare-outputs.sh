@@ -36,14 +36,14 @@ for e in friction section cc stiffness; do
   run "experiment-$e" experiment "$e" --out e
   run "experiment-$e-json" experiment "$e" --json --out e
 done
-run experiment-section-measured experiment section --measured "$data/section-test-ii.csv" --out e
-run experiment-cc-measured experiment cc --measured "$data/cc-test-iii.csv" --out e
-run experiment-stiffness-measured experiment stiffness --measured "$data/stiffness-test-iv.csv" --out e
+run experiment-section-measured experiment section --measured "$data/section-test-ii-synthetic.csv" --out e
+run experiment-cc-measured experiment cc --measured "$data/cc-test-iii-synthetic.csv" --out e
+run experiment-stiffness-measured experiment stiffness --measured "$data/stiffness-test-iv-synthetic.csv" --out e
 run experiment-cc-synthetic experiment cc --write-synthetic s.csv --perturb mu=1.2
 run experiment-all experiment all --out a
-run fit fit --measured "$data/section-test-ii.csv,$data/cc-test-iii.csv,$data/stiffness-test-iv.csv"
-run fit-two fit --measured "$data/section-test-ii.csv,$data/cc-test-iii.csv" --write-robot fitted.yaml
-run fit-two-json fit --json --measured "$data/section-test-ii.csv,$data/cc-test-iii.csv"
+run fit fit --measured "$data/section-test-ii-synthetic.csv,$data/cc-test-iii-synthetic.csv,$data/stiffness-test-iv-synthetic.csv"
+run fit-two fit --measured "$data/section-test-ii-synthetic.csv,$data/cc-test-iii-synthetic.csv" --write-robot fitted.yaml
+run fit-two-json fit --json --measured "$data/section-test-ii-synthetic.csv,$data/cc-test-iii-synthetic.csv"
 for c in check mission reach navigate fit statics "statics inverse" control "experiment section" "experiment cc" \
          "experiment stiffness" "experiment friction" "experiment all"; do
   # shellcheck disable=SC2086

@@ -14,8 +14,8 @@ SLENDER=${1:-build/apps/slender/slender}
 TRUTH=cable_EA=0.8,mu=1.3
 
 # Test ii: vision-measured disk centres, sigma 0.05 mm per coordinate.
-"$SLENDER" experiment section --write-synthetic data/section-test-ii.csv --noise-mm 0.05 --seed 1 --perturb "$TRUTH"
+"$SLENDER" experiment section --write-synthetic data/section-test-ii-synthetic.csv --noise-mm 0.05 --seed 1 --perturb "$TRUTH"
 # Test iii: motion-capture section frames, sigma 0.3 mm per coordinate and 0.2 deg on the heading.
-"$SLENDER" experiment cc --write-synthetic data/cc-test-iii.csv --noise-mm 0.3 --noise-deg 0.2 --seed 2 --perturb "$TRUTH"
+"$SLENDER" experiment cc --write-synthetic data/cc-test-iii-synthetic.csv --noise-mm 0.3 --noise-deg 0.2 --seed 2 --perturb "$TRUTH"
 # Test iv: tool deflections under the motors' displacement hold, sigma 0.2 mm.
-"$SLENDER" experiment stiffness --write-synthetic data/stiffness-test-iv.csv --noise-mm 0.2 --seed 3 --perturb "$TRUTH"
+"$SLENDER" experiment stiffness --write-synthetic data/stiffness-test-iv-synthetic.csv --noise-mm 0.2 --seed 3 --perturb "$TRUTH"

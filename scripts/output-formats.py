@@ -51,7 +51,7 @@ SAMPLES = [
     ("stiffness-test", ["experiment", "stiffness", "--out", "{out}", "--json"], {0}, False),
     ("experiments", ["experiment", "all", "--out", "{out}", "--json"], {0}, False),
     ("synthetic", ["experiment", "section", "--write-synthetic", "{out}/section-synthetic.csv", "--json"], {0}, False),
-    ("fit", ["fit", "--measured", str(ROOT / "data" / "section-test-ii.csv"), "--json"], {0}, False),
+    ("fit", ["fit", "--measured", str(ROOT / "data" / "section-test-ii-synthetic.csv"), "--json"], {0}, False),
     ("navigate", ["navigate", "--to-feed-mm", "40", "--out", "{out}/plan", "--json"], {0}, False),
     ("navigate-retract", ["navigate", "--to-feed-mm", "20", "--retract", "--json"], {0}, False),
     ("reach", ["reach", "--json"], {0}, True),

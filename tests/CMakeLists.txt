@@ -96,3 +96,19 @@ find_package(urdfdom REQUIRED)
 find_package(orocos_kdl REQUIRED)
 target_link_libraries(io_tests PRIVATE urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES})
 target_include_directories(io_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+
+# Every JSON and CSV the CLI writes, read as other programs read them (issue 26): each JSON
+# against its docs/schemas file, each CSV through Python's csv module without options. Debian's
+# interpreter, which has python3-jsonschema (scripts/install-deps.sh), not the first python3 on PATH.
+if(TARGET slender_cli)
+  find_program(SLENDER_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+  add_test(NAME OutputFormats.EveryJsonMatchesItsSchemaAndEveryCsvReadsPlainly
+           COMMAND ${SLENDER_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/output-formats.py --slender $<TARGET_FILE:slender_cli>)
+  set_tests_properties(OutputFormats.EveryJsonMatchesItsSchemaAndEveryCsvReadsPlainly PROPERTIES LABELS cli)
+  if(SLENDER_BUILD_LONG_TESTS)
+    # The slow samples too: the whole mission and the reach commands.
+    add_test(NAME OutputFormats.EveryJsonOfTheSlowCommandsToo
+             COMMAND ${SLENDER_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/output-formats.py --slender $<TARGET_FILE:slender_cli> --slow)
+    set_tests_properties(OutputFormats.EveryJsonOfTheSlowCommandsToo PROPERTIES LABELS long)
+  endif()
+endif()

@@ -59,7 +59,7 @@ void register_all(CLI::App& experiment, Action& action) {
       "Run the four tests (friction with its default data set) and write each table (DIR/<name>.txt), JSON "
       "(DIR/<name>.json) and plots into --out, with DIR/index.html linking them; exit 1 if any fails");
   add_common_options(*cmd, o->common, true);
-  cmd->add_option("--friction-data", o->friction_data, "Test-i data (default data/friction-test-i.csv)");
+  cmd->add_option("--friction-data", o->friction_data, "Test-i data (default data/friction-test-i-synthetic.csv)");
   cmd->add_option("--section-measured", o->section_measured, "Test-ii measurement to compare with");
   cmd->add_option("--cc-measured", o->cc_measured, "Test-iii measurement to compare with");
   cmd->add_option("--stiffness-measured", o->stiffness_measured, "Test-iv measurement to compare with");

@@ -12,7 +12,7 @@ void register_friction(CLI::App& experiment, Action& action) {
   add_common_options(*cmd, options->common, false);
   cmd->add_option("--data", options->experiment.data_path,
                   "Test-i CSV: cable_angle_deg, weight_kg (or weight_n), load_cell_n; "
-                  "default: data/friction-test-i.csv in the data directory");
+                  "default: data/friction-test-i-synthetic.csv in the data directory");
   cmd->add_option("--write-robot", options->experiment.write_robot,
                   "Write the robot (--robot, or the default robot) with the fitted μ(ψ) to this YAML file");
   cmd->callback([&action, options] {

@@ -9,7 +9,6 @@
 #include "slender/core/units.hpp"
 #include "slender/io/frame_export.hpp"
 #include "slender/io/urdf.hpp"
-#include "slender/kinematics/forward_kinematics.hpp"
 #include "slender/kinematics/hinge_chain.hpp"
 
 namespace slender::cli {
@@ -57,42 +56,21 @@ int export_urdf(const UrdfOptions& o, std::ostream& out, std::ostream& err) {
   return kExitDone;
 }
 
-// Every step of a plan (or --step N alone, as a plain n×16 block).
-int export_plan_frames(const FramesOptions& o, const model::RobotModel& model, std::ostream& out, std::ostream& err) {
-  const auto steps = io::plan_frames_from_file(model, o.plan_path, o.loaded, o.with_tool, o.step);
-  if (o.robot.json) {
-    write_json(out, io::plan_frames_to_json(model, steps, o.loaded, o.with_tool));
-    return kExitDone;
-  }
-  const std::string csv = o.step >= 0 ? io::frames_n16_csv(steps.front().frames) : io::plan_frames_csv(steps);
-  if (o.out_path.empty()) {
-    out << csv;
-  } else {
-    write_text_file(o.out_path, csv);
-    err << fmt::format("slender: wrote {} ({} step(s) × {} frames × 16)\n", o.out_path, steps.size(),
-                       steps.front().frames.size());
-  }
-  return kExitDone;
-}
-
 int export_frames(const FramesOptions& o, std::ostream& out, std::ostream& err) {
   const auto model = load_model(o.robot);
-  if (!o.plan_path.empty()) return export_plan_frames(o, model, out, err);
-  const VectorX q = o.statics_path.empty() ? resolve_configuration(model, o.configuration)
-                                           : io::joint_angles_from_result_file(model, o.statics_path);
-  const auto kin = kinematics::forward(model, q);
-  std::vector<Isometry3> frames = kin.X_WD;
-  if (o.with_tool) frames.push_back(kin.X_WT);
+  const io::FramesExport e =
+      !o.plan_path.empty() ? io::plan_frames_export(model, o.plan_path, o.loaded, o.with_tool, o.step)
+      : io::configuration_frames_export(model,
+                                        o.statics_path.empty() ? resolve_configuration(model, o.configuration)
+                                                               : io::joint_angles_from_result_file(model, o.statics_path),
+                                        o.with_tool);
   if (o.robot.json) {
-    write_json(out, io::frames_to_json(model, q, frames, o.with_tool));
-    return kExitDone;
-  }
-  const std::string csv = io::frames_n16_csv(frames);
-  if (o.out_path.empty()) {
-    out << csv;
+    write_json(out, e.json);
+  } else if (o.out_path.empty()) {
+    out << e.csv;
   } else {
-    write_text_file(o.out_path, csv);
-    err << fmt::format("slender: wrote {} ({} frames × 16)\n", o.out_path, frames.size());
+    io::write_csv_with_sidecar(o.out_path, e.csv, e.metadata);
+    err << fmt::format("slender: wrote {} ({})\n", o.out_path, e.summary);
   }
   return kExitDone;
 }

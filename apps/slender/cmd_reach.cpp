@@ -35,7 +35,8 @@ int reach_patch(const PlanningSetup& s, const planning::WorkSite& site, const pl
   else out << io::patch_table(map);
   if (!o.out_dir.empty()) {
     write_text_file(std::filesystem::path(o.out_dir) / "reach-patch.svg", io::patch_svg(map));
-    write_text_file(std::filesystem::path(o.out_dir) / "reach-patch.csv", io::patch_csv(map));
+    io::write_csv_with_sidecar(std::filesystem::path(o.out_dir) / "reach-patch.csv", io::patch_csv(map),
+                               io::patch_csv_metadata(map));
   }
   return map.reachable > 0 ? kExitDone : kExitAnswerNo;
 }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "slender/core/units.hpp"
+#include "slender/io/csv_metadata.hpp"
 #include "slender/io/json_output.hpp"
 #include "slender/io/svg_plot.hpp"
 #include "slender/io/text_table.hpp"
@@ -274,10 +275,14 @@ std::vector<std::pair<std::string, std::string>> closed_loop_files(const model::
                                                                    const planning::PlanSummary& open_loop,
                                                                    const control::ClosedLoopResult& result,
                                                                    const control::ClosedLoopSummary& summary) {
-  return {{"closed-loop-steps.csv", closed_loop_steps_csv(model, plan, result)},
-          {"closed-loop.json", closed_loop_to_json(model, plan, open_loop, result, summary).dump(1) + "\n"},
-          {"closed-loop-deviation.svg", closed_loop_svg(plan, result, "deviation")},
-          {"closed-loop-clearance.svg", closed_loop_svg(plan, result, "clearance")}};
+  CsvMetadata steps{"slender closed-loop insertion, steps", !result.is_complete(), false, {}};
+  if (steps.partial) steps.comments.push_back("PARTIAL, the steps up to the stop: " + result.message);
+  std::vector<std::pair<std::string, std::string>> files;
+  add_csv_with_sidecar(files, "closed-loop-steps.csv", closed_loop_steps_csv(model, plan, result), steps);
+  files.emplace_back("closed-loop.json", closed_loop_to_json(model, plan, open_loop, result, summary).dump(1) + "\n");
+  files.emplace_back("closed-loop-deviation.svg", closed_loop_svg(plan, result, "deviation"));
+  files.emplace_back("closed-loop-clearance.svg", closed_loop_svg(plan, result, "clearance"));
+  return files;
 }
 
 }  // namespace slender::io

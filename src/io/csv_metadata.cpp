@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "slender/core/error.hpp"
+#include "slender/io/staged_directory.hpp"
 
 namespace slender::io {
 
@@ -24,18 +25,6 @@ std::vector<std::string> header_of(const std::string& csv_text) {
   return columns;
 }
 
-std::string comment_lines(const CsvMetadata& m) {
-  std::string out;
-  for (const auto& c : m.comments) out += c.empty() ? "#\n" : "# " + c + "\n";
-  return out;
-}
-
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream file(path, std::ios::binary);
-  file << text;
-  file.close();
-  if (!file) throw InvalidArgument(fmt::format("cannot write '{}'", path.string()));
-}
 
 }  // namespace
 
@@ -70,17 +59,22 @@ nlohmann::json csv_metadata_json(const std::string& csv_name, const std::string&
   return j;
 }
 
-std::vector<NamedText> csv_with_sidecar(const std::string& csv_name, const std::string& csv_text, const CsvMetadata& m,
-                                        bool comment_lines_too) {
-  return {{csv_name, comment_lines_too ? comment_lines(m) + csv_text : csv_text},
-          {csv_sidecar_name(csv_name), csv_metadata_json(csv_name, csv_text, m).dump(1) + "\n"}};
+std::vector<NamedText> csv_with_sidecar(const std::string& csv_name, std::string csv_text, CsvMetadata m) {
+  auto lines = take_comment_lines(csv_text);
+  m.comments.insert(m.comments.begin(), lines.begin(), lines.end());
+  nlohmann::json sidecar = csv_metadata_json(csv_name, csv_text, m);
+  return {{csv_name, std::move(csv_text)}, {csv_sidecar_name(csv_name), sidecar.dump(1) + "\n"}};
 }
 
-void write_csv_with_sidecar(const std::filesystem::path& path, const std::string& csv_text, const CsvMetadata& m,
-                            bool comment_lines_too) {
-  const auto files = csv_with_sidecar(path.filename().string(), csv_text, m, comment_lines_too);
-  write_file(path, files[0].second);
-  write_file(path.parent_path() / files[1].first, files[1].second);
+void add_csv_with_sidecar(std::vector<NamedText>& files, const std::string& csv_name, std::string csv_text,
+                          CsvMetadata m) {
+  for (auto& f : csv_with_sidecar(csv_name, std::move(csv_text), std::move(m))) files.push_back(std::move(f));
+}
+
+void write_csv_with_sidecar(const std::filesystem::path& path, std::string csv_text, CsvMetadata m) {
+  const auto files = csv_with_sidecar(path.filename().string(), std::move(csv_text), std::move(m));
+  write_text_file(path, files[0].second);
+  write_text_file(path.parent_path() / files[1].first, files[1].second);
 }
 
 std::optional<CsvMetadata> read_csv_metadata(const std::filesystem::path& csv_path) {

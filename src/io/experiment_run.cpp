@@ -10,6 +10,7 @@
 #include "slender/calibration/friction_fit.hpp"
 #include "slender/core/error.hpp"
 #include "slender/io/configuration_input.hpp"
+#include "slender/io/csv_metadata.hpp"
 #include "slender/io/experiment_csv.hpp"
 #include "slender/io/friction_csv.hpp"
 #include "slender/io/robot_file.hpp"
@@ -60,6 +61,15 @@ std::string synthetic_command(const std::string& test, const ExperimentRig& rig,
                      options.seed, options.perturb.empty() ? "" : " --perturb " + options.perturb);
 }
 
+// A synthetic file says so in its name (and in its sidecar): data made by the model must not pass
+// for a measurement. @throws InvalidArgument naming the flag and the file.
+void check_synthetic_name(const SyntheticOptions& options) {
+  const fs::path file(options.file);
+  if (file.filename().string().find("synthetic") != std::string::npos) return;
+  throw InvalidArgument(fmt::format("--write-synthetic '{}': the file's name must say that it is synthetic, e.g. '{}'",
+                                    options.file, (file.parent_path() / (file.stem().string() + "-synthetic.csv")).string()));
+}
+
 // The end of every synthetic run: the file's comments (SYNTHETIC, the robot, the perturbation, the
 // noise, the command that remakes it, then `columns`), the file, the report.
 using Perturbation = std::pair<std::vector<calibration::FitParameter>, std::vector<double>>;
@@ -73,7 +83,8 @@ ExperimentReport finish_synthetic(Measurement& m, const SyntheticOptions& option
   m.comments = synthetic_comments(test, robot_path, perturbation.first, perturbation.second, noise_text, options.seed,
                                   command);
   m.comments.push_back(columns);
-  write_text_file(options.file, format(m));
+  // The file and its sidecar (csv_metadata.hpp): format(m)'s comment lines go into the sidecar.
+  write_csv_with_sidecar(options.file, format(m), {title + " (synthetic)", false, true, {}});
   auto report = synthetic_report(name, title, options.file, m.samples.size(), m.comments, text);
   report.written.push_back(fmt::format("{} (SYNTHETIC, {} {})", options.file, m.samples.size(), what));
   return report;
@@ -88,6 +99,7 @@ model::RobotDescription perturbed(const model::RobotDescription& robot, const Pe
 ExperimentReport section_synthetic(const ExperimentRig& rig, const SectionExperiment& e,
                                    const model::RobotDescription& robot, const std::string& robot_path,
                                    const calibration::SectionTestOptions& o, const model::PoseDescription& base) {
+  check_synthetic_name(e.synthetic);
   const auto perturbation = parse_parameter_scales(e.synthetic.perturb, "--perturb");
   const auto truth = perturbed(robot, perturbation);
   const auto model = model::RobotModel::compile(calibration::section_test_robot(truth, o, base));
@@ -113,6 +125,7 @@ ExperimentReport section_synthetic(const ExperimentRig& rig, const SectionExperi
 // Synthetic test iii: the model's frames of the perturbed robot, with noise.
 ExperimentReport cc_synthetic(const ExperimentRig& rig, const CcExperiment& e, const model::RobotDescription& robot,
                               const std::string& robot_path, const calibration::CcTestOptions& o) {
+  check_synthetic_name(e.synthetic);
   const auto perturbation = parse_parameter_scales(e.synthetic.perturb, "--perturb");
   const auto p = calibration::predict_cc_test(model::RobotModel::compile(perturbed(robot, perturbation)), o);
   if (!p.ok) return failed_report("cc", "Test iii: C-c shape", p.message);
@@ -137,6 +150,7 @@ ExperimentReport cc_synthetic(const ExperimentRig& rig, const CcExperiment& e, c
 ExperimentReport stiffness_synthetic(const ExperimentRig& rig, const StiffnessExperiment& e,
                                      const model::RobotDescription& robot, const std::string& robot_path,
                                      calibration::StiffnessTestOptions o) {
+  check_synthetic_name(e.synthetic);
   const auto perturbation = parse_parameter_scales(e.synthetic.perturb, "--perturb");
   o.holds = {statics::Hold::Displacement};
   const auto p = calibration::predict_stiffness_test(model::RobotModel::compile(perturbed(robot, perturbation)), o);
@@ -158,7 +172,7 @@ ExperimentReport stiffness_synthetic(const ExperimentRig& rig, const StiffnessEx
 
 ExperimentReport run_friction_experiment(const ExperimentRig& rig, const FrictionExperiment& e) {
   const std::string data_path =
-      e.data_path.empty() ? (fs::path(data_directory()) / "data" / "friction-test-i.csv").string() : e.data_path;
+      e.data_path.empty() ? (fs::path(data_directory()) / "data" / "friction-test-i-synthetic.csv").string() : e.data_path;
   const FrictionCsv data = load_friction_csv(data_path);
   const calibration::FrictionFit fit = calibration::fit_friction(data.dataset);
   // The robot, when one is to be written or was named.

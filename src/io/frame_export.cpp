@@ -167,4 +167,29 @@ nlohmann::json frames_to_json(const model::RobotModel& model, const VectorX& q, 
   return j;
 }
 
+FramesExport configuration_frames_export(const model::RobotModel& model, const VectorX& q, bool with_tool) {
+  const auto kin = kinematics::forward(model, q);
+  std::vector<Isometry3> frames = kin.X_WD;
+  if (with_tool) frames.push_back(kin.X_WT);
+  const std::string what = fmt::format("{} frames × 16", frames.size());
+  return {frames_n16_csv(frames),
+          {fmt::format("slender disk frames of {}{}, n x 16: each 4x4 frame in W column by column, metres",
+                       model.description().name, with_tool ? " and its tool frame (last row)" : ""),
+           false, false, {}},
+          frames_to_json(model, q, frames, with_tool), what};
+}
+
+FramesExport plan_frames_export(const model::RobotModel& model, const std::string& path, bool loaded, bool with_tool,
+                                int step) {
+  const auto steps = plan_frames_from_file(model, path, loaded, with_tool, step);
+  const std::string shape = loaded ? "the statics' loaded shape" : "the planned shape";
+  CsvMetadata m{fmt::format("slender disk frames of {} over the plan {}, {}: each 4x4 frame in W column by column, "
+                            "metres{}",
+                            model.description().name, path, shape, step >= 0 ? "" : ", a block per step"),
+                false, false, {}};
+  return {step >= 0 ? frames_n16_csv(steps.front().frames) : plan_frames_csv(steps), m,
+          plan_frames_to_json(model, steps, loaded, with_tool),
+          fmt::format("{} step(s) × {} frames × 16", steps.size(), steps.front().frames.size())};
+}
+
 }  // namespace slender::io

@@ -55,9 +55,11 @@ std::vector<std::pair<std::string, std::string>> mission_files(const planning::P
                                                                const planning::MissionOptions& options,
                                                                const planning::MissionResult& r) {
   const auto& model = s.planner->model();
-  std::vector<std::pair<std::string, std::string>> files{{"insertion-steps.csv", plan_steps_csv(model, r.plan)}};
+  std::vector<std::pair<std::string, std::string>> files;
+  add_csv_with_sidecar(files, "insertion-steps.csv", plan_steps_csv(model, r.plan), plan_csv_metadata(r.plan, "steps"));
   if (r.trajectory) {
-    files.emplace_back("trajectory.csv", trajectory_csv(model, *r.trajectory));
+    add_csv_with_sidecar(files, "trajectory.csv", trajectory_csv(model, *r.trajectory),
+                         plan_csv_metadata(r.plan, "trajectory (motor positions in time)"));
     files.emplace_back("trajectory.json",
                        trajectory_to_json(model, r.plan, *r.trajectory, options.trajectory).dump(1) + "\n");
   }
@@ -66,7 +68,7 @@ std::vector<std::pair<std::string, std::string>> mission_files(const planning::P
   if (!r.plan.steps.empty())
     files.emplace_back("shape.svg", plot_scene_svg(s.scene, *s.planner, r.plan.steps.back(), s.path));
   if (r.patch) {
-    files.emplace_back("reach-patch.csv", patch_csv(*r.patch));
+    add_csv_with_sidecar(files, "reach-patch.csv", patch_csv(*r.patch), patch_csv_metadata(*r.patch));
     files.emplace_back("reach-patch.svg", patch_svg(*r.patch));
   }
   return files;

@@ -56,6 +56,11 @@ std::string patch_table(const planning::PatchMap& m) {
                      units::m_to_mm(m.size), units::m_to_mm(m.offset));
 }
 
+CsvMetadata patch_csv_metadata(const planning::PatchMap& m) {
+  return {"slender repair patch map: the tool placed over each grid point of the patch", false, false,
+          {fmt::format("{} of {} points reachable, held and clear", m.reachable, m.points.size())}};
+}
+
 std::string patch_csv(const planning::PatchMap& m) {
   std::string out =
       "axial_mm,circumferential_mm,status,reached,held,clear,position_error_mm,angle_error_deg,statics_offset_mm,"

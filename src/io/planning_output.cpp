@@ -423,17 +423,27 @@ std::string plan_steps_table(const planning::InsertionResult& plan, double every
   return t.render();
 }
 
+CsvMetadata plan_csv_metadata(const planning::InsertionResult& plan, const std::string& what) {
+  CsvMetadata m;
+  m.title = fmt::format("slender {} plan, {}", plan.retraction ? "retraction" : "insertion", what);
+  m.partial = !plan.is_complete();
+  if (m.partial) m.comments.push_back("PARTIAL, the steps up to the stop: " + plan.message);
+  return m;
+}
+
 std::vector<std::pair<std::string, std::string>> plan_files(const model::RobotModel& model, const std::string& name,
                                                             const planning::InsertionResult& plan,
                                                             const planning::PlanSummary& summary,
                                                             const planning::TrajectoryOptions& trajectory) {
-  std::vector<std::pair<std::string, std::string>> files{{name + "-steps.csv", plan_steps_csv(model, plan)}};
+  std::vector<std::pair<std::string, std::string>> files;
+  add_csv_with_sidecar(files, name + "-steps.csv", plan_steps_csv(model, plan), plan_csv_metadata(plan, "steps"));
   nlohmann::json j = plan_summary_to_json(model, plan, summary);
   j["step_details"] = plan_steps_to_json(model, plan);
   files.emplace_back(name + ".json", j.dump(1) + "\n");
   if (planning::can_time_parametrise(plan)) {
     const auto timed = planning::time_parametrise(plan, trajectory);
-    files.emplace_back(name + "-trajectory.csv", trajectory_csv(model, timed));
+    add_csv_with_sidecar(files, name + "-trajectory.csv", trajectory_csv(model, timed),
+                         plan_csv_metadata(plan, "trajectory (motor positions in time)"));
     files.emplace_back(name + "-trajectory.json", trajectory_to_json(model, plan, timed, trajectory).dump(1) + "\n");
   }
   return files;

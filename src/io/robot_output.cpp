@@ -104,4 +104,28 @@ nlohmann::json fk_to_json(const model::RobotModel& model, const VectorX& q, cons
   return j;
 }
 
+std::string cables_to_text(const model::RobotModel& model, const VectorX& dL) {
+  TextTable t({"cable", "section", "ΔL [mm]", "displacement [mm]"});
+  for (int k = 0; k < model.cable_count(); ++k) {
+    const auto& c = model.cables()[k];
+    t.add_row({c.name, std::to_string(c.section + 1), fixed(units::m_to_mm(dL[k]), 4), fixed(units::m_to_mm(-dL[k]), 4)});
+  }
+  return "Cable length changes (geometric, summed over every gap each cable crosses);\n"
+         "displacement = −ΔL, positive when the motor pulls cable in (no elastic stretch)\n" +
+         t.render();
+}
+
+nlohmann::json cables_to_json(const model::RobotModel& model, const VectorX& q, const VectorX& dL) {
+  nlohmann::json j;
+  j["schema"] = "slender.cables/1";
+  j["robot"] = model.description().name;
+  j["configuration"] = configuration_to_json(model, q);
+  for (int k = 0; k < model.cable_count(); ++k) {
+    const auto& c = model.cables()[k];
+    j["cables"].push_back(
+        {{"name", c.name}, {"section", c.section + 1}, {"length_change_m", dL[k]}, {"displacement_m", -dL[k]}});
+  }
+  return j;
+}
+
 }  // namespace slender::io

@@ -153,7 +153,7 @@ std::vector<Case> catalogue() {
                {text("m.csv", kStiffness + "0,inf,3\n")}});
   c.push_back({"FitMeasuredMissing", "fit --measured {d}/none.csv", 2, "none.csv", {}});
   c.push_back({"FitMeasuredEmpty", "fit --measured {d}/m.csv", 2, "m.csv", {text("m.csv", "")}});
-  c.push_back({"FitUnknownParameter", "fit --measured " + std::string(SLENDER_SOURCE_DIR) + "/data/cc-test-iii.csv --params mass",
+  c.push_back({"FitUnknownParameter", "fit --measured " + std::string(SLENDER_SOURCE_DIR) + "/data/cc-test-iii-synthetic.csv --params mass",
                2, "mass", {}});
   // --- waypoint CSVs
   c.push_back({"PathCsvMissing", "navigate --path-csv {d}/none.csv", 2, "none.csv", {}});
@@ -260,12 +260,14 @@ std::vector<Case> catalogue() {
   c.push_back({"ExperimentCcRadiusNegative", "experiment cc --radius-mm -1 --out {d}/o", 2, "--radius-mm", {}});
   c.push_back({"ExperimentCcNoiseWithoutFile", "experiment cc --noise-mm 1 --out {d}/o", 2, "--write-synthetic", {}});
   c.push_back({"ExperimentStiffnessPayloadsText", "experiment stiffness --payloads-g a,b --out {d}/o", 2, "--payloads-g", {}});
+  c.push_back({"ExperimentSyntheticUnnamed", "experiment stiffness --write-synthetic {d}/s.csv", 2,
+               "the file's name must say that it is synthetic", {}});
   c.push_back({"ExperimentPerturbUnknown",
-               "experiment section --write-synthetic {d}/s.csv --perturb bogus=2 --out {d}/o", 2, "bogus", {}});
-  c.push_back({"ExperimentSeedNan", "experiment cc --write-synthetic {d}/s.csv --seed nan --out {d}/o", 2, "--seed", {}});
-  c.push_back({"FitRadiusInf", "fit --measured " + std::string(SLENDER_SOURCE_DIR) + "/data/cc-test-iii.csv --radius-mm inf",
+               "experiment section --write-synthetic {d}/s-synthetic.csv --perturb bogus=2 --out {d}/o", 2, "bogus", {}});
+  c.push_back({"ExperimentSeedNan", "experiment cc --write-synthetic {d}/s-synthetic.csv --seed nan --out {d}/o", 2, "--seed", {}});
+  c.push_back({"FitRadiusInf", "fit --measured " + std::string(SLENDER_SOURCE_DIR) + "/data/cc-test-iii-synthetic.csv --radius-mm inf",
                2, "--radius-mm: inf", {}});
-  c.push_back({"FitIterationsHuge", "fit --measured " + std::string(SLENDER_SOURCE_DIR) + "/data/cc-test-iii.csv --max-iterations 5000",
+  c.push_back({"FitIterationsHuge", "fit --measured " + std::string(SLENDER_SOURCE_DIR) + "/data/cc-test-iii-synthetic.csv --max-iterations 5000",
                2, "--max-iterations", {}});
   c.push_back({"ExportUrdfSamplesZero", "export urdf --samples 0", 2, "--samples", {}});
   return c;

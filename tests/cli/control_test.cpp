@@ -56,10 +56,11 @@ TEST(CliControl, InsertWritesItsStepsAndComparesWithThePlan) {
   for (const char* f : {"closed-loop-steps.csv", "closed-loop.json", "closed-loop-deviation.svg", "closed-loop-clearance.svg"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   std::ifstream csv(dir / "closed-loop-steps.csv");
-  std::string first, header;
-  std::getline(csv, first);
-  std::getline(csv, header);
-  EXPECT_THAT(first, HasSubstr("status: complete"));
+  std::string header;
+  std::getline(csv, header);  // a plain CSV: its status is in its sidecar
+  const auto sidecar = nlohmann::json::parse(std::ifstream(dir / "closed-loop-steps-metadata.json"));
+  EXPECT_THAT(sidecar["comments"][0].get<std::string>(), HasSubstr("status: complete"));
+  EXPECT_FALSE(sidecar["partial"].get<bool>());
   EXPECT_THAT(header, HasSubstr("step,feed_mm,first_move_error_mm,error_mm"));
   EXPECT_THAT(header, HasSubstr("s13c2_n"));
   std::filesystem::remove_all(dir);

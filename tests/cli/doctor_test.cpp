@@ -24,7 +24,7 @@ TEST(Doctor, ReportsTheBuildAndFindsEveryShippedFileValid) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr(" build, "));
   EXPECT_THAT(r.output, HasSubstr("data directory:   "));
-  EXPECT_THAT(r.output, HasSubstr("robots/aeroengine-16dof.yaml  ok"));
+  EXPECT_THAT(r.output, ::testing::ContainsRegex("robots/aeroengine-16dof.yaml +ok"));
   EXPECT_THAT(r.output, HasSubstr("scenes/combustor.yaml"));
   const auto j = nlohmann::json::parse(run_cli("doctor --json").output);
   EXPECT_EQ(j["schema"], "slender.doctor/1");

@@ -43,7 +43,7 @@ TEST(ExperimentFriction, FitsTheDefaultDataSetAsJson) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto j = nlohmann::json::parse(run.output);
   EXPECT_EQ(j["schema"], "slender.experiment.friction/1");
-  EXPECT_THAT(j["data"].get<std::string>(), HasSubstr("data/friction-test-i.csv"));
+  EXPECT_THAT(j["data"].get<std::string>(), HasSubstr("data/friction-test-i-synthetic.csv"));
   EXPECT_THAT(j["data_comments"][0].get<std::string>(), HasSubstr("SYNTHETIC"));
   EXPECT_EQ(j["sample_count"], 75);
   ASSERT_EQ(j["angles"].size(), 5u);

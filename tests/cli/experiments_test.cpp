@@ -57,7 +57,7 @@ TEST(ExperimentSection, PredictsAndComparesWithTheShippedData) {
   EXPECT_TRUE(fs::exists(out / "section-90.8g.svg"));
   EXPECT_THAT(read_file(out / "section-0g.svg"), HasSubstr("y, along the base axis [mm]"));
 
-  run = run_in_process("experiment section --measured " + data("section-test-ii.csv") + " --out '" + out.string() + "'");
+  run = run_in_process("experiment section --measured " + data("section-test-ii-synthetic.csv") + " --out '" + out.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("SYNTHETIC"));
   EXPECT_THAT(run.output, HasSubstr("mean [% of 54 mm]"));
@@ -92,7 +92,7 @@ TEST(ExperimentSection, BadMeasurementsExitTwoNamingTheProblem) {
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.output, HasSubstr("three.csv: row 18: step 2 is outside the experiment's steps 0–1"));
   // With a bend column, a step count that does not match shows as the wrong bend.
-  run = run_cli("experiment section --steps 5 --measured " + data("section-test-ii.csv") + " --out '" + out.string() + "'",
+  run = run_cli("experiment section --steps 5 --measured " + data("section-test-ii-synthetic.csv") + " --out '" + out.string() + "'",
                 true);
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.output, HasSubstr("bend 10° is not step 1's commanded bend 18°"));
@@ -101,7 +101,7 @@ TEST(ExperimentSection, BadMeasurementsExitTwoNamingTheProblem) {
 
 TEST(ExperimentCc, PredictsTheRadiusAndComparesWithTheShippedData) {
   const fs::path out = scratch("cc");
-  CliRun run = run_in_process("experiment cc --json --measured " + data("cc-test-iii.csv") + " --out '" + out.string() + "'");
+  CliRun run = run_in_process("experiment cc --json --measured " + data("cc-test-iii-synthetic.csv") + " --out '" + out.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto j = nlohmann::json::parse(run.output);
   EXPECT_EQ(j["schema"], "slender.experiment.cc/1");
@@ -116,7 +116,7 @@ TEST(ExperimentCc, PredictsTheRadiusAndComparesWithTheShippedData) {
 TEST(ExperimentStiffness, FourCurvesAndTheComparison) {
   const fs::path out = scratch("stiffness");
   CliRun run =
-      run_in_process("experiment stiffness --json --measured " + data("stiffness-test-iv.csv") + " --out '" + out.string() + "'");
+      run_in_process("experiment stiffness --json --measured " + data("stiffness-test-iv-synthetic.csv") + " --out '" + out.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto j = nlohmann::json::parse(run.output);
   EXPECT_EQ(j["schema"], "slender.experiment.stiffness/1");
@@ -158,21 +158,36 @@ TEST(ExperimentAll, WritesEveryTableAndPlotAndAnIndex) {
 
 TEST(ExperimentSynthetic, TheGeneratorIsReproducibleAndMarksItsFiles) {
   const fs::path out = scratch("synthetic");
-  const std::string a = (out / "a.csv").string(), b = (out / "b.csv").string();
+  const std::string a = (out / "a-synthetic.csv").string(), b = (out / "b-synthetic.csv").string();
   for (const auto& f : {a, b}) {
     const CliRun run = run_in_process("experiment section --write-synthetic '" + f +
                                "' --noise-mm 0.05 --seed 1 --perturb cable_EA=0.8,mu=1.3");
     ASSERT_EQ(run.exit_code, 0) << run.output;
   }
+  // The CSV is a header and rows (any CSV reader reads it); what it is, is in its sidecar.
   const std::string text = read_file(a), other = read_file(b);
-  EXPECT_EQ(text.substr(text.find("step,")), other.substr(other.find("step,")));  // only the file names differ
-  EXPECT_EQ(text.rfind("# SYNTHETIC test-ii data set: NOT a measurement.", 0), 0u);
-  EXPECT_THAT(text, HasSubstr("cable_EA x 0.8, mu x 1.3"));
-  // The shipped file was made by this generator: the same header and rows (its numbers follow the
-  // model, so they are remade by scripts/generate-experiment-data.sh when the statics change).
-  const std::string shipped = read_file(test::source_path("data/section-test-ii.csv"));
-  EXPECT_EQ(shipped.substr(0, shipped.find("\n# Made by")), text.substr(0, text.find("\n# Made by")));
+  EXPECT_EQ(text, other);
+  EXPECT_EQ(text.rfind("step,payload_g,bend_deg,disk,y_mm,z_mm\n", 0), 0u);
+  const auto sidecar = nlohmann::json::parse(read_file(out / "a-synthetic-metadata.json"));
+  EXPECT_EQ(sidecar["schema"], "slender.csv-metadata/1");
+  EXPECT_TRUE(sidecar["synthetic"].get<bool>());
+  EXPECT_EQ(sidecar["comments"][0], "SYNTHETIC test-ii data set: NOT a measurement. Made by the model, for trying the comparison and `slender fit`.");
+  EXPECT_THAT(sidecar["comments"][1].get<std::string>(), HasSubstr("cable_EA x 0.8, mu x 1.3"));
+  // The shipped file was made by this generator: the same header, rows and comments before its
+  // command line (its numbers follow the model, so they are remade by
+  // scripts/generate-experiment-data.sh when the statics change).
+  const std::string shipped = read_file(test::source_path("data/section-test-ii-synthetic.csv"));
+  EXPECT_EQ(shipped.substr(0, shipped.find('\n')), text.substr(0, text.find('\n')));
   EXPECT_EQ(std::count(shipped.begin(), shipped.end(), '\n'), std::count(text.begin(), text.end(), '\n'));
+  const auto shipped_sidecar =
+      nlohmann::json::parse(read_file(test::source_path("data/section-test-ii-synthetic-metadata.json")));
+  EXPECT_EQ(shipped_sidecar["comments"][0], sidecar["comments"][0]);
+  EXPECT_EQ(shipped_sidecar["title"], sidecar["title"]);
+  // A synthetic file says so in its name.
+  const CliRun unnamed = run_cli("experiment section --write-synthetic '" + (out / "measured.csv").string() + "'", true);
+  EXPECT_EQ(unnamed.exit_code, 2);
+  EXPECT_THAT(unnamed.output, HasSubstr("the file's name must say that it is synthetic, e.g. '"));
+  EXPECT_FALSE(fs::exists(out / "measured.csv"));
   const CliRun bad = run_cli("experiment section --write-synthetic '" + a + "' --perturb cable_EA=-1", true);
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.output, HasSubstr("--perturb: the scale of cable_EA must be positive"));
@@ -183,7 +198,7 @@ TEST(Fit, RecoversTheShippedDataSetsTruthAndWritesTheRobot) {
   const fs::path out = scratch("fit");
   const fs::path robot = out / "fitted.yaml";
   // Test ii alone: its shape is set by the inverse statics, so it sees friction but not the cables' EA.
-  const CliRun run = run_in_process("fit --json --measured " + data("section-test-ii.csv") +
+  const CliRun run = run_in_process("fit --json --measured " + data("section-test-ii-synthetic.csv") +
                              " --params mu,cable_EA --write-robot '" + robot.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto j = nlohmann::json::parse(run.output);
@@ -203,17 +218,17 @@ TEST(Fit, RecoversTheShippedDataSetsTruthAndWritesTheRobot) {
   EXPECT_DOUBLE_EQ(fitted.cables.front().axial_stiffness, original.cables.front().axial_stiffness);  // not written
   EXPECT_NEAR(fitted.friction.coefficients[0], original.friction.coefficients[0] * mu["scale"].get<double>(), 1e-6);
 
-  const CliRun text = run_in_process("fit --measured " + data("section-test-ii.csv") + " --params mu,cable_EA");
+  const CliRun text = run_in_process("fit --measured " + data("section-test-ii-synthetic.csv") + " --params mu,cable_EA");
   ASSERT_EQ(text.exit_code, 0) << text.output;
   EXPECT_THAT(text.output, HasSubstr("NOT IDENTIFIABLE"));
   fs::remove_all(out);
 }
 
 TEST(Fit, BadRequestsExitTwo) {
-  CliRun run = run_cli("fit --measured " + data("section-test-ii.csv") + " --params mu,stiffness", true);
+  CliRun run = run_cli("fit --measured " + data("section-test-ii-synthetic.csv") + " --params mu,stiffness", true);
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.output, HasSubstr("unknown parameter 'stiffness'"));
-  run = run_cli("fit --measured " + data("friction-test-i.csv"), true);
+  run = run_cli("fit --measured " + data("friction-test-i-synthetic.csv"), true);
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.output, HasSubstr("cannot tell which experiment this file is from"));
   run = run_cli("fit --params mu", true);

@@ -59,10 +59,11 @@ TEST(CsvMetadata, TheSidecarNamesTheCsvItsColumnsAndWhatItIs) {
   EXPECT_EQ(j["partial"], true);
   EXPECT_EQ(j["synthetic"], false);
   EXPECT_EQ(j["comments"], nlohmann::json({"stopped at 238 mm"}));
-  // --csv-comments: the comments also as '#' lines, which slender's reader takes as before.
-  const auto with_lines = csv_with_sidecar("plan.csv", "step,feed_mm\n0,0.0\n", m, true);
-  EXPECT_EQ(with_lines[0].second, "# stopped at 238 mm\nstep,feed_mm\n0,0.0\n");
-  EXPECT_THAT(parse_csv(with_lines[0].second, "plan.csv").comments, ElementsAre("stopped at 238 mm"));
+  // A formatter's '#' lines go into the sidecar, before the metadata's own comments.
+  const auto moved = csv_with_sidecar("plan.csv", "# slender insertion plan, status: collision\nstep,feed_mm\n0,0.0\n", m);
+  EXPECT_EQ(moved[0].second, "step,feed_mm\n0,0.0\n");
+  EXPECT_EQ(nlohmann::json::parse(moved[1].second)["comments"],
+            nlohmann::json({"slender insertion plan, status: collision", "stopped at 238 mm"}));
 }
 
 TEST(CsvMetadata, AReadCsvTakesItsCommentsFromItsSidecar) {

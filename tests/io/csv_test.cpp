@@ -151,7 +151,7 @@ TEST(FrictionCsv, ColumnErrors) {
 }
 
 TEST(FrictionCsv, TheShippedDataSetIsSyntheticAndComplete) {
-  const FrictionCsv f = load_friction_csv(std::string(SLENDER_SOURCE_DIR) + "/data/friction-test-i.csv");
+  const FrictionCsv f = load_friction_csv(std::string(SLENDER_SOURCE_DIR) + "/data/friction-test-i-synthetic.csv");
   ASSERT_FALSE(f.comments.empty());
   EXPECT_THAT(f.comments.front(), HasSubstr("SYNTHETIC"));
   EXPECT_EQ(f.dataset.samples.size(), 75u);  // 5 angles × 5 weights × 3 repeats

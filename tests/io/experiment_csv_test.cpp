@@ -121,7 +121,7 @@ TEST(ExperimentCsv, WritesFilesThatParseBack) {
 }
 
 TEST(ExperimentCsv, TheShippedDataSetsAreSyntheticAndLoad) {
-  for (const char* name : {"data/section-test-ii.csv", "data/cc-test-iii.csv", "data/stiffness-test-iv.csv"}) {
+  for (const char* name : {"data/section-test-ii-synthetic.csv", "data/cc-test-iii-synthetic.csv", "data/stiffness-test-iv-synthetic.csv"}) {
     const auto any = load_measurement_csv(test::source_path(name));
     std::vector<std::string> comments = any.kind == MeasurementKind::Section ? any.section.comments
                                         : any.kind == MeasurementKind::Cc    ? any.cc.comments
@@ -129,7 +129,7 @@ TEST(ExperimentCsv, TheShippedDataSetsAreSyntheticAndLoad) {
     ASSERT_FALSE(comments.empty()) << name;
     EXPECT_THAT(comments.front(), HasSubstr("SYNTHETIC")) << name;
   }
-  EXPECT_EQ(load_measurement_csv(test::source_path("data/cc-test-iii.csv")).kind, MeasurementKind::Cc);
+  EXPECT_EQ(load_measurement_csv(test::source_path("data/cc-test-iii-synthetic.csv")).kind, MeasurementKind::Cc);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 #pragma once
-/// A small reader for numeric CSV tables (data sets such as data/friction-test-i.csv).
+/// A small reader for numeric CSV tables (data sets such as data/friction-test-i-synthetic.csv).
 ///
 /// Format: one header row of column names, then rows of numbers separated by commas.
 /// A '#' starts a comment that runs to the end of the line (whole-line comments are kept in

@@ -2,9 +2,8 @@
 /// What a CSV file says of itself — what its rows are, whether it is partial or synthetic, how it
 /// was made — written beside it as NAME-metadata.json (schema slender.csv-metadata/1,
 /// docs/schemas/csv-metadata.v1.json), so that the CSV itself is a header and rows that any CSV
-/// reader reads without options (issue 26, docs/interop.md). `--csv-comments` keeps the same
-/// text as leading '#' lines in the CSV too, for readers that want it in the file; slender's own
-/// reader (csv.hpp) takes either.
+/// reader reads without options (issue 26, docs/interop.md). Slender's own reader (csv.hpp)
+/// takes the sidecar's comments, or a file's own '#' lines (files written by others, older files).
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -35,14 +34,17 @@ std::string csv_sidecar_name(const std::string& csv_name);
 /// The sidecar: the metadata, the CSV's file name and its columns (the header of csv_text).
 nlohmann::json csv_metadata_json(const std::string& csv_name, const std::string& csv_text, const CsvMetadata& m);
 
-/// The CSV and its sidecar as the files to write, the CSV first. With `comment_lines` the CSV
-/// also starts with the metadata's comments as '#' lines.
-std::vector<NamedText> csv_with_sidecar(const std::string& csv_name, const std::string& csv_text, const CsvMetadata& m,
-                                        bool comment_lines = false);
+/// The CSV and its sidecar as the files to write, the CSV first. Leading '#' lines of csv_text
+/// (a formatter's comments) go into the sidecar's comments, before m's own.
+std::vector<NamedText> csv_with_sidecar(const std::string& csv_name, std::string csv_text, CsvMetadata m);
 
-/// Writes the CSV at `path` and its sidecar beside it. @throws Error when a file cannot be written.
-void write_csv_with_sidecar(const std::filesystem::path& path, const std::string& csv_text, const CsvMetadata& m,
-                            bool comment_lines = false);
+/// Appends csv_with_sidecar's two files to `files`.
+void add_csv_with_sidecar(std::vector<NamedText>& files, const std::string& csv_name, std::string csv_text,
+                          CsvMetadata m);
+
+/// Writes the CSV at `path` and its sidecar beside it (as csv_with_sidecar).
+/// @throws Error when a file cannot be written.
+void write_csv_with_sidecar(const std::filesystem::path& path, std::string csv_text, CsvMetadata m);
 
 /// The metadata of the CSV at `csv_path` from its sidecar, if it has one. @throws ParseError
 /// naming the sidecar and the key when the sidecar is not JSON or a key has the wrong type.

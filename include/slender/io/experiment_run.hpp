@@ -49,7 +49,7 @@ struct SyntheticOptions {
 
 /// Test i: μ per cable angle and the quadratic μ(ψ).
 struct FrictionExperiment {
-  std::string data_path;    ///< the test-i CSV; empty: data/friction-test-i.csv in the data directory
+  std::string data_path;    ///< the test-i CSV; empty: data/friction-test-i-synthetic.csv in the data directory
   std::string write_robot;  ///< write the robot with the fitted μ(ψ) to this YAML file; empty: none
 };
 /// A robot is written only when the fit is physical (friction_non_physical()); else the report

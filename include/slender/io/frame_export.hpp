@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "slender/core/types.hpp"
+#include "slender/io/csv_metadata.hpp"
 #include "slender/model/robot_model.hpp"
 
 namespace slender::io {
@@ -51,5 +52,22 @@ nlohmann::json plan_frames_to_json(const model::RobotModel& model, const std::ve
 /// frame, with the joint coordinates `q` they are of (schema "slender.export-frames/1").
 nlohmann::json frames_to_json(const model::RobotModel& model, const VectorX& q, const std::vector<Isometry3>& frames,
                               bool with_tool);
+
+/// What `slender export frames` writes: the CSV, its sidecar's metadata (with --out), the JSON
+/// (with --json), and what the CSV holds ("111 frames × 16").
+struct FramesExport {
+  std::string csv;
+  CsvMetadata metadata;
+  nlohmann::json json;
+  std::string summary;
+};
+
+/// Of one configuration q: the disks, and the tool with `with_tool`.
+FramesExport configuration_frames_export(const model::RobotModel& model, const VectorX& q, bool with_tool);
+
+/// Of the steps of a plan file (plan_frames_from_file); one step (step ≥ 0) as a plain n×16
+/// block. @throws ParseError as plan_frames_from_file.
+FramesExport plan_frames_export(const model::RobotModel& model, const std::string& path, bool loaded, bool with_tool,
+                                int step);
 
 }  // namespace slender::io

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "slender/io/csv_metadata.hpp"
 #include "slender/planning/work_site.hpp"
 
 namespace slender::io {
@@ -18,6 +19,8 @@ std::string reach_text(const planning::ReachTarget& target, const planning::Reac
 std::string patch_table(const planning::PatchMap& map);
 /// One row per point: axial_mm, circumferential_mm, status, reached, held, clear, errors, clearance, peak tension.
 std::string patch_csv(const planning::PatchMap& map);
+/// Its sidecar metadata (csv_metadata.hpp): what the rows are, the coverage.
+CsvMetadata patch_csv_metadata(const planning::PatchMap& map);
 /// "slender.reach-patch/1": the coverage and every target's reach_to_json with its grid place.
 nlohmann::json patch_to_json(const planning::PatchMap& map);
 /// The grid over the liner, reached-and-held points apart from the rest.

@@ -2,6 +2,8 @@
 /// Text, CSV, JSON and SVG forms of plans (docs/planning.md, docs/cli.md). Lengths in mm in CSV
 /// column names (`feed_mm`), SI in JSON keys that carry a unit suffix (`feed_m`).
 #include <string>
+
+#include "slender/io/csv_metadata.hpp"
 #include <utility>
 #include <vector>
 
@@ -39,6 +41,10 @@ std::string plot_plan_svg(const model::RobotModel& model, const planning::Insert
 /// The final shape in the scene seen along the engine axis (the Y–Z plane of W).
 std::string plot_scene_svg(const planning::Scene& scene, const planning::InsertionPlanner& planner,
                            const planning::InsertionStep& step, const planning::Path& path);
+
+/// A plan's CSVs' sidecar metadata (csv_metadata.hpp): "slender insertion plan, `what`", partial
+/// (with the stop's message) when the plan is not complete.
+CsvMetadata plan_csv_metadata(const planning::InsertionResult& plan, const std::string& what);
 
 /// What `navigate --out DIR` writes of one plan `name` ("insertion", "retraction"): file name →
 /// contents (NAME-steps.csv, NAME.json with the summary and every step, and, when the plan can be

@@ -22,4 +22,11 @@ std::string fk_to_text(const model::RobotModel& model, const kinematics::Kinemat
 nlohmann::json fk_to_json(const model::RobotModel& model, const VectorX& q, const kinematics::KinematicsResult& kin,
                           bool tool_only);
 
+/// Every cable's length change dL at configuration q and its motor displacement −dL: a table
+/// with what the columns mean.
+std::string cables_to_text(const model::RobotModel& model, const VectorX& dL);
+/// The same as JSON ("slender.cables/1"): robot, configuration, per cable its name, section,
+/// length_change_m and displacement_m.
+nlohmann::json cables_to_json(const model::RobotModel& model, const VectorX& q, const VectorX& dL);
+
 }  // namespace slender::io
