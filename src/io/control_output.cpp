@@ -275,8 +275,7 @@ std::vector<std::pair<std::string, std::string>> closed_loop_files(const model::
                                                                    const planning::PlanSummary& open_loop,
                                                                    const control::ClosedLoopResult& result,
                                                                    const control::ClosedLoopSummary& summary) {
-  CsvMetadata steps{"slender closed-loop insertion, steps", !result.is_complete(), false, {}};
-  if (steps.partial) steps.comments.push_back("PARTIAL, the steps up to the stop: " + result.message);
+  const CsvMetadata steps{"slender closed-loop insertion, steps", !result.is_complete(), false, {}};
   std::vector<std::pair<std::string, std::string>> files;
   add_csv_with_sidecar(files, "closed-loop-steps.csv", closed_loop_steps_csv(model, plan, result), steps);
   files.emplace_back("closed-loop.json", closed_loop_to_json(model, plan, open_loop, result, summary).dump(1) + "\n");

@@ -426,8 +426,7 @@ std::string plan_steps_table(const planning::InsertionResult& plan, double every
 CsvMetadata plan_csv_metadata(const planning::InsertionResult& plan, const std::string& what) {
   CsvMetadata m;
   m.title = fmt::format("slender {} plan, {}", plan.retraction ? "retraction" : "insertion", what);
-  m.partial = !plan.is_complete();
-  if (m.partial) m.comments.push_back("PARTIAL, the steps up to the stop: " + plan.message);
+  m.partial = !plan.is_complete();  // the steps CSV's own comment line says why
   return m;
 }
 

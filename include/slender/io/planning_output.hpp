@@ -43,7 +43,7 @@ std::string plot_scene_svg(const planning::Scene& scene, const planning::Inserti
                            const planning::InsertionStep& step, const planning::Path& path);
 
 /// A plan's CSVs' sidecar metadata (csv_metadata.hpp): "slender insertion plan, `what`", partial
-/// (with the stop's message) when the plan is not complete.
+/// when the plan is not complete (the steps CSV's comment line, moved into the sidecar, says why).
 CsvMetadata plan_csv_metadata(const planning::InsertionResult& plan, const std::string& what);
 
 /// What `navigate --out DIR` writes of one plan `name` ("insertion", "retraction"): file name →
