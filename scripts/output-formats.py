@@ -31,6 +31,7 @@ import tempfile
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SCHEMAS = ROOT / "docs" / "schemas"
 TENSIONS_6N = ",".join(["6"] * 29)
+DISPLACEMENTS_MM = ",".join(["0.05"] * 29)
 
 # (name, arguments, exit codes accepted, slow). {out} is a fresh directory for the sample's files,
 # {work} the directory of all samples' (a sample may read what an earlier one wrote).
@@ -43,6 +44,9 @@ SAMPLES = [
     ("inverse", ["statics", "inverse", "--shape", "cc", "--json"], {0}, False),
     ("inverse-overload", ["statics", "inverse", "--shape", "cc", "--payload-g", "3000", "--json"], {1}, False),
     ("forward-tension", ["statics", "forward", "--tensions-n", TENSIONS_6N, "--json"], {0}, False),
+    ("forward-displacement", ["statics", "forward", "--displacements-mm", DISPLACEMENTS_MM, "--json"], {0}, False),
+    ("forward-mixed", ["statics", "forward", "--displacements-mm", DISPLACEMENTS_MM, "--tensions-n", TENSIONS_6N,
+                       "--hold", "s1+=tension", "--json"], {0}, False),
     ("reversal", ["statics", "reversal", "--shape", "cc", "--json"], {0}, False),
     ("stiffness", ["stiffness", "--json"], {0}, False),
     ("friction", ["experiment", "friction", "--out", "{out}", "--json"], {0}, False),
