@@ -76,8 +76,9 @@ void forward(const model::RobotModel& model, const VectorX& q, KinematicsResult&
   const int n = model.joint_count();
   result.X_WD.resize(n + 1);
   result.X_WD[0] = model.X_WB();
-  JointStep step;
+  result.steps.resize(n);
   for (int i = 0; i < n; ++i) {
+    JointStep& step = result.steps[i];
     joint_step(joints[i].segment_length, bend_vector(joints[i], q), step);
     const Isometry3& X_WP = result.X_WD[i];
     Isometry3& X_WC = result.X_WD[i + 1];
@@ -92,7 +93,7 @@ void forward(const model::RobotModel& model, const VectorX& q, KinematicsResult&
   const Vector3 p_WT = result.X_WT.translation();
   for (int i = 0; i < n; ++i) {
     const model::Joint& j = joints[i];
-    joint_step(j.segment_length, bend_vector(j, q), step);
+    const JointStep& step = result.steps[i];
     const Matrix3& R_WP = result.X_WD[i].linear();
     const Vector3& o_WC = result.X_WD[i + 1].translation();
     for (int k = 0; k < j.dof; ++k) {
@@ -115,10 +116,13 @@ void joint_twists(const model::RobotModel& model, const VectorX& q, const Kinema
   const int nq = model.coordinate_count();
   twists.w_W.resize(3, nq);
   twists.v_W.resize(3, nq);
-  JointStep step;
+  // The steps forward() kept at this q, or (a result filled otherwise) computed here.
+  const bool kept = static_cast<int>(kin.steps.size()) == model.joint_count();
+  JointStep computed;
   for (const model::Joint& j : model.joints()) {
     const int i = static_cast<int>(&j - model.joints().data());
-    joint_step(j.segment_length, bend_vector(j, q), step);
+    if (!kept) joint_step(j.segment_length, bend_vector(j, q), computed);
+    const JointStep& step = kept ? kin.steps[i] : computed;
     const Matrix3& R_WP = kin.X_WD[i].linear();
     for (int k = 0; k < j.dof; ++k) {
       const Eigen::Vector2d dbeta = bend_direction(j, k);

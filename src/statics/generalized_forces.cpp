@@ -203,29 +203,44 @@ void evaluate_passive_derivatives(const model::RobotModel& model, const VectorX&
     for (int c = j.coordinate; c < j.coordinate + j.dof; ++c)
       U.col(c) = v.col(c).cross(F[ji]) + S_rho[ji] * w.col(c) - S_rho[ji].trace() * w.col(c);
   }
-  // Off the diagonal blocks, ∂Q_c/∂q_d = w_c·U_d (joint of c proximal of d's) or
-  // w_d·U_c + M·(w_d × w_c) = w_d·(U_c + w_c × M) (distal): two small matrix products.
+  // Off the diagonal blocks, ∂Q_c/∂q_d = w_c·U_d (joint of c proximal of d's, d at or after the
+  // joint's first coordinate) or w_d·U_c + M·(w_d × w_c) = w_d·(U_c + w_c × M) (distal, d before
+  // it). Sums of three products each, written out: a matrix product packs its operands first,
+  // which costs more than these sums (the same sums, in the same order).
   Eigen::Matrix<double, 3, Eigen::Dynamic> U_moment(3, nq);
   for (int c = 0; c < nq; ++c) U_moment.col(c) = U.col(c) + w.col(c).cross(M);
-  t.dQ_passive.noalias() = w.transpose() * U;            // (c, d) = w_c·U_d
-  MatrixX& distal = t.dQ_passive_scratch;
-  distal.noalias() = U_moment.transpose() * w;          // (c, d) = U'_c·w_d
+  std::vector<int>& first_of = t.first_coordinate_of;
+  first_of.resize(nq);
+  for (const model::Joint& j : model.joints())
+    for (int c = j.coordinate; c < j.coordinate + j.dof; ++c) first_of[c] = j.coordinate;
+  t.dQ_passive.resize(nq, nq);
+  for (int d = 0; d < nq; ++d)
+    for (int c = 0; c < nq; ++c) {
+      double h = 0.0;
+      if (d < first_of[c]) {
+        for (int k = 0; k < 3; ++k) h += U_moment(k, c) * w(k, d);
+      } else {
+        for (int k = 0; k < 3; ++k) h += w(k, c) * U(k, d);
+      }
+      t.dQ_passive(c, d) = h;
+    }
   for (const model::Joint& j : model.joints()) {
     const int ji = static_cast<int>(&j - model.joints().data());
     const int first = j.coordinate, end = j.coordinate + j.dof;
-    // Rows of this joint: columns of proximal joints come from the distal product.
-    for (int c = first; c < end; ++c) t.dQ_passive.row(c).head(first) = distal.row(c).head(first);
     // Its own block: second derivatives of its own step.
-    for (int c = first; c < end; ++c)
-      for (int d = first; d < end; ++d) {
+    for (int d = first; d < end; ++d) {
+      SecondDerivativeSteps steps;  // one pair of steps per d, for every c of the joint
+      second_derivative_steps(j, q, d - first, steps);
+      for (int c = first; c < end; ++c) {
         Vector3 P_ab, Omega_ab;
-        joint_step_second_derivatives(j, q, c - first, d - first, P_ab, Omega_ab);
+        second_derivatives_from(j, steps, c - first, P_ab, Omega_ab);
         const Matrix3& R_WP = X_WD[ji].linear();
         const Vector3 v_ab = R_WP * P_ab, w_ab = R_WP * Omega_ab;
         double h = F[ji].dot(v_ab) + ((skew(w_ab) + skew(w.col(c)) * skew(w.col(d))) * S_rho[ji]).trace() + M.dot(w_ab);
         if (c == d) h -= j.stiffness;
         t.dQ_passive(c, d) = h;
       }
+    }
   }
   // A wall's push depends on where its disk is: + (∂p/∂q_c)ᵀ·∂f/∂p·(∂p/∂q_d) over the coordinates
   // proximal of the disk, ∂p/∂q_c = v_c + w_c × (p − o_j(c)) (the constant-force part is above).
@@ -246,14 +261,24 @@ void evaluate_passive_derivatives(const model::RobotModel& model, const VectorX&
 
 // Second derivatives of one joint's step, for coordinate pair (a, b) of that joint, in the
 // proximal disk frame: ∂²P/∂q_a∂q_b and ∂Ω_a/∂q_b.
-void joint_step_second_derivatives(const model::Joint& joint, const VectorX& q, int a, int b, Vector3& P_ab, Vector3& Omega_ab) {
+void second_derivative_steps(const model::Joint& joint, const VectorX& q, int b, SecondDerivativeSteps& steps) {
   const Eigen::Vector2d beta = bend_vector(joint, q);
-  const Eigen::Vector2d ea = bend_direction(joint, a), eb = bend_direction(joint, b);
-  JointStep plus, minus;
-  kinematics::joint_step(joint.segment_length, beta + kSecondDerivativeStep * eb, plus);
-  kinematics::joint_step(joint.segment_length, beta - kSecondDerivativeStep * eb, minus);
-  P_ab = (plus.dP_dbeta - minus.dP_dbeta) * ea / (2 * kSecondDerivativeStep);
-  Omega_ab = (plus.omega_dbeta - minus.omega_dbeta) * ea / (2 * kSecondDerivativeStep);
+  const Eigen::Vector2d eb = bend_direction(joint, b);
+  kinematics::joint_step(joint.segment_length, beta + kSecondDerivativeStep * eb, steps.plus);
+  kinematics::joint_step(joint.segment_length, beta - kSecondDerivativeStep * eb, steps.minus);
+}
+
+void second_derivatives_from(const model::Joint& joint, const SecondDerivativeSteps& steps, int a, Vector3& P_ab,
+                             Vector3& Omega_ab) {
+  const Eigen::Vector2d ea = bend_direction(joint, a);
+  P_ab = (steps.plus.dP_dbeta - steps.minus.dP_dbeta) * ea / (2 * kSecondDerivativeStep);
+  Omega_ab = (steps.plus.omega_dbeta - steps.minus.omega_dbeta) * ea / (2 * kSecondDerivativeStep);
+}
+
+void joint_step_second_derivatives(const model::Joint& joint, const VectorX& q, int a, int b, Vector3& P_ab, Vector3& Omega_ab) {
+  SecondDerivativeSteps steps;
+  second_derivative_steps(joint, q, b, steps);
+  second_derivatives_from(joint, steps, a, P_ab, Omega_ab);
 }
 
 DirectionMask direction_mask(const std::vector<FrictionDirection>& directions) {

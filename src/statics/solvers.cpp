@@ -460,7 +460,11 @@ bool reduce(const System& sys, int nq, ReducedSystem& r, VectorX& delta) {
     for (int c = 0; c < nq; ++c)
       if (r.locked[c]) rhs -= sys.J(row, c) * delta[c];
     r.rhs[a] = rhs;
-    for (int b = 0; b < r.n; ++b) J(a, b) = sys.J(row, r.columns[b]);
+  }
+  // Column by column: both matrices are column-major.
+  for (int b = 0; b < r.n; ++b) {
+    const auto column = sys.J.col(r.columns[b]);
+    for (int a = 0; a < r.n; ++a) J(a, b) = column[r.rows[a]];
   }
   return true;
 }

@@ -38,6 +38,9 @@ struct KinematicsResult {
   /// Tool Jacobian (6 × coordinates): rows 0–2 ∂p_WT/∂q, rows 3–5 the angular velocity of
   /// the tool per unit q̇, both in W. Filled only when asked for.
   Matrix6X J_T_q;
+  /// Each joint's step at q ([i]: joint i), kept so that the Jacobian and the twists
+  /// (joint_twists) need not compute them again.
+  std::vector<JointStep> steps;
 };
 
 /// Forward kinematics into a caller-owned result (no allocation after the first call).

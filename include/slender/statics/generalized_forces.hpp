@@ -29,7 +29,7 @@ struct ConfigurationTerms {
   VectorX Q_passive;       ///< gravity + external + elastic [N·m]
   bool has_derivatives = false;
   MatrixX dQ_passive;      ///< ∂Q_passive/∂q (coordinates × coordinates)
-  MatrixX dQ_passive_scratch;  ///< a buffer of its evaluation
+  std::vector<int> first_coordinate_of;  ///< a buffer of its evaluation: each coordinate's joint's first
   /// Per joint, over the points distal of it: force F, Σ p×f, Σ p·fᵀ (values; the derivatives reuse them).
   struct DistalLoads {
     std::vector<Vector3> F, N;
@@ -88,5 +88,14 @@ void stretch_compliance_gradient(const model::RobotModel& model, const Configura
 /// axis (central differences of the analytic first derivatives, h = 1e-6 rad).
 void joint_step_second_derivatives(const model::Joint& joint, const VectorX& q, int a, int b, Vector3& P_ab,
                                    Vector3& Omega_ab);
+
+/// The two steps of the central differences above for coordinate b of the joint (β ± h·e_b),
+/// shared by every a: second_derivatives_from(steps, a) is joint_step_second_derivatives(a, b).
+struct SecondDerivativeSteps {
+  kinematics::JointStep plus, minus;
+};
+void second_derivative_steps(const model::Joint& joint, const VectorX& q, int b, SecondDerivativeSteps& steps);
+void second_derivatives_from(const model::Joint& joint, const SecondDerivativeSteps& steps, int a, Vector3& P_ab,
+                             Vector3& Omega_ab);
 
 }  // namespace slender::statics
