@@ -13,6 +13,13 @@ option(SLENDER_BUILD_APPS "Build the slender command-line tool" ON)
 option(SLENDER_BUILD_LONG_TESTS "Build the long tests (tests/*/*_long_test.cpp); the sanitizer build, which never runs them, does not" ON)
 option(SLENDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SLENDER_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; the library with ASan + UBSan and fuzzer coverage)" OFF)
+# The Python module (python/, docs/python.md). Not under the sanitizers: an extension built with
+# ASan cannot be loaded into an interpreter that is not.
+set(_slender_python_default ON)
+if(SLENDER_SANITIZE OR SLENDER_FUZZ)
+  set(_slender_python_default OFF)
+endif()
+option(SLENDER_BUILD_PYTHON "Build the Python module slender (pybind11, numpy) and its pytest suite" ${_slender_python_default})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -54,6 +61,17 @@ target_link_libraries(slender_all INTERFACE ${SLENDER_MODULE_TARGETS})
 if(SLENDER_BUILD_APPS)
   find_package(CLI11 REQUIRED)
   add_subdirectory(apps/slender)
+endif()
+
+# Debian's interpreter, which has numpy and pytest (python3-numpy, python3-pytest), rather than the
+# first python3 on PATH, unless -DPython_EXECUTABLE says otherwise.
+if(SLENDER_BUILD_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the module is built for")
+  endif()
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+  add_subdirectory(python)
 endif()
 
 # The libFuzzer targets (docs/fuzzing.md; `make fuzz` builds and runs them).

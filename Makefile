@@ -25,7 +25,8 @@ deps:
 
 # The CLI's and the tests' own code at -O1, the library at Release's -O3 (cmake/SlenderHelpers.cmake).
 $(BUILD_DIR)/CMakeCache.txt: | deps
-	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DSLENDER_APP_OPTIMIZATION=-O1 $(CMAKE_FLAGS)
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DSLENDER_APP_OPTIMIZATION=-O1 \
+	      -DPython_EXECUTABLE=/usr/bin/python3 $(CMAKE_FLAGS)
 
 # The library, the CLI and the tests (not the benchmarks: `make bench`).
 build: deps $(BUILD_DIR)/CMakeCache.txt
@@ -58,7 +59,7 @@ test-long: build
 build-sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1" \
 	      -DSLENDER_APP_OPTIMIZATION=-O0 -DSLENDER_SANITIZE=ON -DSLENDER_BUILD_BENCHMARKS=OFF \
-	      -DSLENDER_BUILD_LONG_TESTS=OFF $(CMAKE_FLAGS)
+	      -DSLENDER_BUILD_LONG_TESTS=OFF -DSLENDER_BUILD_PYTHON=OFF $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 
 test-sanitize: build-sanitize
@@ -75,7 +76,7 @@ bench: deps $(BUILD_DIR)/CMakeCache.txt
 build-fuzz: deps
 	cmake -S . -B $(FUZZ_DIR) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1" -DSLENDER_FUZZ=ON -DSLENDER_BUILD_TESTS=OFF \
-	      -DSLENDER_BUILD_BENCHMARKS=OFF -DSLENDER_BUILD_APPS=OFF -DSLENDER_PCH=OFF $(CMAKE_FLAGS)
+	      -DSLENDER_BUILD_BENCHMARKS=OFF -DSLENDER_BUILD_APPS=OFF -DSLENDER_BUILD_PYTHON=OFF -DSLENDER_PCH=OFF $(CMAKE_FLAGS)
 	cmake --build $(FUZZ_DIR) -j $(JOBS)
 
 # Each target for FUZZ_SECONDS on its own copy of fuzz/corpus/<target> in $(FUZZ_DIR)/corpus

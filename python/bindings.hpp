@@ -1,0 +1,52 @@
+#pragma once
+// What the binding files share: the robot handle, the argument checks (with the CLI's wording, so
+// that a bad value reads the same from Python as from the command line) and the numpy conversions.
+// No computing of its own: every number comes from the library.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include "slender/core/types.hpp"
+#include "slender/kinematics/configuration.hpp"
+#include "slender/model/robot_model.hpp"
+
+namespace slender::python {
+
+namespace py = pybind11;
+
+/// A compiled robot, shared by every result that needs it (immutable, so safe across threads).
+struct Robot {
+  std::shared_ptr<const model::RobotModel> model;
+  std::string path;  ///< the file it was loaded from ("" when parsed from text)
+  const model::RobotModel& get() const { return *model; }
+};
+
+/// Joint coordinates q [rad] as the library takes them: the robot's coordinate count, every value
+/// finite and within its joint's interlocks. @throws InvalidArgument naming `what` (the argument).
+VectorX checked_joint_angles(const model::RobotModel& model, const Eigen::Ref<const VectorX>& q, const std::string& what);
+
+/// A section configuration from an (s, 2) array of (θ, φ) [rad] (φ read only for 2-DoF sections).
+/// @throws InvalidArgument for a wrong shape or a value that is not finite.
+kinematics::SectionConfiguration sections_from_array(const model::RobotModel& model,
+                                                     const Eigen::Ref<const MatrixX>& sections, const std::string& what);
+/// The (s, 2) array of (θ, φ) [rad] of a section configuration (φ = 0 for 1-DoF sections).
+MatrixX sections_to_array(const kinematics::SectionConfiguration& configuration);
+
+/// A homogeneous 4 × 4 matrix of a transform.
+Eigen::Matrix4d matrix_of(const Isometry3& X);
+/// An (n, 4, 4) array of transforms.
+py::array_t<double> stack_of(const std::vector<Isometry3>& frames);
+
+/// Refuses a keyword value outside its range as the CLI refuses a flag's ("payload_kg: -1 is out of
+/// range (must be ≥ 0) [kg]"). @throws InvalidArgument.
+void check_non_negative(double value, const std::string& what, const std::string& unit);
+
+void bind_robot(py::module_& m);
+void bind_kinematics(py::module_& m);
+void bind_statics(py::module_& m);
+
+}  // namespace slender::python

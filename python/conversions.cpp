@@ -1,0 +1,65 @@
+// The argument checks and numpy conversions the binding files share (bindings.hpp).
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "bindings.hpp"
+#include "slender/core/error.hpp"
+#include "slender/io/text_table.hpp"
+
+namespace slender::python {
+
+VectorX checked_joint_angles(const model::RobotModel& model, const Eigen::Ref<const VectorX>& q, const std::string& what) {
+  // The CLI's words for --joints-deg (io::parse_joints_deg), the argument's name for the flag's.
+  if (q.size() != model.coordinate_count())
+    throw InvalidArgument(fmt::format("{}: expected {} joint angles, got {}", what, model.coordinate_count(), q.size()));
+  for (Eigen::Index i = 0; i < q.size(); ++i)
+    if (!std::isfinite(q[i])) throw InvalidArgument(fmt::format("{}: item {} '{}' is not a number", what, i + 1, q[i]));
+  VectorX checked = q;
+  kinematics::check_joint_limits(model, checked);
+  return checked;
+}
+
+kinematics::SectionConfiguration sections_from_array(const model::RobotModel& model,
+                                                     const Eigen::Ref<const MatrixX>& sections, const std::string& what) {
+  if (sections.rows() != model.section_count() || sections.cols() != 2)
+    throw InvalidArgument(fmt::format("{}: expected an array of shape ({}, 2), (θ, φ) [rad] per section, got ({}, {})",
+                                      what, model.section_count(), sections.rows(), sections.cols()));
+  kinematics::SectionConfiguration configuration(model.section_count());
+  for (int s = 0; s < model.section_count(); ++s) {
+    const bool two_dof = model.sections()[s].dof == 2;
+    if (!std::isfinite(sections(s, 0)) || (two_dof && !std::isfinite(sections(s, 1))))
+      throw InvalidArgument(fmt::format("{}: section {} is not a finite number", what, s + 1));
+    configuration[s] = {sections(s, 0), two_dof ? sections(s, 1) : 0.0};
+  }
+  return configuration;
+}
+
+MatrixX sections_to_array(const kinematics::SectionConfiguration& configuration) {
+  MatrixX a(static_cast<Eigen::Index>(configuration.size()), 2);
+  for (size_t s = 0; s < configuration.size(); ++s) a.row(static_cast<Eigen::Index>(s)) << configuration[s].theta, configuration[s].phi;
+  return a;
+}
+
+Eigen::Matrix4d matrix_of(const Isometry3& X) { return X.matrix(); }
+
+py::array_t<double> stack_of(const std::vector<Isometry3>& frames) {
+  py::array_t<double> out({static_cast<py::ssize_t>(frames.size()), py::ssize_t{4}, py::ssize_t{4}});
+  auto a = out.mutable_unchecked<3>();
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const Eigen::Matrix4d& X = frames[i].matrix();
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) a(static_cast<py::ssize_t>(i), r, c) = X(r, c);
+  }
+  return out;
+}
+
+void check_non_negative(double value, const std::string& what, const std::string& unit) {
+  // The CLI's words for a flag checked by non_negative() (apps/slender/cli.cpp).
+  if (!std::isfinite(value))
+    throw InvalidArgument(fmt::format("{}: {} is not a finite number (must be ≥ 0) [{}]", what, value, unit));
+  if (value < 0)
+    throw InvalidArgument(fmt::format("{}: {} is out of range (must be ≥ 0) [{}]", what, io::readable_number(value), unit));
+}
+
+}  // namespace slender::python
