@@ -201,7 +201,7 @@ void bind_result(py::module_& m) {
                             "The answer of a static solve: a status (not an exception) when it failed. Arrays are "
                             "read-only views; the cable order is the robot file's.")
       .def_property_readonly("status", [](const StaticsResult& r) { return std::string(statics::to_string(r.status)); },
-                             "'converged', 'max_iterations', ... as the CLI's JSON 'status'")
+                             "'converged', 'not converged (iteration limit)', 'infeasible', ... as the CLI's JSON 'status'")
       .def_property_readonly("converged", &StaticsResult::is_converged,
                              "True when converged (also when a cable is above its rated load)")
       .def_readonly("message", &StaticsResult::message)

@@ -79,13 +79,16 @@ foreach(module ${test_modules})
   endif()
 endforeach()
 
-# Install the library to a scratch prefix and build a small consumer against it.
+# Install the library to a scratch prefix and build a small consumer against it (and import the
+# installed Python module, when there is one).
 add_test(NAME install_and_consume
   COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
     -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
     -DSANITIZE=${SLENDER_SANITIZE}
+    "-DPYTHON=$<$<TARGET_EXISTS:slender_python>:${Python_EXECUTABLE}>"
+    "-DPYTHON_DIR=$<$<TARGET_EXISTS:slender_python>:${SLENDER_PYTHON_INSTALL_DIR}>"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300 LABELS unit
                      ENVIRONMENT "SLENDER_DATA_DIR=${PROJECT_SOURCE_DIR}")

@@ -31,3 +31,17 @@ if(NOT out STREQUAL "0.000000 0.000000 -0.715000")
   message(FATAL_ERROR "the consumer printed '${out}', expected the straight tool at 0 0 -0.715")
 endif()
 message(STATUS "consumer: ${out}")
+# The installed Python module (when built): importable from the prefix, its default robot the
+# installed one.
+if(PYTHON AND PYTHON_DIR)
+  set(ENV{PYTHONPATH} ${WORK_DIR}/prefix/${PYTHON_DIR})
+  set(ENV{SLENDER_DATA_DIR} ${WORK_DIR}/prefix/share/slender)
+  execute_process(COMMAND ${PYTHON} -c
+                    "import slender; r = slender.load_robot(); print(round(slender.forward(r, [0.0] * r.coordinate_count).X_WT[2, 3], 6))"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(STRIP "${out}" out)
+  if(NOT rc EQUAL 0 OR NOT out STREQUAL "-0.715")
+    message(FATAL_ERROR "the installed Python module failed (${rc}): '${out}'\n${err}")
+  endif()
+  message(STATUS "installed Python module: ${out}")
+endif()

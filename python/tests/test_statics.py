@@ -1,0 +1,154 @@
+"""Statics from Python equal the CLI's JSON for the same request (to 1e-12); options, warm starts,
+workspaces, summaries and threads."""
+import concurrent.futures
+
+import numpy as np
+import pytest
+
+import slender
+
+TOL = 1e-12
+
+
+@pytest.fixture(scope="module")
+def cc_q(robot):
+    return slender.joints_from_sections(robot, slender.shape(robot, "cc"))
+
+
+@pytest.fixture(scope="module")
+def cc_loaded(robot, cc_q):
+    return slender.inverse(robot, q=cc_q, payload_kg=0.125)
+
+
+def assert_same_as_cli(result, doc):
+    assert result.status == doc["status"]
+    assert result.converged == doc["converged"]
+    assert result.message == doc["message"]
+    assert result.iterations == doc["iterations"]
+    assert result.residual == pytest.approx(doc["residual_nm"], rel=0, abs=TOL)
+    assert result.friction_fraction == doc["friction_fraction"]
+    cables = doc["cables"]
+    np.testing.assert_allclose(result.tensions, [c["tension_n"] for c in cables], rtol=0, atol=TOL)
+    np.testing.assert_allclose(result.displacements, [c["displacement_m"] for c in cables], rtol=0, atol=TOL)
+    np.testing.assert_allclose(result.length_changes, [c["length_change_m"] for c in cables], rtol=0, atol=TOL)
+    np.testing.assert_allclose(result.stretches, [c["stretch_m"] for c in cables], rtol=0, atol=TOL)
+    np.testing.assert_allclose(result.joint_angles, doc["joint_angles_rad"], rtol=0, atol=TOL)
+    np.testing.assert_allclose(result.contact_moments, doc["contact_moments_nm"], rtol=0, atol=TOL)
+    np.testing.assert_allclose(result.X_WT[:3, 3], doc["X_WT"]["position_m"], rtol=0, atol=TOL)
+    np.testing.assert_allclose(result.X_WT[:3, :3], doc["X_WT"]["rotation"], rtol=0, atol=TOL)
+    assert result.stability_checked == doc["stability"]["checked"]
+    assert result.stable == doc["stability"]["stable"]
+    assert result.control_mode == doc["stability"]["control"]
+    assert result.min_stiffness_eigenvalue == pytest.approx(
+        doc["stability"]["min_stiffness_eigenvalue_nm_per_rad"], rel=1e-12, abs=TOL)
+    assert result.slack_cables == doc["slack_cables"]
+
+
+def cable_list(values, scale=1.0):
+    return ",".join(repr(float(v) * scale) for v in values)
+
+
+def test_inverse_equals_cli(robot, cli, cc_loaded):
+    doc = cli.json("statics", "inverse", "--shape", "cc", "--payload-g", "125")
+    assert cc_loaded.converged
+    assert_same_as_cli(cc_loaded, doc)
+    assert cc_loaded.tensions.shape == (robot.cable_count,)
+    assert cc_loaded.joint_angles.shape == (robot.coordinate_count,)
+    assert len(cc_loaded.at_limit) == robot.coordinate_count
+
+
+def test_inverse_unloaded_and_released_equals_cli(robot, cli, cc_q):
+    doc = cli.json("statics", "inverse", "--shape", "cc", "--friction", "release")
+    assert_same_as_cli(slender.inverse(robot, q=cc_q, friction="release"), doc)
+
+
+def test_inverse_from_sections_is_the_same_shape(robot, cc_loaded):
+    from_sections = slender.inverse(robot, slender.shape(robot, "cc"), payload_kg=0.125)
+    assert from_sections.converged
+    np.testing.assert_allclose(from_sections.tensions, cc_loaded.tensions, atol=1e-9)
+    straight = slender.inverse(robot)
+    assert straight.converged
+    np.testing.assert_allclose(straight.joint_angles, np.zeros(robot.coordinate_count), atol=1e-6)
+
+
+def test_forward_tension_equals_cli(robot, cli, cc_loaded):
+    doc = cli.json("statics", "forward", "--tensions-n", cable_list(cc_loaded.tensions), "--payload-g", "125")
+    result = slender.forward_tension(robot, cc_loaded.tensions, payload_kg=0.125)
+    assert_same_as_cli(result, doc)
+
+
+def test_forward_displacement_equals_cli(robot, cli, cc_loaded):
+    mm = cable_list(cc_loaded.displacements, 1e3)
+    doc = cli.json("statics", "forward", "--displacements-mm", mm, "--payload-g", "125")
+    u = np.array([float(v) * 1e-3 for v in mm.split(",")])  # as the CLI reads --displacements-mm
+    result = slender.forward_displacement(robot, u, payload_kg=0.125)
+    assert_same_as_cli(result, doc)
+    # From the inverse's own solution: it stays there.
+    warm = slender.forward_displacement(robot, cc_loaded.displacements, start=cc_loaded, payload_kg=0.125)
+    assert warm.converged and warm.summary.warm_start
+    np.testing.assert_allclose(warm.joint_angles, cc_loaded.joint_angles, atol=1e-7)
+
+
+def test_options_reach_the_solver(robot, cc_q):
+    o = slender.Options()
+    assert o.max_iterations == 200 and o.fallbacks and o.stability == "eigenvalue"
+    o.stability = "none"
+    r = slender.inverse(robot, q=cc_q, payload_kg=0.125, options=o)
+    assert r.converged and not r.stability_checked
+    o.max_iterations = 1
+    o.fallbacks = False
+    r = slender.inverse(robot, q=cc_q, payload_kg=0.125, options=o)
+    assert r.status == "not converged (iteration limit)" and not r.converged
+    assert r.summary.solves == 1
+    o.sum_sensitivity = True
+    o.max_iterations = 200
+    r = slender.inverse(robot, q=cc_q, payload_kg=0.125, options=o)
+    assert r.sum_sensitivity.shape == (robot.coordinate_count, robot.dof)
+    with pytest.raises(slender.InvalidArgument, match="stability"):
+        o.stability = "sometimes"
+    o.residual_tolerance = -1.0
+    with pytest.raises(slender.InvalidArgument):
+        o.validate()
+    with pytest.raises(slender.InvalidArgument):
+        slender.inverse(robot, q=cc_q, options=o)
+
+
+def test_warm_start_with_a_workspace(robot, cc_q, cc_loaded):
+    nearby = slender.shape(robot, "cc")
+    nearby[1:, 0] += np.radians(np.where(np.array(robot.section_dofs[1:]) == 1, -1.0, 1.0))
+    o = slender.Options()
+    o.stability = "none"
+    start = slender.inverse(robot, nearby, payload_kg=0.125, options=o)
+    w = slender.Workspace()
+    warm = slender.inverse(robot, q=cc_q, payload_kg=0.125, options=o, warm_start=start, workspace=w)
+    again = slender.inverse(robot, q=cc_q, payload_kg=0.125, options=o, warm_start=start, workspace=w)
+    assert warm.converged and warm.summary.warm_start
+    np.testing.assert_array_equal(warm.tensions, again.tensions)
+    np.testing.assert_allclose(warm.tensions, cc_loaded.tensions, atol=1e-7)
+    assert "converged" in warm.brief_report()
+    assert warm.full_report().startswith(warm.brief_report())
+
+
+def test_solves_in_threads_give_the_same_answers(robot, cc_q, cc_loaded):
+    # The GIL is released inside a solve; each thread has its own (default) workspace.
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        results = list(pool.map(lambda _: slender.inverse(robot, q=cc_q, payload_kg=0.125), range(4)))
+    for r in results:
+        np.testing.assert_array_equal(r.tensions, cc_loaded.tensions)
+
+
+def test_external_force_and_moment(robot, cc_q, cc_loaded):
+    # 0.125 kg under gravity as an external force in W is the same load.
+    force = 0.125 * robot.gravity_W
+    r = slender.inverse(robot, q=cc_q, tool_force_W=force, tool_moment_W=[0.0, 0.0, 0.0])
+    np.testing.assert_allclose(r.tensions, cc_loaded.tensions, atol=1e-6)
+
+
+def test_stiffness_sweep(robot):
+    sweep = slender.stiffness(robot, slender.shape(robot, "cc"), [0.0, 0.0454])
+    assert sweep.ok, sweep.message
+    assert len(sweep.points) == 2
+    assert sweep.points[0].deflection == pytest.approx(0.0, abs=1e-9)
+    assert sweep.points[1].deflection > 0
+    assert sweep.points[1].displacement_W.shape == (3,)
+    assert sweep.points[1].result.converged
