@@ -58,11 +58,6 @@ add_library(slender::slender ALIAS slender_all)
 set_target_properties(slender_all PROPERTIES EXPORT_NAME slender)
 target_link_libraries(slender_all INTERFACE ${SLENDER_MODULE_TARGETS})
 
-if(SLENDER_BUILD_APPS)
-  find_package(CLI11 REQUIRED)
-  add_subdirectory(apps/slender)
-endif()
-
 # Debian's interpreter, which has numpy and pytest (python3-numpy, python3-pytest), rather than the
 # first python3 on PATH, unless -DPython_EXECUTABLE says otherwise.
 if(SLENDER_BUILD_PYTHON)
@@ -71,7 +66,13 @@ if(SLENDER_BUILD_PYTHON)
   endif()
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
   find_package(pybind11 2.6 CONFIG REQUIRED)
-  add_subdirectory(python)
+  set(SLENDER_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages" CACHE STRING
+      "Where `cmake --install` puts the Python module, relative to the prefix (Debian's interpreter reads <prefix>/lib/python3.X/dist-packages)")
+endif()
+
+if(SLENDER_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+  add_subdirectory(apps/slender)
 endif()
 
 # The libFuzzer targets (docs/fuzzing.md; `make fuzz` builds and runs them).
@@ -83,6 +84,11 @@ if(SLENDER_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+# The Python module after tests/, whose enable_testing() lets it register its pytest files.
+if(SLENDER_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # The benchmarks are built by `make bench` (target slender_bench), not by the default build:

@@ -15,8 +15,6 @@ target_link_libraries(slender_python PRIVATE slender::slender slender_build_opti
 add_custom_command(TARGET slender_python POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/slender.pyi ${CMAKE_CURRENT_BINARY_DIR}/slender.pyi)
 
-set(SLENDER_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages" CACHE STRING
-    "Where `cmake --install` puts the Python module, relative to the prefix (Debian's interpreter reads <prefix>/lib/python3.X/dist-packages)")
 install(TARGETS slender_python LIBRARY DESTINATION ${SLENDER_PYTHON_INSTALL_DIR})
 install(FILES slender.pyi DESTINATION ${SLENDER_PYTHON_INSTALL_DIR})
 
