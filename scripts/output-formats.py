@@ -88,7 +88,7 @@ TITLES = {  # schema → what writes it
     "slender.experiment.all/1": "slender experiment all --json: the four tests",
     "slender.fit/1": "slender fit --json: fitted parameters, standard errors, residuals",
     "slender.navigate/1": "slender navigate --json: the insertion (and retraction) summaries",
-    "slender.plan/1": "navigate --out DIR/insertion.json, mission's plan: one plan, step by step",
+    "slender.plan/1": "navigate --out DIR/insertion.json and mission's out/mission/insertion.json: one plan, step by step",
     "slender.trajectory/1": "navigate --out DIR/insertion-trajectory.json, mission's trajectory.json",
     "slender.reach/1": "slender reach --json: the tool placed at one liner point",
     "slender.reach-patch/1": "slender reach --patch --json: the repair patch map",

@@ -57,6 +57,7 @@ std::vector<std::pair<std::string, std::string>> mission_files(const planning::P
   const auto& model = s.planner->model();
   std::vector<std::pair<std::string, std::string>> files;
   add_csv_with_sidecar(files, "insertion-steps.csv", plan_steps_csv(model, r.plan), plan_csv_metadata(r.plan, "steps"));
+  files.emplace_back("insertion.json", plan_to_json(model, r.plan, r.summary).dump(1) + "\n");
   if (r.trajectory) {
     add_csv_with_sidecar(files, "trajectory.csv", trajectory_csv(model, *r.trajectory),
                          plan_csv_metadata(r.plan, "trajectory (motor positions in time)"));

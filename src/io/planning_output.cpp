@@ -423,6 +423,13 @@ std::string plan_steps_table(const planning::InsertionResult& plan, double every
   return t.render();
 }
 
+nlohmann::json plan_to_json(const model::RobotModel& model, const planning::InsertionResult& plan,
+                            const planning::PlanSummary& summary) {
+  nlohmann::json j = plan_summary_to_json(model, plan, summary);
+  j["step_details"] = plan_steps_to_json(model, plan);
+  return j;
+}
+
 CsvMetadata plan_csv_metadata(const planning::InsertionResult& plan, const std::string& what) {
   CsvMetadata m;
   m.title = fmt::format("slender {} plan, {}", plan.retraction ? "retraction" : "insertion", what);
@@ -436,9 +443,7 @@ std::vector<std::pair<std::string, std::string>> plan_files(const model::RobotMo
                                                             const planning::TrajectoryOptions& trajectory) {
   std::vector<std::pair<std::string, std::string>> files;
   add_csv_with_sidecar(files, name + "-steps.csv", plan_steps_csv(model, plan), plan_csv_metadata(plan, "steps"));
-  nlohmann::json j = plan_summary_to_json(model, plan, summary);
-  j["step_details"] = plan_steps_to_json(model, plan);
-  files.emplace_back(name + ".json", j.dump(1) + "\n");
+  files.emplace_back(name + ".json", plan_to_json(model, plan, summary).dump(1) + "\n");
   if (planning::can_time_parametrise(plan)) {
     const auto timed = planning::time_parametrise(plan, trajectory);
     add_csv_with_sidecar(files, name + "-trajectory.csv", trajectory_csv(model, timed),

@@ -32,8 +32,7 @@ TEST(PlanFrames, EveryStepsFramesAreThePlannersAtItsFeedPlannedAndLoaded) {
   const planning::InsertionPlanner planner(robot, scene, planning::path_from_scene(scene, robot.total_length()), checker, o);
   const planning::InsertionResult plan = planner.insert();
   ASSERT_TRUE(plan.is_complete()) << plan.message;
-  nlohmann::json j = plan_summary_to_json(planner.model(), plan, planning::summarize(planner.model(), plan));
-  j["step_details"] = plan_steps_to_json(planner.model(), plan);
+  nlohmann::json j = plan_to_json(planner.model(), plan, planning::summarize(planner.model(), plan));
   const auto path = std::filesystem::temp_directory_path() / ("slender-plan-" + std::to_string(::getpid()) + ".json");
   std::ofstream(path) << j.dump(1);
 

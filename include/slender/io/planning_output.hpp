@@ -42,6 +42,12 @@ std::string plot_plan_svg(const model::RobotModel& model, const planning::Insert
 std::string plot_scene_svg(const planning::Scene& scene, const planning::InsertionPlanner& planner,
                            const planning::InsertionStep& step, const planning::Path& path);
 
+/// A plan as one document (slender.plan/1): its summary and every step (`step_details`), as
+/// `navigate --out` writes NAME.json and `mission` writes insertion.json; `export frames --plan`
+/// reads it.
+nlohmann::json plan_to_json(const model::RobotModel& model, const planning::InsertionResult& plan,
+                            const planning::PlanSummary& summary);
+
 /// A plan's CSVs' sidecar metadata (csv_metadata.hpp): "slender insertion plan, `what`", partial
 /// when the plan is not complete (the steps CSV's comment line, moved into the sidecar, says why).
 CsvMetadata plan_csv_metadata(const planning::InsertionResult& plan, const std::string& what);
