@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "slender/core/error.hpp"
+#include "slender/io/json_output.hpp"
 #include "slender/io/staged_directory.hpp"
 
 namespace slender::io {
@@ -82,12 +83,7 @@ std::optional<CsvMetadata> read_csv_metadata(const std::filesystem::path& csv_pa
   std::ifstream in(sidecar, std::ios::binary);
   if (!in) return std::nullopt;
   const std::string file = sidecar.string();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ParseError(file, 0, "", fmt::format("not JSON: {}", e.what()));
-  }
+  const nlohmann::json j = parse_json(in, file);
   if (!j.is_object()) throw ParseError(file, 0, "", "expected a JSON object (schema slender.csv-metadata/1)");
   CsvMetadata m;
   auto text = [&](const char* key, std::string& to) {

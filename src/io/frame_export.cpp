@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -13,17 +12,29 @@
 
 namespace slender::io {
 
-std::string frames_n16_csv(const std::vector<Isometry3>& frames) {
-  std::ostringstream out;
+namespace {
+
+// The header's 16 names and one frame's row, column by column.
+std::string n16_header() {
+  std::string out;
   for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) out << (c + r == 0 ? "" : ",") << "g" << r + 1 << c + 1;
-  out << "\n";
-  for (const auto& X : frames) {
-    const Eigen::Matrix4d g = X.matrix();
-    for (int k = 0; k < 16; ++k) out << (k == 0 ? "" : ",") << fmt::format("{:.17g}", g(k % 4, k / 4) + 0.0);
-    out << "\n";
-  }
-  return out.str();
+    for (int r = 0; r < 4; ++r) out += fmt::format("{}g{}{}", c + r == 0 ? "" : ",", r + 1, c + 1);
+  return out;
+}
+
+std::string n16_row(const Isometry3& X) {
+  const Eigen::Matrix4d g = X.matrix();
+  std::string out;
+  for (int k = 0; k < 16; ++k) out += fmt::format("{}{:.17g}", k == 0 ? "" : ",", g(k % 4, k / 4) + 0.0);
+  return out;
+}
+
+}  // namespace
+
+std::string frames_n16_csv(const std::vector<Isometry3>& frames) {
+  std::string out = n16_header() + "\n";
+  for (const auto& X : frames) out += n16_row(X) + "\n";
+  return out;
 }
 
 namespace {
@@ -31,11 +42,7 @@ namespace {
 nlohmann::json read_json_file(const std::string& path, const char* what) {
   std::ifstream in(path);
   if (!in) throw ParseError(path, 0, "", fmt::format("cannot open the {}", what));
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ParseError(path, 0, "", fmt::format("not JSON: {}", e.what()));
-  }
+  return parse_json(in, path);
 }
 
 void check_robot(const model::RobotModel& model, const nlohmann::json& j, const std::string& path, const char* what) {
@@ -123,12 +130,9 @@ std::vector<PlanStepFrames> plan_frames_from_file(const model::RobotModel& model
 }
 
 std::string plan_frames_csv(const std::vector<PlanStepFrames>& steps) {
-  std::string out = "step," + frames_n16_csv({});
-  for (const auto& s : steps) {
-    const std::string rows = frames_n16_csv(s.frames);
-    std::istringstream lines(rows.substr(rows.find('\n') + 1));
-    for (std::string line; std::getline(lines, line);) out += fmt::format("{},{}\n", s.step, line);
-  }
+  std::string out = "step," + n16_header() + "\n";
+  for (const auto& s : steps)
+    for (const auto& X : s.frames) out += fmt::format("{},{}\n", s.step, n16_row(X));
   return out;
 }
 

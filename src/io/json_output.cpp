@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "io/detail/robot_schema.hpp"
+#include "slender/core/error.hpp"
 #include "slender/kinematics/configuration.hpp"
 
 namespace slender::io {
@@ -119,6 +122,14 @@ nlohmann::json vector_to_json(const VectorX& v) {
   nlohmann::json a = nlohmann::json::array();
   for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
   return a;
+}
+
+nlohmann::json parse_json(std::istream& in, const std::string& file) {
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ParseError(file, 0, "", fmt::format("not JSON: {}", e.what()));
+  }
 }
 
 nlohmann::json configuration_to_json(const model::RobotModel& model, const VectorX& q) {

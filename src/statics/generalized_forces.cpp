@@ -209,21 +209,18 @@ void evaluate_passive_derivatives(const model::RobotModel& model, const VectorX&
   // which costs more than these sums (the same sums, in the same order).
   Eigen::Matrix<double, 3, Eigen::Dynamic> U_moment(3, nq);
   for (int c = 0; c < nq; ++c) U_moment.col(c) = U.col(c) + w.col(c).cross(M);
-  std::vector<int>& first_of = t.first_coordinate_of;
-  first_of.resize(nq);
-  for (const model::Joint& j : model.joints())
-    for (int c = j.coordinate; c < j.coordinate + j.dof; ++c) first_of[c] = j.coordinate;
   t.dQ_passive.resize(nq, nq);
   for (int d = 0; d < nq; ++d)
-    for (int c = 0; c < nq; ++c) {
-      double h = 0.0;
-      if (d < first_of[c]) {
-        for (int k = 0; k < 3; ++k) h += U_moment(k, c) * w(k, d);
-      } else {
-        for (int k = 0; k < 3; ++k) h += w(k, c) * U(k, d);
+    for (const model::Joint& j : model.joints())
+      for (int c = j.coordinate; c < j.coordinate + j.dof; ++c) {
+        double h = 0.0;
+        if (d < j.coordinate) {
+          for (int k = 0; k < 3; ++k) h += U_moment(k, c) * w(k, d);
+        } else {
+          for (int k = 0; k < 3; ++k) h += w(k, c) * U(k, d);
+        }
+        t.dQ_passive(c, d) = h;
       }
-      t.dQ_passive(c, d) = h;
-    }
   for (const model::Joint& j : model.joints()) {
     const int ji = static_cast<int>(&j - model.joints().data());
     const int first = j.coordinate, end = j.coordinate + j.dof;

@@ -1,6 +1,9 @@
 #pragma once
 /// JSON forms of models and results, in SI, for `--json` and for other tools. The schema of
 /// robot_to_json is documented in docs/cli.md and kept stable (schema key "slender.robot/1").
+#include <istream>
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include "slender/core/types.hpp"
@@ -15,6 +18,10 @@ nlohmann::json transform_to_json(const Isometry3& X);
 /// Section configuration of q: [{"section":1,"theta_rad":..,"phi_rad":..}, ...]
 nlohmann::json configuration_to_json(const model::RobotModel& model, const VectorX& q);
 nlohmann::json vector_to_json(const VectorX& v);
+
+/// The JSON document of a stream read from `file`. @throws ParseError naming the file when it is
+/// not JSON.
+nlohmann::json parse_json(std::istream& in, const std::string& file);
 /// R = R_X(α)·R_Y(β)·R_Z(γ) → (α, β, γ) [rad].
 Vector3 rotation_to_xyz(const Matrix3& R);
 

@@ -29,7 +29,6 @@ struct ConfigurationTerms {
   VectorX Q_passive;       ///< gravity + external + elastic [N·m]
   bool has_derivatives = false;
   MatrixX dQ_passive;      ///< ∂Q_passive/∂q (coordinates × coordinates)
-  std::vector<int> first_coordinate_of;  ///< a buffer of its evaluation: each coordinate's joint's first
   /// Per joint, over the points distal of it: force F, Σ p×f, Σ p·fᵀ (values; the derivatives reuse them).
   struct DistalLoads {
     std::vector<Vector3> F, N;
