@@ -103,6 +103,7 @@ class Summary:
     warm_start: bool
     cold_restart: bool
     min_map_restart: bool
+    kinematic_start: bool
     continuation_steps: int
     friction_continuation_steps: int
     solves: int

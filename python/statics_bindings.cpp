@@ -171,6 +171,7 @@ void bind_result(py::module_& m) {
       .def_readonly("warm_start", &S::warm_start)
       .def_readonly("cold_restart", &S::cold_restart)
       .def_readonly("min_map_restart", &S::min_map_restart)
+      .def_readonly("kinematic_start", &S::kinematic_start)
       .def_readonly("continuation_steps", &S::continuation_steps)
       .def_readonly("friction_continuation_steps", &S::friction_continuation_steps)
       .def_readonly("solves", &S::solves, "Newton solves in all, fallbacks and continuation included")

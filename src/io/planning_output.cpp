@@ -85,10 +85,11 @@ nlohmann::json plan_summary_to_json(const model::RobotModel& model, const planni
   for (const auto& p : s.peaks)
     j["peak_tensions"].push_back({{"stage", p.stage}, {"tension_n", p.tension}, {"rated_load_n", p.rated_load},
                                   {"cable", p.cable}, {"step", p.step}});
-  int deferred = 0, solved = 0;
-  for (const auto& st : plan.steps) deferred += st.deferred_flips, solved += st.has_statics;
+  int deferred = 0, solved = 0, restarted = 0;
+  for (const auto& st : plan.steps) deferred += st.deferred_flips, solved += st.has_statics, restarted += st.restarted;
   j["statics_steps"] = solved;
   j["deferred_friction_flips"] = deferred;
+  j["restarted_steps"] = restarted;
   j["sticking"] = {{"steps", s.sticking_steps}, {"least_friction_fraction", s.least_friction_fraction},
                    {"step", s.least_friction_fraction_step}};
   j["below_pretension"] = {{"steps", s.below_pretension_steps}};
@@ -123,6 +124,7 @@ nlohmann::json plan_steps_to_json(const model::RobotModel& model, const planning
                           {"displacement_m", st.displacements[k]}, {"friction", statics::to_string(st.directions[k])}});
       j["cables"] = cables;
       j["deferred_friction_flips"] = st.deferred_flips;
+      j["restarted"] = st.restarted;
       j["friction_fraction"] = st.friction_fraction;
     }
     steps.push_back(j);

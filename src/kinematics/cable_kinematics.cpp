@@ -2,6 +2,10 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "slender/core/error.hpp"
+#include "slender/kinematics/configuration.hpp"
 #include "slender/kinematics/forward_kinematics.hpp"
 
 namespace slender::kinematics {
@@ -105,6 +109,58 @@ MatrixX cable_jacobian(const model::RobotModel& model, const VectorX& q) {
   MatrixX J;
   cable_jacobian(model, q, J);
   return J;
+}
+
+VectorX even_split_nearest_length_changes(const model::RobotModel& model, const VectorX& delta_L,
+                                          const VectorX& weights) {
+  const int m = model.cable_count();
+  if (delta_L.size() != m)
+    throw InvalidArgument(fmt::format("expected {} cable length changes, got {}", m, delta_L.size()));
+  if (weights.size() != 0 && weights.size() != m)
+    throw InvalidArgument(fmt::format("expected {} cable weights, got {}", m, weights.size()));
+  if (!delta_L.allFinite() || !weights.allFinite())
+    throw InvalidArgument("cable length changes and weights must be finite numbers");
+  const VectorX w = weights.size() == 0 ? VectorX::Ones(m) : weights;
+  const EvenSplitMap split = even_split_map(model);
+  const int n = static_cast<int>(split.lower.size());
+  VectorX x = VectorX::Zero(n).cwiseMax(split.lower).cwiseMin(split.upper);
+  auto residual = [&](const VectorX& xx) {
+    return VectorX(w.cwiseProduct(cable_length_changes(model, split.joints(xx)) - delta_L));
+  };
+  VectorX r = residual(x);
+  double cost = r.squaredNorm();
+  double damping = 1e-3;
+  MatrixX J_L_q;
+  MatrixX J(m, n);
+  constexpr int kMostIterations = 100;
+  for (int it = 0; it < kMostIterations && cost > 0.0; ++it) {
+    // ∂ΔL/∂x: each coordinate follows one number with its share of it.
+    cable_jacobian(model, split.joints(x), J_L_q);
+    J.setZero();
+    for (int c = 0; c < model.coordinate_count(); ++c) J.col(split.number[c]) += split.factor[c] * J_L_q.col(c);
+    J = w.asDiagonal() * J;
+    const MatrixX JtJ = J.transpose() * J;
+    const VectorX g = J.transpose() * r;
+    bool lowered = false;
+    // Damping grows until a bounded step lowers the cost; none at the largest: a minimum on the box.
+    for (; damping < 1e12; damping *= 4) {
+      MatrixX A = JtJ;
+      A.diagonal() += damping * (JtJ.diagonal().array() + 1e-12).matrix();
+      const VectorX x_try = (x - A.ldlt().solve(g)).cwiseMax(split.lower).cwiseMin(split.upper);
+      const VectorX r_try = residual(x_try);
+      if (r_try.squaredNorm() < cost) {
+        const double moved = (x_try - x).cwiseAbs().maxCoeff();
+        x = x_try;
+        r = r_try;
+        cost = r.squaredNorm();
+        damping = std::max(damping / 8, 1e-9);
+        lowered = moved > 1e-13;
+        break;
+      }
+    }
+    if (!lowered) break;
+  }
+  return split.joints(x);
 }
 
 }  // namespace slender::kinematics

@@ -499,19 +499,22 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
   // the last step rather than from the geometry keeps the warm start's friction state: the
   // geometric guess flips cables whose stretch, not their path, sets the rate, and the solve
   // from a warm start with other directions often stalls.
-  std::vector<statics::FrictionDirection> dirs =
-      previous ? previous->directions
-               : statics::uniform_directions(model, result.retraction ? statics::FrictionDirection::Releasing
-                                                                      : statics::FrictionDirection::Pulling);
+  const auto uniform = statics::uniform_directions(
+      model, result.retraction ? statics::FrictionDirection::Releasing : statics::FrictionDirection::Pulling);
+  std::vector<statics::FrictionDirection> dirs = previous ? previous->directions : uniform;
   auto usable = [](const statics::StaticsResult& r) {
     return r.is_converged() || r.status == statics::Status::Infeasible;
+  };
+  // The directions of the cables' geometric length change since the last step (u ≈ −ΔL).
+  auto geometric_directions = [&] {
+    const VectorX du = kinematics::cable_length_changes(model, previous->joint_angles) -
+                       kinematics::cable_length_changes(model, step.joint_angles);
+    return directions_from_rate(du, previous->directions);
   };
   try {
     out = attempt(dirs, warm);
     if (!out.is_converged() && previous) {
-      const VectorX du = kinematics::cable_length_changes(model, previous->joint_angles) -
-                         kinematics::cable_length_changes(model, step.joint_angles);
-      const auto geometric = directions_from_rate(du, previous->directions);
+      const auto geometric = geometric_directions();
       if (geometric != dirs) {
         auto again = attempt(geometric, warm);
         if (usable(again)) {
@@ -528,6 +531,24 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
     if (!out.is_converged() && out.status != statics::Status::Infeasible && options.pseudo_time_steps > 0) {
       // Its failure too is the one to report: the whole budget's, not a capped attempt's.
       out = attempt(dirs, warm, true);
+    }
+    if (!out.is_converged() && out.status != statics::Status::Infeasible && previous) {
+      // The branch of equilibria the last step was on has ended here (a fold: no equilibrium near
+      // it, and the arm's overdamped motion from it, the pseudo-time attempt, found none it could
+      // reach): the arm snaps to another. Seek one from this step's planned shape with the last
+      // step's directions, the geometric ones, and then every cable as the first step has it (all
+      // pulled in, or all paid out in a retraction): which of them a cold solve converges with
+      // differs from step to step. One it finds is an equilibrium of this step, reported as a
+      // restart (docs/planning.md).
+      for (const auto& d : {dirs, geometric_directions(), uniform}) {
+        auto cold = attempt(d, nullptr, true);
+        if (cold.is_converged()) {
+          out = std::move(cold);
+          dirs = d;
+          step.restarted = true;
+          break;
+        }
+      }
     }
     if (previous && out.is_converged()) {
       const auto checked = directions_from_rate(out.displacements - previous->displacements, dirs);

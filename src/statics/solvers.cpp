@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "slender/core/units.hpp"
+#include "slender/kinematics/cable_kinematics.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "slender/statics/generalized_forces.hpp"
 #include "slender/statics/walls.hpp"
@@ -1406,6 +1407,22 @@ StaticsResult forward_displacement(const model::RobotModel& model, const VectorX
   };
   StaticsResult r = once(displacements, load, q_start, tensions_start, lambda_start, held_tensions);
   if (!options.fallbacks) return r;
+  if (!r.is_converged() && !tensions_start) {
+    // From the kinematic shape of the displacements instead (the even split whose cable length
+    // changes are nearest −u): the cables are stiff, so the equilibrium lies near it, where from
+    // straight a displacement of millimetres means tensions of kilonewtons at the first iterate.
+    VectorX weights = VectorX::Ones(model.cable_count());
+    if (on_tension)
+      for (int k = 0; k < model.cable_count(); ++k) weights[k] = (*on_tension)[k] ? 0.0 : 1.0;
+    const VectorX q_kinematic = kinematics::even_split_nearest_length_changes(model, -displacements, weights);
+    StaticsResult kinematic = once(displacements, load, q_kinematic, nullptr, nullptr, held_tensions);
+    if (kinematic.is_converged()) {
+      kinematic.iterations += r.iterations;
+      record_fallback(kinematic, r);
+      kinematic.summary.kinematic_start = true;
+      return kinematic;
+    }
+  }
   // Far from the start Newton can stall; then continue the displacements and the load from a
   // fraction of the way in steps, each warm-started from the last (the equilibrium reached is the
   // one this continuation from the start leads to).

@@ -105,6 +105,7 @@ std::string StaticsResult::full_report() const {
     how += fmt::format(", then from the frictionless equilibrium, friction raised in {} steps", m.friction_continuation_steps);
   if (m.cold_restart) how += ", then cold from the even split";
   if (m.min_map_restart) how += ", then the min-map's active set";
+  if (m.kinematic_start) how += ", then from the displacements' kinematic shape";
   if (m.continuation_steps > 0) how += fmt::format(", then a continuation in {} steps", m.continuation_steps);
   s += fmt::format("  reached by     {} ({} solve{})\n", how, m.solves, m.solves == 1 ? "" : "s");
   s += fmt::format("  last solve     {} Newton steps, {} line-search halvings, {} Levenberg–Marquardt steps, {} watchdog steps\n",

@@ -2,10 +2,13 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <random>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "slender/core/error.hpp"
 #include "slender/core/units.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "test_support.hpp"
@@ -113,6 +116,64 @@ TEST(CableKinematics, ContinuousChordMatchesConstantCurvatureClosedForm) {
     const double chord = 2 * (dl / theta_j - r * std::cos(phase - deg_to_rad(90))) * std::sin(theta_j / 2);
     EXPECT_NEAR(dL[t], 10 * (chord - dl), 1e-14) << "tendon " << t;
   }
+}
+
+// The kinematic shape of a set of cable length changes: made by an even split inside the box, the
+// length changes lead back to that split (29 cables hold the 16 numbers, 3 tendons the TDCR's 2 each).
+TEST(CableKinematics, TheNearestEvenSplitOfAnEvenSplitsLengthChangesIsThatSplit) {
+  std::mt19937 rng(17);
+  for (const auto* model : {&default_robot(), &tdcr_robot()}) {
+    const EvenSplitMap split = even_split_map(*model);
+    for (int trial = 0; trial < 5; ++trial) {
+      VectorX x(split.lower.size());
+      for (int i = 0; i < x.size(); ++i) {
+        const double lo = std::max(split.lower[i], -0.6), hi = std::min(split.upper[i], 0.6);
+        x[i] = std::uniform_real_distribution<double>(0.9 * lo, 0.9 * hi)(rng);
+      }
+      const VectorX q = split.joints(x);
+      const VectorX found = even_split_nearest_length_changes(*model, cable_length_changes(*model, q));
+      EXPECT_LT((found - q).cwiseAbs().maxCoeff(), 1e-9) << model->description().name << " trial " << trial;
+    }
+  }
+}
+
+TEST(CableKinematics, ACableOfWeightZeroDoesNotPullTheNearestEvenSplit) {
+  const auto& model = default_robot();
+  SectionConfiguration c = straight_configuration(model);
+  c[3].theta = deg_to_rad(8);
+  c[11] = {deg_to_rad(30), deg_to_rad(120)};
+  const VectorX q = joints_from_sections(model, c);
+  VectorX dL = cable_length_changes(model, q);
+  VectorX weights = VectorX::Ones(model.cable_count());
+  dL[0] += 0.05;  // 50 mm off: a cable whose length the hold leaves free (held on tension)
+  weights[0] = 0.0;
+  EXPECT_LT((even_split_nearest_length_changes(model, dL, weights) - q).cwiseAbs().maxCoeff(), 1e-9);
+  // Counted, it pulls the shape away.
+  EXPECT_GT((even_split_nearest_length_changes(model, dL) - q).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(CableKinematics, TheNearestEvenSplitStaysWithinTheInterlocks) {
+  // Length changes no shape within the interlocks makes (every cable 30 mm shorter): the answer is
+  // on the box, every joint within its limits.
+  const auto& model = default_robot();
+  const VectorX q = even_split_nearest_length_changes(model, VectorX::Constant(model.cable_count(), -0.03));
+  for (const auto& j : model.joints())
+    for (int k = 0; k < j.dof; ++k) {
+      EXPECT_GE(q[j.coordinate + k], j.lower - 1e-15);
+      EXPECT_LE(q[j.coordinate + k], j.upper + 1e-15);
+    }
+}
+
+TEST(CableKinematics, TheNearestEvenSplitRefusesLengthChangesOfTheWrongCountOrNotFinite) {
+  const auto& model = default_robot();
+  EXPECT_THAT([&] { even_split_nearest_length_changes(model, VectorX::Zero(3)); },
+              testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("expected 29 cable length changes, got 3")));
+  EXPECT_THAT([&] { even_split_nearest_length_changes(model, VectorX::Zero(29), VectorX::Ones(2)); },
+              testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("expected 29 cable weights, got 2")));
+  VectorX dL = VectorX::Zero(29);
+  dL[4] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THAT([&] { even_split_nearest_length_changes(model, dL); },
+              testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("must be finite")));
 }
 
 }  // namespace

@@ -55,4 +55,15 @@ VectorX cable_length_changes(const model::RobotModel& model, const VectorX& q);
 void cable_jacobian(const model::RobotModel& model, const VectorX& q, MatrixX& J_L_q);
 MatrixX cable_jacobian(const model::RobotModel& model, const VectorX& q);
 
+/// The even split whose cables' length changes are nearest `delta_L` [m] in least squares, every
+/// joint within its interlocks: the kinematic shape of a set of cable displacements u (taut,
+/// barely stretched cables have ΔL ≈ −u). A cable of weight 0 does not count (one held on
+/// tension, whose length the hold leaves free); `weights` empty: every cable counts. Gauss–Newton
+/// with Levenberg–Marquardt damping on the configuration numbers (configuration_numbers), bounded
+/// by the even split's box; it stops where no bounded step lowers the sum of squares.
+/// @return the joint coordinates q of that even split.
+/// @throws InvalidArgument when delta_L or weights has not one entry per cable, or one is not finite.
+VectorX even_split_nearest_length_changes(const model::RobotModel& model, const VectorX& delta_L,
+                                          const VectorX& weights = {});
+
 }  // namespace slender::kinematics

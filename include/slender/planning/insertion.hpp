@@ -113,6 +113,10 @@ struct InsertionStep {
   /// The statics found no equilibrium with the friction directions of this step's displacement rates,
   /// so the cables that would reverse kept the last step's direction (docs/planning.md).
   bool deferred_flips = false;
+  /// The last step's branch of equilibria ended here (no equilibrium near it, none the arm's motion
+  /// from it reached): this step's equilibrium was found from its planned shape, a snap the real
+  /// arm makes too (docs/planning.md).
+  bool restarted = false;
   /// The fraction of its sliding limit friction takes at the holes (statics::StaticsResult::
   /// friction_fraction): below 1 the sliding equilibrium's branch ended short of μ at this step,
   /// and the holes hold the arm short of sliding (docs/planning.md).

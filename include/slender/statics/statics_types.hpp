@@ -235,6 +235,9 @@ struct StaticsResult {
     bool warm_start = false;         ///< started from a previous result (or a given start), not cold
     bool cold_restart = false;       ///< (inverse) the warm start failed; solved again from the even split
     bool min_map_restart = false;    ///< (tension) the start's active set failed; again from the min-map's
+    /// (displacement, mixed) the start failed; solved again from the displacements' kinematic shape
+    /// (kinematics::even_split_nearest_length_changes)
+    bool kinematic_start = false;
     int continuation_steps = 0;      ///< the load/shape continuation's steps to the answer (0: none)
     int friction_continuation_steps = 0;  ///< the friction continuation's strides to the answer (0: none)
     int solves = 1;                  ///< Newton solves in all, fallbacks and continuation steps included
