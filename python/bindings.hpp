@@ -3,6 +3,7 @@
 // that a bad value reads the same from Python as from the command line) and the numpy conversions.
 // No computing of its own: every number comes from the library.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "slender/core/types.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "slender/model/robot_model.hpp"
+#include "slender/statics/statics_types.hpp"
 
 namespace slender::python {
 
@@ -44,6 +46,24 @@ py::array_t<double> stack_of(const std::vector<Isometry3>& frames);
 /// Refuses a keyword value outside its range as the CLI refuses a flag's ("payload_kg: -1 is out of
 /// range (must be ≥ 0) [kg]"). @throws InvalidArgument.
 void check_non_negative(double value, const std::string& what, const std::string& unit);
+
+/// The load, friction directions and solver options every solve takes as keyword arguments.
+struct Conditions {
+  statics::Load load;
+  std::vector<statics::FrictionDirection> directions;
+  statics::Options options;
+};
+/// payload_kg at the tool [kg] (≥ 0), tool_force_W [N] and tool_moment_W [N·m] in W, friction as the
+/// CLI's --friction, options (validated; no progress callback: the solve runs without the GIL).
+/// @throws InvalidArgument with the CLI's words.
+Conditions conditions(const Robot& robot, double payload_kg, const std::optional<Vector3>& tool_force_W,
+                      const std::optional<Vector3>& tool_moment_W, const std::string& friction,
+                      const std::optional<statics::Options>& options);
+
+/// The configuration a solve holds: `sections`, or `q` summed back into its sections as the CLI
+/// does; neither, the straight shape. `what` names the function in the message for both.
+kinematics::SectionConfiguration held_configuration(const model::RobotModel& model, const std::optional<MatrixX>& sections,
+                                                    const std::optional<VectorX>& q, const std::string& what);
 
 void bind_robot(py::module_& m);
 void bind_kinematics(py::module_& m);

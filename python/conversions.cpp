@@ -5,6 +5,7 @@
 
 #include "bindings.hpp"
 #include "slender/core/error.hpp"
+#include "slender/io/statics_input.hpp"
 #include "slender/io/text_table.hpp"
 
 namespace slender::python {
@@ -60,6 +61,29 @@ void check_non_negative(double value, const std::string& what, const std::string
     throw InvalidArgument(fmt::format("{}: {} is not a finite number (must be ≥ 0) [{}]", what, value, unit));
   if (value < 0)
     throw InvalidArgument(fmt::format("{}: {} is out of range (must be ≥ 0) [{}]", what, io::readable_number(value), unit));
+}
+
+Conditions conditions(const Robot& robot, double payload_kg, const std::optional<Vector3>& tool_force_W,
+                      const std::optional<Vector3>& tool_moment_W, const std::string& friction,
+                      const std::optional<statics::Options>& options) {
+  Conditions c;
+  check_non_negative(payload_kg, "payload_kg", "kg");
+  c.load.payload_mass = payload_kg;
+  if (tool_force_W) c.load.tool_force_W = *tool_force_W;
+  if (tool_moment_W) c.load.tool_moment_W = *tool_moment_W;
+  c.directions = io::parse_friction_directions(robot.get(), friction);
+  if (options) c.options = *options;
+  c.options.progress = nullptr;  // no Python callback: the solve runs without the GIL
+  c.options.validate();
+  return c;
+}
+
+kinematics::SectionConfiguration held_configuration(const model::RobotModel& model, const std::optional<MatrixX>& sections,
+                                                    const std::optional<VectorX>& q, const std::string& what) {
+  if (sections && q) throw InvalidArgument(what + ": give sections or q, not both");
+  return sections ? sections_from_array(model, *sections, "sections")
+         : q      ? kinematics::sections_from_joints(model, checked_joint_angles(model, *q, "q"))
+                  : kinematics::straight_configuration(model);
 }
 
 }  // namespace slender::python

@@ -9,6 +9,7 @@
 #include "bindings.hpp"
 #include "slender/core/error.hpp"
 #include "slender/io/statics_input.hpp"
+#include "slender/statics/reversal.hpp"
 #include "slender/statics/solvers.hpp"
 #include "slender/statics/stiffness.hpp"
 
@@ -34,28 +35,6 @@ statics::StabilityCheck stability_of(const std::string& name) {
   throw InvalidArgument(fmt::format("stability: '{}' is not one of none, definiteness, eigenvalue", name));
 }
 
-/// The load and friction every solve takes, as keyword arguments.
-struct Conditions {
-  statics::Load load;
-  std::vector<statics::FrictionDirection> directions;
-  statics::Options options;
-};
-
-Conditions conditions(const Robot& robot, double payload_kg, const std::optional<Vector3>& tool_force_W,
-                      const std::optional<Vector3>& tool_moment_W, const std::string& friction,
-                      const std::optional<statics::Options>& options) {
-  Conditions c;
-  check_non_negative(payload_kg, "payload_kg", "kg");
-  c.load.payload_mass = payload_kg;
-  if (tool_force_W) c.load.tool_force_W = *tool_force_W;
-  if (tool_moment_W) c.load.tool_moment_W = *tool_moment_W;
-  c.directions = io::parse_friction_directions(robot.get(), friction);
-  if (options) c.options = *options;
-  c.options.progress = nullptr;  // no Python callback: the solve runs without the GIL
-  c.options.validate();
-  return c;
-}
-
 VectorX start_of(const Robot& robot, const std::optional<VectorX>& q_start) {
   if (!q_start) return VectorX::Zero(robot.get().coordinate_count());
   return checked_joint_angles(robot.get(), *q_start, "q_start");
@@ -67,12 +46,7 @@ StaticsResult inverse(const Robot& robot, const std::optional<MatrixX>& sections
                       const std::optional<statics::Options>& options, const StaticsResult* warm_start,
                       statics::Workspace* workspace) {
   const auto& model = robot.get();
-  if (sections && q) throw InvalidArgument("inverse: give sections or q, not both");
-  // As the CLI: joint coordinates are summed back into their sections; neither, the straight shape.
-  const kinematics::SectionConfiguration configuration =
-      sections ? sections_from_array(model, *sections, "sections")
-      : q      ? kinematics::sections_from_joints(model, checked_joint_angles(model, *q, "q"))
-               : kinematics::straight_configuration(model);
+  const auto configuration = held_configuration(model, sections, q, "inverse");
   const Conditions c = conditions(robot, payload_kg, tool_force_W, tool_moment_W, friction, options);
   py::gil_scoped_release release;
   return statics::solve_inverse(model, configuration, c.load, c.directions, c.options, warm_start, workspace);
@@ -102,6 +76,43 @@ StaticsResult forward_displacement(const Robot& robot, const VectorX& displaceme
                                                c.options, workspace);
   return statics::solve_forward_displacement(robot.get(), displacements, c.load, c.directions, start, c.options,
                                              workspace);
+}
+
+StaticsResult forward_mixed(const Robot& robot, const std::string& hold, const std::optional<VectorX>& displacements,
+                            const std::optional<VectorX>& tensions, const std::optional<VectorX>& q_start,
+                            const StaticsResult* start_result, double payload_kg,
+                            const std::optional<Vector3>& tool_force_W, const std::optional<Vector3>& tool_moment_W,
+                            const std::string& friction, const std::optional<statics::Options>& options,
+                            statics::Workspace* workspace) {
+  const auto& model = robot.get();
+  // The CLI's `statics forward --hold`: a cable the hold does not name is on the kind of value
+  // given (displacement when displacements are given, else tension).
+  if (!displacements && !tensions)
+    throw InvalidArgument("forward_mixed: the hold needs the held values: displacements and/or tensions");
+  if (q_start && start_result) throw InvalidArgument("forward_mixed: give q_start or start, not both");
+  statics::MixedHold mixed;
+  mixed.cables = io::parse_cable_holds(model, hold, displacements ? statics::CableHold::Displacement
+                                                                  : statics::CableHold::Tension);
+  if (displacements) mixed.displacements = *displacements;
+  if (tensions) mixed.tensions = *tensions;
+  const VectorX start = start_of(robot, q_start);
+  const Conditions c = conditions(robot, payload_kg, tool_force_W, tool_moment_W, friction, options);
+  py::gil_scoped_release release;
+  if (start_result)
+    return statics::solve_forward(model, mixed, c.load, c.directions, *start_result, c.options, workspace);
+  return statics::solve_forward(model, mixed, c.load, c.directions, start, c.options, workspace);
+}
+
+statics::ReversalReport friction_reversals(const Robot& robot, const std::optional<MatrixX>& sections,
+                                           const std::optional<VectorX>& q, double payload_kg,
+                                           const std::optional<Vector3>& tool_force_W,
+                                           const std::optional<Vector3>& tool_moment_W, const std::string& friction,
+                                           const std::optional<statics::Options>& options) {
+  const auto& model = robot.get();
+  const auto configuration = held_configuration(model, sections, q, "friction_reversals");
+  const Conditions c = conditions(robot, payload_kg, tool_force_W, tool_moment_W, friction, options);
+  py::gil_scoped_release release;
+  return statics::friction_reversals(model, configuration, c.load, c.directions, c.options);
 }
 
 statics::StiffnessSweep stiffness(const Robot& robot, const MatrixX& sections, const std::vector<double>& payloads_kg,
@@ -240,6 +251,28 @@ void bind_result(py::module_& m) {
       .def(py::init<>());
 }
 
+void bind_reversals(py::module_& m) {
+  using R = statics::Reversal;
+  py::class_<R>(m, "Reversal", "What reversing one cable's friction (or every cable's) does against the base solve")
+      .def_readonly("cable", &R::cable, "The cable reversed (index in robot.cable_names); -1: every cable")
+      .def_property_readonly("status", [](const R& r) { return std::string(statics::to_string(r.status)); })
+      .def_property_readonly("converged", &R::is_converged)
+      .def_readonly("message", &R::message)
+      .def_readonly("tension_before", &R::tension_before, "The cable's input tension in the base solve [N]")
+      .def_readonly("tension_after", &R::tension_after, "... with it reversed [N]")
+      .def_readonly("tool_displacement", &R::tool_displacement, "|Δp_WT| [m]")
+      .def_readonly("tool_rotation", &R::tool_rotation, "Angle between the tool frames [rad]")
+      .def_readonly("largest_disk_displacement", &R::largest_disk_displacement, "[m]")
+      .def_readonly("largest_disk", &R::largest_disk, "Disk index, 0 the base disk");
+  using P = statics::ReversalReport;
+  py::class_<P>(m, "ReversalReport", "The base inverse, each cable's friction reversed alone, and all reversed")
+      .def_readonly("base", &P::base, "The inverse with the given friction directions")
+      .def_readonly("cables", &P::cables, "One Reversal per cable with friction to reverse, in cable order")
+      .def_readonly("all", &P::all, "Every cable reversed at once")
+      .def_property_readonly("largest", &P::largest,
+                             "Index into `cables` of the reversal that moves the tool most (-1 when none converged)");
+}
+
 void bind_stiffness(py::module_& m) {
   using P = statics::DeflectionPoint;
   py::class_<P>(m, "DeflectionPoint", "One payload of a stiffness sweep")
@@ -268,6 +301,7 @@ void bind_statics(py::module_& m) {
   bind_options(m);
   bind_result(m);
   bind_stiffness(m);
+  bind_reversals(m);
   m.def("inverse", &inverse, py::arg("robot"), py::arg("sections") = py::none(), py::kw_only(), py::arg("q") = py::none(),
         py::arg("payload_kg") = 0.0, py::arg("tool_force_W") = py::none(),
         py::arg("tool_moment_W") = py::none(), py::arg("friction") = "pull", py::arg("options") = py::none(), py::arg("warm_start") = py::none(), py::arg("workspace") = py::none(),
@@ -289,6 +323,26 @@ void bind_statics(py::module_& m) {
         (std::string("Forward statics under displacement control: motor displacements [m] (+ pulling in), shape\n"
                      "(cable_count,), plus the load → q and the tensions, from q_start [rad] (default straight) or\n"
                      "from a previous StaticsResult `start`.\n") +
+         kLoadDoc).c_str());
+  m.def("forward_mixed", &forward_mixed, py::arg("robot"), py::arg("hold"), py::kw_only(),
+        py::arg("displacements") = py::none(), py::arg("tensions") = py::none(), py::arg("q_start") = py::none(),
+        py::arg("start") = py::none(), py::arg("payload_kg") = 0.0, py::arg("tool_force_W") = py::none(),
+        py::arg("tool_moment_W") = py::none(), py::arg("friction") = "pull", py::arg("options") = py::none(),
+        py::arg("workspace") = py::none(),
+        (std::string("Forward statics of a mixed hold (the CLI's `statics forward --hold`): each cable on displacement\n"
+                     "or on tension. hold: 'displacement', 'tension' or a list such as 's1+=displacement,s3-=tension'\n"
+                     "(a bare word sets every cable not named; without one, the kind of value given: displacement\n"
+                     "when displacements are given). displacements [m] (+ pulling in) and tensions [N], shape\n"
+                     "(cable_count,), the held values of the cables on each kind (give both when the hold mixes).\n"
+                     "From q_start [rad] (default straight) or a previous StaticsResult `start`.\n") +
+         kLoadDoc).c_str());
+  m.def("friction_reversals", &friction_reversals, py::arg("robot"), py::arg("sections") = py::none(), py::kw_only(),
+        py::arg("q") = py::none(), py::arg("payload_kg") = 0.0, py::arg("tool_force_W") = py::none(),
+        py::arg("tool_moment_W") = py::none(), py::arg("friction") = "pull", py::arg("options") = py::none(),
+        (std::string("What reversing one cable's friction does to the loaded arm (the CLI's `statics reversal`): the\n"
+                     "inverse at the configuration (sections or q, as inverse()), then once per cable with it alone\n"
+                     "reversed and once with every cable reversed, each warm-started from the first. The CLI solves\n"
+                     "with Options.stability = 'none'.\n") +
          kLoadDoc).c_str());
 }
 

@@ -152,3 +152,54 @@ def test_stiffness_sweep(robot):
     assert sweep.points[1].deflection > 0
     assert sweep.points[1].displacement_W.shape == (3,)
     assert sweep.points[1].result.converged
+
+
+def test_mixed_hold_equals_cli(robot, cli, cc_loaded):
+    # Body cables on displacement, the tip cables on tension, at the C-c inverse's own values: the
+    # same request as `statics forward --hold tension,s1+=displacement,... --displacements-mm --tensions-n`.
+    body = [n for n in robot.cable_names if "c" not in n]
+    hold = "tension," + ",".join(f"{n}=displacement" for n in body)
+    # The displacements exactly as the CLI reads its mm list (each value × 1e-3), so both solve the same request.
+    u = np.array([float(repr(float(v))) for v in cc_loaded.displacements * 1e3]) * 1e-3
+    T = cc_loaded.tensions
+    doc = cli.json("statics", "forward", "--shape", "cc", "--payload-g", "125", "--hold", hold,
+                   "--displacements-mm", cable_list(cc_loaded.displacements * 1e3), "--tensions-n", cable_list(T))
+    q_start = slender.joints_from_sections(robot, slender.shape(robot, "cc"))  # as --shape cc
+    r = slender.forward_mixed(robot, hold, displacements=u, tensions=T, q_start=q_start, payload_kg=0.125)
+    assert r.converged, r.message
+    assert_same_as_cli(r, doc)
+    # Every cable on displacement is the displacement-controlled solve.
+    every = slender.forward_mixed(robot, "displacement", displacements=u, payload_kg=0.125)
+    plain = slender.forward_displacement(robot, u, payload_kg=0.125)
+    np.testing.assert_array_equal(every.joint_angles, plain.joint_angles)
+
+
+def test_mixed_hold_refusals(robot, cli, cc_loaded):
+    with pytest.raises(slender.InvalidArgument) as e:
+        slender.forward_mixed(robot, "s1+=sideways", displacements=cc_loaded.displacements)
+    assert str(e.value) == cli.error("statics", "forward", "--hold", "s1+=sideways", "--displacements-mm",
+                                     cable_list(cc_loaded.displacements, 1e3))
+    with pytest.raises(slender.InvalidArgument, match="needs the held values"):
+        slender.forward_mixed(robot, "tension")
+    # A tension hold with no tensions given: the library names the missing values.
+    with pytest.raises(slender.InvalidArgument):
+        slender.forward_mixed(robot, "tension,s1+=displacement", displacements=cc_loaded.displacements)
+
+
+def test_friction_reversals_equal_cli(robot, cli, cc_q):
+    doc = cli.json("statics", "reversal", "--shape", "cc", "--payload-g", "125")
+    o = slender.Options()
+    o.stability = "none"
+    report = slender.friction_reversals(robot, q=cc_q, payload_kg=0.125, options=o)
+    assert report.base.converged
+    np.testing.assert_allclose(report.base.tensions, [c["tension_n"] for c in doc["base"]["cables"]], rtol=0, atol=TOL)
+    assert len(report.cables) == len(doc["reversals"])
+    for r, d in zip(report.cables, doc["reversals"]):
+        assert robot.cable_names[r.cable] == d["cable"]
+        assert r.status == d["status"]
+        assert r.tension_after == pytest.approx(d["tension_after_n"], rel=0, abs=TOL)
+        assert r.tool_displacement == pytest.approx(d["tool_displacement_m"], rel=0, abs=TOL)
+        assert r.tool_rotation == pytest.approx(d["tool_rotation_rad"], rel=0, abs=TOL)
+    assert report.all.cable == -1
+    assert report.all.tool_displacement == pytest.approx(doc["all_reversed"]["tool_displacement_m"], rel=0, abs=TOL)
+    assert robot.cable_names[report.cables[report.largest].cable] == doc["largest"]
