@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -43,6 +44,24 @@ Eigen::Matrix4d matrix_of(const Isometry3& X);
 /// An (n, 4, 4) array of transforms.
 py::array_t<double> stack_of(const std::vector<Isometry3>& frames);
 
+/// The (n, width) array whose row i is row(steps[i]), a vector of `width` (a plan's or a closed loop's
+/// steps as numpy rows).
+template <class Steps, class F>
+MatrixX rows_of(const Steps& steps, Eigen::Index width, F row) {
+  MatrixX a(static_cast<Eigen::Index>(steps.size()), width);
+  Eigen::Index i = 0;
+  for (const auto& s : steps) a.row(i++) = row(s).transpose();
+  return a;
+}
+/// The (n,) array of value(steps[i]), of scalar type T.
+template <class T = double, class Steps, class F>
+Eigen::Matrix<T, Eigen::Dynamic, 1> column_of(const Steps& steps, F value) {
+  Eigen::Matrix<T, Eigen::Dynamic, 1> v(static_cast<Eigen::Index>(steps.size()));
+  Eigen::Index i = 0;
+  for (const auto& s : steps) v[i++] = value(s);
+  return v;
+}
+
 /// Refuses a keyword value outside its range as the CLI refuses a flag's ("payload_kg: -1 is out of
 /// range (must be ≥ 0) [kg]"). @throws InvalidArgument.
 void check_non_negative(double value, const std::string& what, const std::string& unit);
@@ -65,8 +84,13 @@ Conditions conditions(const Robot& robot, double payload_kg, const std::optional
 kinematics::SectionConfiguration held_configuration(const model::RobotModel& model, const std::optional<MatrixX>& sections,
                                                     const std::optional<VectorX>& q, const std::string& what);
 
+/// A JSON document of io/ (the CLI's --json output) as Python objects (dict, list, float, ...), by
+/// Python's json module: the numbers round-trip exactly.
+py::object json_to_python(const nlohmann::json& j);
+
 void bind_robot(py::module_& m);
 void bind_kinematics(py::module_& m);
 void bind_statics(py::module_& m);
+void bind_planning(py::module_& m);
 
 }  // namespace slender::python

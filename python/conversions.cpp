@@ -86,4 +86,8 @@ kinematics::SectionConfiguration held_configuration(const model::RobotModel& mod
                   : kinematics::straight_configuration(model);
 }
 
+py::object json_to_python(const nlohmann::json& j) {
+  return py::module_::import("json").attr("loads")(j.dump());
+}
+
 }  // namespace slender::python

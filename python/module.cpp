@@ -43,4 +43,5 @@ PYBIND11_MODULE(slender, m) {
   sp::bind_robot(m);
   sp::bind_kinematics(m);
   sp::bind_statics(m);
+  sp::bind_planning(m);
 }

@@ -17,6 +17,7 @@ packages=(
   python3 python3-jsonschema  # /usr/bin/python3 checks every output against docs/schemas (scripts/output-formats.py)
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module `slender` (python/, docs/python.md)
   python3-matplotlib  # python/examples/ plot with it
+  python3-yaml  # python/tests read the scene file to compare with; python/examples/tolerance_study.py edits robot files
 )
 
 missing=()

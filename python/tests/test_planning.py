@@ -1,0 +1,189 @@
+"""Scenes, navigation and reach from Python equal the CLI's JSON for the same request (to 1e-12);
+progress callbacks; bad scenes and planning requests refused with the CLI's message."""
+import json
+
+import numpy as np
+import pytest
+import yaml
+
+import slender
+
+from documents import assert_same_document
+
+TOL = 1e-12
+STEP_MM, TO_FEED_MM = 5, 200  # a short insertion: a second or so
+
+
+@pytest.fixture(scope="module")
+def scene():
+    return slender.load_scene()
+
+
+@pytest.fixture(scope="module")
+def planner(robot, scene):
+    return slender.Planner(robot, scene, step=STEP_MM * 1e-3, final_feed=TO_FEED_MM * 1e-3)
+
+
+@pytest.fixture(scope="module")
+def plan(planner):
+    return planner.insert()
+
+
+@pytest.fixture(scope="module")
+def cli_plan(cli, tmp_path_factory):
+    out = tmp_path_factory.mktemp("navigate") / "plan"
+    summary = cli.json("navigate", "--step-mm", str(STEP_MM), "--to-feed-mm", str(TO_FEED_MM), "--out", str(out),
+                       "--quiet")
+    partial = out.with_name(out.name + ".partial")
+    written = out if out.exists() else partial
+    with open(written / "insertion.json") as f:
+        return summary, json.load(f)
+
+
+def assert_close(a, b):
+    np.testing.assert_allclose(np.asarray(a, dtype=float), np.asarray(b, dtype=float), rtol=0, atol=TOL)
+
+
+def test_scene_geometry_is_the_file_in_si(scene):
+    with open(slender.default_scene_path()) as f:
+        doc = yaml.safe_load(f)
+    assert scene.name == doc["name"]
+    assert scene.port.diameter == pytest.approx(doc["port"]["diameter_mm"] * 1e-3, rel=1e-15)
+    assert scene.combustor.annulus_height == pytest.approx(doc["combustor"]["annulus_height_mm"] * 1e-3, rel=1e-15)
+    assert scene.combustor.outer_radius - scene.combustor.inner_radius == pytest.approx(scene.combustor.annulus_height)
+    assert scene.tool.mass == pytest.approx(doc["tool"]["mass_g"] * 1e-3, rel=1e-15)
+    assert np.linalg.norm(scene.port.direction_W) == pytest.approx(1.0)
+    np.testing.assert_allclose(scene.port.inner_end_W, scene.port.entry_W + scene.port.length * scene.port.direction_W)
+    assert scene.port_offset > 0
+    assert scene.repair_patch_offset == pytest.approx(-0.020)
+    again = slender.parse_scene(open(slender.default_scene_path()).read(), "combustor.yaml")
+    assert again.port.entry_W.tolist() == scene.port.entry_W.tolist()
+
+
+def test_bad_scene_files(cli, tmp_path):
+    missing = str(tmp_path / "no-such-scene.yaml")
+    with pytest.raises(slender.ParseError) as e:
+        slender.load_scene(missing)
+    assert str(e.value) == cli.error("navigate", "--scene", missing)
+    text = open(slender.default_scene_path()).read()
+    bad = text.replace("diameter_mm: 16", "diameter_mm: -16", 1)
+    assert bad != text
+    path = tmp_path / "bad.yaml"
+    path.write_text(bad)
+    with pytest.raises(slender.ParseError) as e:
+        slender.load_scene(str(path))
+    assert str(e.value) == cli.error("navigate", "--scene", str(path))
+    with pytest.raises(slender.ParseError):
+        slender.parse_scene("port: [\n")
+
+
+def test_plan_summary_equals_navigate_json(plan, cli_plan):
+    summary, _ = cli_plan
+    assert plan.status == summary["insertion"]["status"]
+    assert plan.complete == summary["insertion"]["complete"]
+    assert_same_document(plan.summary_json(), summary["insertion"])
+
+
+def test_plan_steps_equal_the_written_plan(robot, plan, cli_plan):
+    _, written = cli_plan
+    steps = written["step_details"]
+    n = len(steps)
+    assert len(plan) == n and plan.feed.shape == (n,)
+    assert_close(plan.feed, [s["feed_m"] for s in steps])
+    assert plan.X_WB.shape == (n, 4, 4)
+    assert_close(plan.X_WB[:, :3, 3], [s["X_WB"]["position_m"] for s in steps])
+    assert_close(plan.X_WB[:, :3, :3], [s["X_WB"]["rotation"] for s in steps])
+    assert_close(plan.joint_angles, [s["joint_angles_rad"] for s in steps])
+    assert plan.configurations.shape == (n, robot.section_count, 2)
+    assert_close(plan.configurations[:, :, 0], [[c["theta_rad"] for c in s["configuration"]] for s in steps])
+    assert_close(plan.max_deviation, [s["max_deviation_m"] for s in steps])
+    assert plan.deviation_disk.tolist() == [s["deviation_disk"] for s in steps]
+    assert_close(plan.clearance, [s["clearance"]["clearance_m"] for s in steps])
+    assert [c.surface for c in plan.clearances] == [s["clearance"]["surface"] for s in steps]
+    assert [c.robot_part for c in plan.clearances] == [s["clearance"]["robot_part"] for s in steps]
+    assert plan.shapes == [s["shape"] for s in steps]
+    with_statics = [s for s in steps if "cables" in s]
+    assert plan.statics_steps.tolist() == [s["step"] for s in with_statics]
+    assert plan.tensions.shape == (len(with_statics), robot.cable_count)
+    assert_close(plan.tensions, [[c["tension_n"] for c in s["cables"]] for s in with_statics])
+    assert_close(plan.displacements, [[c["displacement_m"] for c in s["cables"]] for s in with_statics])
+    assert_close(plan.statics_joint_angles, [s["statics_joint_angles_rad"] for s in with_statics])
+    assert_close(plan.friction_fraction, [s["friction_fraction"] for s in with_statics])
+    assert plan.friction == [[c["friction"] for c in s["cables"]] for s in with_statics]
+    assert_same_document(plan.to_json(), written)
+
+
+def test_plan_geometry_helpers(robot, planner, plan):
+    # The planner's frames at a step's feed and joints are the plan's, and its checker gives the step's clearance.
+    k = len(plan) - 1
+    X_WD = planner.disk_frames(plan.feed[k], plan.joint_angles[k])
+    assert X_WD.shape == (robot.disk_count, 4, 4)
+    np.testing.assert_allclose(X_WD[0], plan.X_WB[k], atol=1e-12)
+    assert planner.clearance(X_WD).distance == pytest.approx(plan.clearance[k], abs=1e-12)
+    np.testing.assert_allclose(planner.X_WB(plan.feed[k]), plan.X_WB[k], atol=1e-12)
+    assert planner.path_length > planner.full_feed > plan.feed[-1] - 1e-12
+    assert planner.robot.cable_names == robot.cable_names
+    np.testing.assert_allclose(planner.path_point(0.0), planner.X_WB(0.0)[:3, 3], atol=1e-9)
+    with pytest.raises(slender.InvalidArgument, match="X_WD: expected"):
+        planner.clearance(np.zeros((3, 4, 4)))
+
+
+def test_progress_callback_and_its_exception(robot, scene):
+    calls = []
+    p = slender.Planner(robot, scene, step=0.01, final_feed=0.05, with_statics=False,
+                        progress=lambda step, count: calls.append((step, count)))
+    plan = p.insert()
+    assert plan.status == "complete" and len(plan) == 6
+    assert calls and calls[-1][1] == 6 and all(c == 6 for _, c in calls)
+
+    def boom(step, count):
+        raise RuntimeError(f"stop at {step}")
+
+    with pytest.raises(RuntimeError, match="stop at"):
+        slender.Planner(robot, scene, step=0.01, final_feed=0.05, with_statics=False, progress=boom).insert()
+
+
+def test_retraction_reverses_the_shapes(robot, scene):
+    p = slender.Planner(robot, scene, step=0.01, final_feed=0.05, with_statics=False)
+    plan = p.insert()
+    back = p.retract(plan)
+    assert back.retraction and len(back) == len(plan)
+    np.testing.assert_allclose(back.feed, plan.feed[::-1])
+
+
+def test_bad_planning_requests(robot, scene, cli):
+    with pytest.raises(slender.InvalidArgument) as e:
+        slender.Planner(robot, scene, final_feed=0.9)
+    assert "beyond the full insertion" in str(e.value)
+    assert "beyond the full insertion" in cli.error("navigate", "--to-feed-mm", "900")
+    with pytest.raises(slender.InvalidArgument, match=r"step: 1e-06 is out of range"):
+        slender.Planner(robot, scene, step=1e-6)
+    with pytest.raises(slender.InvalidArgument, match="follow: 'sideways'"):
+        slender.Planner(robot, scene, follow="sideways")
+    with pytest.raises(slender.InvalidArgument, match="needs the statics"):
+        slender.Planner(robot, scene, with_statics=False, port_contact=True)
+    with pytest.raises(slender.InvalidArgument, match="payload_kg: -1 is out of range"):
+        slender.Planner(robot, scene, payload_kg=-1.0)
+    with pytest.raises(slender.InvalidArgument, match="waypoints_W: expected an array of shape"):
+        slender.Planner(robot, scene, waypoints_W=np.zeros((4, 2)))
+
+
+def test_reach_equals_cli(robot, scene, cli):
+    doc = cli.json("reach")
+    p = slender.Planner(robot, scene, with_statics=False)  # as `slender reach`: the work site's shapes only
+    site = p.work_site()
+    r = p.reach(site=site)
+    assert r.status == doc["status"]
+    assert_same_document(r.to_json(), doc)
+    assert r.X_WT.shape == (4, 4) and r.configuration.shape == (robot.section_count, 2)
+    assert site.feed == pytest.approx(p.full_feed, abs=1e-9)
+
+
+def test_liner_target_refusal(robot, scene, cli):
+    p = slender.Planner(robot, scene, with_statics=False)
+    with pytest.raises(slender.InvalidArgument) as e:
+        p.liner_target([0.0, 0.0, 0.0])
+    theirs = cli.error("reach", "--target-mm", "0,0,0")
+    assert str(e.value).split(": ", 1)[1] == theirs.split(": ", 1)[1]
+    with pytest.raises(slender.InvalidArgument, match="patch_offset"):
+        p.reach(patch_offset=10.0)
