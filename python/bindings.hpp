@@ -92,5 +92,6 @@ void bind_robot(py::module_& m);
 void bind_kinematics(py::module_& m);
 void bind_statics(py::module_& m);
 void bind_planning(py::module_& m);
+void bind_experiments(py::module_& m);
 
 }  // namespace slender::python

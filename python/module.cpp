@@ -44,4 +44,5 @@ PYBIND11_MODULE(slender, m) {
   sp::bind_kinematics(m);
   sp::bind_statics(m);
   sp::bind_planning(m);
+  sp::bind_experiments(m);
 }
