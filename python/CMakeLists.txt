@@ -8,7 +8,8 @@ pybind11_add_module(slender_python
   kinematics_bindings.cpp
   statics_bindings.cpp
   planning_bindings.cpp
-  experiment_bindings.cpp)
+  experiment_bindings.cpp
+  control_bindings.cpp)
 set_target_properties(slender_python PROPERTIES
   OUTPUT_NAME slender
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

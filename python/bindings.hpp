@@ -93,5 +93,6 @@ void bind_kinematics(py::module_& m);
 void bind_statics(py::module_& m);
 void bind_planning(py::module_& m);
 void bind_experiments(py::module_& m);
+void bind_control(py::module_& m);
 
 }  // namespace slender::python

@@ -45,4 +45,5 @@ PYBIND11_MODULE(slender, m) {
   sp::bind_statics(m);
   sp::bind_planning(m);
   sp::bind_experiments(m);
+  sp::bind_control(m);
 }
