@@ -46,3 +46,20 @@ def test_rss_flat_over_warm_inverse_solves(robot):
         except slender.InvalidArgument:
             pass
     assert rss_bytes() - before < 5 * 1024 * 1024
+
+
+def test_rss_flat_over_planning_calls(robot):
+    # The planner's frames and clearance, and a short plan's arrays, called many times.
+    planner = slender.Planner(robot, step=0.01, final_feed=0.05, with_statics=False)
+    plan = planner.insert()
+    q = plan.joint_angles[-1]
+    for _ in range(200):
+        planner.clearance(planner.disk_frames(plan.feed[-1], q))
+    before = rss_bytes()
+    for _ in range(10_000):
+        c = planner.clearance(planner.disk_frames(plan.feed[-1], q))
+    for _ in range(1_000):
+        arrays = (plan.X_WB, plan.joint_angles, plan.clearances, plan.summary_json())
+    growth = rss_bytes() - before
+    assert abs(c.distance - plan.clearance[-1]) < 1e-12 and arrays[0].shape == (len(plan), 4, 4)
+    assert growth < 5 * 1024 * 1024, f"RSS grew by {growth / 1e6:.1f} MB"
