@@ -18,6 +18,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module `slender` (python/, docs/python.md)
   python3-matplotlib  # python/examples/ plot with it
   python3-yaml  # python/tests read the scene file to compare with; python/examples/tolerance_study.py edits robot files
+  python3-dask python3-distributed  # python/examples/tolerance_study.py on a dask.distributed cluster
 )
 
 missing=()
