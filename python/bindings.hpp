@@ -65,6 +65,8 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> column_of(const Steps& steps, F value) {
 /// Refuses a keyword value outside its range as the CLI refuses a flag's ("payload_kg: -1 is out of
 /// range (must be ≥ 0) [kg]"). @throws InvalidArgument.
 void check_non_negative(double value, const std::string& what, const std::string& unit);
+/// The same for a value that must be > 0 ("radius: inf is not a finite number (must be > 0) [m]").
+void check_positive(double value, const std::string& what, const std::string& unit);
 
 /// The load, friction directions and solver options every solve takes as keyword arguments.
 struct Conditions {

@@ -55,12 +55,25 @@ py::array_t<double> stack_of(const std::vector<Isometry3>& frames) {
   return out;
 }
 
-void check_non_negative(double value, const std::string& what, const std::string& unit) {
-  // The CLI's words for a flag checked by non_negative() (apps/slender/cli.cpp).
+namespace {
+
+// The CLI's words for a flag checked by non_negative() or positive() (apps/slender/cli.cpp).
+void check_above(double value, bool open, const std::string& what, const std::string& unit) {
+  const char* range = open ? "> 0" : "≥ 0";
   if (!std::isfinite(value))
-    throw InvalidArgument(fmt::format("{}: {} is not a finite number (must be ≥ 0) [{}]", what, value, unit));
-  if (value < 0)
-    throw InvalidArgument(fmt::format("{}: {} is out of range (must be ≥ 0) [{}]", what, io::readable_number(value), unit));
+    throw InvalidArgument(fmt::format("{}: {} is not a finite number (must be {}) [{}]", what, value, range, unit));
+  if (open ? !(value > 0) : value < 0)
+    throw InvalidArgument(fmt::format("{}: {} is out of range (must be {}) [{}]", what, io::readable_number(value), range, unit));
+}
+
+}  // namespace
+
+void check_non_negative(double value, const std::string& what, const std::string& unit) {
+  check_above(value, false, what, unit);
+}
+
+void check_positive(double value, const std::string& what, const std::string& unit) {
+  check_above(value, true, what, unit);
 }
 
 Conditions conditions(const Robot& robot, double payload_kg, const std::optional<Vector3>& tool_force_W,

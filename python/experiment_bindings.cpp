@@ -106,6 +106,7 @@ ExperimentReport section_experiment(const std::optional<std::string>& measured, 
 ExperimentReport cc_experiment(const std::optional<std::string>& measured, double radius, double payload_kg,
                                const std::optional<std::string>& robot, bool file_base, const std::string& out_dir) {
   check_non_negative(payload_kg, "payload_kg", "kg");
+  check_positive(radius, "radius", "m");
   io::CcExperiment e;
   if (measured) e.measured = *measured;
   e.radius_mm = units::m_to_mm(radius);
@@ -118,6 +119,7 @@ ExperimentReport stiffness_experiment(const std::optional<std::string>& measured
                                       const std::optional<std::vector<double>>& payloads_kg,
                                       const std::optional<std::string>& robot, bool file_base,
                                       const std::string& out_dir) {
+  check_positive(radius, "radius", "m");
   io::StiffnessExperiment e;
   if (measured) e.measured = *measured;
   e.radius_mm = units::m_to_mm(radius);
@@ -129,6 +131,7 @@ ExperimentReport stiffness_experiment(const std::optional<std::string>& measured
 ExperimentReport fit(const std::vector<std::string>& measured, const std::string& params, double radius,
                      int max_iterations, const std::optional<std::string>& write_robot,
                      const std::optional<std::string>& robot, bool file_base) {
+  check_positive(radius, "radius", "m");
   io::FitExperiment e;
   e.measured = measured;
   e.params = params;

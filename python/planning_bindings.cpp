@@ -127,7 +127,7 @@ double patch_offset(const planning::Scene& scene, const std::optional<double>& o
 
 planning::PatchOptions patch_options(const planning::Scene& scene, double size, int points,
                                      const std::optional<double>& offset) {
-  if (!(size > 0)) throw InvalidArgument(fmt::format("size: {} is out of range (must be > 0) [m]", size));
+  check_positive(size, "size", "m");
   if (points < 1 || points > 41)
     throw InvalidArgument(fmt::format("points: {} is out of range (must be in [1, 41])", points));
   return {size, points, patch_offset(scene, offset), {}};

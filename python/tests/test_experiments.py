@@ -105,3 +105,14 @@ def test_parameter_fit_equals_cli(cli):
     with pytest.raises(slender.InvalidArgument) as e:
         slender.fit(files, params="colour")
     assert str(e.value) == cli.error("fit", "--measured", ",".join(files), "--params", "colour")
+
+
+def test_radius_refusals(cli):
+    files = [os.path.join(DATA, "section-test-ii-synthetic.csv")]
+    with pytest.raises(slender.InvalidArgument) as e:
+        slender.fit(files, radius=float("inf"))
+    theirs = cli.error("fit", "--measured", files[0], "--radius-mm", "inf")
+    assert str(e.value) == theirs.replace("--radius-mm", "radius").replace("[mm]", "[m]")
+    for call in (slender.experiment_cc, slender.experiment_stiffness):
+        with pytest.raises(slender.InvalidArgument, match=r"radius: -1 is out of range \(must be > 0\) \[m\]"):
+            call(radius=-1.0)
