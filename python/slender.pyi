@@ -1,6 +1,6 @@
 # Types of the module slender (python/*.cpp; docs/python.md). SI throughout: m, rad, N, N·m, kg.
 # Frames: W world, D disk, T tool; X_AB the pose of B in A as a 4 × 4 homogeneous matrix.
-from typing import Optional, Sequence
+from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
 import numpy.typing as npt
@@ -193,3 +193,370 @@ class StiffnessSweep:
 
 def stiffness(robot: Robot, sections: ArrayLike, payloads_kg: Sequence[float], hold: str = "displacement",
               friction: str = "pull", options: Optional[Options] = None) -> StiffnessSweep: ...
+
+def forward_mixed(robot: Robot, hold: str, *, displacements: Optional[ArrayLike] = None,
+                  tensions: Optional[ArrayLike] = None, q_start: Optional[ArrayLike] = None,
+                  start: Optional[StaticsResult] = None, payload_kg: float = 0.0,
+                  tool_force_W: Optional[ArrayLike] = None, tool_moment_W: Optional[ArrayLike] = None,
+                  friction: str = "pull", options: Optional[Options] = None,
+                  workspace: Optional[Workspace] = None) -> StaticsResult: ...
+
+class Reversal:
+    cable: int  # index into robot.cable_names; -1: every cable
+    status: str
+    converged: bool
+    message: str
+    tension_before: float  # [N]
+    tension_after: float  # [N]
+    tool_displacement: float  # [m]
+    tool_rotation: float  # [rad]
+    largest_disk_displacement: float  # [m]
+    largest_disk: int
+
+class ReversalReport:
+    base: StaticsResult
+    cables: list[Reversal]
+    all: Reversal
+    largest: int  # index into cables, -1 when none converged
+
+def friction_reversals(robot: Robot, sections: Optional[ArrayLike] = None, *, q: Optional[ArrayLike] = None,
+                       payload_kg: float = 0.0, tool_force_W: Optional[ArrayLike] = None,
+                       tool_moment_W: Optional[ArrayLike] = None, friction: str = "pull",
+                       options: Optional[Options] = None) -> ReversalReport: ...
+
+# --- scenes, navigation, reach (planning_bindings.cpp) ---------------------------------------
+
+class Combustor:
+    axis_point_W: FloatArray  # (3,) [m]
+    axis_direction_W: FloatArray  # (3,)
+    midline_radius: float  # [m]
+    annulus_height: float  # [m]
+    axial_depth: float  # [m]
+    inner_radius: float  # [m]
+    outer_radius: float  # [m]
+
+class Port:
+    entry_W: FloatArray  # (3,) [m]
+    direction_W: FloatArray  # (3,)
+    diameter: float  # [m]
+    length: float  # [m]
+    inner_end_W: FloatArray  # (3,) [m]
+
+class FeedStage:
+    tube_diameter: float  # [m]
+    travel: float  # [m]
+
+class ToolGeometry:
+    nozzle_offset: float  # [m]
+    stand_off: float  # [m]
+    mass: float  # [kg]
+
+class CPath:
+    offset: float  # [m]
+    start: float  # [m]
+    ramp: float  # [m]
+
+class Obstacle:
+    name: str
+    kind: str  # 'cylinder', 'plane' or 'box'
+    point_W: FloatArray
+    point2_W: FloatArray
+    radius: float
+    normal_W: FloatArray
+    half_extents: FloatArray
+    R_WB: FloatArray  # (3, 3)
+
+class Scene:
+    name: str
+    combustor: Combustor
+    port: Port
+    feed: FeedStage
+    tool: ToolGeometry
+    c_path: CPath
+    obstacles: list[Obstacle]
+    repair_patch_offset: float  # [m]
+    port_offset: float  # [m]
+
+def load_scene(path: Optional[str] = None) -> Scene: ...
+def parse_scene(yaml_text: str, file_name: str = "<string>") -> Scene: ...
+def default_scene_path() -> str: ...
+
+class Clearance:
+    distance: float  # [m], negative: penetration
+    surface: str
+    disk: int  # 0 the base disk, -1 the feed tube
+    is_backbone: bool
+    section: int  # 0-based, -1 the feed tube
+    robot_part: str
+
+class StagePeak:
+    stage: str
+    tension: float  # [N]
+    rated_load: float  # [N]
+    cable: str
+    step: int
+
+class PlanSummary:
+    feed_travel: float
+    worst_deviation: float
+    worst_deviation_step: int
+    worst_deviation_disk: int
+    worst_deviation_section: int
+    least_clearance: float
+    least_clearance_step: int
+    least_clearance_where: Clearance
+    least_loaded_clearance: float
+    least_loaded_clearance_step: int
+    least_loaded_clearance_where: Clearance
+    loaded_collision_steps: int
+    worst_loaded_deviation: float
+    worst_loaded_deviation_step: int
+    peak_wall_force: float
+    peak_wall_force_step: int
+    wall_steps: int
+    sticking_steps: int
+    least_friction_fraction: float
+    below_pretension_steps: int
+    least_tension: float
+    least_tension_cable: str
+    peaks: list[StagePeak]
+
+class Plan:
+    status: str
+    message: str
+    complete: bool
+    check_message: str
+    partial: bool
+    retraction: bool
+    full_feed: float  # [m]
+    summary: PlanSummary
+    def __len__(self) -> int: ...
+    feed: FloatArray  # (n,) [m]
+    X_WB: FloatArray  # (n, 4, 4)
+    configurations: FloatArray  # (n, section_count, 2) [rad]
+    joint_angles: FloatArray  # (n, coordinate_count) [rad]
+    max_deviation: FloatArray  # (n,) [m]
+    deviation_disk: npt.NDArray[np.int32]  # (n,)
+    clearance: FloatArray  # (n,) [m]
+    clearances: list[Clearance]
+    p_WT: FloatArray  # (n, 3) [m]
+    shapes: list[str]
+    has_statics: list[bool]
+    statics_steps: npt.NDArray[np.int32]  # (m,)
+    tensions: FloatArray  # (m, cable_count) [N]
+    displacements: FloatArray  # (m, cable_count) [m]
+    statics_joint_angles: FloatArray  # (m, coordinate_count) [rad]
+    loaded_clearance: FloatArray  # (m,) [m]
+    friction_fraction: FloatArray  # (m,)
+    wall_force: FloatArray  # (m,) [N]
+    friction: list[list[str]]
+    def summary_json(self) -> dict[str, Any]: ...
+    def to_json(self) -> dict[str, Any]: ...
+
+class WorkSite:
+    feed: float  # [m]
+    configuration: FloatArray  # (section_count, 2) [rad]
+    p_WT: FloatArray  # (3,) [m]
+    heading_W: FloatArray  # (3,)
+
+class ReachTarget:
+    def __init__(self, point_W: ArrayLike, normal_W: ArrayLike) -> None: ...
+    point_W: FloatArray  # (3,) [m]
+    normal_W: FloatArray  # (3,)
+
+class ReachResult:
+    status: str
+    success: bool
+    reached: bool
+    held: bool
+    clear: bool
+    position_error: float  # [m]
+    angle_error: float  # [rad]
+    statics_offset: float  # [m]
+    configuration: FloatArray  # (section_count, 2) [rad]
+    X_WT: FloatArray  # (4, 4)
+    p_nozzle_W: FloatArray  # (3,) [m]
+    clearance: Clearance
+    peak_tension: float  # [N]
+    peak_cable: str
+    statics: StaticsResult
+    has_statics: bool
+    starts: int
+    iterations: int
+    statics_solves: int
+    message: str
+    def to_json(self) -> dict[str, Any]: ...
+
+class PatchPoint:
+    target: ReachTarget
+    result: ReachResult
+    axial: float  # [m]
+    circumferential: float  # [m]
+
+class PatchMap:
+    points: list[PatchPoint]
+    reachable: int
+    size: float  # [m]
+    offset: float  # [m]
+    def to_json(self) -> dict[str, Any]: ...
+
+class Planner:
+    def __init__(self, robot: Robot, scene: Optional[Scene] = None, *, waypoints_W: Optional[ArrayLike] = None,
+                 path_csv: Optional[str] = None, step: float = 0.001, payload_kg: Optional[float] = None,
+                 with_statics: bool = True, statics_every: int = 1, port_contact: bool = False,
+                 follow: str = "even", final_feed: Optional[float] = None, midline_c: bool = False,
+                 progress: Optional[Callable[[int, int], None]] = None) -> None: ...
+    robot: Robot  # mounted on the feed at feed 0
+    scene: Scene
+    full_feed: float  # [m]
+    path_length: float  # [m]
+    def path_point(self, sigma: float) -> FloatArray: ...
+    def X_WB(self, feed: float) -> FloatArray: ...
+    def disk_frames(self, feed: float, q: ArrayLike) -> FloatArray: ...  # (disk_count, 4, 4)
+    def clearance(self, X_WD: ArrayLike) -> Clearance: ...
+    def insert(self) -> Plan: ...
+    def retract(self, insertion: Plan) -> Plan: ...
+    def work_site(self, plan: Optional[Plan] = None) -> WorkSite: ...
+    def liner_target(self, point_W: ArrayLike, tolerance: float = 0.001) -> ReachTarget: ...
+    def reach(self, target: Optional[ReachTarget] = None, *, site: Optional[WorkSite] = None,
+              patch_offset: Optional[float] = None) -> ReachResult: ...
+    def patch_targets(self, site: WorkSite, size: float = 0.040, points: int = 5,
+                      offset: Optional[float] = None) -> list[ReachTarget]: ...
+    def map_patch(self, site: Optional[WorkSite] = None, *, size: float = 0.040, points: int = 5,
+                  offset: Optional[float] = None,
+                  progress: Optional[Callable[[int, int], None]] = None) -> PatchMap: ...
+
+# --- experiments and fits (experiment_bindings.cpp) --------------------------------------------
+
+class FrictionData:
+    cable_angle: FloatArray  # (n,) [rad]
+    weight_force: FloatArray  # (n,) [N]
+    load_cell_force: FloatArray  # (n,) [N]
+    rows: list[int]
+    comments: list[str]
+    source: str
+
+def load_friction_data(path: Optional[str] = None) -> FrictionData: ...
+
+class AngleFit:
+    cable_angle: float  # [rad]
+    sample_count: int
+    mu: float
+    mu_standard_error: float
+    r_squared: float
+    rows: list[int]
+    normal_forces: list[float]  # [N]
+    friction_forces: list[float]  # [N]
+    residuals: list[float]  # [N]
+
+class FrictionFit:
+    angles: list[AngleFit]
+    coefficients: list[float]  # (c0, c1, c2), ψ in rad
+    standard_errors: list[float]
+    covariance: FloatArray  # (3, 3)
+    coefficients_per_degree: list[float]
+    standard_errors_per_degree: list[float]
+    is_exact_fit: bool
+    chi_square: float
+    degrees_of_freedom: int
+    quadratic_residuals: list[float]
+    sample_count: int
+    def mu(self, psi: float) -> float: ...
+    def mu_standard_error(self, psi: float) -> float: ...
+
+def fit_friction(cable_angle: ArrayLike, weight_force: ArrayLike, load_cell_force: ArrayLike, *,
+                 rows: Optional[Sequence[int]] = None, source: str = "",
+                 angle_tolerance: float = 1e-6) -> FrictionFit: ...
+
+class ExperimentReport:
+    name: str
+    title: str
+    headline: str
+    text: str
+    json: dict[str, Any]
+    plots: list[tuple[str, str]]
+    ok: bool
+    message: str
+    written: list[str]
+    def write_plots(self, dir: str) -> list[str]: ...
+
+def experiment_friction(data: Optional[str] = None, *, robot: Optional[str] = None,
+                        write_robot: Optional[str] = None, out_dir: str = "out/experiments") -> ExperimentReport: ...
+def experiment_section(measured: Optional[str] = None, *, steps: Optional[int] = None, payload_kg: float = 0.0908,
+                       robot: Optional[str] = None, file_base: bool = False,
+                       out_dir: str = "out/experiments") -> ExperimentReport: ...
+def experiment_cc(measured: Optional[str] = None, *, radius: float = 0.56414, payload_kg: float = 0.0,
+                  robot: Optional[str] = None, file_base: bool = False,
+                  out_dir: str = "out/experiments") -> ExperimentReport: ...
+def experiment_stiffness(measured: Optional[str] = None, *, radius: float = 0.56414,
+                         payloads_kg: Optional[Sequence[float]] = None, robot: Optional[str] = None,
+                         file_base: bool = False, out_dir: str = "out/experiments") -> ExperimentReport: ...
+def fit(measured: Sequence[str], *, params: str = "cable_EA,mu,E_backbone", radius: float = 0.56414,
+        max_iterations: int = 30, write_robot: Optional[str] = None, robot: Optional[str] = None,
+        file_base: bool = False) -> ExperimentReport: ...
+
+# --- the simulated closed loop (control_bindings.cpp) ------------------------------------------
+
+class TrackingResult:
+    met: bool
+    plant_failed: bool
+    message: str
+    cycles: int
+    first_error: float  # [m]
+    error: float  # [m]
+    error_marker: int
+    errors: list[float]  # [m]
+    saturated: bool
+    tension_guarded: bool
+    commanded: FloatArray  # [rad]
+
+class HoldResult:
+    met: bool
+    configuration: FloatArray  # (section_count, 2) [rad]
+    open_loop: StaticsResult
+    tracking: TrackingResult
+    arm: StaticsResult
+    motors: FloatArray  # (cable_count,) [m]
+    targets: FloatArray  # (markers, 3) [m]
+    reversals: int
+    def to_json(self) -> dict[str, Any]: ...
+
+def hold_shape(robot: Robot, sections: Optional[ArrayLike] = None, *, q: Optional[ArrayLike] = None,
+               payload_kg: float = 0.0, tool_force_W: Optional[ArrayLike] = None,
+               tool_moment_W: Optional[ArrayLike] = None, friction: str = "pull", measure: str = "tool",
+               correct: str = "all", cycles: int = 30, tolerance: float = 0.5e-3, gain: float = 0.8,
+               posture_gain: float = 0.2, tension_floor: float = 0.5) -> HoldResult: ...
+
+class ClosedLoopSummary:
+    steps: int
+    worst_tracking_error: float  # [m]
+    worst_tracking_step: int
+    worst_first_move_error: float  # [m]
+    steps_not_met: int
+    cycles: int
+    reversals: int
+    worst_deviation: float  # [m]
+    least_clearance: float  # [m]
+    peak_tension: float  # [N]
+    peak_tension_cable: str
+
+class ClosedLoopResult:
+    status: str
+    message: str
+    complete: bool
+    summary: ClosedLoopSummary
+    def __len__(self) -> int: ...
+    feed: FloatArray  # (n,) [m]
+    tracking_error: FloatArray  # (n,) [m]
+    displacements: FloatArray  # (n, cable_count) [m]
+    tensions: FloatArray  # (n, cable_count) [N]
+    joint_angles: FloatArray  # (n, coordinate_count) [rad]
+    deviation: FloatArray  # (n,) [m]
+    clearance: FloatArray  # (n,) [m]
+    p_WT: FloatArray  # (n, 3) [m]
+    def to_json(self) -> dict[str, Any]: ...
+
+def run_closed_loop(plan: Plan, *, measure: str = "tool", correct: str = "all", cycles: int = 8,
+                    tolerance: float = 0.5e-3, gain: float = 0.8, posture_gain: float = 0.2,
+                    tension_floor: float = 0.5, from_feed: float = 0.0,
+                    progress: Optional[Callable[[int, int], None]] = None) -> ClosedLoopResult: ...
