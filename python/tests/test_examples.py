@@ -64,6 +64,12 @@ def test_tolerance_study_is_the_same_on_two_workers(tmp_path, one_worker):
     assert json.loads(other.read_text())["samples"] != two["samples"]
 
 
+def test_tolerance_study_on_worker_processes(tmp_path, one_worker):
+    out = tmp_path / "processes.json"
+    run("tolerance_study.py", "--samples", "6", "--seed", "7", "--workers", "2", "--processes", "--out", str(out))
+    assert json.loads(out.read_text()) == one_worker
+
+
 def test_tolerance_study_on_a_scheduler_address(tmp_path, one_worker):
     # --scheduler: a dask.distributed cluster reached by its address (here one started for the test).
     from dask.distributed import LocalCluster
