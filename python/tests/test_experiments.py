@@ -116,3 +116,18 @@ def test_radius_refusals(cli):
     for call in (slender.experiment_cc, slender.experiment_stiffness):
         with pytest.raises(slender.InvalidArgument, match=r"radius: -1 is out of range \(must be > 0\) \[m\]"):
             call(radius=-1.0)
+
+
+def test_report_and_fit_members(cli, tmp_path):
+    report = slender.experiment_friction(FRICTION, out_dir=str(tmp_path))
+    assert report.title.startswith("Test i") and "μ(ψ)" in report.headline and report.written == []
+    data = slender.load_friction_data(FRICTION)
+    fit = slender.fit_friction(data.cable_angle, data.weight_force, data.load_cell_force)
+    for a in fit.angles:
+        # F_f = F − W and F_N = (F + W)·sin(θ/2) per sample, the line through them μ.
+        np.testing.assert_allclose(np.array(a.friction_forces) - a.mu * np.array(a.normal_forces), a.residuals,
+                                   atol=1e-12)
+    mus = np.array([a.mu for a in fit.angles])
+    np.testing.assert_allclose(mus - [fit.mu(a.cable_angle) for a in fit.angles], fit.quadratic_residuals,
+                               atol=1e-12)
+    assert report.json["quadratic"]["residuals"] == pytest.approx(fit.quadratic_residuals, abs=1e-12)

@@ -187,3 +187,102 @@ def test_liner_target_refusal(robot, scene, cli):
     assert str(e.value).split(": ", 1)[1] == theirs.split(": ", 1)[1]
     with pytest.raises(slender.InvalidArgument, match="patch_offset"):
         p.reach(patch_offset=10.0)
+
+
+def test_plan_summary_members_equal_the_json(plan, cli_plan):
+    summary, _ = cli_plan
+    doc = summary["insertion"]
+    s = plan.summary
+    assert plan.check_message == doc["message"] and not plan.complete
+    assert s.feed_travel == pytest.approx(doc["feed_travel_m"], abs=TOL)
+    assert s.worst_deviation == pytest.approx(doc["worst_deviation"]["deviation_m"], abs=TOL)
+    assert (s.worst_deviation_step, s.worst_deviation_disk, s.worst_deviation_section + 1) == (
+        doc["worst_deviation"]["step"], doc["worst_deviation"]["disk"], doc["worst_deviation"]["section"])
+    assert s.least_clearance == pytest.approx(doc["least_clearance"]["clearance_m"], abs=TOL)
+    assert s.least_clearance_step == doc["least_clearance"]["step"]
+    assert s.least_clearance_where.surface == doc["least_clearance"]["surface"]
+    assert s.least_clearance_where.section + 1 == doc["least_clearance"]["section"]
+    assert s.least_clearance_where.disk == doc["least_clearance"]["disk"]
+    assert isinstance(s.least_clearance_where.is_backbone, bool)
+    loaded = doc["least_loaded_clearance"]
+    assert s.least_loaded_clearance == pytest.approx(loaded["clearance_m"], abs=TOL)
+    assert s.least_loaded_clearance == pytest.approx(plan.loaded_clearance.min(), abs=TOL)
+    assert s.least_loaded_clearance_step == loaded["step"]
+    assert s.least_loaded_clearance_where.robot_part == loaded["robot_part"]
+    assert s.loaded_collision_steps == loaded["steps_below_zero"] == int((plan.loaded_clearance < 0).sum())
+    assert s.worst_loaded_deviation == pytest.approx(loaded["worst_deviation"]["deviation_m"], abs=TOL)
+    assert s.worst_loaded_deviation_step == loaded["worst_deviation"]["step"]
+    assert [(p.stage, p.cable, p.step) for p in s.peaks] == [
+        (p["stage"], p["cable"], p["step"]) for p in doc["peak_tensions"]]
+    for p, d in zip(s.peaks, doc["peak_tensions"]):
+        assert p.tension == pytest.approx(d["tension_n"], abs=TOL) and p.rated_load == d["rated_load_n"]
+    assert max(p.tension for p in s.peaks) == pytest.approx(plan.tensions.max(), abs=TOL)
+    assert s.sticking_steps == doc["sticking"]["steps"]
+    assert s.least_friction_fraction == pytest.approx(doc["sticking"]["least_friction_fraction"], abs=TOL)
+    assert s.below_pretension_steps == doc["below_pretension"]["steps"]
+    if s.below_pretension_steps:
+        assert s.least_tension_cable == doc["below_pretension"]["cable"]
+        assert s.least_tension == pytest.approx(doc["below_pretension"]["least_tension_n"], abs=TOL)
+    # No port wall in this plan's statics: nothing pushed.
+    assert "port_wall" not in doc and s.wall_steps == 0 and s.peak_wall_force == 0 and s.peak_wall_force_step == 0
+    assert not plan.wall_force.any()
+    assert plan.has_statics == [True] * len(plan)
+
+
+def test_scene_members(scene):
+    with open(slender.default_scene_path()) as f:
+        doc = yaml.safe_load(f)
+    c = scene.combustor
+    np.testing.assert_array_equal(c.axis_point_W, np.array(doc["combustor"]["engine_axis"]["point_mm"]) * 1e-3)
+    np.testing.assert_array_equal(c.axis_direction_W, doc["combustor"]["engine_axis"]["direction"])
+    assert c.midline_radius == pytest.approx(doc["combustor"]["midline_radius_mm"] * 1e-3, rel=1e-15)
+    assert c.axial_depth == pytest.approx(doc["combustor"]["axial_depth_mm"] * 1e-3, rel=1e-15)
+    assert scene.feed.tube_diameter == pytest.approx(doc["feed"]["tube_diameter_mm"] * 1e-3, rel=1e-15)
+    assert scene.feed.travel == pytest.approx(doc["feed"]["travel_mm"] * 1e-3, rel=1e-15)
+    assert scene.tool.nozzle_offset == pytest.approx(doc["tool"]["nozzle_offset_mm"] * 1e-3, rel=1e-15)
+    assert scene.tool.stand_off == pytest.approx(doc["tool"]["stand_off_mm"] * 1e-3, rel=1e-15)
+    for key in ("offset", "start", "ramp"):
+        assert getattr(scene.c_path, key) == pytest.approx(doc["c_path"][f"{key}_mm"] * 1e-3, rel=1e-15)
+    assert scene.obstacles == []
+
+
+def test_obstacles_of_a_scene_file():
+    text = open(slender.default_scene_path()).read().replace(
+        "obstacles: []",
+        "obstacles:\n  - {name: probe, cylinder: {from_mm: [0, 0, 500], to_mm: [10, 0, 500], radius_mm: 3}}")
+    scene = slender.parse_scene(text, "with-obstacle.yaml")
+    (o,) = scene.obstacles
+    assert (o.name, o.kind) == ("probe", "cylinder")
+    np.testing.assert_allclose(o.point_W, [0, 0, 0.5]) and np.testing.assert_allclose(o.point2_W, [0.01, 0, 0.5])
+    assert o.radius == pytest.approx(0.003)
+    assert o.normal_W.shape == (3,) and o.half_extents.shape == (3,) and o.R_WB.shape == (3, 3)
+
+
+def test_reach_members_and_the_patch(robot, scene, cli):
+    doc = cli.json("reach")
+    p = slender.Planner(robot, scene, with_statics=False)
+    site = p.work_site()
+    r = p.reach(site=site)
+    assert (r.reached, r.held, r.clear, r.success) == (doc["reached"], doc["held"], doc["clear"], doc["success"])
+    assert r.position_error == pytest.approx(doc["position_error_m"], abs=TOL)
+    assert r.angle_error == pytest.approx(doc["angle_error_rad"], abs=TOL)
+    assert r.statics_offset == pytest.approx(doc["statics_offset_m"], abs=TOL)
+    np.testing.assert_allclose(r.p_nozzle_W, doc["nozzle_m"], rtol=0, atol=TOL)
+    assert r.peak_tension == pytest.approx(doc["peak_tension_n"], abs=TOL) and r.peak_cable == doc["peak_cable"]
+    assert (r.starts, r.statics_solves) == (doc["starts"], doc["statics_solves"])
+    assert r.has_statics and r.statics.converged and r.iterations > 0
+    assert r.peak_tension == pytest.approx(r.statics.tensions.max(), abs=TOL)
+    assert np.linalg.norm(site.heading_W) == pytest.approx(1.0)
+    # The patch's grid: its targets on the outer liner, their normals into the annulus.
+    targets = p.patch_targets(site, size=0.02, points=2)
+    assert len(targets) == 4
+    for t in targets:
+        radius = np.hypot(t.point_W[1], t.point_W[2])
+        assert radius == pytest.approx(scene.combustor.outer_radius, abs=1e-9)
+        assert np.dot(t.normal_W, t.point_W - [t.point_W[0], 0, 0]) < 0
+    patch = p.map_patch(site, size=0.02, points=2)
+    assert patch.size == 0.02 and patch.offset == scene.repair_patch_offset
+    assert [(q.axial, q.circumferential) for q in patch.points] == [(-0.01, -0.01), (-0.01, 0.01), (0.01, -0.01), (0.01, 0.01)]
+    np.testing.assert_allclose([q.target.point_W for q in patch.points], [t.point_W for t in targets], atol=1e-12)
+    assert patch.reachable == sum(q.result.success for q in patch.points)
+    assert_same_document(patch.to_json(), cli.json("reach", "--patch", "--patch-size-mm", "20", "--patch-points", "2"))

@@ -203,3 +203,36 @@ def test_friction_reversals_equal_cli(robot, cli, cc_q):
     assert report.all.cable == -1
     assert report.all.tool_displacement == pytest.approx(doc["all_reversed"]["tool_displacement_m"], rel=0, abs=TOL)
     assert robot.cable_names[report.cables[report.largest].cable] == doc["largest"]
+
+
+def test_every_member_of_a_result_reads(robot, cc_loaded):
+    # A solve without walls: no wall forces or contacts, no gap; the summary's counts add up.
+    assert cc_loaded.wall_forces == [] and cc_loaded.wall_contacts == [] and cc_loaded.min_wall_gap == float("inf")
+    s = cc_loaded.summary
+    assert s.solves >= 1 and s.newton_steps >= cc_loaded.iterations > 0
+    for name in ("cold_restart", "min_map_restart"):
+        assert isinstance(getattr(s, name), bool)
+    for name in ("continuation_steps", "friction_continuation_steps", "line_search_backtracks",
+                 "levenberg_marquardt_steps", "watchdog_steps", "pseudo_time_steps", "pseudo_time_rejections"):
+        assert getattr(s, name) >= 0
+    assert s.final_pseudo_time >= 0 and isinstance(s.stall_reasons, list) and isinstance(s.attempts, list)
+    o = slender.Options()
+    for name in dir(o):
+        if not name.startswith("_") and not callable(getattr(o, name)):
+            setattr(o, name, getattr(o, name))  # every option reads and writes back
+    o.validate()
+
+
+def test_stiffness_and_reversal_members(robot, cli, cc_q):
+    sweep = slender.stiffness(robot, slender.shape(robot, "cc"), [0.0, 0.0454])
+    assert sweep.unloaded.converged and [p.payload_mass for p in sweep.points] == [0.0, 0.0454]
+    assert sweep.points[1].max_tension == pytest.approx(sweep.points[1].result.tensions.max(), abs=1e-12)
+    assert sweep.points[0].start == "unloaded"
+    doc = cli.json("statics", "reversal", "--shape", "cc", "--payload-g", "125")
+    o = slender.Options()
+    o.stability = "none"
+    report = slender.friction_reversals(robot, q=cc_q, payload_kg=0.125, options=o)
+    for r, d in zip(report.cables, doc["reversals"]):
+        assert r.tension_before == pytest.approx(d["tension_before_n"], abs=TOL)
+        assert r.largest_disk_displacement == pytest.approx(d["largest_disk_displacement_m"], abs=TOL)
+        assert r.largest_disk == d["largest_disk"]
