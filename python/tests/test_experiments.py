@@ -131,3 +131,11 @@ def test_report_and_fit_members(cli, tmp_path):
     np.testing.assert_allclose(mus - [fit.mu(a.cable_angle) for a in fit.angles], fit.quadratic_residuals,
                                atol=1e-12)
     assert report.json["quadratic"]["residuals"] == pytest.approx(fit.quadratic_residuals, abs=1e-12)
+
+
+def test_friction_experiment_writes_the_fitted_robot(cli, tmp_path):
+    out = tmp_path / "fitted.yaml"
+    report = slender.experiment_friction(FRICTION, write_robot=str(out), out_dir=str(tmp_path))
+    assert report.ok and any(str(out) in w for w in report.written)
+    fitted = slender.load_robot(str(out))  # loads back: a valid robot file
+    assert fitted.cable_names == slender.load_robot().cable_names

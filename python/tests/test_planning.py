@@ -286,3 +286,46 @@ def test_reach_members_and_the_patch(robot, scene, cli):
     np.testing.assert_allclose([q.target.point_W for q in patch.points], [t.point_W for t in targets], atol=1e-12)
     assert patch.reachable == sum(q.result.success for q in patch.points)
     assert_same_document(patch.to_json(), cli.json("reach", "--patch", "--patch-size-mm", "20", "--patch-points", "2"))
+
+
+def test_plans_in_threads_and_patch_progress(robot, scene):
+    # The GIL is released while a plan runs: two planners in two threads give the serial answers.
+    import concurrent.futures
+    planners = [slender.Planner(robot, scene, step=0.01, final_feed=0.1) for _ in range(2)]
+    serial = planners[0].insert()
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        plans = list(pool.map(lambda p: p.insert(), planners))
+    for p in plans:
+        np.testing.assert_array_equal(p.tensions, serial.tensions)
+        np.testing.assert_array_equal(p.joint_angles, serial.joint_angles)
+
+
+def test_a_path_of_waypoints_equals_navigate_path_csv(robot, scene, cli, tmp_path):
+    # The scene's own path as waypoints: its start, then every 5 mm from the end of its straight
+    # piece down the port (along which the feed runs).
+    planner = slender.Planner(robot, scene, with_statics=False)
+    sampled = np.array([planner.path_point(s) for s in np.arange(0.0, planner.path_length, 0.005)])
+    axis = (sampled[1] - sampled[0]) / np.linalg.norm(sampled[1] - sampled[0])
+    off_axis = np.linalg.norm(np.cross(sampled - sampled[0], axis), axis=1) > 1e-9
+    turn = int(np.argmax(off_axis)) - 1
+    points = np.vstack([sampled[:1], sampled[turn:]])
+
+    def write(name, rows):
+        path = tmp_path / name
+        path.write_text("x_mm,y_mm,z_mm\n" + "".join(f"{x!r},{y!r},{z!r}\n" for x, y, z in rows * 1e3))
+        return str(path)
+
+    csv = write("path.csv", points)
+    from_csv = slender.Planner(robot, scene, path_csv=csv, step=0.005, with_statics=False)
+    doc = cli.json("navigate", "--path-csv", csv, "--step-mm", "5", "--no-statics", "--quiet")
+    plan = from_csv.insert()
+    assert_same_document(plan.summary_json(), doc["insertion"])
+    from_points = slender.Planner(robot, scene, waypoints_W=np.loadtxt(csv, delimiter=",", skiprows=1) * 1e-3,
+                                  step=0.005, with_statics=False)
+    np.testing.assert_allclose(from_points.insert().joint_angles, plan.joint_angles, atol=1e-9)
+    with pytest.raises(slender.InvalidArgument, match="not both"):
+        slender.Planner(robot, scene, path_csv=csv, waypoints_W=points)
+    short = write("short.csv", sampled[:21])  # 100 mm down the port
+    with pytest.raises(slender.InvalidArgument) as e:
+        slender.Planner(robot, scene, path_csv=short)
+    assert str(e.value) == cli.error("navigate", "--path-csv", short)
