@@ -43,4 +43,7 @@ PYBIND11_MODULE(slender, m) {
   sp::bind_robot(m);
   sp::bind_kinematics(m);
   sp::bind_statics(m);
+  sp::bind_planning(m);
+  sp::bind_experiments(m);
+  sp::bind_control(m);
 }

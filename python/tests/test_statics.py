@@ -152,3 +152,87 @@ def test_stiffness_sweep(robot):
     assert sweep.points[1].deflection > 0
     assert sweep.points[1].displacement_W.shape == (3,)
     assert sweep.points[1].result.converged
+
+
+def test_mixed_hold_equals_cli(robot, cli, cc_loaded):
+    # Body cables on displacement, the tip cables on tension, at the C-c inverse's own values: the
+    # same request as `statics forward --hold tension,s1+=displacement,... --displacements-mm --tensions-n`.
+    body = [n for n in robot.cable_names if "c" not in n]
+    hold = "tension," + ",".join(f"{n}=displacement" for n in body)
+    # The displacements exactly as the CLI reads its mm list (each value × 1e-3), so both solve the same request.
+    u = np.array([float(repr(float(v))) for v in cc_loaded.displacements * 1e3]) * 1e-3
+    T = cc_loaded.tensions
+    doc = cli.json("statics", "forward", "--shape", "cc", "--payload-g", "125", "--hold", hold,
+                   "--displacements-mm", cable_list(cc_loaded.displacements * 1e3), "--tensions-n", cable_list(T))
+    q_start = slender.joints_from_sections(robot, slender.shape(robot, "cc"))  # as --shape cc
+    r = slender.forward_mixed(robot, hold, displacements=u, tensions=T, q_start=q_start, payload_kg=0.125)
+    assert r.converged, r.message
+    assert_same_as_cli(r, doc)
+    # Every cable on displacement is the displacement-controlled solve.
+    every = slender.forward_mixed(robot, "displacement", displacements=u, payload_kg=0.125)
+    plain = slender.forward_displacement(robot, u, payload_kg=0.125)
+    np.testing.assert_array_equal(every.joint_angles, plain.joint_angles)
+
+
+def test_mixed_hold_refusals(robot, cli, cc_loaded):
+    with pytest.raises(slender.InvalidArgument) as e:
+        slender.forward_mixed(robot, "s1+=sideways", displacements=cc_loaded.displacements)
+    assert str(e.value) == cli.error("statics", "forward", "--hold", "s1+=sideways", "--displacements-mm",
+                                     cable_list(cc_loaded.displacements, 1e3))
+    with pytest.raises(slender.InvalidArgument, match="needs the held values"):
+        slender.forward_mixed(robot, "tension")
+    # A tension hold with no tensions given: the library names the missing values.
+    with pytest.raises(slender.InvalidArgument):
+        slender.forward_mixed(robot, "tension,s1+=displacement", displacements=cc_loaded.displacements)
+
+
+def test_friction_reversals_equal_cli(robot, cli, cc_q):
+    doc = cli.json("statics", "reversal", "--shape", "cc", "--payload-g", "125")
+    o = slender.Options()
+    o.stability = "none"
+    report = slender.friction_reversals(robot, q=cc_q, payload_kg=0.125, options=o)
+    assert report.base.converged
+    np.testing.assert_allclose(report.base.tensions, [c["tension_n"] for c in doc["base"]["cables"]], rtol=0, atol=TOL)
+    assert len(report.cables) == len(doc["reversals"])
+    for r, d in zip(report.cables, doc["reversals"]):
+        assert robot.cable_names[r.cable] == d["cable"]
+        assert r.status == d["status"]
+        assert r.tension_after == pytest.approx(d["tension_after_n"], rel=0, abs=TOL)
+        assert r.tool_displacement == pytest.approx(d["tool_displacement_m"], rel=0, abs=TOL)
+        assert r.tool_rotation == pytest.approx(d["tool_rotation_rad"], rel=0, abs=TOL)
+    assert report.all.cable == -1
+    assert report.all.tool_displacement == pytest.approx(doc["all_reversed"]["tool_displacement_m"], rel=0, abs=TOL)
+    assert robot.cable_names[report.cables[report.largest].cable] == doc["largest"]
+
+
+def test_every_member_of_a_result_reads(robot, cc_loaded):
+    # A solve without walls: no wall forces or contacts, no gap; the summary's counts add up.
+    assert cc_loaded.wall_forces == [] and cc_loaded.wall_contacts == [] and cc_loaded.min_wall_gap == float("inf")
+    s = cc_loaded.summary
+    assert s.solves >= 1 and s.newton_steps >= cc_loaded.iterations > 0
+    for name in ("cold_restart", "min_map_restart"):
+        assert isinstance(getattr(s, name), bool)
+    for name in ("continuation_steps", "friction_continuation_steps", "line_search_backtracks",
+                 "levenberg_marquardt_steps", "watchdog_steps", "pseudo_time_steps", "pseudo_time_rejections"):
+        assert getattr(s, name) >= 0
+    assert s.final_pseudo_time >= 0 and isinstance(s.stall_reasons, list) and isinstance(s.attempts, list)
+    o = slender.Options()
+    for name in dir(o):
+        if not name.startswith("_") and not callable(getattr(o, name)):
+            setattr(o, name, getattr(o, name))  # every option reads and writes back
+    o.validate()
+
+
+def test_stiffness_and_reversal_members(robot, cli, cc_q):
+    sweep = slender.stiffness(robot, slender.shape(robot, "cc"), [0.0, 0.0454])
+    assert sweep.unloaded.converged and [p.payload_mass for p in sweep.points] == [0.0, 0.0454]
+    assert sweep.points[1].max_tension == pytest.approx(sweep.points[1].result.tensions.max(), abs=1e-12)
+    assert sweep.points[0].start == "unloaded"
+    doc = cli.json("statics", "reversal", "--shape", "cc", "--payload-g", "125")
+    o = slender.Options()
+    o.stability = "none"
+    report = slender.friction_reversals(robot, q=cc_q, payload_kg=0.125, options=o)
+    for r, d in zip(report.cables, doc["reversals"]):
+        assert r.tension_before == pytest.approx(d["tension_before_n"], abs=TOL)
+        assert r.largest_disk_displacement == pytest.approx(d["largest_disk_displacement_m"], abs=TOL)
+        assert r.largest_disk == d["largest_disk"]
