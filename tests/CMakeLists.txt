@@ -93,6 +93,13 @@ add_test(NAME install_and_consume
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300 LABELS unit
                      ENVIRONMENT "SLENDER_DATA_DIR=${PROJECT_SOURCE_DIR}")
 
+# The layering (docs/architecture.md): no file under include/ or src/ includes a module above
+# its own, nor another module's detail/ header; a python script over the #include lines.
+find_program(SLENDER_LAYERS_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME Layering.NoModuleIncludesOneAboveIt
+         COMMAND ${SLENDER_LAYERS_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check-layers.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(Layering.NoModuleIncludesOneAboveIt PROPERTIES LABELS unit)
+
 # The URDF export is checked against the field's own readers: urdfdom's parser (the C++ one,
 # not kdl_parser, which pulls in ROS) and an Orocos KDL chain built from what it parsed.
 find_package(urdfdom REQUIRED)
