@@ -82,7 +82,7 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
     // a cable over its rating at any move is one.
     std::string over_rating;
     auto check = [&](const statics::StaticsResult& state) {
-      const planning::Clearance c = planner.checker().clearance(planner.disk_frames(st.feed, state.joint_angles));
+      const planning::Clearance c = planner.checker().clearance(planner.mount().disk_frames(st.feed, state.joint_angles));
       if (c.distance < out.clearance.distance) out.clearance = c;
       if (state.status == statics::Status::RatedLoadExceeded && over_rating.empty()) over_rating = state.message;
     };
@@ -102,7 +102,7 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
     out.displacements = plant.motors();
     out.tensions = arm.tensions;
     out.joint_angles = arm.joint_angles;
-    const auto frames = planner.disk_frames(st.feed, arm.joint_angles);
+    const auto frames = planner.mount().disk_frames(st.feed, arm.joint_angles);
     const planning::InsertionPlanner::Deviation dev = planner.deviation_of(frames, st.feed);
     out.deviation = dev.max;
     out.deviation_disk = dev.disk;

@@ -388,7 +388,7 @@ std::string plot_scene_svg(const planning::Scene& scene, const planning::Inserti
   p.series.push_back(ps);
   PlotSeries arm;
   arm.label = "arm (disk centres)", arm.points = true, arm.line = true, arm.color = "#cc2222", arm.marker_radius = 1.5;
-  for (const auto& X : planner.disk_frames(step.feed, step.joint_angles)) {
+  for (const auto& X : planner.mount().disk_frames(step.feed, step.joint_angles)) {
     arm.x.push_back(m_to_mm(X.translation().y()));
     arm.y.push_back(m_to_mm(X.translation().z()));
   }
@@ -397,7 +397,7 @@ std::string plot_scene_svg(const planning::Scene& scene, const planning::Inserti
     PlotSeries loaded;
     loaded.label = "loaded arm (statics)", loaded.points = true, loaded.line = true, loaded.color = "#22aa44";
     loaded.marker_radius = 1.5;
-    for (const auto& X : planner.disk_frames(step.feed, step.statics_joint_angles)) {
+    for (const auto& X : planner.mount().disk_frames(step.feed, step.statics_joint_angles)) {
       loaded.x.push_back(m_to_mm(X.translation().y()));
       loaded.y.push_back(m_to_mm(X.translation().z()));
     }

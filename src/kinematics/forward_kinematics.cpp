@@ -71,11 +71,16 @@ Eigen::Vector2d bend_direction(const model::Joint& joint, int k) {
 }
 
 void forward(const model::RobotModel& model, const VectorX& q, KinematicsResult& result, bool with_jacobian) {
+  forward(model, model.X_WB(), q, result, with_jacobian);
+}
+
+void forward(const model::RobotModel& model, const Isometry3& X_WB, const VectorX& q, KinematicsResult& result,
+             bool with_jacobian) {
   SLENDER_DEMAND(q.size() == model.coordinate_count(), "joint vector has the wrong size");
   const auto& joints = model.joints();
   const int n = model.joint_count();
   result.X_WD.resize(n + 1);
-  result.X_WD[0] = model.X_WB();
+  result.X_WD[0] = X_WB;
   result.steps.resize(n);
   for (int i = 0; i < n; ++i) {
     JointStep& step = result.steps[i];

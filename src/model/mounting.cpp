@@ -10,10 +10,6 @@ PoseDescription test_rig_base() {
   return pose;
 }
 
-RobotModel remount(const RobotModel& model, const PoseDescription& base) {
-  RobotDescription d = model.description();
-  d.base = base;
-  return RobotModel::compile(d);
-}
+RobotModel remount(const RobotModel& model, const PoseDescription& base) { return model.with_base(base); }
 
 }  // namespace slender::model

@@ -189,6 +189,15 @@ void validate_friction(const RobotDescription& d) {
 
 }  // namespace
 
+RobotModel RobotModel::with_base(const PoseDescription& base) const {
+  require_finite(base.position, "base.position_mm");
+  require_finite(base.rotation_xyz, "base.rotation_deg");
+  RobotModel m = *this;
+  m.description_.base = base;
+  m.X_WB_ = pose_to_isometry(base);
+  return m;
+}
+
 RobotModel RobotModel::compile(const RobotDescription& d) {
   if (d.format_version != 1) fail("format_version", fmt::format("unsupported format version {} (this build reads 1)", d.format_version));
   if (d.sections.empty()) fail("sections", "a robot needs at least one section");

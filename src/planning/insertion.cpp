@@ -6,43 +6,20 @@
 #include <numbers>
 #include <optional>
 
-#include <Eigen/Cholesky>
 #include <fmt/format.h>
 
 #include "slender/core/error.hpp"
 #include "slender/core/units.hpp"
 #include "slender/kinematics/cable_kinematics.hpp"
 #include "slender/kinematics/forward_kinematics.hpp"
-#include "slender/model/mounting.hpp"
 #include "slender/statics/solvers.hpp"
 
 namespace slender::planning {
 
 namespace {
 
-/// R = R_X(α)·R_Y(β)·R_Z(γ) → (α, β, γ).
-Vector3 xyz_angles(const Matrix3& R) {
-  const double beta = std::asin(std::clamp(R(0, 2), -1.0, 1.0));
-  return {std::atan2(-R(1, 2), R(2, 2)), beta, std::atan2(-R(0, 1), R(0, 0))};
-}
-
-/// The base's y: towards the path's first turn.
-Vector3 first_turn_direction(const Path& path, const Vector3& z) {
-  for (const PathPiece& p : path.pieces()) {
-    Vector3 n = p.radius > 0 ? p.normal_W : p.tangent_W;
-    n -= n.dot(z) * z;
-    if (n.norm() > 1e-9) return n.normalized();
-  }
-  Vector3 n = Vector3::UnitX().cross(z);
-  if (n.norm() < 1e-6) n = Vector3::UnitY().cross(z);
-  return n.normalized();
-}
-
 /// A round of the loaded-shape iteration with less clearance than this counts as colliding [m].
 constexpr double kRoundMargin = 0.0001;
-/// Penalty weight and margin of the port clearance in the tip-following objective.
-constexpr double kPortWeight = 1000.0;
-constexpr double kPortMargin = 0.00015;  // [m], for the disks' tilt and the tube between them
 /// The port wall in the statics (InsertionOptions::port_contact): its penalty stiffness [N/m] and
 /// how far inside the measured clearance it starts to push [m] (20 N before a disk's centre
 /// reaches the clearance the checker measures).
@@ -87,127 +64,55 @@ void InsertionOptions::validate() const {
 
 InsertionPlanner::InsertionPlanner(const model::RobotModel& robot, const Scene& scene, Path path,
                                    const DistanceChecker& checker, InsertionOptions options)
-    : model_(robot), scene_(scene), path_(std::move(path)), checker_(checker), options_(std::move(options)) {
+    : scene_(scene), path_(std::move(path)), checker_(checker), options_(std::move(options)) {
   options_.validate();
   if (options_.follow_loaded_shape && !options_.with_statics)
     throw InvalidArgument("insertion: following the loaded shape needs the statics");
   // The joint model of the loaded shape (see the header).
   options_.statics.sum_sensitivity = options_.follow_loaded_shape;
   check_robot_fits(scene_, robot);
-  // Base on the feed: at path(0), z along the port axis, y towards the first turn.
-  const Vector3 z = path_.tangent(0.0);
-  const Vector3 y = first_turn_direction(path_, z);
-  Matrix3 R;
-  R.col(0) = y.cross(z);
-  R.col(1) = y;
-  R.col(2) = z;
-  model::PoseDescription base;
-  base.position = path_.point(0.0);
-  base.rotation_xyz = xyz_angles(R);
-  model_ = model::remount(robot, base);
-  feed_direction_W_ = z;
-  full_feed_ = path_.length() - model_.total_length();
+  TipFollowingOptions following;
+  following.max_iterations = options_.max_iterations;
+  following.step_tolerance = options_.step_tolerance;
+  follower_ = TipFollower(FeedMount(robot, path_), path_, scene_.port, following);
+    full_feed_ = path_.length() - model().total_length();
   if (!(full_feed_ > 0.0)) throw InvalidArgument("insertion: the path is shorter than the arm");
   if (path_.pieces().front().length < full_feed_ - 1e-9)
     throw InvalidArgument(fmt::format("insertion: the feed moves the base straight for {}, but the path's first "
                                       "straight piece is only {} long", mm(full_feed_), mm(path_.pieces().front().length)));
-  // Arc length of every disk from the base.
-  disk_arc_.assign(model_.joint_count() + 1, 0.0);
-  for (int j = 0; j < model_.joint_count(); ++j) {
-    disk_arc_[j + 1] = disk_arc_[j] + model_.joints()[j].segment_length;
-    longest_segment_ = std::max(longest_segment_, model_.joints()[j].segment_length);
-  }
-  split_ = kinematics::even_split_map(model_);
-}
-
-Isometry3 InsertionPlanner::X_WB(double feed) const {
-  Isometry3 X = model_.X_WB();
-  X.translation() += feed * feed_direction_W_;
-  return X;
 }
 
 VectorX InsertionPlanner::joints_of(const VectorX& x) const {
-  return split_.joints(x);
+  return follower_.split().joints(x);
 }
 
 kinematics::SectionConfiguration InsertionPlanner::configuration_of(const VectorX& x) const {
-  return kinematics::configuration_from_numbers(model_, x);
-}
-
-std::vector<Isometry3> InsertionPlanner::disk_frames(double feed, const VectorX& q) const {
-  kinematics::KinematicsResult kin;
-  kinematics::forward(model_, q, kin);
-  for (Isometry3& X : kin.X_WD) X.translation() += feed * feed_direction_W_;
-  return kin.X_WD;
+  return kinematics::configuration_from_numbers(model(), x);
 }
 
 JointModel InsertionPlanner::loaded_model(const VectorX& x, const statics::StaticsResult& statics) const {
-  if (statics.sum_sensitivity.rows() != model_.coordinate_count() || statics.sum_sensitivity.cols() != model_.dof())
+  if (statics.sum_sensitivity.rows() != model().coordinate_count() || statics.sum_sensitivity.cols() != model().dof())
     throw InvalidArgument("insertion: the statics result carries no section-sum sensitivity");
   return {statics.joint_angles, x, statics.sum_sensitivity};
-}
-
-VectorX InsertionPlanner::joints(const JointModel& m, const VectorX& x) const {
-  return m.q0 + m.S * (x - m.x0);
-}
-
-InsertionPlanner::FollowObjective::FollowObjective(const InsertionPlanner& owner, double feed) : planner(owner) {
-  const model::RobotModel& model = planner.model_;
-  const int n = model.joint_count();
-  targets.resize(n + 1);
-  for (int i = 0; i <= n; ++i)
-    targets[i] = planner.path_.point(feed + planner.disk_arc_[i]) - feed * planner.feed_direction_W_;
-  const Port& port = planner.scene_.port;
-  entry = port.entry_W - feed * planner.feed_direction_W_;  // in the feed-0 frame of the kinematics
-  rho_allow = 0.5 * port.diameter - 0.5 * model.outer_diameter() - kPortMargin;
-  half_thickness = 0.5 * model.sections().back().disk.thickness;
-  past_mouth = planner.longest_segment_;
-}
-
-double InsertionPlanner::FollowObjective::port_excess(const Isometry3& X, Vector3& e_rho) const {
-  // The port's clearance as a penalty: a disk centre inside the channel more than rho_allow off
-  // its axis adds w·(ρ − rho_allow) along the radial direction (zero while it keeps clear).
-  const Port& port = planner.scene_.port;
-  const Vector3 w = X.translation() - entry;
-  const double t_axial = w.dot(port.direction_W);
-  // Also one segment past the mouth: the tube from there to the last disk inside passes the edge.
-  if (t_axial < -half_thickness || t_axial > port.length + past_mouth) return 0.0;
-  const Vector3 radial_W = w - t_axial * port.direction_W;
-  // The rim of a tilted disk reaches h·sin(tilt) further out.
-  const double rho = radial_W.norm() + half_thickness * X.linear().col(2).cross(port.direction_W).norm();
-  if (rho <= rho_allow || radial_W.norm() < 1e-12) return 0.0;
-  e_rho = radial_W / radial_W.norm();
-  return rho - rho_allow;
-}
-
-double InsertionPlanner::FollowObjective::cost(const std::vector<Isometry3>& X_WD) const {
-  double c = 0;
-  Vector3 e;
-  for (size_t i = 1; i < X_WD.size(); ++i) {
-    c += (X_WD[i].translation() - targets[i]).squaredNorm();
-    const double ex = port_excess(X_WD[i], e);
-    c += kPortWeight * kPortWeight * ex * ex;
-  }
-  return c;
 }
 
 statics::Load InsertionPlanner::step_load(double feed) const {
   statics::Load load;
   load.payload_mass = options_.payload_mass;
   if (!options_.port_contact) return load;
-  // The port's wall carries the arm: a disk centre pressing on it is pushed back (in the feed-0
-  // frame of the kinematics, as the follow objective sees the port). It pushes from a little
+  // The port's wall carries the arm: a disk centre pressing on it is pushed back (in the
+  // carriage's frame F, as the follow objective sees the port). It pushes from a little
   // inside the clearance the checker measures, so that a disk held by up to
   // kPortWallStiffness·kPortContactAllowance stays clear of the wall; past the mouth the push
   // fades over one segment, the edge carrying the backbone there.
   const Port& port = scene_.port;
   statics::Channel wall;
-  wall.entry_W = port.entry_W - feed * feed_direction_W_;
+  wall.entry_W = mount().to_F(port.entry_W, feed);
   wall.direction_W = port.direction_W;
   wall.length = port.length;
-  wall.free_radius = std::max(0.0, 0.5 * port.diameter - 0.5 * model_.outer_diameter() - kPortContactAllowance);
+  wall.free_radius = std::max(0.0, 0.5 * port.diameter - 0.5 * model().outer_diameter() - kPortContactAllowance);
   wall.stiffness = kPortWallStiffness;
-  wall.mouth_taper = longest_segment_;
+  wall.mouth_taper = follower_.longest_segment();
   load.channels.push_back(wall);
   return load;
 }
@@ -222,7 +127,7 @@ std::optional<statics::StaticsResult> InsertionPlanner::statics_continuation(
   sub_step_options.pseudo_time_steps = 0;  // solve_step_statics' last attempt has them
   auto solve_at = [&](double l, const statics::StaticsResult& start) {
     const VectorX x = from.numbers + l * (to.numbers - from.numbers);
-    return statics::solve_inverse(model_, configuration_of(x), step_load(from.feed + l * (to.feed - from.feed)),
+    return statics::solve_inverse(model(), configuration_of(x), step_load(from.feed + l * (to.feed - from.feed)),
                                   directions, sub_step_options, &start, &workspace);
   };
   // Which walk gets there differs from step to step (the split among a section's joints is
@@ -267,122 +172,12 @@ InsertionPlanner::StaticsFallback InsertionPlanner::walk_from(const InsertionSte
 }
 
 double InsertionPlanner::shape_cost(double feed, const VectorX& q) const {
-  return FollowObjective(*this, feed).cost(disk_frames(0.0, q));
-}
-
-double InsertionPlanner::follow(double feed, VectorX& x, const JointModel* joint_model, double trust_radius) const {
-  const int n = model_.joint_count();  // disks 1..n are free
-  // The even split's joints each depend on one number (split_); a joint model's on any.
-  auto joints_at = [&](const VectorX& xx) { return joint_model ? joints(*joint_model, xx) : joints_of(xx); };
-  const int m = model_.dof();
-  const FollowObjective objective(*this, feed);
-  const std::vector<Vector3>& targets = objective.targets;
-  kinematics::KinematicsResult kin;
-  kinematics::JointTwists tw;
-  auto port_excess = [&](const Isometry3& X, Vector3& e_rho) { return objective.port_excess(X, e_rho); };
-  auto cost_of = [&](const VectorX& xx) {
-    kinematics::forward(model_, joints_at(xx), kin);
-    return objective.cost(kin.X_WD);
-  };
-  // Within the trust region around the model's own point (the loaded model is linear there).
-  VectorX lower = split_.lower, upper = split_.upper;
-  if (joint_model && trust_radius > 0.0) {
-    lower = lower.cwiseMax((joint_model->x0.array() - trust_radius).matrix());
-    upper = upper.cwiseMin((joint_model->x0.array() + trust_radius).matrix());
-  }
-  x = x.cwiseMax(lower).cwiseMin(upper);
-  double cost = cost_of(x);
-  double lambda = 1e-3;
-  MatrixX JtJ(m, m);
-  VectorX Jtr(m);
-  // Prefix sums per configuration number, walking out from the base.
-  Eigen::Matrix<double, 3, Eigen::Dynamic> V(3, m), W(3, m), Z(3, m);
-  for (int it = 0; it < options_.max_iterations; ++it) {
-    const VectorX q = joints_at(x);
-    kinematics::forward(model_, q, kin);
-    kinematics::joint_twists(model_, q, kin, tw);
-    JtJ.setZero();
-    Jtr.setZero();
-    V.setZero();
-    W.setZero();
-    Z.setZero();
-    Eigen::Matrix<double, 3, Eigen::Dynamic> J(3, m);
-    int last = 0;  // the numbers that move disk i: 0 … last − 1
-    for (int i = 1; i <= n; ++i) {
-      // Coordinates of joint i−1 move disk i and everything distal.
-      const model::Joint& j = model_.joints()[i - 1];
-      const Vector3 o = kin.X_WD[i].translation();
-      for (int d = 0; d < j.dof; ++d) {
-        const int c = j.coordinate + d;
-        const Vector3 wo = tw.w_W.col(c).cross(o);
-        auto add = [&](int v, double f) {
-          V.col(v) += f * tw.v_W.col(c);
-          W.col(v) += f * tw.w_W.col(c);
-          Z.col(v) += f * wo;
-          last = std::max(last, v + 1);
-        };
-        if (!joint_model) {
-          add(split_.number[c], split_.factor[c]);
-          continue;
-        }
-        for (int v = 0; v < m; ++v)
-          if (const double f = joint_model->S(c, v); f != 0.0) add(v, f);
-      }
-      const Vector3 r = o - targets[i];
-      for (int v = 0; v < last; ++v) J.col(v) = V.col(v) + W.col(v).cross(o) - Z.col(v);
-      JtJ.topLeftCorner(last, last).noalias() += J.leftCols(last).transpose() * J.leftCols(last);
-      Jtr.head(last).noalias() += J.leftCols(last).transpose() * r;
-      Vector3 e;
-      if (const double ex = port_excess(kin.X_WD[i], e); ex > 0.0) {
-        const Eigen::RowVectorXd Je = kPortWeight * (e.transpose() * J.leftCols(last));
-        JtJ.topLeftCorner(last, last).noalias() += Je.transpose() * Je;
-        Jtr.head(last).noalias() += Je.transpose() * (kPortWeight * ex);
-      }
-    }
-    // Active bounds: numbers on a limit whose descent direction points out.
-    std::vector<int> free;
-    for (int v = 0; v < m; ++v) {
-      const bool at_lo = x[v] <= lower[v] + 1e-12 && Jtr[v] > 0;
-      const bool at_hi = x[v] >= upper[v] - 1e-12 && Jtr[v] < 0;
-      if (!(at_lo || at_hi)) free.push_back(v);
-    }
-    if (free.empty()) break;
-    const int nf = static_cast<int>(free.size());
-    bool improved = false;
-    double max_step = 0;
-    for (int attempt = 0; attempt < 8 && !improved; ++attempt) {
-      MatrixX A(nf, nf);
-      VectorX b(nf);
-      for (int a = 0; a < nf; ++a) {
-        b[a] = -Jtr[free[a]];
-        for (int c = 0; c < nf; ++c) A(a, c) = JtJ(free[a], free[c]);
-        A(a, a) += lambda * (JtJ(free[a], free[a]) + 1e-9);
-      }
-      const VectorX delta = A.ldlt().solve(b);
-      VectorX x_new = x;
-      for (int a = 0; a < nf; ++a) x_new[free[a]] += delta[a];
-      x_new = x_new.cwiseMax(lower).cwiseMin(upper);
-      max_step = (x_new - x).cwiseAbs().maxCoeff();
-      const double cost_new = cost_of(x_new);
-      if (cost_new <= cost) {
-        x = x_new;
-        improved = cost_new < cost || max_step == 0;
-        cost = cost_new;
-        lambda = std::max(lambda / 4, 1e-9);
-        improved = true;
-      } else {
-        lambda *= 8;
-      }
-    }
-    if (!improved || max_step < options_.step_tolerance) break;
-  }
-  return cost;
+  return follower_.cost(feed, mount().disk_frames_F(q));
 }
 
 void InsertionPlanner::set_configuration(double feed, const VectorX& x, InsertionStep& step) const {
   step.feed = feed;
-  step.X_WB = model_.X_WB();
-  step.X_WB.translation() += feed * feed_direction_W_;  // as disk_frames() moves the disks
+  step.X_WB = mount().X_WB(feed);
   step.numbers = x;
   step.configuration = configuration_of(x);
   step.joint_angles = joints_of(x);
@@ -392,12 +187,12 @@ InsertionPlanner::Deviation InsertionPlanner::deviation_of(const std::vector<Iso
   Deviation dev;
   double sum = 0;
   for (size_t i = 0; i < X_WD.size(); ++i) {
-    const double d = path_.distance(X_WD[i].translation(), feed + disk_arc_[i], 0.08);
+    const double d = path_.distance(X_WD[i].translation(), feed + disk_arcs()[i], 0.08);
     sum += d * d;
     if (d > dev.max) {
       dev.max = d;
       dev.disk = static_cast<int>(i);
-      dev.section = i == 0 ? 0 : model_.joints()[i - 1].section;
+      dev.section = i == 0 ? 0 : model().joints()[i - 1].section;
     }
   }
   dev.rms = std::sqrt(sum / static_cast<double>(X_WD.size()));
@@ -410,14 +205,14 @@ void InsertionPlanner::measure(const std::vector<Isometry3>& X_WD, InsertionStep
   step.deviation_disk = dev.disk;
   step.deviation_section = dev.section;
   step.rms_deviation = dev.rms;
-  step.p_WT = (X_WD.back() * model_.X_LT()).translation();
+  step.p_WT = (X_WD.back() * model().X_LT()).translation();
   step.clearance = checker_.clearance(X_WD);
 }
 
 bool InsertionPlanner::measure_and_check(InsertionStep& step, const VectorX& x, const JointModel* predicted,
                                          InsertionResult& result) const {
   std::vector<Isometry3> loaded_frames;
-  if (step.has_statics) loaded_frames = disk_frames(step.feed, step.statics_joint_angles);
+  if (step.has_statics) loaded_frames = mount().disk_frames(step.feed, step.statics_joint_angles);
   if (step.has_statics && options_.follow_loaded_shape) {
     // The shape followed is the loaded one: one measurement serves both.
     step.shape = InsertionStep::Shape::Loaded;
@@ -428,10 +223,10 @@ bool InsertionPlanner::measure_and_check(InsertionStep& step, const VectorX& x, 
   } else {
     if (predicted && options_.follow_loaded_shape) {
       step.shape = InsertionStep::Shape::Predicted;
-      measure(disk_frames(step.feed, joints(*predicted, x)), step);
+      measure(mount().disk_frames(step.feed, joints(*predicted, x)), step);
     } else {
       step.shape = InsertionStep::Shape::EvenSplit;
-      measure(disk_frames(step.feed, step.joint_angles), step);
+      measure(mount().disk_frames(step.feed, step.joint_angles), step);
     }
     if (step.has_statics) {
       step.loaded_clearance = checker_.clearance(loaded_frames);
@@ -607,7 +402,7 @@ InsertionResult InsertionPlanner::insert() const {
   result.full_feed = full_feed_;
   const double end = std::isnan(options_.final_feed) ? full_feed_ : std::clamp(options_.final_feed, 0.0, full_feed_);
   const int count = static_cast<int>(std::ceil(end / options_.step - 1e-9)) + 1;
-  VectorX x = VectorX::Zero(model_.dof());
+  VectorX x = VectorX::Zero(model().dof());
   int last_solved = -1;
   statics::StaticsResult warm, solved;
   statics::Workspace workspace;
@@ -621,7 +416,7 @@ InsertionResult InsertionPlanner::insert() const {
     if (options_.with_statics && (k % options_.statics_every == 0 || k == count - 1)) {
       const InsertionStep* previous = last_solved >= 0 ? &result.steps[last_solved] : nullptr;
       auto solve_at = [&](InsertionStep& st, statics::StaticsResult& out, InsertionResult& into) {
-        return solve_step_statics(model_, options_.statics, step_load(st.feed), st, previous,
+        return solve_step_statics(model(), options_.statics, step_load(st.feed), st, previous,
                                   previous ? &warm : nullptr, out, into, step_label(st), workspace,
                                   walk_from(previous, warm, st, workspace));
       };
@@ -631,16 +426,15 @@ InsertionResult InsertionPlanner::insert() const {
       }
       if (options_.follow_loaded_shape) {
         // How far the loaded disks are from where the model followed put them.
-        double error = largest_disk_distance(model_, loaded ? joints(*loaded, x) : step.joint_angles,
+        double error = largest_disk_distance(model(), loaded ? joints(*loaded, x) : step.joint_angles,
                                              step.statics_joint_angles);
         loaded = loaded_model(x, solved);
         // A round's merit: collision-free first, then the tip-following cost of its loaded shape.
-        // One kinematics per round: the objective takes the feed-0 frames, the checker the fed ones.
-        const FollowObjective objective(*this, feed);
+        // One kinematics per round: the objective takes the frames in F, the checker those in W.
         auto merit = [&](const InsertionStep& st) {
-          auto frames = disk_frames(0.0, st.statics_joint_angles);
-          const double cost = objective.cost(frames);
-          for (Isometry3& X : frames) X.translation() += feed * feed_direction_W_;
+          auto frames = mount().disk_frames_F(st.statics_joint_angles);
+          const double cost = follower_.cost(feed, frames);
+          mount().to_W(frames, feed);
           const double clearance = checker_.clearance(frames).distance;
           return cost + (clearance < kRoundMargin ? 1.0 + (kRoundMargin - clearance) : 0.0);
         };
@@ -661,7 +455,7 @@ InsertionResult InsertionPlanner::insert() const {
             radius /= 4;
             continue;
           }
-          error = largest_disk_distance(model_, joints(*loaded, x_try), trial.statics_joint_angles);
+          error = largest_disk_distance(model(), joints(*loaded, x_try), trial.statics_joint_angles);
           const double trial_merit = merit(trial);
           if (trial_merit < best) {
             x = x_try;
@@ -706,11 +500,11 @@ InsertionResult InsertionPlanner::retract(const InsertionResult& insertion) cons
         step = insertion.steps[count - 1];
         step.index = 0;
         step.shape_rounds = 0;
-        warm = statics::solve_inverse(model_, step.configuration, step_load(step.feed), step.directions, options_.statics, nullptr,
+        warm = statics::solve_inverse(model(), step.configuration, step_load(step.feed), step.directions, options_.statics, nullptr,
                                       &workspace);
       } else {
         const InsertionStep& previous = result.steps[last_solved];
-        const bool ok = solve_step_statics(model_, options_.statics, step_load(step.feed), step, &previous, &warm,
+        const bool ok = solve_step_statics(model(), options_.statics, step_load(step.feed), step, &previous, &warm,
                                            solved, result, step_label(step) + " of the retraction", workspace,
                                            walk_from(&previous, warm, step, workspace));
         if (!ok) {

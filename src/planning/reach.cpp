@@ -102,9 +102,8 @@ struct ReachSolver::Impl {
   std::vector<int> coord_var;     ///< per coordinate from first_joint's: which unknown (0..5), −1 none
   std::vector<double> coord_factor;
   Vector6d lo, hi;                ///< the box on the unknowns
-  Vector3 offset_W = Vector3::Zero();  ///< the feed's translation of the model mounted at feed 0
   VectorX q_fixed;                ///< the body's coordinates (its loaded split with statics)
-  Isometry3 X_W_first = Isometry3::Identity();  ///< the disk frame at first_joint, with the feed
+  Isometry3 X_W_first = Isometry3::Identity();  ///< the disk frame at first_joint, in W at the feed
   statics::StaticsResult site;
   bool has_site = false;
   bool with_penalty = true;        ///< the soft clearance term in the search (with_clearance)
@@ -400,7 +399,6 @@ ReachSolver::ReachSolver(const InsertionPlanner& planner, double feed, const kin
       }
     }
   }
-  m.offset_W = planner.X_WB(feed).translation() - planner.X_WB(0.0).translation();
   m.with_penalty = m.options.with_clearance;
   m.round_statics = m.options.statics;
   m.round_statics.residual_tolerance = std::max(m.options.statics.residual_tolerance, kRoundResidual);
@@ -426,8 +424,7 @@ ReachSolver::ReachSolver(const InsertionPlanner& planner, double feed, const kin
   }
   kinematics::KinematicsResult kin;
   kinematics::forward(model, m.q_fixed, kin);
-  m.X_W_first = kin.X_WD[m.first_joint];
-  m.X_W_first.translation() += m.offset_W;
+  m.X_W_first = planner.mount().to_W(kin.X_WD[m.first_joint], feed);
 }
 
 ReachSolver::~ReachSolver() = default;
@@ -514,8 +511,7 @@ ReachResult ReachSolver::solve(const ReachTarget& target, const ReachResult* nea
         r.statics = std::move(st);
         r.has_statics = true;
         warm = &r.statics;
-        X_WT = r.statics.X_WT;
-        X_WT.translation() += m.offset_W;
+        X_WT = m.planner.mount().to_W(r.statics.X_WT, m.feed);
         q_arm = r.statics.joint_angles;
         const Vector3 z_s = X_WT.linear().col(2), z_k = P.X_WT.linear().col(2);
         const Vector3 p_s = X_WT.translation() + m.tool.nozzle_offset * z_s;
@@ -554,7 +550,7 @@ ReachResult ReachSolver::solve(const ReachTarget& target, const ReachResult* nea
     }
     r.clear = true;
     if (o.with_clearance && r.reached) {
-      r.clearance = m.planner.checker().clearance(m.planner.disk_frames(m.feed, q_arm));
+      r.clearance = m.planner.checker().clearance(m.planner.mount().disk_frames(m.feed, q_arm));
       r.clear = r.clearance.distance >= o.min_clearance;
     }
     if (r.reached && r.held && r.clear) r.status = ReachStatus::Reached;

@@ -45,6 +45,10 @@ struct KinematicsResult {
 
 /// Forward kinematics into a caller-owned result (no allocation after the first call).
 void forward(const model::RobotModel& model, const VectorX& q, KinematicsResult& result, bool with_jacobian = false);
+/// The same with the base disk at X_WB instead of the model's own base pose (an arm mounted on a
+/// moving stage, planning::FeedMount): X_WD[0] = X_WB.
+void forward(const model::RobotModel& model, const Isometry3& X_WB, const VectorX& q, KinematicsResult& result,
+             bool with_jacobian = false);
 KinematicsResult forward(const model::RobotModel& model, const VectorX& q, bool with_jacobian = false);
 
 /// Per-coordinate motion data that statics needs: for coordinate c of joint j,

@@ -9,7 +9,7 @@ namespace slender::model {
 /// plane and a positive bend lifts the arm: R_X(−90°)·R_Y(0)·R_Z(180°).
 PoseDescription test_rig_base();
 
-/// The robot recompiled with base pose X_WB given by `base`.
+/// The robot with base pose X_WB given by `base` (RobotModel::with_base).
 RobotModel remount(const RobotModel& model, const PoseDescription& base);
 
 }  // namespace slender::model

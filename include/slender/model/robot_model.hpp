@@ -94,6 +94,10 @@ class RobotModel {
   /// Validates the description and compiles it.
   /// @throws DescriptionError naming the field when the description is inconsistent.
   static RobotModel compile(const RobotDescription& description);
+  /// The same compiled robot on another base pose (nothing else depends on the base, so nothing
+  /// is compiled again); its description's base becomes `base`.
+  /// @throws DescriptionError when the pose is not finite.
+  RobotModel with_base(const PoseDescription& base) const;
 
   const RobotDescription& description() const { return description_; }
   const std::vector<Joint>& joints() const { return joints_; }

@@ -1,15 +1,9 @@
 #pragma once
 /// Tip-following insertion and retraction through the port (model-notes §6; paper ref. [19]).
 ///
-/// The feed stage moves the arm's base along the path's first, straight piece (the port axis):
-/// at feed s the base disk sits at path(s) with z along the path's tangent and y towards the
-/// path's first turn, so that a positive section-1 bend follows the c-turn. At every step the
-/// 16-number section configuration x (θ of each body section; the y- and x-bending sums
-/// θ·cos φ, θ·sin φ of each tip section) minimises
-///   Σ_i |p_i(x) − path(s + ℓ_i)|²
-/// over every disk i (ℓ_i its arc length from the base), within the joint limits (a box on x),
-/// with the disks inside the port kept within its clearance: projected Levenberg–Marquardt on the
-/// analytic disk Jacobians, warm-started from the previous step.
+/// The feed stage moves the arm's base along the port axis (FeedMount); at every step
+/// TipFollower (tip_following.hpp) finds the configuration that keeps the disks on the path,
+/// warm-started from the previous step.
 ///
 /// The shape planned on. By default the even split: the kinematics' shape, with the statics'
 /// shape (loaded_clearance) reported beside it. With InsertionOptions::follow_loaded_shape the
@@ -36,8 +30,10 @@
 #include "slender/kinematics/configuration.hpp"
 #include "slender/model/robot_model.hpp"
 #include "slender/planning/distance.hpp"
+#include "slender/planning/feed_mount.hpp"
 #include "slender/planning/path.hpp"
 #include "slender/planning/scene.hpp"
+#include "slender/planning/tip_following.hpp"
 #include "slender/statics/solvers.hpp"
 #include "slender/statics/statics_types.hpp"
 
@@ -181,13 +177,6 @@ struct PlanSummary {
 };
 PlanSummary summarize(const model::RobotModel& model, const InsertionResult& result);
 
-/// Joint angles as an affine function of the configuration numbers x (see the header):
-/// q = q0 + S·(x − x0).
-struct JointModel {
-  VectorX q0, x0;
-  MatrixX S;  ///< ∂q/∂x (coordinates × numbers)
-};
-
 class InsertionPlanner {
  public:
   /// Another way to a step's equilibrium with the friction directions given, or nothing (the
@@ -207,27 +196,30 @@ class InsertionPlanner {
   InsertionResult retract(const InsertionResult& insertion) const;
 
   /// The robot mounted on the feed at feed 0 (base pose from the scene's feed, not the robot file).
-  const model::RobotModel& model() const { return model_; }
+  const model::RobotModel& model() const { return follower_.mount().model(); }
+  /// The arm on the feed stage: base pose and disk frames at a feed.
+  const FeedMount& mount() const { return follower_.mount(); }
+  /// The tip-following solver of every step.
+  const TipFollower& follower() const { return follower_; }
   const Path& path() const { return path_; }
   const Scene& scene() const { return scene_; }
   /// The clearance checker the planner was given.
   const DistanceChecker& checker() const { return checker_; }
   double full_feed() const { return full_feed_; }
-  /// Base disk pose at feed s.
-  Isometry3 X_WB(double feed) const;
-  /// Disk frames in W at feed s and joint angles q.
-  std::vector<Isometry3> disk_frames(double feed, const VectorX& q) const;
-  /// Tip-following at one feed: improves x (16 numbers, see the header) in place; returns the cost Σ|r|² [m²].
-  /// @param joints the joint model followed; nullptr: the even split.
-  /// @param trust_radius with a joint model, how far each number may move from the model's x0 [rad]
-  ///        (0: no limit).
-  double follow(double feed, VectorX& x, const JointModel* joints = nullptr, double trust_radius = 0.0) const;
+  /// Base disk pose at feed s (mount().X_WB).
+  Isometry3 X_WB(double feed) const { return mount().X_WB(feed); }
+  /// Disk frames in W at feed s and joint angles q (mount().disk_frames).
+  std::vector<Isometry3> disk_frames(double feed, const VectorX& q) const { return mount().disk_frames(feed, q); }
+  /// Tip-following at one feed (follower().follow): improves x in place; returns the cost Σ|r|² [m²].
+  double follow(double feed, VectorX& x, const JointModel* joints = nullptr, double trust_radius = 0.0) const {
+    return follower_.follow(feed, x, joints, trust_radius);
+  }
   /// The tip-following cost Σ|r|² (deviation and port penalty) of the joint angles q at a feed [m²].
   double shape_cost(double feed, const VectorX& q) const;
   /// The statics' shape, solved at x, as a joint model (see the header).
   JointModel loaded_model(const VectorX& x, const statics::StaticsResult& statics) const;
-  /// The joint angles of x under a joint model.
-  VectorX joints(const JointModel& model, const VectorX& x) const;
+  /// The joint angles of x under a joint model (JointModel::joints).
+  VectorX joints(const JointModel& model, const VectorX& x) const { return model.joints(x); }
   /// x → section configuration, and → joint angles (even split).
   kinematics::SectionConfiguration configuration_of(const VectorX& x) const;
   VectorX joints_of(const VectorX& x) const;
@@ -238,36 +230,21 @@ class InsertionPlanner {
   };
   /// How far the disks X_WD (at a feed) are from the path.
   Deviation deviation_of(const std::vector<Isometry3>& X_WD, double feed) const;
-  /// The statics' load at a feed, in the feed-0 frame of the kinematics: the tool's payload, and the
+  /// The statics' load at a feed, in the carriage's frame F (FeedMount): the tool's payload, and the
   /// port's wall (port_contact).
   statics::Load step_load(double feed) const;
   const InsertionOptions& options() const { return options_; }
   /// Arc length of every disk from the base, ℓ_i (0 the base disk) [m].
-  const std::vector<double>& disk_arcs() const { return disk_arc_; }
+  const std::vector<double>& disk_arcs() const { return follower_.disk_arcs(); }
 
  private:
-  model::RobotModel model_;
   Scene scene_;
   Path path_;
   const DistanceChecker& checker_;
   InsertionOptions options_;
   double full_feed_ = 0.0;
-  Vector3 feed_direction_W_ = Vector3::UnitZ();
-  std::vector<double> disk_arc_;  ///< ℓ_i of every disk [m]
-  double longest_segment_ = 0.0;  ///< the longest joint segment [m]: how far past the port's mouth it reaches
-  kinematics::EvenSplitMap split_;  ///< configuration numbers → coordinates, and their box
+  TipFollower follower_;
 
-  /// What follow() minimises at one feed: the disks' targets on the path and the port's clearance.
-  struct FollowObjective {
-    FollowObjective(const InsertionPlanner& owner, double feed);
-    const InsertionPlanner& planner;
-    std::vector<Vector3> targets;  ///< per disk, in the feed-0 frame
-    Vector3 entry;
-    double rho_allow = 0.0, half_thickness = 0.0, past_mouth = 0.0;
-    /// How far the disk X reaches beyond the port's allowed radius (0 when clear), and along e_rho.
-    double port_excess(const Isometry3& X, Vector3& e_rho) const;
-    double cost(const std::vector<Isometry3>& X_WD) const;
-  };
   /// Configuration and even split of x.
   void set_configuration(double feed, const VectorX& x, InsertionStep& step) const;
   /// Deviation, tool position and clearance of the disk frames X_WD (at the step's feed).
