@@ -45,8 +45,18 @@ int main(int argc, char** argv) {
   int shapes = 10000;
   unsigned seed = 13;
   std::string robot = std::string(SLENDER_SOURCE_DIR) + "/robots/aeroengine-16dof.yaml";
-  for (int i = 1; i + 1 < argc; i += 2) {
+  for (int i = 1; i < argc; i += 2) {
     const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << "statics_robustness [--shapes N] [--seed S] [--robot FILE]: random admissible shapes × payloads "
+                   "0–150 g through the inverse and the displacement round trip from straight; lists every failure, "
+                   "then the counts (scripts/robustness.sh, docs/statics.md)\n";
+      return 0;
+    }
+    if (i + 1 >= argc) {
+      std::cerr << "statics_robustness: " << a << " needs a value\n";
+      return 2;
+    }
     if (a == "--shapes") shapes = std::atoi(argv[i + 1]);
     else if (a == "--seed") seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
     else if (a == "--robot") robot = argv[i + 1];
@@ -59,7 +69,8 @@ int main(int argc, char** argv) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> payload_g(0.0, 150.0);
   int inverse_converged = 0, inverse_infeasible = 0, inverse_failed = 0, inverse_held = 0, nan = 0;
-  int trip_same = 0, trip_other = 0, trip_unstable_other = 0, trip_failed = 0, trip_rated = 0;
+  int trip_same = 0, trip_other = 0, trip_unstable_other = 0, trip_to_unstable = 0, trip_failed = 0, trip_rated = 0;
+  int trip_kinematic = 0;  // converged only from the displacements' kinematic shape (Summary::kinematic_start)
   int trip_failed_from_straight_only = 0;  // failed from straight, back to the inverse's shape from the even split
   double worst_trip = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -110,11 +121,18 @@ int main(int argc, char** argv) {
       continue;
     }
     const double d = (fwd.joint_angles - inv.joint_angles).cwiseAbs().maxCoeff();
+    if (fwd.summary.kinematic_start) {
+      ++trip_kinematic;
+      if (trip_kinematic == 1) std::cout << "first round trip from the kinematic shape at " << shape << "\n";
+    }
     if (d <= 1e-8) {
       ++trip_same;
       worst_trip = std::max(worst_trip, d);
     } else if (inv.stability_checked && !inv.stable) {
       ++trip_unstable_other;  // the inverse's equilibrium is unstable under displacement control
+    } else if (fwd.stability_checked && !fwd.stable) {
+      ++trip_to_unstable;  // a stable inverse, and the hold found an unstable equilibrium elsewhere
+      std::cout << fmt::format("round trip to an unstable equilibrium, {:.3e} rad away ({}) at {}\n", d, fwd.brief_report(), shape);
     } else {
       ++trip_other;
       std::cout << fmt::format("round trip to another equilibrium, {:.3e} rad away ({}) at {}\n", d, fwd.brief_report(), shape);
@@ -125,10 +143,11 @@ int main(int argc, char** argv) {
       "{} shapes, payload 0–150 g, seed {}, {:.0f} s\n"
       "  inverse: {} converged ({} of them held short of sliding), {} infeasible (a tension above its rating), {} failed\n"
       "  displacement round trip from straight: {} back to the inverse's shape (worst {:.1e} rad), "
-      "{} to another stable equilibrium, {} from an unstable inverse elsewhere, {} rated load exceeded, {} failed "
-      "from straight but back from the even split, {} failed from both\n"
+      "{} to another stable equilibrium, {} to an unstable one, {} from an unstable inverse elsewhere, {} rated load "
+      "exceeded, {} failed from straight but back from the even split, {} failed from both; {} of the converged "
+      "from the displacements' kinematic shape after the start failed\n"
       "  NaN in any result: {}\n",
       shapes, seed, seconds, inverse_converged, inverse_held, inverse_infeasible, inverse_failed, trip_same, worst_trip, trip_other,
-      trip_unstable_other, trip_rated, trip_failed_from_straight_only, trip_failed, nan);
+      trip_to_unstable, trip_unstable_other, trip_rated, trip_failed_from_straight_only, trip_failed, trip_kinematic, nan);
   return inverse_failed + trip_failed + nan == 0 ? 0 : 1;
 }

@@ -9,6 +9,7 @@
 // short of sliding (session 8).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
 
@@ -59,6 +60,18 @@ TEST(RobustnessLong, TwoMillimetreStepsWithThePortsWallInsertPast238mm) {
 
 TEST(RobustnessLong, HalfMillimetreStepsWithThePortsWallInsertPast239mm) {
   expect_no_solver_failure("navigate --step-mm 0.5 --port-contact --to-feed-mm 300");
+}
+
+// The quarter-millimetre insertion with the 125 g tool and the port's wall stopped at 200 mm
+// ("stalled at residual 2.0 N·m, a section sum 2.4 rad off"): the branch of equilibria its statics
+// followed from 199 mm ends there, and a cold solve from the step's planned shape finds the
+// equilibrium the arm snaps to (a restart, docs/planning.md). Statics every 1 mm, as the CLI's default.
+TEST(RobustnessLong, QuarterMillimetreStepsWithTheToolAndThePortsWallPass200mm) {
+  const auto r = run_cli("navigate --step-mm 0.25 --payload-g 125 --port-contact --to-feed-mm 201 --json --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto plan = nlohmann::json::parse(r.output)["insertion"];
+  EXPECT_TRUE(plan["complete"].get<bool>());
+  EXPECT_GE(plan["restarted_steps"].get<int>(), 1);
 }
 
 TEST(RobustnessLong, TheRetractionWithThePortsWallPasses660mm) {

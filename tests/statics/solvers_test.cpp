@@ -43,11 +43,10 @@ TEST(StaticsInverse, DisplacementForwardFromStraightReturnsTheInverse) {
   std::mt19937 rng(2024);
   Load load;
   load.payload_mass = 0.125;
-  // Every inverse must converge. The forward solve from straight is Newton's method from far away on
-  // an ill-conditioned system (the backbone is weak against the cables and gravity) and can stall,
-  // saying so: over this range for about 1 shape in 30 (docs/statics.md). The test allows two such
-  // shapes in its 24 and checks every other.
-  int not_converged = 0;
+  // Every inverse must converge, and every forward solve from straight come back to it: Newton's
+  // method from straight on an ill-conditioned system (the backbone is weak against the cables and
+  // gravity) stalls for about 1 shape in 6, and the solve goes on from the displacements' kinematic
+  // shape (docs/statics.md).
   for (auto direction : {FrictionDirection::Pulling, FrictionDirection::Releasing}) {
     const auto dirs = uniform_directions(model, direction);
     for (int trial = 0; trial < 12; ++trial) {
@@ -66,12 +65,7 @@ TEST(StaticsInverse, DisplacementForwardFromStraightReturnsTheInverse) {
       }
       const StaticsResult fwd = solve_forward_displacement(model, inv.displacements, load, dirs,
                                                            VectorX::Zero(model.coordinate_count()));
-      if (fwd.status == Status::MaxIterations) {
-        ++not_converged;
-        EXPECT_LE(not_converged, 2) << "forward from straight: " << fwd.brief_report() << " at " << shape;
-        continue;
-      }
-      ASSERT_EQ(fwd.status, Status::Converged) << fwd.brief_report();
+      ASSERT_EQ(fwd.status, Status::Converged) << "forward from straight: " << fwd.full_report() << " at " << shape;
       EXPECT_LT((fwd.joint_angles - inv.joint_angles).cwiseAbs().maxCoeff(), 1e-8) << "trial " << trial;
       EXPECT_LT((fwd.tensions - inv.tensions).cwiseAbs().maxCoeff(), 1e-4) << "trial " << trial;
       // Tension control started at the inverse's shape stays there.
@@ -80,6 +74,36 @@ TEST(StaticsInverse, DisplacementForwardFromStraightReturnsTheInverse) {
       EXPECT_LT((ten.joint_angles - inv.joint_angles).cwiseAbs().maxCoeff(), 1e-8);
     }
   }
+}
+
+// A shape of the robustness sweep (bench/robustness, seed 13, shape 2) whose displacement hold
+// stalls from straight: the first iterate's tensions are the stretch of millimetres of
+// displacement, kilonewtons. From the displacements' kinematic shape, where the stiff cables are
+// nearly at their lengths, Newton goes straight to the inverse's equilibrium.
+TEST(StaticsForward, ADisplacementHoldThatStallsFromStraightGoesOnFromItsKinematicShape) {
+  const auto& model = default_robot();
+  const double body[] = {5.84, 10.38, -5.57, -5.77, 15.26, -1.11, 8.93, 8.10, 10.91, -0.29};
+  SectionConfiguration c(model.section_count());
+  for (int s = 0; s < 10; ++s) c[s].theta = deg_to_rad(body[s]);
+  c[10] = {deg_to_rad(28.08), deg_to_rad(32.0)};
+  c[11] = {deg_to_rad(24.19), deg_to_rad(24.0)};
+  c[12] = {deg_to_rad(12.59), deg_to_rad(40.0)};
+  Load load;
+  load.payload_mass = 0.0815;
+  const auto dirs = uniform_directions(model, FrictionDirection::Pulling);
+  const StaticsResult inv = solve_inverse(model, c, load, dirs);
+  ASSERT_EQ(inv.status, Status::Converged) << inv.brief_report();
+  const VectorX straight = VectorX::Zero(model.coordinate_count());
+  const StaticsResult fwd = solve_forward_displacement(model, inv.displacements, load, dirs, straight);
+  ASSERT_EQ(fwd.status, Status::Converged) << fwd.full_report();
+  EXPECT_TRUE(fwd.summary.kinematic_start) << fwd.full_report();
+  EXPECT_THAT(fwd.full_report(), testing::HasSubstr("then from the displacements' kinematic shape"));
+  EXPECT_LT((fwd.joint_angles - inv.joint_angles).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LT((fwd.tensions - inv.tensions).cwiseAbs().maxCoeff(), 1e-4);
+  // Without fallbacks it is the one Newton solve from straight, which stalls.
+  Options one;
+  one.fallbacks = false;
+  EXPECT_NE(solve_forward_displacement(model, inv.displacements, load, dirs, straight, one).status, Status::Converged);
 }
 
 TEST(StaticsForward, SingleSectionFrictionlessWeightlessMatchesHandSolution) {
