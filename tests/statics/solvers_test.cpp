@@ -1,8 +1,10 @@
 #include "slender/statics/solvers.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
+#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -104,6 +106,83 @@ TEST(StaticsForward, ADisplacementHoldThatStallsFromStraightGoesOnFromItsKinemat
   Options one;
   one.fallbacks = false;
   EXPECT_NE(solve_forward_displacement(model, inv.displacements, load, dirs, straight, one).status, Status::Converged);
+}
+
+// A frictionless displacement hold is a minimum of the arm's potential energy: the backbone's
+// elastic energy, the disks' and the payload's weight, and each taut cable's stretch energy
+// ½·(u + ΔL)²/c (its compliance c, which follows the cable's length, held at the solution's, so
+// that the energy's gradient there is the hold's −Q exactly). Lower than at every perturbed shape
+// within the interlocks, and its Hessian positive definite on the free coordinates.
+TEST(StaticsForward, AFrictionlessHoldIsAMinimumOfThePotentialEnergy) {
+  const auto& model = default_robot();
+  SectionConfiguration c = kinematics::straight_configuration(model);
+  c[4].theta = deg_to_rad(6);
+  c[8].theta = deg_to_rad(-4);
+  c[11] = {deg_to_rad(25), deg_to_rad(60)};
+  c[12] = {deg_to_rad(15), deg_to_rad(200)};
+  Load load;
+  load.payload_mass = 0.05;
+  const auto none = uniform_directions(model, FrictionDirection::None);
+  const StaticsResult inv = solve_inverse(model, c, load, none);
+  ASSERT_EQ(inv.status, Status::Converged) << inv.brief_report();
+  const StaticsResult hold = solve_forward_displacement(model, inv.displacements, load, none, inv);
+  ASSERT_EQ(hold.status, Status::Converged) << hold.brief_report();
+  const VectorX& q_star = hold.joint_angles;
+  const VectorX& u = inv.displacements;
+  // Each cable's compliance at the solution: its stretch over its tension.
+  const VectorX dL_star = kinematics::cable_length_changes(model, q_star);
+  VectorX compliance(model.cable_count());
+  for (int k = 0; k < model.cable_count(); ++k) {
+    ASSERT_GT(hold.tensions[k], 0.0) << model.cables()[k].name << " is slack";
+    compliance[k] = (u[k] + dL_star[k]) / hold.tensions[k];
+  }
+  auto energy = [&](const VectorX& q) {
+    const auto kin = kinematics::forward(model, q);
+    double E = -(load.payload_mass + model.tool_mass()) * model.gravity_W().dot(kin.X_WT.translation());
+    for (int i = 0; i < model.joint_count(); ++i) {
+      const auto& j = model.joints()[i];
+      E -= j.disk_mass * model.gravity_W().dot(kin.X_WD[i + 1].translation());
+      for (int k = 0; k < j.dof; ++k) E += 0.5 * j.stiffness * q[j.coordinate + k] * q[j.coordinate + k];
+    }
+    const VectorX dL = kinematics::cable_length_changes(model, q);
+    for (int k = 0; k < model.cable_count(); ++k) {
+      const double stretch = std::max(0.0, u[k] + dL[k]);
+      E += 0.5 * stretch * stretch / compliance[k];
+    }
+    return E;
+  };
+  std::vector<int> free;
+  for (int d = 0; d < q_star.size(); ++d)
+    if (!hold.at_limit[d]) free.push_back(d);
+  ASSERT_GT(free.size(), 50u);
+  // Perturbed admissible shapes: every free coordinate moved by up to 2 mrad, clamped to its limits.
+  const double E_star = energy(q_star);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> nudge(-2e-3, 2e-3);
+  VectorX lower(q_star.size()), upper(q_star.size());
+  for (const auto& j : model.joints())
+    for (int k = 0; k < j.dof; ++k) lower[j.coordinate + k] = j.lower, upper[j.coordinate + k] = j.upper;
+  for (int trial = 0; trial < 200; ++trial) {
+    VectorX q = q_star;
+    for (int d : free) q[d] = std::clamp(q[d] + nudge(rng), lower[d], upper[d]);
+    EXPECT_GT(energy(q), E_star) << "trial " << trial;
+  }
+  // The Hessian on the free coordinates, by central differences of the energy.
+  const int n = static_cast<int>(free.size());
+  const double h = 1e-4;
+  MatrixX H(n, n);
+  for (int a = 0; a < n; ++a)
+    for (int b = a; b < n; ++b) {
+      auto at = [&](double sa, double sb) {
+        VectorX q = q_star;
+        q[free[a]] += sa * h;
+        q[free[b]] += sb * h;
+        return energy(q);
+      };
+      H(a, b) = H(b, a) = (at(1, 1) - at(1, -1) - at(-1, 1) + at(-1, -1)) / (4 * h * h);
+    }
+  const double least = Eigen::SelfAdjointEigenSolver<MatrixX>(H).eigenvalues().minCoeff();
+  EXPECT_GT(least, 0.0) << "least eigenvalue of the energy's Hessian on the free coordinates";
 }
 
 TEST(StaticsForward, SingleSectionFrictionlessWeightlessMatchesHandSolution) {
