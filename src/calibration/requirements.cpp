@@ -14,15 +14,12 @@ namespace {
 constexpr double kLengthSlack = 1e-12;
 
 void check_payload(const model::RobotModel& model, const Requirements& q, RequirementsCheck& c) {
-  kinematics::SectionConfiguration cc;
-  try {
-    cc = kinematics::cc_configuration(model, q.cc_radius);
-  } catch (const InvalidArgument& e) {
-    // A robot that cannot make the shape does not hold the tool in it; the kinematics has no
-    // non-throwing test of the shape.
-    c.shape_error = e.what();
+  // A robot that cannot make the shape does not hold the tool in it.
+  if (auto error = kinematics::cc_configuration_error(model, q.cc_radius)) {
+    c.shape_error = *error;
     return;
   }
+  const kinematics::SectionConfiguration cc = kinematics::cc_configuration(model, q.cc_radius);
   statics::Load load;
   load.payload_mass = q.payload_mass;
   statics::Options options;

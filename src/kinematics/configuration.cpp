@@ -29,21 +29,27 @@ SectionConfiguration straight_configuration(const model::RobotModel& model) {
   return SectionConfiguration(model.section_count());
 }
 
-SectionConfiguration cc_configuration(const model::RobotModel& model, double radius) {
+std::optional<std::string> cc_configuration_error(const model::RobotModel& model, double radius) {
   if (!(radius > 0) || !std::isfinite(radius))
-    throw InvalidArgument(fmt::format("C-c radius must be positive and finite, got {} m", radius));
+    return fmt::format("C-c radius must be positive and finite, got {} m", radius);
+  // The C-c shape is section 1 at 90°: a robot whose interlocks stop it short cannot make the
+  // shape, and is told so rather than given another shape under the same name.
+  const model::Section& first = model.sections()[0];
+  const double interlock = first.joint_count * model.joints()[first.first_joint].upper;
+  if (interlock < units::deg_to_rad(90.0) - 1e-9)
+    return fmt::format("the C-c shape needs section 1 bent 90°, but its interlocks stop it at {:.2f}° "
+                       "({} joints of {:.2f}°)",
+                       units::rad_to_deg(interlock), first.joint_count,
+                       units::rad_to_deg(model.joints()[first.first_joint].upper));
+  return std::nullopt;
+}
+
+SectionConfiguration cc_configuration(const model::RobotModel& model, double radius) {
+  if (auto error = cc_configuration_error(model, radius)) throw InvalidArgument(*error);
   SectionConfiguration c(model.section_count());
   for (int s = 0; s < model.section_count(); ++s) {
     const model::Section& sec = model.sections()[s];
     if (s == 0) {
-      // The C-c shape is section 1 at 90°: a robot whose interlocks stop it short cannot make the
-      // shape, and is told so rather than given another shape under the same name.
-      const double interlock = sec.joint_count * model.joints()[sec.first_joint].upper;
-      if (interlock < units::deg_to_rad(90.0) - 1e-9)
-        throw InvalidArgument(fmt::format("the C-c shape needs section 1 bent 90°, but its interlocks stop it at {:.2f}° "
-                                          "({} joints of {:.2f}°)",
-                                          units::rad_to_deg(interlock), sec.joint_count,
-                                          units::rad_to_deg(model.joints()[sec.first_joint].upper)));
       c[s].theta = units::deg_to_rad(90.0);
       c[s].phi = units::deg_to_rad(90.0);
     } else if (sec.dof == 1) {
@@ -56,21 +62,32 @@ SectionConfiguration cc_configuration(const model::RobotModel& model, double rad
   return c;
 }
 
-void check_joint_limits(const model::RobotModel& model, const VectorX& q) {
+std::optional<LimitViolation> first_beyond_limit(const model::RobotModel& model, const VectorX& q) {
   for (int i = 0; i < model.joint_count(); ++i) {
     const model::Joint& j = model.joints()[i];
     for (int k = 0; k < j.dof; ++k) {
       const double v = q[j.coordinate + k];
-      if (!std::isfinite(v)) throw InvalidArgument(fmt::format("{}: joint angle is not a finite number", joint_label(model, i)));
+      if (!std::isfinite(v))
+        return LimitViolation{j.coordinate + k, j.section, i,
+                              fmt::format("{}: joint angle is not a finite number", joint_label(model, i))};
       if (v > j.upper + kLimitTolerance || v < j.lower - kLimitTolerance)
-        throw InvalidArgument(fmt::format("{}: angle {:.4f}° is beyond its interlock [{:.4f}°, {:.4f}°]",
+        return LimitViolation{j.coordinate + k, j.section, i,
+                              fmt::format("{}: angle {:.4f}° is beyond its interlock [{:.4f}°, {:.4f}°]",
                                           joint_label(model, i), units::rad_to_deg(v), units::rad_to_deg(j.lower),
-                                          units::rad_to_deg(j.upper)));
+                                          units::rad_to_deg(j.upper))};
     }
   }
+  return std::nullopt;
 }
 
-VectorX joints_from_sections(const model::RobotModel& model, const SectionConfiguration& configuration, bool clamp) {
+void check_joint_limits(const model::RobotModel& model, const VectorX& q) {
+  if (auto beyond = first_beyond_limit(model, q)) throw InvalidArgument(beyond->message);
+}
+
+namespace {
+/// The even split of a configuration, each coordinate within kLimitTolerance of a limit put on it
+/// (and clamped to its limits when `clamp`); the limits themselves not checked.
+VectorX even_split(const model::RobotModel& model, const SectionConfiguration& configuration, bool clamp) {
   if (static_cast<int>(configuration.size()) != model.section_count())
     throw InvalidArgument(fmt::format("configuration has {} sections, the robot has {}", configuration.size(),
                                       model.section_count()));
@@ -113,8 +130,19 @@ VectorX joints_from_sections(const model::RobotModel& model, const SectionConfig
       if (clamp) v = std::clamp(v, j.lower, j.upper);
     }
   }
+  return q;
+}
+}  // namespace
+
+VectorX joints_from_sections(const model::RobotModel& model, const SectionConfiguration& configuration, bool clamp) {
+  VectorX q = even_split(model, configuration, clamp);
   check_joint_limits(model, q);
   return q;
+}
+
+std::optional<LimitViolation> first_beyond_limit(const model::RobotModel& model,
+                                                 const SectionConfiguration& configuration) {
+  return first_beyond_limit(model, even_split(model, configuration, false));
 }
 
 SectionSums section_sums(const model::RobotModel& model, const VectorX& q, int section) {

@@ -306,7 +306,13 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
                        kinematics::cable_length_changes(model, step.joint_angles);
     return directions_from_rate(du, previous->directions);
   };
-  try {
+  // A shape whose even split passes an interlock has no statics (solve_inverse would throw).
+  if (auto beyond = kinematics::first_beyond_limit(model, step.configuration)) {
+    result.status = PlanStatus::JointLimit;
+    result.message = fmt::format("{}: {}", where, beyond->message);
+    return false;
+  }
+  {
     out = attempt(dirs, warm);
     if (!out.is_converged() && previous) {
       const auto geometric = geometric_directions();
@@ -359,10 +365,6 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
         }
       }
     }
-  } catch (const InvalidArgument& e) {
-    result.status = PlanStatus::JointLimit;
-    result.message = fmt::format("{}: {}", where, e.what());
-    return false;
   }
   if (out.status == statics::Status::RatedLoadExceeded || out.status == statics::Status::Infeasible) {
     result.status = PlanStatus::RatedLoadExceeded;
@@ -375,11 +377,9 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
                                  out.brief_report());
     return false;
   }
-  try {
-    kinematics::check_joint_limits(model, out.joint_angles);
-  } catch (const InvalidArgument& e) {
+  if (auto beyond = kinematics::first_beyond_limit(model, out.joint_angles)) {
     result.status = PlanStatus::JointLimit;
-    result.message = fmt::format("{}: {}", where, e.what());
+    result.message = fmt::format("{}: {}", where, beyond->message);
     return false;
   }
   step.has_statics = true;

@@ -482,13 +482,13 @@ ReachResult ReachSolver::solve(const ReachTarget& target, const ReachResult* nea
     auto solve_statics = [&](const kinematics::SectionConfiguration& config, const statics::StaticsResult* start,
                              const statics::Options& options) {
       statics::StaticsResult st;
-      try {
+      if (auto beyond = kinematics::first_beyond_limit(model, config)) {
+        // A shape whose even split passes an interlock has no statics.
+        st.status = statics::Status::Infeasible;
+        st.message = beyond->message;
+      } else {
         // (A warm start that stalls falls back on the even split inside the solver.)
         st = statics::solve_inverse(model, config, load, directions, options, start, &m.workspace);
-      } catch (const InvalidArgument& e) {
-        st = {};
-        st.status = statics::Status::Infeasible;
-        st.message = e.what();
       }
       ++solves;
       statics_iterations += st.iterations;

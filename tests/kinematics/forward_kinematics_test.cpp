@@ -215,5 +215,37 @@ TEST(Configuration, ExactInterlockIsAccepted) {
   EXPECT_EQ(q[model.sections()[1].first_joint], model.joints()[8].lower);
 }
 
+TEST(Configuration, FirstBeyondLimitNamesWhatCheckJointLimitsThrows) {
+  const auto& model = default_robot();
+  SectionConfiguration c = straight_configuration(model);
+  EXPECT_FALSE(first_beyond_limit(model, c).has_value());
+  EXPECT_FALSE(first_beyond_limit(model, joints_from_sections(model, c)).has_value());
+  c[2].theta = deg_to_rad(95);
+  const auto beyond = first_beyond_limit(model, c);
+  ASSERT_TRUE(beyond.has_value());
+  const int joint = model.sections()[2].first_joint;
+  EXPECT_EQ(beyond->section, 2);
+  EXPECT_EQ(beyond->joint, joint);
+  EXPECT_EQ(beyond->coordinate, model.joints()[joint].coordinate);
+  EXPECT_THAT(beyond->message, testing::HasSubstr("section 3, joint 1: angle"));
+  EXPECT_THAT([&] { joints_from_sections(model, c); }, testing::ThrowsMessage<InvalidArgument>(testing::StrEq(beyond->message)));
+  // The joint form: the same message as check_joint_limits, the first coordinate outside.
+  VectorX q = joints_from_sections(model, straight_configuration(model));
+  q[5] = std::nan("");
+  q[7] = 1.0;
+  const auto not_finite = first_beyond_limit(model, q);
+  ASSERT_TRUE(not_finite.has_value());
+  EXPECT_EQ(not_finite->coordinate, 5);
+  EXPECT_THAT([&] { check_joint_limits(model, q); }, testing::ThrowsMessage<InvalidArgument>(testing::StrEq(not_finite->message)));
+}
+
+TEST(Configuration, CcConfigurationErrorIsWhatCcConfigurationThrows) {
+  const auto& model = default_robot();
+  EXPECT_FALSE(cc_configuration_error(model, 0.2).has_value());
+  const auto error = cc_configuration_error(model, -1.0);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_THAT([&] { cc_configuration(model, -1.0); }, testing::ThrowsMessage<InvalidArgument>(testing::StrEq(*error)));
+}
+
 }  // namespace
 }  // namespace slender::kinematics

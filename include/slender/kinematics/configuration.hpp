@@ -5,6 +5,7 @@
 /// (θ, φ), θ ≥ 0 and φ ∈ [0, 2π) from +x towards +y: its y-bending coordinates sum to θ·cos φ
 /// and its x-bending coordinates to θ·sin φ. The kinematic default splits these evenly over
 /// the section's joints; statics computes the real split.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,10 @@ SectionConfiguration straight_configuration(const model::RobotModel& model);
 /// @throws InvalidArgument when section 1's interlocks stop it short of 90° (never clamped), or
 ///         for a radius that is not positive and finite.
 SectionConfiguration cc_configuration(const model::RobotModel& model, double radius);
+
+/// Why the robot cannot make the C-c configuration of `radius` (the message cc_configuration
+/// throws), or nothing when it can.
+std::optional<std::string> cc_configuration_error(const model::RobotModel& model, double radius);
 
 /// Splits each section's configuration evenly over its joints.
 /// @throws InvalidArgument naming section and joint when a joint would pass its interlock,
@@ -70,8 +75,26 @@ SectionConfiguration sections_from_joints(const model::RobotModel& model, const 
 /// The bending-coordinate sums of section `section` at joint coordinates q.
 SectionSums section_sums(const model::RobotModel& model, const VectorX& q, int section);
 
+/// The first coordinate outside its joint's limits (or not finite), and what is wrong with it.
+struct LimitViolation {
+  int coordinate = 0;  ///< index into q
+  int section = 0;     ///< 0-based
+  int joint = 0;       ///< 0-based, into model.joints()
+  std::string message;  ///< "section 3, joint 5: angle … is beyond its interlock […]" (check_joint_limits's)
+};
+
+/// The non-throwing limit query: the first coordinate of q outside its joint's limits, or nothing.
+std::optional<LimitViolation> first_beyond_limit(const model::RobotModel& model, const VectorX& q);
+
+/// The same for the even split of a configuration (what joints_from_sections would throw for):
+/// nothing when every joint of the split is within its limits.
+/// @throws InvalidArgument for a configuration that is not one (wrong size, not finite, θ < 0 of
+///         a 2-DoF section), as joints_from_sections does.
+std::optional<LimitViolation> first_beyond_limit(const model::RobotModel& model,
+                                                 const SectionConfiguration& configuration);
+
 /// Checks every coordinate against its joint's limits.
-/// @throws InvalidArgument naming the section and joint of the first one outside.
+/// @throws InvalidArgument naming the section and joint of the first one outside (first_beyond_limit).
 void check_joint_limits(const model::RobotModel& model, const VectorX& q);
 
 /// "section 3, joint 5" (1-based, as the paper counts).
