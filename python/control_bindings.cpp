@@ -134,8 +134,11 @@ void bind_control(py::module_& m) {
       .def_readonly("steps_not_met", &S::steps_not_met)
       .def_readonly("cycles", &S::cycles)
       .def_readonly("reversals", &S::reversals)
-      .def_readonly("worst_deviation", &S::worst_deviation, "[m]")
-      .def_readonly("least_clearance", &S::least_clearance, "[m]")
+      .def_property_readonly("worst_deviation", [](const S& s) { return s.worst_deviation.value; }, "[m]")
+      .def_property_readonly(
+          "least_clearance",
+          [](const S& s) { return s.least_clearance ? std::optional<double>(s.least_clearance->value.distance) : std::nullopt; },
+          "[m]; None without steps")
       .def_readonly("peak_tension", &S::peak_tension, "[N]")
       .def_readonly("peak_tension_cable", &S::peak_tension_cable);
   py::class_<Loop>(m, "ClosedLoopResult", "A plan played through the loop: per step arrays, n the steps run")

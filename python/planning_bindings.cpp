@@ -279,6 +279,15 @@ void bind_scene(py::module_& m) {
   m.def("default_scene_path", &io::default_scene_path, "The default scene file's path");
 }
 
+using LeastClearance = std::optional<Extreme<planning::Clearance>>;
+// A summary's least clearance as Python sees it: the distance (None when nothing was measured),
+// its step and the pair (step 0 and an empty Clearance then).
+std::optional<double> clearance_distance(const LeastClearance& c) {
+  return c ? std::optional<double>(c->value.distance) : std::nullopt;
+}
+int clearance_step(const LeastClearance& c) { return c ? c->step : 0; }
+planning::Clearance clearance_where(const LeastClearance& c) { return c ? c->value : planning::Clearance{}; }
+
 void bind_plan(py::module_& m) {
   using planning::Clearance;
   py::class_<Clearance>(m, "Clearance", "The least distance of the robot to the scene and where")
@@ -299,21 +308,23 @@ void bind_plan(py::module_& m) {
       .def_readonly("step", &SP::step);
   py::class_<S>(m, "PlanSummary", "The largest values over a plan (steps are indices into the plan)")
       .def_readonly("feed_travel", &S::feed_travel, "[m]")
-      .def_readonly("worst_deviation", &S::worst_deviation, "[m]")
-      .def_readonly("worst_deviation_step", &S::worst_deviation_step)
-      .def_readonly("worst_deviation_disk", &S::worst_deviation_disk)
+      .def_property_readonly("worst_deviation", [](const S& s) { return s.worst_deviation.value; }, "[m]")
+      .def_property_readonly("worst_deviation_step", [](const S& s) { return s.worst_deviation.step; })
+      .def_property_readonly("worst_deviation_disk", [](const S& s) { return s.worst_deviation.disk; })
       .def_readonly("worst_deviation_section", &S::worst_deviation_section, "0-based")
-      .def_readonly("least_clearance", &S::least_clearance, "[m]")
-      .def_readonly("least_clearance_step", &S::least_clearance_step)
-      .def_readonly("least_clearance_where", &S::least_clearance_where)
-      .def_readonly("least_loaded_clearance", &S::least_loaded_clearance, "[m]; 1e9 without statics")
-      .def_readonly("least_loaded_clearance_step", &S::least_loaded_clearance_step)
-      .def_readonly("least_loaded_clearance_where", &S::least_loaded_clearance_where)
+      .def_property_readonly("least_clearance", [](const S& s) { return clearance_distance(s.least_clearance); },
+                             "[m]; None without steps")
+      .def_property_readonly("least_clearance_step", [](const S& s) { return clearance_step(s.least_clearance); })
+      .def_property_readonly("least_clearance_where", [](const S& s) { return clearance_where(s.least_clearance); })
+      .def_property_readonly("least_loaded_clearance", [](const S& s) { return clearance_distance(s.least_loaded_clearance); },
+                             "[m]; None without statics")
+      .def_property_readonly("least_loaded_clearance_step", [](const S& s) { return clearance_step(s.least_loaded_clearance); })
+      .def_property_readonly("least_loaded_clearance_where", [](const S& s) { return clearance_where(s.least_loaded_clearance); })
       .def_readonly("loaded_collision_steps", &S::loaded_collision_steps)
-      .def_readonly("worst_loaded_deviation", &S::worst_loaded_deviation, "[m]")
-      .def_readonly("worst_loaded_deviation_step", &S::worst_loaded_deviation_step)
-      .def_readonly("peak_wall_force", &S::peak_wall_force, "[N]")
-      .def_readonly("peak_wall_force_step", &S::peak_wall_force_step)
+      .def_property_readonly("worst_loaded_deviation", [](const S& s) { return s.worst_loaded_deviation.value; }, "[m]")
+      .def_property_readonly("worst_loaded_deviation_step", [](const S& s) { return s.worst_loaded_deviation.step; })
+      .def_property_readonly("peak_wall_force", [](const S& s) { return s.peak_wall_force.value; }, "[N]")
+      .def_property_readonly("peak_wall_force_step", [](const S& s) { return s.peak_wall_force.step; })
       .def_readonly("wall_steps", &S::wall_steps)
       .def_readonly("sticking_steps", &S::sticking_steps)
       .def_readonly("least_friction_fraction", &S::least_friction_fraction)

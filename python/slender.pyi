@@ -303,10 +303,10 @@ class PlanSummary:
     worst_deviation_step: int
     worst_deviation_disk: int
     worst_deviation_section: int
-    least_clearance: float
+    least_clearance: Optional[float]  # None without steps
     least_clearance_step: int
     least_clearance_where: Clearance
-    least_loaded_clearance: float
+    least_loaded_clearance: Optional[float]  # None without statics
     least_loaded_clearance_step: int
     least_loaded_clearance_where: Clearance
     loaded_collision_steps: int
@@ -537,7 +537,7 @@ class ClosedLoopSummary:
     cycles: int
     reversals: int
     worst_deviation: float  # [m]
-    least_clearance: float  # [m]
+    least_clearance: Optional[float]  # [m]; None without steps
     peak_tension: float  # [N]
     peak_tension_cable: str
 

@@ -168,16 +168,9 @@ ClosedLoopSummary summarize(const model::RobotModel& model, const ClosedLoopResu
     s.saturated_steps += t.saturated;
     s.cycles += t.cycles;
     s.reversals += st.reversals;
-    if (st.deviation > s.worst_deviation) {
-      s.worst_deviation = st.deviation;
-      s.worst_deviation_step = st.index;
-      s.worst_deviation_disk = st.deviation_disk;
-    }
-    if (st.clearance.distance < s.least_clearance) {
-      s.least_clearance = st.clearance.distance;
-      s.least_clearance_step = st.index;
-      s.least_clearance_where = st.clearance;
-    }
+    if (st.deviation > s.worst_deviation.value) s.worst_deviation = {st.deviation, st.index, st.deviation_disk};
+    if (!s.least_clearance || st.clearance.distance < s.least_clearance->value.distance)
+      s.least_clearance = Extreme<planning::Clearance>{st.clearance, st.index, st.clearance.disk};
     for (int k = 0; k < st.tensions.size(); ++k)
       if (st.tensions[k] > s.peak_tension) {
         s.peak_tension = st.tensions[k];

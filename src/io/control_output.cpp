@@ -24,11 +24,13 @@ nlohmann::json markers_json(const std::vector<control::Marker>& markers) {
 
 /// The plan's least loaded clearance, null when it solved no statics.
 nlohmann::json loaded_clearance_json(const planning::PlanSummary& open_loop) {
-  return open_loop.least_loaded_clearance < 1e9 ? nlohmann::json(open_loop.least_loaded_clearance) : nlohmann::json();
+  return open_loop.least_loaded_clearance ? nlohmann::json(open_loop.least_loaded_clearance->value.distance) : nlohmann::json();
 }
 
 std::string loaded_clearance_text(const planning::PlanSummary& open_loop) {
-  return open_loop.least_loaded_clearance < 1e9 ? fmt::format("{:.3f} mm", m_to_mm(open_loop.least_loaded_clearance)) : "-";
+  return open_loop.least_loaded_clearance
+             ? fmt::format("{:.3f} mm", m_to_mm(open_loop.least_loaded_clearance->value.distance))
+             : "-";
 }
 
 std::string markers_text(const std::vector<control::Marker>& markers) {
@@ -143,10 +145,11 @@ nlohmann::json closed_loop_to_json(const model::RobotModel& model, const plannin
   j["markers"] = markers_json(result.markers);
   j["plan"] = {{"status", planning::to_string(plan.status)},
                {"steps", plan.steps.size()},
-               {"loaded_worst_deviation_m", open_loop.worst_loaded_deviation},
+               {"loaded_worst_deviation_m", open_loop.worst_loaded_deviation.value},
                {"loaded_least_clearance_m", loaded_clearance_json(open_loop)},
                {"loaded_collision_steps", open_loop.loaded_collision_steps}};
   const double feed = result.steps.empty() ? 0.0 : result.steps.back().feed;
+  const auto& least = s.least_clearance;
   j["closed_loop"] = {{"steps", s.steps},
                       {"feed_reached_m", feed},
                       {"worst_tracking_error_m", s.worst_tracking_error},
@@ -156,13 +159,13 @@ nlohmann::json closed_loop_to_json(const model::RobotModel& model, const plannin
                       {"saturated_steps", s.saturated_steps},
                       {"cycles", s.cycles},
                       {"reversals", s.reversals},
-                      {"worst_deviation_m", s.worst_deviation},
-                      {"worst_deviation_step", s.worst_deviation_step},
-                      {"worst_deviation_disk", s.worst_deviation_disk},
-                      {"least_clearance_m", s.steps > 0 ? nlohmann::json(s.least_clearance) : nlohmann::json()},
-                      {"least_clearance_step", s.least_clearance_step},
-                      {"least_clearance_part", s.least_clearance_where.robot_part()},
-                      {"least_clearance_surface", s.least_clearance_where.surface},
+                      {"worst_deviation_m", s.worst_deviation.value},
+                      {"worst_deviation_step", s.worst_deviation.step},
+                      {"worst_deviation_disk", s.worst_deviation.disk},
+                      {"least_clearance_m", least.has_value() ? nlohmann::json(least->value.distance) : nlohmann::json()},
+                      {"least_clearance_step", least ? least->step : 0},
+                      {"least_clearance_part", least ? least->value.robot_part() : planning::Clearance{}.robot_part()},
+                      {"least_clearance_surface", least ? least->value.surface : std::string()},
                       {"peak_tension_n", s.peak_tension},
                       {"peak_tension_cable", s.peak_tension_cable},
                       {"peak_tension_step", s.peak_tension_step}};
@@ -184,15 +187,14 @@ std::string closed_loop_text(const planning::InsertionResult& plan, const planni
                      s.steps_not_met, s.cycles, s.reversals);
   // The summary names plan steps; the run may have started past the plan's first.
   const auto at = [&](int index) -> const control::ClosedLoopStep& { return result.steps[index - result.steps.front().index]; };
-  const auto& d = at(s.worst_deviation_step);
+  const auto& d = s.worst_deviation;
   out += fmt::format("  arm deviation    {:8.3f} mm at step {} (feed {:.1f} mm), disk {}  [the plan's loaded arm: {:.3f} mm]\n",
-                     m_to_mm(s.worst_deviation), s.worst_deviation_step, m_to_mm(d.feed), s.worst_deviation_disk,
-                     m_to_mm(open_loop.worst_loaded_deviation));
-  const auto& c = at(s.least_clearance_step);
+                     m_to_mm(d.value), d.step, m_to_mm(at(d.step).feed), d.disk,
+                     m_to_mm(open_loop.worst_loaded_deviation.value));
+  const auto& c = *s.least_clearance;  // a run with steps has measured them
   out += fmt::format("  least clearance  {:8.3f} mm at step {} (feed {:.1f} mm), {} to the {}  [the plan's loaded arm: "
                      "{}, {} steps below zero]\n",
-                     m_to_mm(s.least_clearance), s.least_clearance_step, m_to_mm(c.feed),
-                     s.least_clearance_where.robot_part(), s.least_clearance_where.surface,
+                     m_to_mm(c.value.distance), c.step, m_to_mm(at(c.step).feed), c.value.robot_part(), c.value.surface,
                      loaded_clearance_text(open_loop), open_loop.loaded_collision_steps);
   out += fmt::format("  peak tension     {:8.2f} N, cable {} at step {}\n", s.peak_tension, s.peak_tension_cable,
                      s.peak_tension_step);

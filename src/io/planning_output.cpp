@@ -54,28 +54,30 @@ nlohmann::json plan_summary_to_json(const model::RobotModel& model, const planni
   j["steps"] = plan.steps.size();
   j["full_feed_m"] = plan.full_feed;
   j["feed_travel_m"] = s.feed_travel;
-  const auto& worst = plan.steps.empty() ? planning::InsertionStep{} : plan.steps[s.worst_deviation_step];
-  j["worst_deviation"] = {{"deviation_m", s.worst_deviation}, {"step", s.worst_deviation_step},
-                          {"feed_m", worst.feed}, {"disk", s.worst_deviation_disk},
+  const auto& worst = plan.steps.empty() ? planning::InsertionStep{} : plan.steps[s.worst_deviation.step];
+  j["worst_deviation"] = {{"deviation_m", s.worst_deviation.value}, {"step", s.worst_deviation.step},
+                          {"feed_m", worst.feed}, {"disk", s.worst_deviation.disk},
                           {"section", s.worst_deviation_section + 1}};
-  const auto& least = plan.steps.empty() ? planning::InsertionStep{} : plan.steps[s.least_clearance_step];
-  auto c = clearance_json(s.least_clearance_where);
-  c["step"] = s.least_clearance_step;
-  c["feed_m"] = least.feed;
+  // A plan without steps has the unmeasured clearance (planning::Clearance{}) at step 0.
+  const auto least = s.least_clearance.value_or(Extreme<planning::Clearance>{});
+  auto c = clearance_json(least.value);
+  c["step"] = least.step;
+  c["feed_m"] = plan.steps.empty() ? planning::InsertionStep{}.feed : plan.steps[least.step].feed;
   j["least_clearance"] = c;
-  if (s.least_loaded_clearance < 1e9) {
-    auto l = clearance_json(s.least_loaded_clearance_where);
-    l["step"] = s.least_loaded_clearance_step;
-    l["feed_m"] = plan.steps[s.least_loaded_clearance_step].feed;
+  if (s.least_loaded_clearance) {
+    const auto& loaded = *s.least_loaded_clearance;
+    auto l = clearance_json(loaded.value);
+    l["step"] = loaded.step;
+    l["feed_m"] = plan.steps[loaded.step].feed;
     l["steps_below_zero"] = s.loaded_collision_steps;
-    l["worst_deviation"] = {{"deviation_m", s.worst_loaded_deviation}, {"step", s.worst_loaded_deviation_step},
-                            {"feed_m", plan.steps[s.worst_loaded_deviation_step].feed},
-                            {"disk", s.worst_loaded_deviation_disk}};
+    l["worst_deviation"] = {{"deviation_m", s.worst_loaded_deviation.value}, {"step", s.worst_loaded_deviation.step},
+                            {"feed_m", plan.steps[s.worst_loaded_deviation.step].feed},
+                            {"disk", s.worst_loaded_deviation.disk}};
     if (s.loaded_steps == 0) l["note"] = "the statics' joint split, not the even split planned on (docs/planning.md)";
     j["least_loaded_clearance"] = l;
     if (s.wall_steps > 0)
-      j["port_wall"] = {{"peak_force_n", s.peak_wall_force}, {"step", s.peak_wall_force_step},
-                        {"feed_m", plan.steps[s.peak_wall_force_step].feed}, {"disk", s.peak_wall_force_disk},
+      j["port_wall"] = {{"peak_force_n", s.peak_wall_force.value}, {"step", s.peak_wall_force.step},
+                        {"feed_m", plan.steps[s.peak_wall_force.step].feed}, {"disk", s.peak_wall_force.disk},
                         {"steps_pushed", s.wall_steps}};
   }
   // Which shape the plan followed (docs/planning.md, "the shape planned on").
@@ -213,30 +215,28 @@ std::string plan_summary_text(const model::RobotModel& model, const planning::In
                      plan.is_complete() ? "" : " — PARTIAL");
   if (!check.passed) out += "  " + check.message + "\n";
   if (plan.steps.empty()) return out;
-  const auto& w = plan.steps[s.worst_deviation_step];
+  const auto& w = plan.steps[s.worst_deviation.step];
   out += fmt::format("  worst deviation  {:8.3f} mm at step {} (feed {:.1f} mm), disk {} (section {})\n",
-                     m_to_mm(s.worst_deviation), s.worst_deviation_step, m_to_mm(w.feed), s.worst_deviation_disk,
+                     m_to_mm(s.worst_deviation.value), s.worst_deviation.step, m_to_mm(w.feed), s.worst_deviation.disk,
                      s.worst_deviation_section + 1);
-  const auto& c = plan.steps[s.least_clearance_step];
-  out += fmt::format("  least clearance  {:8.3f} mm at step {} (feed {:.1f} mm), {} to the {}\n", m_to_mm(s.least_clearance),
-                     s.least_clearance_step, m_to_mm(c.feed), s.least_clearance_where.robot_part(),
-                     s.least_clearance_where.surface);
-  if (s.least_loaded_clearance < 1e9) {
-    const auto& l = plan.steps[s.least_loaded_clearance_step];
+  const auto& least = *s.least_clearance;  // a plan with steps has measured them
+  out += fmt::format("  least clearance  {:8.3f} mm at step {} (feed {:.1f} mm), {} to the {}\n",
+                     m_to_mm(least.value.distance), least.step, m_to_mm(plan.steps[least.step].feed),
+                     least.value.robot_part(), least.value.surface);
+  if (s.least_loaded_clearance) {
+    const auto& loaded = *s.least_loaded_clearance;
     out += fmt::format("  loaded arm       {:8.3f} mm at step {} (feed {:.1f} mm), {} to the {}; {} steps below zero{}\n",
-                       m_to_mm(s.least_loaded_clearance), s.least_loaded_clearance_step, m_to_mm(l.feed),
-                       s.least_loaded_clearance_where.robot_part(), s.least_loaded_clearance_where.surface,
-                       s.loaded_collision_steps,
+                       m_to_mm(loaded.value.distance), loaded.step, m_to_mm(plan.steps[loaded.step].feed),
+                       loaded.value.robot_part(), loaded.value.surface, s.loaded_collision_steps,
                        s.loaded_steps > 0 ? fmt::format(" (planned on: {} extra rounds)", s.shape_rounds)
                                           : " (the statics' joint split, not planned on: docs/planning.md)");
-    const auto& d = plan.steps[s.worst_loaded_deviation_step];
-    out += fmt::format("  loaded deviation {:8.3f} mm at step {} (feed {:.1f} mm), disk {}\n",
-                       m_to_mm(s.worst_loaded_deviation), s.worst_loaded_deviation_step, m_to_mm(d.feed),
-                       s.worst_loaded_deviation_disk);
+    const auto& d = s.worst_loaded_deviation;
+    out += fmt::format("  loaded deviation {:8.3f} mm at step {} (feed {:.1f} mm), disk {}\n", m_to_mm(d.value), d.step,
+                       m_to_mm(plan.steps[d.step].feed), d.disk);
+    const auto& wall = s.peak_wall_force;
     if (s.wall_steps > 0)
       out += fmt::format("  port wall push   {:8.2f} N at step {} (feed {:.1f} mm), disk {}; it pushes on {} steps\n",
-                         s.peak_wall_force, s.peak_wall_force_step, m_to_mm(plan.steps[s.peak_wall_force_step].feed),
-                         s.peak_wall_force_disk, s.wall_steps);
+                         wall.value, wall.step, m_to_mm(plan.steps[wall.step].feed), wall.disk, s.wall_steps);
   }
   if (s.sticking_steps > 0)
     out += fmt::format("  friction held    {:8.1f} % of its sliding limit at step {} (feed {:.1f} mm); short of "

@@ -550,17 +550,12 @@ PlanSummary summarize(const model::RobotModel& model, const InsertionResult& res
   if (result.steps.empty()) return s;
   s.feed_travel = std::abs(result.steps.back().feed - result.steps.front().feed);
   for (const InsertionStep& st : result.steps) {
-    if (st.max_deviation > s.worst_deviation) {
-      s.worst_deviation = st.max_deviation;
-      s.worst_deviation_step = st.index;
-      s.worst_deviation_disk = st.deviation_disk;
+    if (st.max_deviation > s.worst_deviation.value) {
+      s.worst_deviation = {st.max_deviation, st.index, st.deviation_disk};
       s.worst_deviation_section = st.deviation_section;
     }
-    if (st.clearance.distance < s.least_clearance) {
-      s.least_clearance = st.clearance.distance;
-      s.least_clearance_step = st.index;
-      s.least_clearance_where = st.clearance;
-    }
+    if (!s.least_clearance || st.clearance.distance < s.least_clearance->value.distance)
+      s.least_clearance = Extreme<Clearance>{st.clearance, st.index, st.clearance.disk};
     s.loaded_steps += st.shape == InsertionStep::Shape::Loaded;
     s.predicted_steps += st.shape == InsertionStep::Shape::Predicted;
     s.shape_rounds += st.shape_rounds;
@@ -584,23 +579,13 @@ PlanSummary summarize(const model::RobotModel& model, const InsertionResult& res
       }
     }
     s.below_pretension_steps += below;
-    if (st.loaded_clearance.distance < s.least_loaded_clearance) {
-      s.least_loaded_clearance = st.loaded_clearance.distance;
-      s.least_loaded_clearance_step = st.index;
-      s.least_loaded_clearance_where = st.loaded_clearance;
-    }
+    if (!s.least_loaded_clearance || st.loaded_clearance.distance < s.least_loaded_clearance->value.distance)
+      s.least_loaded_clearance = Extreme<Clearance>{st.loaded_clearance, st.index, st.loaded_clearance.disk};
     s.loaded_collision_steps += st.loaded_clearance.distance < 0;
     s.wall_steps += st.wall_force > 0.0;
-    if (st.wall_force > s.peak_wall_force) {
-      s.peak_wall_force = st.wall_force;
-      s.peak_wall_force_step = st.index;
-      s.peak_wall_force_disk = st.wall_force_disk;
-    }
-    if (st.loaded_deviation > s.worst_loaded_deviation) {
-      s.worst_loaded_deviation = st.loaded_deviation;
-      s.worst_loaded_deviation_step = st.index;
-      s.worst_loaded_deviation_disk = st.loaded_deviation_disk;
-    }
+    if (st.wall_force > s.peak_wall_force.value) s.peak_wall_force = {st.wall_force, st.index, st.wall_force_disk};
+    if (st.loaded_deviation > s.worst_loaded_deviation.value)
+      s.worst_loaded_deviation = {st.loaded_deviation, st.index, st.loaded_deviation_disk};
     for (int k = 0; k < model.cable_count(); ++k) {
       const model::Cable& cable = model.cables()[k];
       const std::string& stage = model.sections()[cable.section].stage;

@@ -16,15 +16,17 @@ PlanCheck check_plan(const model::RobotModel& model, const InsertionResult& resu
         first = &st;
         break;
       }
-    const InsertionStep& least = result.steps[summary.least_loaded_clearance_step];
+    // Steps below zero are statics steps: the least loaded clearance is there.
+    const Extreme<Clearance>& deepest = *summary.least_loaded_clearance;
+    const InsertionStep& least = result.steps[deepest.step];
     return {false,
             fmt::format("{}: the loaded arm is in collision on {} steps: first at step {} (feed {:.1f} mm), {} "
                         "{:.3f} mm inside the {}; deepest at step {} (feed {:.1f} mm), {} {:.3f} mm inside the {}",
                         motion, summary.loaded_collision_steps, first->index, units::m_to_mm(first->feed),
                         first->loaded_clearance.robot_part(), -units::m_to_mm(first->loaded_clearance.distance),
                         first->loaded_clearance.surface, least.index, units::m_to_mm(least.feed),
-                        summary.least_loaded_clearance_where.robot_part(),
-                        -units::m_to_mm(summary.least_loaded_clearance), summary.least_loaded_clearance_where.surface)};
+                        deepest.value.robot_part(), -units::m_to_mm(deepest.value.distance),
+                        deepest.value.surface)};
   }
   for (const InsertionStep& st : result.steps) {
     if (!st.has_statics) continue;

@@ -289,8 +289,9 @@ TEST_F(ClosedLoopInsertion, TheLoopBringsTheToolCloserToThePlanThanTheFeedforwar
   ASSERT_TRUE(r.is_complete()) << r.message;
   ASSERT_EQ(r.steps.size(), plan.steps.size());
   const auto s = summarize(robot(), r);
-  EXPECT_GT(s.least_clearance, 0.0);
-  EXPECT_LE(s.worst_deviation, planning::summarize(p->model(), plan).worst_loaded_deviation + 1e-4);
+  ASSERT_TRUE(s.least_clearance.has_value());
+  EXPECT_GT(s.least_clearance->value.distance, 0.0);
+  EXPECT_LE(s.worst_deviation.value, planning::summarize(p->model(), plan).worst_loaded_deviation.value + 1e-4);
   double open = 0, closed = 0, open_worst = 0;
   for (size_t i = 0; i < r.steps.size(); ++i) {
     open += r0.steps[i].tracking.error;

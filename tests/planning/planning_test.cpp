@@ -127,11 +127,12 @@ TEST(PlanningInsertion, DefaultInsertionHasNoCollisionAndEndsInTheCcShape) {
   const auto plan = planner.insert();
   ASSERT_TRUE(plan.is_complete()) << plan.message;
   const auto summary = summarize(planner.model(), plan);
-  EXPECT_GT(summary.least_clearance, 0.0);
+  ASSERT_TRUE(summary.least_clearance.has_value());
+  EXPECT_GT(summary.least_clearance->value.distance, 0.0);
   EXPECT_NEAR(summary.feed_travel, plan.full_feed, 1e-12);
   // The deviations it states: the path changes curvature inside sections, so they leave it there.
-  EXPECT_GT(summary.worst_deviation, 1e-3);
-  EXPECT_LT(summary.worst_deviation, 0.03);
+  EXPECT_GT(summary.worst_deviation.value, 1e-3);
+  EXPECT_LT(summary.worst_deviation.value, 0.03);
   // Full insertion: section 1 on its +90° interlock, the others along the C (model-notes §5).
   const auto& last = plan.steps.back();
   EXPECT_NEAR(units::rad_to_deg(last.configuration[0].theta), 90.0, 1e-6);
@@ -283,8 +284,9 @@ TEST(PlanningStatics, TheLoadedArmsClearanceAndDeviationAreReportedAtEveryStatic
     EXPECT_NEAR(st.loaded_deviation, st.max_deviation, 0.2e-3) << "feed " << st.feed;
     worst = std::max(worst, st.loaded_deviation);
   }
-  EXPECT_DOUBLE_EQ(summary.least_loaded_clearance, least);
-  EXPECT_DOUBLE_EQ(summary.worst_loaded_deviation, worst);
+  ASSERT_TRUE(summary.least_loaded_clearance.has_value());
+  EXPECT_DOUBLE_EQ(summary.least_loaded_clearance->value.distance, least);
+  EXPECT_DOUBLE_EQ(summary.worst_loaded_deviation.value, worst);
   EXPECT_EQ(summary.loaded_collision_steps, 0);
 }
 
@@ -349,8 +351,8 @@ TEST(PlanningStatics, ThePortWallCarriesTheLoadedArmThatWouldOtherwisePassThroug
   for (const auto& st : walled.steps) EXPECT_GE(st.loaded_clearance.distance, 0.0) << "feed " << st.feed;
   const auto summary = summarize(robot(), walled);
   EXPECT_GT(summary.wall_steps, 0);
-  EXPECT_GT(summary.peak_wall_force, 0.0);
-  EXPECT_LT(summary.peak_wall_force, 20.0) << "within the allowance, so the disks stay clear";
+  EXPECT_GT(summary.peak_wall_force.value, 0.0);
+  EXPECT_LT(summary.peak_wall_force.value, 20.0) << "within the allowance, so the disks stay clear";
   EXPECT_EQ(summarize(robot(), open).wall_steps, 0);
   // The plans are the same: the wall changes the loaded arm, not the even split followed.
   ASSERT_EQ(open.steps.size(), walled.steps.size());

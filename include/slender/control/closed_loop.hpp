@@ -20,11 +20,13 @@
 /// a collision, a cable over its rated load or an arm that finds no equilibrium stops the run with
 /// the steps up to there kept (partial).
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "slender/control/arm_plant.hpp"
 #include "slender/control/shape_controller.hpp"
+#include "slender/core/extreme.hpp"
 #include "slender/planning/distance.hpp"
 #include "slender/planning/insertion.hpp"
 
@@ -81,11 +83,9 @@ struct ClosedLoopSummary {
   int saturated_steps = 0;
   int cycles = 0;
   int reversals = 0;
-  double worst_deviation = 0.0;
-  int worst_deviation_step = 0, worst_deviation_disk = 0;
-  double least_clearance = 1e9;
-  int least_clearance_step = 0;
-  planning::Clearance least_clearance_where;
+  Extreme<double> worst_deviation;  ///< the largest disk distance from the path [m], its step and disk
+  /// The least clearance, its step and the pair that has it; nothing for a run without steps.
+  std::optional<Extreme<planning::Clearance>> least_clearance;
   double peak_tension = 0.0;
   int peak_tension_step = 0;
   std::string peak_tension_cable;

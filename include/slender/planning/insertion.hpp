@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "slender/core/extreme.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "slender/model/robot_model.hpp"
 #include "slender/planning/distance.hpp"
@@ -142,22 +143,18 @@ struct InsertionResult {
 /// The largest values over a plan.
 struct PlanSummary {
   double feed_travel = 0.0;  ///< [m]
-  double worst_deviation = 0.0;
-  int worst_deviation_step = 0, worst_deviation_disk = 0, worst_deviation_section = 0;
-  double least_clearance = 1e9;
-  int least_clearance_step = 0;
-  Clearance least_clearance_where;
-  /// The same for the loaded arm over the steps with statics (1e9 when none).
-  double least_loaded_clearance = 1e9;
-  int least_loaded_clearance_step = 0;
-  Clearance least_loaded_clearance_where;
+  Extreme<double> worst_deviation;  ///< the largest disk distance from the path [m], its step and disk
+  int worst_deviation_section = 0;  ///< the section of its disk (0-based)
+  /// The least clearance, its step and the pair that has it (value.disk); nothing for a plan
+  /// without steps.
+  std::optional<Extreme<Clearance>> least_clearance;
+  /// The same for the loaded arm over the steps with statics; nothing when none has statics.
+  std::optional<Extreme<Clearance>> least_loaded_clearance;
   int loaded_collision_steps = 0;  ///< steps whose loaded arm is below zero clearance
-  double worst_loaded_deviation = 0.0;  ///< the loaded arm's worst deviation over the statics steps [m]
-  int worst_loaded_deviation_step = 0, worst_loaded_deviation_disk = 0;
+  Extreme<double> worst_loaded_deviation;  ///< the loaded arm's worst deviation over the statics steps [m]
   int loaded_steps = 0, predicted_steps = 0;  ///< steps measured on the statics' shape / predicted
   /// (port_contact) the largest push of the port's wall on one disk over the plan [N], and where.
-  double peak_wall_force = 0.0;
-  int peak_wall_force_step = 0, peak_wall_force_disk = 0;
+  Extreme<double> peak_wall_force;
   int wall_steps = 0;  ///< steps at which the wall pushes
   int shape_rounds = 0;                       ///< extra follow + statics rounds over the plan
   int sticking_steps = 0;                     ///< steps whose holes hold short of sliding
