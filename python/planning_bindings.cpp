@@ -459,7 +459,7 @@ void bind_reach(py::module_& m) {
                              "(section_count, 2): (θ, φ) [rad]; the tip sections' are the answer")
       .def_property_readonly("X_WT", [](const R& r) { return matrix_of(r.X_WT); }, "(4, 4) tool frame (loaded) in W")
       .def_readonly("p_nozzle_W", &R::p_nozzle_W, "[m]")
-      .def_readonly("clearance", &R::clearance)
+      .def_readonly("clearance", &R::clearance, "Of the arm at the pose; None when not checked")
       .def_readonly("peak_tension", &R::peak_tension, "[N]")
       .def_readonly("peak_cable", &R::peak_cable)
       .def_readonly("statics", &R::statics, "The last inverse statics solved")

@@ -377,7 +377,7 @@ class ReachResult:
     configuration: FloatArray  # (section_count, 2) [rad]
     X_WT: FloatArray  # (4, 4)
     p_nozzle_W: FloatArray  # (3,) [m]
-    clearance: Clearance
+    clearance: Optional[Clearance]  # None when not checked
     peak_tension: float  # [N]
     peak_cable: str
     statics: StaticsResult

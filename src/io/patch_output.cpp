@@ -25,9 +25,9 @@ std::string reach_text(const planning::ReachTarget& target, const planning::Reac
                                           units::m_to_mm(r.statics_offset))
                             : "");
   if (r.reached && r.held) out += fmt::format("; held, peak tension {:.1f} N ({})", r.peak_tension, r.peak_cable);
-  if (r.reached && r.clearance.distance < 1e8)
-    out += fmt::format("; clearance {:.2f} mm ({} to the {})", units::m_to_mm(r.clearance.distance),
-                       r.clearance.robot_part(), r.clearance.surface);
+  if (r.reached && r.clearance)
+    out += fmt::format("; clearance {:.2f} mm ({} to the {})", units::m_to_mm(r.clearance->distance),
+                       r.clearance->robot_part(), r.clearance->surface);
   out += fmt::format("; {} start(s), {} statics solve(s)\n", r.starts, r.statics_solves);
   TextTable t({"section", "θ deg", "φ deg"});
   for (size_t k = 10; k < r.configuration.size(); ++k)
@@ -44,7 +44,7 @@ std::string patch_table(const planning::PatchMap& m) {
     t.add_row({fixed(m_to_mm(p.axial), 1), fixed(m_to_mm(p.circumferential), 1), planning::to_string(r.status),
                fixed(units::m_to_mm(r.position_error), 2), fixed(units::rad_to_deg(r.angle_error), 2),
                r.has_statics && r.statics.is_converged() ? fixed(units::m_to_mm(r.statics_offset), 1) : "-",
-               r.reached && r.clearance.distance < 1e8 ? fixed(units::m_to_mm(r.clearance.distance), 2) : "-",
+               r.reached && r.clearance ? fixed(units::m_to_mm(r.clearance->distance), 2) : "-",
                r.reached && r.held ? fixed(r.peak_tension, 1) : "-"});
   }
   return t.render() +
@@ -71,7 +71,7 @@ std::string patch_csv(const planning::PatchMap& m) {
                        planning::to_string(r.status), r.reached ? 1 : 0, r.held ? 1 : 0, r.clear ? 1 : 0,
                        units::m_to_mm(r.position_error), units::rad_to_deg(r.angle_error),
                        units::m_to_mm(r.statics_offset),
-                       r.clearance.distance < 1e8 ? fmt::format("{:.3f}", units::m_to_mm(r.clearance.distance)) : "",
+                       r.clearance ? fmt::format("{:.3f}", units::m_to_mm(r.clearance->distance)) : "",
                        r.peak_tension);
   }
   return out;

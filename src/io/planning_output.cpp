@@ -265,9 +265,9 @@ nlohmann::json reach_to_json(const planning::ReachResult& r) {
                       {"nozzle_m", {r.p_nozzle_W.x(), r.p_nozzle_W.y(), r.p_nozzle_W.z()}},
                       {"peak_tension_n", r.peak_tension}, {"peak_cable", r.peak_cable}, {"starts", r.starts},
                       {"statics_solves", r.statics_solves}, {"message", r.message}, {"configuration", cfg}};
-  if (r.clearance.distance < 1e8)
-    j["clearance"] = {{"distance_m", r.clearance.distance}, {"surface", r.clearance.surface},
-                      {"robot_part", r.clearance.robot_part()}};
+  if (r.clearance)
+    j["clearance"] = {{"distance_m", r.clearance->distance}, {"surface", r.clearance->surface},
+                      {"robot_part", r.clearance->robot_part()}};
   return j;
 }
 

@@ -551,7 +551,7 @@ ReachResult ReachSolver::solve(const ReachTarget& target, const ReachResult* nea
     r.clear = true;
     if (o.with_clearance && r.reached) {
       r.clearance = m.planner.checker().clearance(m.planner.mount().disk_frames(m.feed, q_arm));
-      r.clear = r.clearance.distance >= o.min_clearance;
+      r.clear = r.clearance->distance >= o.min_clearance;
     }
     if (r.reached && r.held && r.clear) r.status = ReachStatus::Reached;
     else if (r.reached && !r.held) r.status = ReachStatus::NotHeld;
@@ -583,9 +583,10 @@ ReachResult ReachSolver::solve(const ReachTarget& target, const ReachResult* nea
       best.message = fmt::format("reached, but not held: {}", best.statics.brief_report());
       break;
     case ReachStatus::Collision:
-      best.message = fmt::format("reached only through a collision: {} is {:.1f} mm {} the {}", best.clearance.robot_part(),
-                                 mm * std::abs(best.clearance.distance),
-                                 best.clearance.distance < 0 ? "into" : "from", best.clearance.surface);
+      // (A collision is a clearance measured below min_clearance.)
+      best.message = fmt::format("reached only through a collision: {} is {:.1f} mm {} the {}", best.clearance->robot_part(),
+                                 mm * std::abs(best.clearance->distance),
+                                 best.clearance->distance < 0 ? "into" : "from", best.clearance->surface);
       break;
   }
   return best;

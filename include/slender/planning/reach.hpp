@@ -21,6 +21,7 @@
 /// configuration, the body's tip entries, a few S-shapes, a Halton sequence over the box. An
 /// unreachable target is reported with the nearest pose found.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,7 +83,7 @@ struct ReachResult {
   kinematics::SectionConfiguration configuration;  ///< all sections; the tip's are the answer
   Isometry3 X_WT = Isometry3::Identity();          ///< tool frame (loaded pose, with statics) in W
   Vector3 p_nozzle_W = Vector3::Zero();            ///< [m]
-  Clearance clearance;                             ///< of the arm at that pose (when checked)
+  std::optional<Clearance> clearance;              ///< of the arm at that pose; nothing when not checked
   double peak_tension = 0.0;   ///< [N]
   std::string peak_cable;
   statics::StaticsResult statics;  ///< the last inverse statics solved (a warm start for a neighbour)
