@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "slender/core/bounded_least_squares.hpp"
 #include "slender/core/error.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "slender/kinematics/forward_kinematics.hpp"
@@ -123,43 +124,37 @@ VectorX even_split_nearest_length_changes(const model::RobotModel& model, const 
   const VectorX w = weights.size() == 0 ? VectorX::Ones(m) : weights;
   const EvenSplitMap split = even_split_map(model);
   const int n = static_cast<int>(split.lower.size());
-  VectorX x = VectorX::Zero(n).cwiseMax(split.lower).cwiseMin(split.upper);
+  VectorX x = VectorX::Zero(n);
   auto residual = [&](const VectorX& xx) {
     return VectorX(w.cwiseProduct(cable_length_changes(model, split.joints(xx)) - delta_L));
   };
-  VectorX r = residual(x);
-  double cost = r.squaredNorm();
-  double damping = 1e-3;
   MatrixX J_L_q;
   MatrixX J(m, n);
-  constexpr int kMostIterations = 100;
-  for (int it = 0; it < kMostIterations && cost > 0.0; ++it) {
+  auto normal_equations = [&](const VectorX& xx, MatrixX& JtJ, VectorX& Jtr) {
     // ∂ΔL/∂x: each coordinate follows one number with its share of it.
-    cable_jacobian(model, split.joints(x), J_L_q);
+    cable_jacobian(model, split.joints(xx), J_L_q);
     J.setZero();
     for (int c = 0; c < model.coordinate_count(); ++c) J.col(split.number[c]) += split.factor[c] * J_L_q.col(c);
     J = w.asDiagonal() * J;
-    const MatrixX JtJ = J.transpose() * J;
-    const VectorX g = J.transpose() * r;
-    bool lowered = false;
-    // Damping grows until a bounded step lowers the cost; none at the largest: a minimum on the box.
-    for (; damping < 1e12; damping *= 4) {
-      MatrixX A = JtJ;
-      A.diagonal() += damping * (JtJ.diagonal().array() + 1e-12).matrix();
-      const VectorX x_try = (x - A.ldlt().solve(g)).cwiseMax(split.lower).cwiseMin(split.upper);
-      const VectorX r_try = residual(x_try);
-      if (r_try.squaredNorm() < cost) {
-        const double moved = (x_try - x).cwiseAbs().maxCoeff();
-        x = x_try;
-        r = r_try;
-        cost = r.squaredNorm();
-        damping = std::max(damping / 8, 1e-9);
-        lowered = moved > 1e-13;
-        break;
-      }
-    }
-    if (!lowered) break;
-  }
+    JtJ = J.transpose() * J;
+    Jtr = J.transpose() * residual(xx);
+  };
+  // Damping from 1e-3 (÷8 after a step taken, ×4 after one refused) grows until a bounded step
+  // lowers the cost; none below 1e12: a minimum on the box. It stops too after a step that moves
+  // no number by more than 1e-13.
+  BoundedLeastSquaresOptions lm;
+  lm.max_iterations = 100;
+  lm.initial_damping = 1e-3;
+  lm.damping_decrease = 8.0;
+  lm.damping_increase = 4.0;
+  lm.least_damping = 1e-9;
+  lm.most_damping = 1e12;
+  lm.max_trials = 0;
+  lm.diagonal_floor = 1e-12;
+  lm.step_tolerance = std::nextafter(1e-13, 1.0);  // moves of 1e-13 and less
+  lm.done_cost = 0.0;
+  solve_bounded_least_squares([&](const VectorX& xx) { return residual(xx).squaredNorm(); }, normal_equations,
+                              split.lower, split.upper, x, lm);
   return split.joints(x);
 }
 

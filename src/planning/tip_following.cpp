@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
-#include <Eigen/Cholesky>
-
+#include "slender/core/bounded_least_squares.hpp"
 #include "slender/kinematics/forward_kinematics.hpp"
 #include "planning/detail/follow_objective.hpp"
 
@@ -47,15 +47,10 @@ double TipFollower::follow(double feed, VectorX& x, const JointModel* joint_mode
     lower = lower.cwiseMax((joint_model->x0.array() - trust_radius).matrix());
     upper = upper.cwiseMin((joint_model->x0.array() + trust_radius).matrix());
   }
-  x = x.cwiseMax(lower).cwiseMin(upper);
-  double cost = cost_of(x);
-  double lambda = 1e-3;
-  MatrixX JtJ(m, m);
-  VectorX Jtr(m);
   // Prefix sums per configuration number, walking out from the base.
   Eigen::Matrix<double, 3, Eigen::Dynamic> V(3, m), W(3, m), Z(3, m);
-  for (int it = 0; it < options_.max_iterations; ++it) {
-    const VectorX q = joints_at(x);
+  auto normal_equations = [&](const VectorX& xx, MatrixX& JtJ, VectorX& Jtr) {
+    const VectorX q = joints_at(xx);
     kinematics::forward(model, q, kin);
     kinematics::joint_twists(model, q, kin, tw);
     JtJ.setZero();
@@ -96,44 +91,23 @@ double TipFollower::follow(double feed, VectorX& x, const JointModel* joint_mode
         Jtr.head(last).noalias() += Je.transpose() * (detail::kPortWeight * ex);
       }
     }
-    // Active bounds: numbers on a limit whose descent direction points out.
-    std::vector<int> free;
-    for (int v = 0; v < m; ++v) {
-      const bool at_lo = x[v] <= lower[v] + 1e-12 && Jtr[v] > 0;
-      const bool at_hi = x[v] >= upper[v] - 1e-12 && Jtr[v] < 0;
-      if (!(at_lo || at_hi)) free.push_back(v);
-    }
-    if (free.empty()) break;
-    const int nf = static_cast<int>(free.size());
-    bool improved = false;
-    double max_step = 0;
-    for (int attempt = 0; attempt < 8 && !improved; ++attempt) {
-      MatrixX A(nf, nf);
-      VectorX b(nf);
-      for (int a = 0; a < nf; ++a) {
-        b[a] = -Jtr[free[a]];
-        for (int c = 0; c < nf; ++c) A(a, c) = JtJ(free[a], free[c]);
-        A(a, a) += lambda * (JtJ(free[a], free[a]) + 1e-9);
-      }
-      const VectorX delta = A.ldlt().solve(b);
-      VectorX x_new = x;
-      for (int a = 0; a < nf; ++a) x_new[free[a]] += delta[a];
-      x_new = x_new.cwiseMax(lower).cwiseMin(upper);
-      max_step = (x_new - x).cwiseAbs().maxCoeff();
-      const double cost_new = cost_of(x_new);
-      if (cost_new <= cost) {
-        x = x_new;
-        improved = cost_new < cost || max_step == 0;
-        cost = cost_new;
-        lambda = std::max(lambda / 4, 1e-9);
-        improved = true;
-      } else {
-        lambda *= 8;
-      }
-    }
-    if (!improved || max_step < options_.step_tolerance) break;
-  }
-  return cost;
+  };
+  // Levenberg–Marquardt with Marquardt's scaling, λ from 1e-3 (÷4 after a step taken, ×8 after one
+  // refused, 8 tries an iteration), a number on a bound its gradient pushes out held.
+  BoundedLeastSquaresOptions lm;
+  lm.max_iterations = options_.max_iterations;
+  lm.initial_damping = 1e-3;
+  lm.damping_decrease = 4.0;
+  lm.damping_increase = 8.0;
+  lm.least_damping = 1e-9;
+  lm.most_damping = std::numeric_limits<double>::infinity();
+  lm.max_trials = 8;
+  lm.diagonal_floor = 1e-9;
+  lm.hold_active_bounds = true;
+  lm.accept_equal_cost = true;
+  lm.step_tolerance = options_.step_tolerance;
+  lm.done_cost = -std::numeric_limits<double>::infinity();
+  return solve_bounded_least_squares(cost_of, normal_equations, lower, upper, x, lm).cost;
 }
 
 }  // namespace slender::planning
