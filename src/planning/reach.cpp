@@ -87,11 +87,15 @@ constexpr std::array<std::array<double, 6>, 6> kShapeStarts{{
 }  // namespace
 
 struct ReachSolver::Impl {
-  Impl(const InsertionPlanner& p, double f, const kinematics::SectionConfiguration& b, const ToolGeometry& t,
-       ReachOptions o)
-      : planner(p), model(p.model()), feed(f), tool(t), options(std::move(o)), body(b) {}
-  const InsertionPlanner& planner;
+  Impl(const FeedMount& mt, const Combustor& c, const DistanceChecker& ch, double f,
+       const kinematics::SectionConfiguration& b, const ToolGeometry& t, ReachOptions o)
+      : mount(mt), combustor(c), checker(ch), model(mt.model()), split_map(kinematics::even_split_map(model)), feed(f),
+        tool(t), options(std::move(o)), body(b) {}
+  const FeedMount& mount;
+  Combustor combustor;
+  const DistanceChecker& checker;
   const model::RobotModel& model;
+  kinematics::EvenSplitMap split_map;  ///< the even split of the configuration numbers
   double feed;
   ToolGeometry tool;
   ReachOptions options;
@@ -178,7 +182,7 @@ struct ReachSolver::Impl {
   kinematics::SectionConfiguration configuration_of(const Vector6d& u) const {
     VectorX x = x_body;
     for (int a = 0; a < 6; ++a) x[tip[a]] = u[a];
-    return planner.configuration_of(x);
+    return kinematics::configuration_from_numbers(model, x);
   }
 
   /// The soft clearance term of the search, on the tip's disks (the body is fixed): for every disk
@@ -186,7 +190,7 @@ struct ReachSolver::Impl {
   /// an axial wall, a residual kClearanceWeight·(shortfall). Adds its cost, and with `jac` its
   /// Gauss–Newton terms, from the frames of the last pose().
   double clearance_penalty(bool jac, Matrix66& H, Vector6d& g) const {
-    const Combustor& cb = planner.scene().combustor;
+    const Combustor& cb = combustor;
     const Vector3& axis = cb.axis_direction_W;
     const int n = model.joint_count();
     const int c0 = model.joints()[first_joint].coordinate;
@@ -349,7 +353,12 @@ struct ReachSolver::Impl {
 
 ReachSolver::ReachSolver(const InsertionPlanner& planner, double feed, const kinematics::SectionConfiguration& body,
                          const ToolGeometry& tool, ReachOptions options)
-    : impl_(std::make_unique<Impl>(planner, feed, body, tool, std::move(options))) {
+    : ReachSolver(planner.mount(), planner.scene().combustor, planner.checker(), feed, body, tool, std::move(options)) {}
+
+ReachSolver::ReachSolver(const FeedMount& mount, const Combustor& combustor, const DistanceChecker& checker,
+                         double feed, const kinematics::SectionConfiguration& body, const ToolGeometry& tool,
+                         ReachOptions options)
+    : impl_(std::make_unique<Impl>(mount, combustor, checker, feed, body, tool, std::move(options))) {
   Impl& m = *impl_;
   m.options.validate();
   const model::RobotModel& model = m.model;
@@ -375,8 +384,8 @@ ReachSolver::ReachSolver(const InsertionPlanner& planner, double feed, const kin
   m.first_joint = model.sections()[first_section].first_joint;
   const int c0 = model.joints()[m.first_joint].coordinate;
   const int nc = model.coordinate_count() - c0;
-  // ∂q/∂u from the planner's even split (linear): probe each unknown.
-  const VectorX q0 = planner.joints_of(VectorX::Zero(model.dof()));
+  // ∂q/∂u from the even split (linear): probe each unknown.
+  const VectorX q0 = m.split_map.joints(VectorX::Zero(model.dof()));
   m.coord_var.assign(nc, -1);
   m.coord_factor.assign(nc, 0.0);
   m.lo.setConstant(-1e9);
@@ -384,7 +393,7 @@ ReachSolver::ReachSolver(const InsertionPlanner& planner, double feed, const kin
   for (int a = 0; a < 6; ++a) {
     VectorX x = VectorX::Zero(model.dof());
     x[m.tip[a]] = 1.0;
-    const VectorX dq = planner.joints_of(x) - q0;
+    const VectorX dq = m.split_map.joints(x) - q0;
     for (int c = 0; c < model.coordinate_count(); ++c) {
       if (dq[c] == 0.0) continue;
       SLENDER_DEMAND(c >= c0 && m.coord_var[c - c0] < 0, "reach: a coordinate moved by two unknowns or by the body");
@@ -424,7 +433,7 @@ ReachSolver::ReachSolver(const InsertionPlanner& planner, double feed, const kin
   }
   kinematics::KinematicsResult kin;
   kinematics::forward(model, m.q_fixed, kin);
-  m.X_W_first = planner.mount().to_W(kin.X_WD[m.first_joint], feed);
+  m.X_W_first = mount.to_W(kin.X_WD[m.first_joint], feed);
 }
 
 ReachSolver::~ReachSolver() = default;
@@ -511,7 +520,7 @@ ReachResult ReachSolver::solve(const ReachTarget& target, const ReachResult* nea
         r.statics = std::move(st);
         r.has_statics = true;
         warm = &r.statics;
-        X_WT = m.planner.mount().to_W(r.statics.X_WT, m.feed);
+        X_WT = m.mount.to_W(r.statics.X_WT, m.feed);
         q_arm = r.statics.joint_angles;
         const Vector3 z_s = X_WT.linear().col(2), z_k = P.X_WT.linear().col(2);
         const Vector3 p_s = X_WT.translation() + m.tool.nozzle_offset * z_s;
@@ -550,7 +559,7 @@ ReachResult ReachSolver::solve(const ReachTarget& target, const ReachResult* nea
     }
     r.clear = true;
     if (o.with_clearance && r.reached) {
-      r.clearance = m.planner.checker().clearance(m.planner.mount().disk_frames(m.feed, q_arm));
+      r.clearance = m.checker.clearance(m.mount.disk_frames(m.feed, q_arm));
       r.clear = r.clearance->distance >= o.min_clearance;
     }
     if (r.reached && r.held && r.clear) r.status = ReachStatus::Reached;

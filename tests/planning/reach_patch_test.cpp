@@ -202,6 +202,22 @@ TEST(ReachPatch, WithoutItsClearanceTermTheSearchReachesTheBackColumnThroughTheI
   EXPECT_FALSE(m.solver->solve(t).is_success());
 }
 
+TEST(ReachPatch, OnTheMountAndTheCheckerItPlacesTheToolAsOnThePlanner) {
+  // The solver needs the arm's mount, the combustor and a clearance checker, not the planner.
+  const Site& w = site();
+  const ReachSolver apart(w.planner->mount(), w.scene.combustor, *w.checker, w.full.feed, w.full.configuration,
+                          w.scene.tool);
+  const auto t = patch(0.0, 1, w.scene.repair_patch.circumferential_offset).front();
+  const ReachResult a = apart.solve(t), b = w.solver->solve(t);
+  ASSERT_TRUE(b.is_success()) << b.message;
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.position_error, b.position_error);
+  EXPECT_EQ(a.angle_error, b.angle_error);
+  EXPECT_EQ(a.statics.joint_angles, b.statics.joint_angles);
+  ASSERT_TRUE(a.clearance.has_value() && b.clearance.has_value());
+  EXPECT_EQ(a.clearance->distance, b.clearance->distance);
+}
+
 TEST(ReachPatch, TheSolverRejectsBadOptions) {
   ReachOptions o;
   o.max_starts = 0;

@@ -100,11 +100,16 @@ struct ReachResult {
 /// Holds a statics workspace, so one solver must not be used from two threads at once.
 class ReachSolver {
  public:
-  /// @param planner kept by reference (its model, feed, checker); must outlive the solver.
+  /// @param mount the arm on its feed stage; `checker` its clearance to the scene, whose combustor
+  ///        the search's soft clearance keeps the tip off; both kept by reference, they must
+  ///        outlive the solver.
   /// @param feed the body's feed (full insertion), `body` its configuration; its tip sections'
   ///        entries are a start of every solve (the first, unless a neighbour is given).
   /// Solves the statics of `body` once (cold) for the loaded body shape and as a warm start.
   /// @throws InvalidArgument for bad options or a body configuration beyond an interlock.
+  ReachSolver(const FeedMount& mount, const Combustor& combustor, const DistanceChecker& checker, double feed,
+              const kinematics::SectionConfiguration& body, const ToolGeometry& tool, ReachOptions options = {});
+  /// The same on the planner's mount, scene and checker (kept by reference through the planner).
   ReachSolver(const InsertionPlanner& planner, double feed, const kinematics::SectionConfiguration& body,
               const ToolGeometry& tool, ReachOptions options = {});
   ~ReachSolver();
