@@ -408,7 +408,7 @@ ParameterFit fit_parameters(const model::RobotDescription& robot, const std::vec
     }
   fit.fitted = scale_robot(robot, applied, scales);
   fit.evaluations = evaluate.evaluations;
-  fit.ok = true;
+  fit.status = FitStatus::Fitted;
   return fit;
 }
 

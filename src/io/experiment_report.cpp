@@ -966,7 +966,7 @@ ExperimentReport fit_report(const std::string& robot_path, const model::RobotDes
   j["schema"] = "slender.fit/1";
   j["robot"] = robot_path;
   j["files"] = files_json;
-  j["ok"] = fit.ok;
+  j["ok"] = fit.is_fitted();
   j["message"] = fit.message;
   j["residual_count"] = fit.residual_count;
   j["iterations"] = fit.iterations;
@@ -975,7 +975,7 @@ ExperimentReport fit_report(const std::string& robot_path, const model::RobotDes
   j["rms_after_mm"] = units::m_to_mm(fit.rms_after);
   j["sigma_mm"] = units::m_to_mm(fit.sigma);
   j["parameters"] = nlohmann::json::array();
-  if (!fit.ok) {
+  if (!fit.is_fitted()) {
     text << "FAILED: " << fit.message << "\n";
     auto report = failed_report("fit", "Parameter fit", "fit failed: " + fit.message);
     report.text = text.str();

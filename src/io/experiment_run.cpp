@@ -291,7 +291,7 @@ ExperimentReport run_fit_experiment(const ExperimentRig& rig, const FitExperimen
   options.progress = e.progress;
   const auto fit = calibration::fit_parameters(robot, parameters, data, options);
   auto report = fit_report(robot_path, robot, rig.file_base, files, fit);
-  if (fit.ok && !e.write_robot.empty()) {
+  if (fit.is_fitted() && !e.write_robot.empty()) {
     report.written.push_back(
         write_robot(fit.fitted, e.write_robot, robot_path + " with the identifiable fitted parameters"));
     report.text += "Robot with the fitted (identifiable) parameters: " + e.write_robot + "\n";

@@ -102,7 +102,7 @@ TEST(FitParameters, RecoversExactParametersFromNoiseFreeData) {
   FitMeasurements data;
   data.section.push_back(section_data(truth, 0.0, 1));
   const auto fit = fit_parameters(robot(), {FP::Friction, FP::BackboneModulus}, data);
-  ASSERT_TRUE(fit.ok) << fit.message;
+  ASSERT_TRUE(fit.is_fitted()) << fit.message;
   EXPECT_NEAR(find(fit, FP::Friction).scale, 1.25, 1e-4);
   EXPECT_NEAR(find(fit, FP::BackboneModulus).scale, 0.8, 1e-4);
   EXPECT_GT(fit.rms_before, 1e-5);
@@ -115,7 +115,7 @@ TEST(FitParameters, RecoversKnownParametersFromNoisyDataWithinTheirErrors) {
   FitMeasurements data;
   data.section.push_back(section_data(truth, noise, 11));
   const auto fit = fit_parameters(robot(), {FP::Friction, FP::BackboneModulus}, data);
-  ASSERT_TRUE(fit.ok) << fit.message;
+  ASSERT_TRUE(fit.is_fitted()) << fit.message;
   for (const auto& [p, value] : std::vector<std::pair<FP, double>>{{FP::Friction, 1.3}, {FP::BackboneModulus, 0.85}}) {
     const auto& f = find(fit, p);
     EXPECT_TRUE(f.identifiable) << f.name;
@@ -137,7 +137,7 @@ TEST(FitParameters, AParameterTheDataDoNotSeeIsNotIdentifiableAndNotApplied) {
   FitMeasurements data;
   data.section.push_back(section_data(truth, 1e-5, 4));
   const auto fit = fit_parameters(robot(), {FP::CableStiffness, FP::Friction}, data);
-  ASSERT_TRUE(fit.ok) << fit.message;
+  ASSERT_TRUE(fit.is_fitted()) << fit.message;
   const auto& ea = find(fit, FP::CableStiffness);
   EXPECT_FALSE(ea.identifiable);
   EXPECT_DOUBLE_EQ(ea.scale, 1.0);
@@ -154,7 +154,7 @@ TEST(FitParameters, RecoversTheCablesStiffnessFromDeflections) {
   data.stiffness.push_back(stiffness_data(truth, 1e-4, 9));
   ASSERT_EQ(data.stiffness.front().samples.size(), 3u);
   const auto fit = fit_parameters(robot(), {FP::CableStiffness}, data);
-  ASSERT_TRUE(fit.ok) << fit.message;
+  ASSERT_TRUE(fit.is_fitted()) << fit.message;
   const auto& ea = find(fit, FP::CableStiffness);
   EXPECT_TRUE(ea.identifiable);
   EXPECT_LT(std::abs(ea.scale - 0.7), std::max(4.0 * ea.standard_error, 0.01)) << ea.scale << " ± " << ea.standard_error;

@@ -93,9 +93,15 @@ struct FittedParameter {
   double unidentified_scale = std::numeric_limits<double>::quiet_NaN();
 };
 
+enum class FitStatus {
+  Fitted,       ///< the identifiable scales fitted, the others held at 1
+  SolveFailed,  ///< a solve of the experiments failed (at the start, in a step, or after holding a scale)
+};
+
 struct ParameterFit {
-  bool ok = false;
-  std::string message;  ///< a failed solve or why the fit stopped early
+  FitStatus status = FitStatus::SolveFailed;
+  std::string message;  ///< the failed solve, and where in the fit
+  bool is_fitted() const { return status == FitStatus::Fitted; }
   std::vector<FittedParameter> parameters;  ///< in the order asked for
   int residual_count = 0;
   int iterations = 0;   ///< accepted LM steps, over every refit
