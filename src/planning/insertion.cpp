@@ -312,57 +312,55 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
     result.message = fmt::format("{}: {}", where, beyond->message);
     return false;
   }
-  {
-    out = attempt(dirs, warm);
-    if (!out.is_converged() && previous) {
-      const auto geometric = geometric_directions();
-      if (geometric != dirs) {
-        auto again = attempt(geometric, warm);
-        if (usable(again)) {
-          out = std::move(again);
-          dirs = geometric;
-        }
+  out = attempt(dirs, warm);
+  if (!out.is_converged() && previous) {
+    const auto geometric = geometric_directions();
+    if (geometric != dirs) {
+      auto again = attempt(geometric, warm);
+      if (usable(again)) {
+        out = std::move(again);
+        dirs = geometric;
       }
     }
-    // Any failure, an infeasible one included: where the solve stopped need not be where the
-    // equilibrium is, and an equilibrium the fallback reaches is as good as any.
-    if (!out.is_converged() && fallback) {
-      if (auto continued = fallback(dirs)) out = std::move(*continued);
-    }
-    if (!out.is_converged() && out.status != statics::Status::Infeasible && options.pseudo_time_steps > 0) {
-      // Its failure too is the one to report: the whole budget's, not a capped attempt's.
-      out = attempt(dirs, warm, true);
-    }
-    if (!out.is_converged() && out.status != statics::Status::Infeasible && previous) {
-      // The branch of equilibria the last step was on has ended here (a fold: no equilibrium near
-      // it, and the arm's overdamped motion from it, the pseudo-time attempt, found none it could
-      // reach): the arm snaps to another. Seek one from this step's planned shape with the last
-      // step's directions, the geometric ones, and then every cable as the first step has it (all
-      // pulled in, or all paid out in a retraction): which of them a cold solve converges with
-      // differs from step to step. One it finds is an equilibrium of this step, reported as a
-      // restart (docs/planning.md).
-      for (const auto& d : {dirs, geometric_directions(), uniform}) {
-        auto cold = attempt(d, nullptr, true);
-        if (cold.is_converged()) {
-          out = std::move(cold);
-          dirs = d;
-          step.restarted = true;
-          break;
-        }
+  }
+  // Any failure, an infeasible one included: where the solve stopped need not be where the
+  // equilibrium is, and an equilibrium the fallback reaches is as good as any.
+  if (!out.is_converged() && fallback) {
+    if (auto continued = fallback(dirs)) out = std::move(*continued);
+  }
+  if (!out.is_converged() && out.status != statics::Status::Infeasible && options.pseudo_time_steps > 0) {
+    // Its failure too is the one to report: the whole budget's, not a capped attempt's.
+    out = attempt(dirs, warm, true);
+  }
+  if (!out.is_converged() && out.status != statics::Status::Infeasible && previous) {
+    // The branch of equilibria the last step was on has ended here (a fold: no equilibrium near
+    // it, and the arm's overdamped motion from it, the pseudo-time attempt, found none it could
+    // reach): the arm snaps to another. Seek one from this step's planned shape with the last
+    // step's directions, the geometric ones, and then every cable as the first step has it (all
+    // pulled in, or all paid out in a retraction): which of them a cold solve converges with
+    // differs from step to step. One it finds is an equilibrium of this step, reported as a
+    // restart (docs/planning.md).
+    for (const auto& d : {dirs, geometric_directions(), uniform}) {
+      auto cold = attempt(d, nullptr, true);
+      if (cold.is_converged()) {
+        out = std::move(cold);
+        dirs = d;
+        step.restarted = true;
+        break;
       }
     }
-    if (previous && out.is_converged()) {
-      const auto checked = directions_from_rate(out.displacements - previous->displacements, dirs);
-      if (checked != dirs) {
-        auto flipped = attempt(checked, &out);
-        if (flipped.is_converged()) {
-          out = std::move(flipped);
-          dirs = checked;
-        } else {
-          // No equilibrium with the reversed cables: defer their flips by one step (static
-          // friction holds them through the reversal).
-          step.deferred_flips = true;
-        }
+  }
+  if (previous && out.is_converged()) {
+    const auto checked = directions_from_rate(out.displacements - previous->displacements, dirs);
+    if (checked != dirs) {
+      auto flipped = attempt(checked, &out);
+      if (flipped.is_converged()) {
+        out = std::move(flipped);
+        dirs = checked;
+      } else {
+        // No equilibrium with the reversed cables: defer their flips by one step (static
+        // friction holds them through the reversal).
+        step.deferred_flips = true;
       }
     }
   }
