@@ -35,6 +35,7 @@ void ReachOptions::validate() const {
   if (!(position_tolerance > 0.0)) throw InvalidArgument("reach: position_tolerance must be positive");
   if (!(angle_tolerance > 0.0)) throw InvalidArgument("reach: angle_tolerance must be positive");
   if (!std::isfinite(min_clearance)) throw InvalidArgument("reach: min_clearance must be finite");
+  if (tip_sections < 0) throw InvalidArgument("reach: tip_sections must not be negative");
   statics.validate();
 }
 
@@ -46,8 +47,11 @@ Matrix3 skew(const Vector3& v) {
   return S;
 }
 
+/// The residual of the search: the nozzle's position error and the weighted direction error.
 using Vector6d = Eigen::Matrix<double, 6, 1>;
-using Matrix66 = Eigen::Matrix<double, 6, 6>;
+/// Per unknown of the search (the tip sections' configuration numbers, as many as the robot has).
+using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+using Matrix3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
 
 /// The search keeps every tip disk's rim this far from the liners and the axial walls [m] ...
 constexpr double kClearanceMargin = 1.0e-3;
@@ -72,17 +76,62 @@ double radical_inverse(int i, int b) {
   return r;
 }
 
-/// Structured starts, per tip section (towards x, towards y) bending sums [deg]: S-shapes that
-/// first bend away from the liner the tool must face, then back past it (towards +y of the tip
-/// base is outward at the default work site; both signs are tried), in and out of the plane.
-constexpr std::array<std::array<double, 6>, 6> kShapeStarts{{
-    {0, -40, 0, 40, 0, 80},
-    {0, 40, 0, -40, 0, -80},
-    {30, -50, -40, 60, 0, 75},
-    {-30, -50, 40, 60, 0, 75},
-    {0, -60, 0, 70, 0, 70},
-    {0, 60, 0, -70, 0, -70},
+/// Structured starts: S-shapes that first bend away from the liner the tool must face, then back
+/// past it (towards +y of the tip base is outward at the default work site; both signs are tried),
+/// in and out of the plane. Each is the (towards x, towards y) bending sums [deg] of a proximal, a
+/// middle and a distal tip section: the shape of three tip sections, drawn for the default robot's.
+using ShapeProfile = std::array<std::array<double, 2>, 3>;
+constexpr std::array<ShapeProfile, 6> kShapeStarts{{
+    {{{0, -40}, {0, 40}, {0, 80}}},
+    {{{0, 40}, {0, -40}, {0, -80}}},
+    {{{30, -50}, {-40, 60}, {0, 75}}},
+    {{{-30, -50}, {40, 60}, {0, 75}}},
+    {{{0, -60}, {0, 70}, {0, 70}}},
+    {{{0, 60}, {0, -70}, {0, -70}}},
 }};
+
+/// A shape's numbers for a tip of `dofs.size()` sections (each 1 or 2 numbers) [rad]: the profile
+/// resampled linearly along the tip (section i's middle at (i + ½)/N of it) and scaled by 3/N, so
+/// that the tip bends as much in all as three sections of the profile would; a 1-DoF section takes
+/// the towards-y entry (its θ bends towards y). Three sections take the profile as it is, exactly.
+VectorX shape_numbers(const ShapeProfile& shape, const std::vector<int>& dofs) {
+  const int rows = static_cast<int>(shape.size());
+  const int sections = static_cast<int>(dofs.size());
+  const double scale = static_cast<double>(rows) / sections;
+  std::vector<double> u;
+  for (int i = 0; i < sections; ++i) {
+    // Section i's middle in profile rows: ((2i + 1)·rows − N) / 2N, an integer for N = rows.
+    const double at = std::clamp(static_cast<double>((2 * i + 1) * rows - sections) / (2.0 * sections), 0.0,
+                                 static_cast<double>(rows - 1));
+    const int r0 = static_cast<int>(at), r1 = std::min(r0 + 1, rows - 1);
+    const double w = at - r0;
+    std::array<double, 2> entry{};
+    for (int d = 0; d < 2; ++d) entry[d] = w == 0.0 ? shape[r0][d] : (1.0 - w) * shape[r0][d] + w * shape[r1][d];
+    if (dofs[i] == 2) u.push_back(units::deg_to_rad(scale * entry[0]));
+    u.push_back(units::deg_to_rad(scale * entry[1]));
+  }
+  return Eigen::Map<const VectorX>(u.data(), static_cast<Eigen::Index>(u.size()));
+}
+
+/// The first n primes: the Halton sequence's bases, one per unknown.
+std::vector<int> first_primes(int n) {
+  std::vector<int> primes;
+  for (int c = 2; static_cast<int>(primes.size()) < n; ++c)
+    if (std::none_of(primes.begin(), primes.end(), [c](int p) { return c % p == 0; })) primes.push_back(c);
+  return primes;
+}
+
+/// The first of the sections that place the tool: the last `count` sections, or with 0 the last
+/// section and those before it of the same stage (the default robot's three "tip" sections).
+int first_tip_section(const model::RobotModel& model, int count) {
+  const int n = model.section_count();
+  if (count > n)
+    throw InvalidArgument(fmt::format("reach: {} tip sections asked for, but the robot has {} sections", count, n));
+  if (count > 0) return n - count;
+  int first = n - 1;
+  while (first > 0 && model.sections()[first - 1].stage == model.sections()[n - 1].stage) --first;
+  return first;
+}
 
 }  // namespace
 
@@ -101,11 +150,13 @@ struct ReachSolver::Impl {
   ReachOptions options;
   kinematics::SectionConfiguration body;
   VectorX x_body;                 ///< all configuration numbers of `body`
-  std::vector<int> tip;           ///< indices of the unknown numbers in x (the 2-DoF sections')
+  int first_number = 0;           ///< the unknowns: the numbers of x from this one on (the tip sections')
+  int unknowns = 0;               ///< how many
+  std::vector<int> tip_dofs;      ///< per tip section, its numbers (1 or 2)
   int first_joint = 0;            ///< first joint moved by an unknown
-  std::vector<int> coord_var;     ///< per coordinate from first_joint's: which unknown (0..5), −1 none
+  std::vector<int> coord_var;     ///< per coordinate from first_joint's: which unknown, −1 none
   std::vector<double> coord_factor;
-  Vector6d lo, hi;                ///< the box on the unknowns
+  VectorX lo, hi;                 ///< the box on the unknowns
   VectorX q_fixed;                ///< the body's coordinates (its loaded split with statics)
   Isometry3 X_W_first = Isometry3::Identity();  ///< the disk frame at first_joint, in W at the feed
   statics::StaticsResult site;
@@ -121,12 +172,12 @@ struct ReachSolver::Impl {
   // Kinematics on the fixed body: tool pose and its Jacobian per unknown.
   struct Pose {
     Isometry3 X_WT = Isometry3::Identity();
-    Eigen::Matrix<double, 6, 6> J = Eigen::Matrix<double, 6, 6>::Zero();  // rows: v of the tool origin, ω
+    Matrix6X J;  // rows: v of the tool origin, ω; a column per unknown
   };
 
   /// The arm's coordinates: the fixed body's, the even split of u on the tip plus `split` (a
   /// per-section-zero-sum redistribution of the tip's joints, e.g. the statics' at a nearby shape).
-  VectorX coordinates(const Vector6d& u, const VectorX* split = nullptr) const {
+  VectorX coordinates(const VectorX& u, const VectorX* split = nullptr) const {
     VectorX q = q_fixed;
     const int c0 = model.joints()[first_joint].coordinate;
     for (size_t k = 0; k < coord_var.size(); ++k)
@@ -135,7 +186,7 @@ struct ReachSolver::Impl {
     return q;
   }
 
-  void pose(const Vector6d& u, bool jacobian, Pose& out, const VectorX* split = nullptr) const {
+  void pose(const VectorX& u, bool jacobian, Pose& out, const VectorX* split = nullptr) const {
     const auto& joints = model.joints();
     const int n = model.joint_count();
     const VectorX q = coordinates(u, split);
@@ -151,7 +202,7 @@ struct ReachSolver::Impl {
     }
     out.X_WT = frames[n - first_joint] * model.X_LT();
     if (!jacobian) return;
-    out.J.setZero();
+    out.J.setZero(6, unknowns);
     const Vector3 p_WT = out.X_WT.translation();
     const int c0 = joints[first_joint].coordinate;
     for (int i = first_joint; i < n; ++i) {
@@ -172,16 +223,14 @@ struct ReachSolver::Impl {
     }
   }
 
-  Vector6d unknowns_of(const kinematics::SectionConfiguration& config) const {
-    const VectorX x = kinematics::configuration_numbers(model, config);
-    Vector6d u;
-    for (int a = 0; a < 6; ++a) u[a] = x[tip[a]];
+  VectorX unknowns_of(const kinematics::SectionConfiguration& config) const {
+    const VectorX u = kinematics::configuration_numbers(model, config).tail(unknowns);
     return u.cwiseMax(lo).cwiseMin(hi);
   }
 
-  kinematics::SectionConfiguration configuration_of(const Vector6d& u) const {
+  kinematics::SectionConfiguration configuration_of(const VectorX& u) const {
     VectorX x = x_body;
-    for (int a = 0; a < 6; ++a) x[tip[a]] = u[a];
+    x.tail(unknowns) = u;
     return kinematics::configuration_from_numbers(model, x);
   }
 
@@ -189,13 +238,14 @@ struct ReachSolver::Impl {
   /// centre closer than its rim radius plus kClearanceMargin to the inner liner, the outer liner or
   /// an axial wall, a residual kClearanceWeight·(shortfall). Adds its cost, and with `jac` its
   /// Gauss–Newton terms, from the frames of the last pose().
-  double clearance_penalty(bool jac, Matrix66& H, Vector6d& g) const {
+  double clearance_penalty(bool jac, MatrixX& H, VectorX& g) const {
     const Combustor& cb = combustor;
     const Vector3& axis = cb.axis_direction_W;
     const int n = model.joint_count();
     const int c0 = model.joints()[first_joint].coordinate;
     double cost = 0.0;
-    Eigen::Matrix<double, 3, 6> V = Eigen::Matrix<double, 3, 6>::Zero(), W = V, Z = V;
+    Matrix3X V = Matrix3X::Zero(3, unknowns), W = V, Z = V, Jp(3, unknowns);
+    Eigen::RowVectorXd row(unknowns);
     for (int i = first_joint; i < n; ++i) {
       const int li = i - first_joint;
       if (jac) {
@@ -233,9 +283,8 @@ struct ReachSolver::Impl {
         if (shortfall <= 0.0) continue;
         cost += kClearanceWeight * kClearanceWeight * shortfall * shortfall;
         if (!jac) continue;
-        Eigen::Matrix<double, 3, 6> Jp;
-        for (int a = 0; a < 6; ++a) Jp.col(a) = V.col(a) + W.col(a).cross(p) - Z.col(a);
-        const Eigen::Matrix<double, 1, 6> row = -kClearanceWeight * (grad.transpose() * Jp);
+        for (int a = 0; a < unknowns; ++a) Jp.col(a) = V.col(a) + W.col(a).cross(p) - Z.col(a);
+        row.noalias() = -kClearanceWeight * (grad.transpose() * Jp);
         H.noalias() += row.transpose() * row;
         g.noalias() += row.transpose() * (kClearanceWeight * shortfall);
       }
@@ -244,26 +293,26 @@ struct ReachSolver::Impl {
   }
 
   struct Search {
-    Vector6d u;
+    VectorX u;
     double position_error = 0, angle_error = 0;
     int iterations = 0;
   };
 
   /// Damped least squares from u towards nozzle goal `goal` with the tool z along `z_goal`, with
   /// the soft clearance term; the tip's joints split evenly plus `split`.
-  Search search(Vector6d u, const Vector3& goal, const Vector3& z_goal, const VectorX* split = nullptr) const {
+  Search search(VectorX u, const Vector3& goal, const Vector3& z_goal, const VectorX* split = nullptr) const {
     Pose P;
     const double w = options.orientation_weight;
-    Matrix66 H;
-    Vector6d g;
+    MatrixX H(unknowns, unknowns);
+    VectorX g(unknowns);
     Vector6d e;
-    auto evaluate = [&](const Vector6d& uu, bool jac) {
+    Matrix6X J(6, unknowns);
+    auto evaluate = [&](const VectorX& uu, bool jac) {
       pose(uu, jac, P, split);
       const Vector3 z = P.X_WT.linear().col(2);
       e.head<3>() = P.X_WT.translation() + tool.nozzle_offset * z - goal;
       e.tail<3>() = w * (z - z_goal);
       if (jac) {
-        Matrix66 J;
         J.topRows<3>() = P.J.topRows<3>() - tool.nozzle_offset * skew(z) * P.J.bottomRows<3>();
         J.bottomRows<3>() = -w * skew(z) * P.J.bottomRows<3>();
         H.noalias() = J.transpose() * J;
@@ -274,18 +323,18 @@ struct ReachSolver::Impl {
     Search s;
     u = u.cwiseMax(lo).cwiseMin(hi);
     double cost = evaluate(u, true);
-    Matrix66 H_u = H;
-    Vector6d g_u = g;
+    MatrixX H_u = H;
+    VectorX g_u = g;
     double lambda = options.damping;
     int stalls = 0;
+    std::vector<int> free(unknowns);
     // Converged far inside the tolerances: 1 µm and 2e-5 rad.
     constexpr double kDone = 1e-12;
     for (int it = 0; it < options.max_iterations && cost > kDone; ++it) {
       ++s.iterations;
       // Active bounds: a number on a bound whose descent direction points out of the box is held.
-      std::array<int, 6> free{};
       int nf = 0;
-      for (int a = 0; a < 6; ++a) {
+      for (int a = 0; a < unknowns; ++a) {
         const bool at_lo = u[a] <= lo[a] + 1e-12 && g_u[a] > 0;
         const bool at_hi = u[a] >= hi[a] - 1e-12 && g_u[a] < 0;
         if (!(at_lo || at_hi)) free[nf++] = a;
@@ -299,7 +348,7 @@ struct ReachSolver::Impl {
         A(i, i) += lambda;
       }
       const Eigen::VectorXd d = A.ldlt().solve(b);
-      Vector6d u_new = u;
+      VectorX u_new = u;
       for (int i = 0; i < nf; ++i) u_new[free[i]] += d[i];
       u_new = u_new.cwiseMax(lo).cwiseMin(hi);
       const double cost_new = evaluate(u_new, true);
@@ -331,19 +380,15 @@ struct ReachSolver::Impl {
 
   /// The starts, in order: a neighbour's configuration (if any), the body's tip entries, the
   /// structured S-shapes, then Halton points over the box; `count` of them.
-  std::vector<Vector6d> starts(int count, const kinematics::SectionConfiguration* near) const {
-    std::vector<Vector6d> out;
+  std::vector<VectorX> starts(int count, const kinematics::SectionConfiguration* near) const {
+    std::vector<VectorX> out;
     if (near) out.push_back(unknowns_of(*near));
     out.push_back(unknowns_of(body));
-    for (const auto& shape : kShapeStarts) {
-      Vector6d u;
-      for (int a = 0; a < 6; ++a) u[a] = units::deg_to_rad(shape[a]);
-      out.push_back(u.cwiseMax(lo).cwiseMin(hi));
-    }
-    constexpr std::array<int, 6> kBases{2, 3, 5, 7, 11, 13};
+    for (const auto& shape : kShapeStarts) out.push_back(shape_numbers(shape, tip_dofs).cwiseMax(lo).cwiseMin(hi));
+    const std::vector<int> bases = first_primes(unknowns);
     for (int h = 1; static_cast<int>(out.size()) < count; ++h) {
-      Vector6d u;
-      for (int a = 0; a < 6; ++a) u[a] = lo[a] + radical_inverse(h, kBases[a]) * (hi[a] - lo[a]);
+      VectorX u(unknowns);
+      for (int a = 0; a < unknowns; ++a) u[a] = lo[a] + radical_inverse(h, bases[a]) * (hi[a] - lo[a]);
       out.push_back(u);
     }
     out.resize(std::min<size_t>(out.size(), static_cast<size_t>(count)));
@@ -365,22 +410,12 @@ ReachSolver::ReachSolver(const FeedMount& mount, const Combustor& combustor, con
   if (static_cast<int>(body.size()) != model.section_count())
     throw InvalidArgument(fmt::format("reach: the body configuration has {} sections, the robot {}", body.size(),
                                       model.section_count()));
-  // The configuration numbers of `body`; the 2-DoF sections' are the unknowns.
+  // The configuration numbers of `body`; the tip sections' are the unknowns, in the robot's order.
   m.x_body = kinematics::configuration_numbers(model, body);
-  int k = 0, first_section = -1;
-  for (int s = 0; s < model.section_count(); ++s) {
-    if (model.sections()[s].dof == 1) {
-      ++k;
-    } else {
-      m.tip.push_back(k);
-      m.tip.push_back(k + 1);
-      if (first_section < 0) first_section = s;
-      k += 2;
-    }
-  }
-  if (m.tip.size() != 6)
-    throw InvalidArgument(fmt::format("reach: the tool is placed by three 2-DoF sections; this robot has {}",
-                                      m.tip.size() / 2));
+  const int first_section = first_tip_section(model, m.options.tip_sections);
+  for (int s = 0; s < first_section; ++s) m.first_number += model.sections()[s].dof;
+  for (int s = first_section; s < model.section_count(); ++s) m.tip_dofs.push_back(model.sections()[s].dof);
+  m.unknowns = model.dof() - m.first_number;
   m.first_joint = model.sections()[first_section].first_joint;
   const int c0 = model.joints()[m.first_joint].coordinate;
   const int nc = model.coordinate_count() - c0;
@@ -388,11 +423,11 @@ ReachSolver::ReachSolver(const FeedMount& mount, const Combustor& combustor, con
   const VectorX q0 = m.split_map.joints(VectorX::Zero(model.dof()));
   m.coord_var.assign(nc, -1);
   m.coord_factor.assign(nc, 0.0);
-  m.lo.setConstant(-1e9);
-  m.hi.setConstant(1e9);
-  for (int a = 0; a < 6; ++a) {
+  m.lo.setConstant(m.unknowns, -1e9);
+  m.hi.setConstant(m.unknowns, 1e9);
+  for (int a = 0; a < m.unknowns; ++a) {
     VectorX x = VectorX::Zero(model.dof());
-    x[m.tip[a]] = 1.0;
+    x[m.first_number + a] = 1.0;
     const VectorX dq = m.split_map.joints(x) - q0;
     for (int c = 0; c < model.coordinate_count(); ++c) {
       if (dq[c] == 0.0) continue;
@@ -407,6 +442,10 @@ ReachSolver::ReachSolver(const FeedMount& mount, const Combustor& combustor, con
         m.hi[a] = std::min(m.hi[a], std::max(b1, b2) - 1e-9);
       }
     }
+    if (!(m.lo[a] < m.hi[a]))
+      throw InvalidArgument(fmt::format("reach: tip section {} cannot bend (its joints have no range between their "
+                                        "interlocks), so it cannot place the tool",
+                                        model.sections()[m.split_map.section[m.first_number + a]].name));
   }
   m.with_penalty = m.options.with_clearance;
   m.round_statics = m.options.statics;
@@ -465,7 +504,7 @@ ReachResult ReachSolver::solve(const ReachTarget& target, const ReachResult* nea
     return 0;
   };
   int iterations = 0, solves = 0, statics_iterations = 0;
-  const std::vector<Vector6d> starts = m.starts(o.max_starts, near ? &near->configuration : nullptr);
+  const std::vector<VectorX> starts = m.starts(o.max_starts, near ? &near->configuration : nullptr);
   const statics::StaticsResult* warm_default = near && near->has_statics && near->statics.is_converged()
                                                    ? &near->statics
                                                    : (m.has_site ? &m.site : nullptr);

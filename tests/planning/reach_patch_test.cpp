@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -216,6 +217,170 @@ TEST(ReachPatch, OnTheMountAndTheCheckerItPlacesTheToolAsOnThePlanner) {
   EXPECT_EQ(a.statics.joint_angles, b.statics.joint_angles);
   ASSERT_TRUE(a.clearance.has_value() && b.clearance.has_value());
   EXPECT_EQ(a.clearance->distance, b.clearance->distance);
+}
+
+/// The default robot with its tip changed by `change` (sections and cables of its description).
+model::RobotModel default_robot_with(const std::function<void(model::RobotDescription&)>& change) {
+  auto d = io::load_robot_description(std::string(SLENDER_SOURCE_DIR) + "/robots/aeroengine-16dof.yaml");
+  change(d);
+  return model::RobotModel::compile(d);
+}
+
+/// The arm's joint angles in a configuration: with the options' statics the inverse statics' split
+/// under the tool's mass (cold, friction pulling), else the even split (what the solver judges).
+VectorX judged_joints(const model::RobotModel& model, const kinematics::SectionConfiguration& c,
+                      const ReachOptions& options) {
+  if (!options.with_statics) return kinematics::joints_from_sections(model, c);
+  statics::Load load;
+  load.payload_mass = site().scene.tool.mass;
+  const auto st = statics::solve_inverse(model, c, load,
+                                         statics::uniform_directions(model, statics::FrictionDirection::Pulling));
+  EXPECT_EQ(st.status, statics::Status::Converged) << st.message;
+  for (int k = 0; k < st.tensions.size(); ++k)
+    EXPECT_LE(st.tensions[k], model.cables()[k].rated_load) << model.cables()[k].name;
+  return st.joint_angles;
+}
+
+/// Places the tool, on a robot whose tip differs from the default's, where the tip configuration
+/// `pose` (the site's body kept) puts the nozzle — under the tool's load with the options' statics,
+/// else on the even split — reachable by construction, starting from the site's body `body`; then
+/// checks the placement physically, apart from the solver: the judged arm of its configuration
+/// (a cold inverse statics, every cable within its rated load; or the even split) with the nozzle
+/// within both tolerances of its goal, every joint within its limits, the arm clear of the scene,
+/// and the body (the sections before `first_tip`) where it was.
+void expect_placed_on_another_tip(const model::RobotModel& robot, const kinematics::SectionConfiguration& pose,
+                                  const kinematics::SectionConfiguration& body, int first_tip,
+                                  const ReachOptions& options = {}) {
+  const Site& s = site();
+  const FeedMount mount(robot, s.path);
+  const SceneDistanceChecker checker(s.scene, robot);
+  const auto X_made = mount.disk_frames(s.full.feed, judged_joints(mount.model(), pose, options));
+  ASSERT_GT(checker.clearance(X_made).distance, 1e-3) << "the target's pose must be clear";
+  const Isometry3 X_WT_made = X_made.back() * mount.model().X_LT();
+  ReachTarget t;
+  t.normal_W = -X_WT_made.linear().col(2);
+  t.point_W = X_WT_made.translation() + (s.scene.tool.nozzle_offset + s.scene.tool.stand_off) * X_WT_made.linear().col(2);
+
+  const ReachSolver solver(mount, s.scene.combustor, checker, s.full.feed, body, s.scene.tool, options);
+  const ReachResult r = solver.solve(t);
+  ASSERT_TRUE(r.is_success()) << r.message;
+  const VectorX q = judged_joints(mount.model(), r.configuration, options);
+  const auto X = mount.disk_frames(s.full.feed, q);
+  const Isometry3 X_WT = X.back() * mount.model().X_LT();
+  const Vector3 z = X_WT.linear().col(2);
+  const Vector3 goal = t.point_W + s.scene.tool.stand_off * t.normal_W;
+  EXPECT_LT((X_WT.translation() + s.scene.tool.nozzle_offset * z - goal).norm(), 0.5e-3);
+  EXPECT_LT(std::acos(std::clamp(-z.dot(t.normal_W), -1.0, 1.0)), units::deg_to_rad(1.0));
+  const auto beyond = kinematics::first_beyond_limit(mount.model(), q);
+  EXPECT_FALSE(beyond.has_value()) << beyond->message;
+  EXPECT_GE(checker.clearance(X).distance, 0.0);
+  for (int i = 0; i < first_tip; ++i) EXPECT_EQ(r.configuration[i].theta, body[i].theta) << "section " << i + 1;
+}
+
+/// The site's full-insertion configuration on `robot`: its body sections (1–10) as planned, a tip
+/// of 2-DoF sections as planned, a 1-DoF tip section the planned bend towards y.
+kinematics::SectionConfiguration site_body_on(const model::RobotModel& robot) {
+  const auto& planned = site().full.configuration;
+  kinematics::SectionConfiguration c(robot.section_count());
+  for (int i = 0; i < robot.section_count(); ++i) {
+    c[i] = planned[i];
+    if (i >= 10 && robot.sections()[i].dof == 1) c[i] = {planned[i].theta * std::sin(planned[i].phi), 0.0};
+  }
+  return c;
+}
+
+/// The default robot without section 13 and its three cables: a tip of two 2-DoF sections.
+model::RobotModel two_tip_sections() {
+  return default_robot_with([](model::RobotDescription& d) {
+    d.sections.pop_back();
+    std::erase_if(d.cables, [](const model::CableDescription& c) { return c.section == 12; });
+  });
+}
+
+/// The default robot with section 13 on bevelled (1-DoF) joints, on the tip's interlocks, and an
+/// antagonistic pair of cables instead of three.
+model::RobotModel last_tip_section_in_one_plane() {
+  return default_robot_with([](model::RobotDescription& d) {
+    d.sections.back().joint_kind = model::JointKind::Bevelled;
+    std::erase_if(d.cables, [](const model::CableDescription& c) { return c.section == 12 && c.name != "s13c0"; });
+    model::CableDescription& plus = d.cables.back();
+    plus.name = "s13+";
+    model::CableDescription minus = plus;
+    minus.name = "s13-";
+    minus.hole.phase = units::deg_to_rad(240);  // a free place among the other cables' holes
+    d.cables.push_back(minus);
+  });
+}
+
+TEST(ReachPatch, TwoTipSectionsPlaceTheToolOnATargetTheyCanReach) {
+  // 4 numbers for the 5 of a nozzle position and direction: only a target made from a pose of the
+  // two is in reach, and only in the kinematics the search runs on (with the statics' split, the
+  // loaded nozzle of another configuration is where no even split of these four numbers puts it).
+  const auto robot = two_tip_sections();
+  ASSERT_EQ(robot.dof(), 14);
+  auto pose = site_body_on(robot);
+  pose[10] = {units::deg_to_rad(25), units::deg_to_rad(270)};
+  pose[11] = {units::deg_to_rad(45), units::deg_to_rad(90)};
+  ReachOptions o;
+  o.with_statics = false;
+  expect_placed_on_another_tip(robot, pose, site_body_on(robot), 10, o);
+}
+
+TEST(ReachPatch, ATipWhoseLastSectionBendsInOnePlanePlacesTheTool) {
+  // 2 + 2 + 1 numbers, exactly the five of a placement: on the even split.
+  const auto robot = last_tip_section_in_one_plane();
+  ASSERT_EQ(robot.sections().back().dof, 1);
+  ASSERT_EQ(robot.dof(), 15);
+  auto pose = site_body_on(robot);
+  pose[10] = {units::deg_to_rad(25), units::deg_to_rad(270)};
+  pose[11] = {units::deg_to_rad(20), units::deg_to_rad(90)};
+  pose[12] = {units::deg_to_rad(20), 0.0};
+  ReachOptions o;
+  o.with_statics = false;
+  expect_placed_on_another_tip(robot, pose, site_body_on(robot), 10, o);
+}
+
+TEST(ReachPatch, TheLastBodySectionJoiningTheTipPlacesTheToolUnderLoad) {
+  // Four sections place the tool, with the statics: the 1-DoF section 10 and the three 2-DoF tip
+  // sections (7 numbers).
+  const model::RobotModel& robot = site().robot;
+  auto pose = site_body_on(robot);
+  pose[9].theta += units::deg_to_rad(4);
+  pose[10] = {units::deg_to_rad(20), units::deg_to_rad(270)};
+  pose[11] = {units::deg_to_rad(20), units::deg_to_rad(90)};
+  pose[12] = {units::deg_to_rad(40), units::deg_to_rad(90)};
+  ReachOptions o;
+  o.tip_sections = 4;
+  expect_placed_on_another_tip(robot, pose, site_body_on(robot), 9, o);
+}
+
+TEST(ReachPatch, MoreTipSectionsThanTheRobotHasAreRejectedByName) {
+  ReachOptions o;
+  o.tip_sections = 14;
+  try {
+    ReachSolver(*site().planner, site().full.feed, site().full.configuration, site().scene.tool, o);
+    FAIL() << "no error";
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(), "reach: 14 tip sections asked for, but the robot has 13 sections");
+  }
+  o.tip_sections = -1;
+  EXPECT_THROW(o.validate(), InvalidArgument);
+}
+
+TEST(ReachPatch, ATipSectionThatCannotBendIsRejectedByName) {
+  // Section 13's interlocks closed (a hair apart, as a file must give them): no tool placement by it.
+  const auto robot = default_robot_with([](model::RobotDescription& d) {
+    d.sections.back().interlock_positive = 1e-12;
+    d.sections.back().interlock_negative = 1e-12;
+  });
+  const FeedMount mount(robot, site().path);
+  const SceneDistanceChecker checker(site().scene, robot);
+  try {
+    ReachSolver(mount, site().scene.combustor, checker, site().full.feed, site_body_on(robot), site().scene.tool);
+    FAIL() << "no error";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("reach: tip section 13 cannot bend"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ReachPatch, TheSolverRejectsBadOptions) {

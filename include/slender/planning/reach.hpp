@@ -1,13 +1,14 @@
 #pragma once
 /// Tool placement at the work site (model-notes §6, docs/planning.md "Tool placement"): with the
-/// body held as at full insertion, the three tip sections (6 numbers: each one's y- and x-bending
-/// sums) place the tool so that its nozzle — nozzle_offset ahead of the tool frame along its z —
-/// is stand_off from a target point on a liner, pointing along the surface normal at it.
+/// body held as at full insertion, the tip sections (on the default robot its three 2-DoF sections,
+/// 6 numbers: each one's x- and y-bending sums; any number of sections of 1 or 2 numbers each)
+/// place the tool so that its nozzle — nozzle_offset ahead of the tool frame along its z — is
+/// stand_off from a target point on a liner, pointing along the surface normal at it.
 ///
 /// The search, per start: damped least squares (Levenberg–Marquardt) on
 ///   r = [p_nozzle − (p_target + stand_off·n);  w·(z_tool + n);  soft clearance],
 /// n the unit surface normal into the annulus, w = orientation_weight, within the joint limits (a
-/// box on the 6 numbers; a number on a bound whose descent points out of the box is held there).
+/// box on the tip's numbers; a number on a bound whose descent points out of the box is held there).
 /// The soft clearance rows keep every tip disk a margin off the liners and the axial walls. Its
 /// kinematics: the body in its shape under the tool's load (the statics' joint split, solved once
 /// per work site), the tip sections split evenly plus a redistribution (zero at first).
@@ -50,6 +51,9 @@ struct ReachOptions {
   /// The soft clearance term in the search, and the verdict by the planner's DistanceChecker.
   bool with_clearance = true;
   double min_clearance = 0.0;           ///< a clearance below this is a collision [m]
+  /// How many sections, the last ones, place the tool (the rest is the body, held); 0: the last
+  /// section and those before it of the same stage (the default robot's three "tip" sections).
+  int tip_sections = 0;
   /// Stability not checked; residual 1e-8 N·m (a joint to about 1e-7 rad, the nozzle to well
   /// under a micrometre), section sums to 1e-10 rad.
   statics::Options statics;
@@ -106,7 +110,8 @@ class ReachSolver {
   /// @param feed the body's feed (full insertion), `body` its configuration; its tip sections'
   ///        entries are a start of every solve (the first, unless a neighbour is given).
   /// Solves the statics of `body` once (cold) for the loaded body shape and as a warm start.
-  /// @throws InvalidArgument for bad options or a body configuration beyond an interlock.
+  /// @throws InvalidArgument for bad options, more tip sections than the robot has, a tip section
+  ///         whose joints cannot bend, or a body configuration beyond an interlock.
   ReachSolver(const FeedMount& mount, const Combustor& combustor, const DistanceChecker& checker, double feed,
               const kinematics::SectionConfiguration& body, const ToolGeometry& tool, ReachOptions options = {});
   /// The same on the planner's mount, scene and checker (kept by reference through the planner).
