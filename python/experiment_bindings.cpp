@@ -198,13 +198,17 @@ void bind_experiments(py::module_& m) {
       .def_property_readonly("json", [](const ExperimentReport& r) { return json_to_python(r.json); },
                              "The JSON summary as the CLI's --json (without 'plots' until write_plots()), a dict")
       .def_readonly("plots", &ExperimentReport::plots, "(file name, SVG document) pairs")
-      .def_readonly("ok", &ExperimentReport::ok, "False: a solve failed (the CLI exits 1)")
+      .def_property_readonly(
+          "status", [](const ExperimentReport& r) { return std::string(io::to_string(r.status)); },
+          "'complete', 'solve failed' or 'refused' (a fitted friction below 0 not written into a robot file)")
+      .def_property_readonly("ok", &ExperimentReport::is_complete,
+                             "status == 'complete'; False: a solve failed or a request was refused (the CLI exits 1)")
       .def_readonly("message", &ExperimentReport::message, "Why, when not ok")
       .def_readonly("written", &ExperimentReport::written, "Files written besides the plots")
       .def("write_plots", [](ExperimentReport& r, const std::string& dir) { return io::write_plots(r, dir); },
            py::arg("dir"), "Writes the plots into dir (which must exist) and records them in json['plots']")
       .def("__repr__", [](const ExperimentReport& r) {
-        return fmt::format("<slender.ExperimentReport {}: {}>", r.name, r.ok ? r.headline : "FAILED: " + r.message);
+        return fmt::format("<slender.ExperimentReport {}: {}>", r.name, r.is_complete() ? r.headline : "FAILED: " + r.message);
       });
 
   constexpr const char* kRig =

@@ -476,7 +476,8 @@ class ExperimentReport:
     text: str
     json: dict[str, Any]
     plots: list[tuple[str, str]]
-    ok: bool
+    status: str  # 'complete', 'solve failed', 'refused'
+    ok: bool  # status == 'complete' (read-only)
     message: str
     written: list[str]
     def write_plots(self, dir: str) -> list[str]: ...

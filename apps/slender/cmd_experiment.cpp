@@ -37,7 +37,7 @@ void write_plots(Report& report, const fs::path& dir, std::ostream& err) {
 int finish(const Report& report, bool json, std::ostream& out, std::ostream& err) {
   if (json) write_json(out, report.json);
   else out << report.text;
-  if (!report.ok) {
+  if (!report.is_complete()) {
     err << "slender: " << report.message << "\n";
     return kExitAnswerNo;
   }

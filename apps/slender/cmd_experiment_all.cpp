@@ -36,7 +36,7 @@ int run_all(const AllRequest& o, std::ostream& out, std::ostream& err) {
   timed(io::run_stiffness_experiment, io::StiffnessExperiment{.measured = o.stiffness_measured});
   for (auto& r : reports) {
     write_plots(r, dir, err);
-    r.json["ok"] = r.ok;
+    r.json["ok"] = r.is_complete();
     write_text_file(dir / (r.name + ".txt"), r.text);
     write_text_file(dir / (r.name + ".json"), r.json.dump(2) + "\n");
   }
@@ -46,7 +46,7 @@ int run_all(const AllRequest& o, std::ostream& out, std::ostream& err) {
   if (o.common.robot.json) write_json(out, j);
   else out << io::experiments_summary_text(reports, seconds) << "Index: " << (dir / "index.html").string() << "\n";
   for (const auto& r : reports)
-    if (!r.ok) err << "slender: " << r.title << ": " << r.message << "\n";
+    if (!r.is_complete()) err << "slender: " << r.title << ": " << r.message << "\n";
   return j["ok"] ? kExitDone : kExitAnswerNo;
 }
 

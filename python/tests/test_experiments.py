@@ -43,6 +43,7 @@ def test_friction_data_and_fit_equal_cli(cli, tmp_path):
     # The whole experiment as the CLI runs it: the same document.
     report = slender.experiment_friction(FRICTION, out_dir=str(tmp_path))
     assert report.ok and report.name == "friction"
+    assert report.status == "complete"  # `ok` is read from it
     assert_same_document(without_plots(report.json), without_plots(doc))
     assert report.text == cli.run("experiment", "friction", "--data", FRICTION, "--out", str(tmp_path)).stdout
     assert {name for name, _ in report.plots} == {"friction.svg", "friction-forces.svg"}

@@ -105,6 +105,14 @@ ErrorSummary summarize_errors(const std::vector<double>& errors) {
 
 const char* to_string(TestShape shape) { return shape == TestShape::Straight ? "straight" : "cc"; }
 
+const char* to_string(PredictionStatus status) {
+  switch (status) {
+    case PredictionStatus::Predicted: return "predicted";
+    case PredictionStatus::SolveFailed: return "solve failed";
+  }
+  return "?";
+}
+
 // ---------------------------------------------------------------------------------------------
 // Test ii
 
@@ -162,7 +170,6 @@ SectionPrediction predict_section_test(const model::RobotModel& model, const Sec
   SectionPrediction p;
   p.section_length = model.sections().front().length;
   p.disk_count = model.joint_count() + 1;
-  p.ok = true;
   for (double m : options.payload_masses) {
     SectionRun run;
     run.payload_mass = m;
@@ -174,7 +181,7 @@ SectionPrediction predict_section_test(const model::RobotModel& model, const Sec
       c[0].theta = options.bend(k);
       const auto r = statics::solve_inverse(model, c, load, directions, options.solver, k > 0 ? &previous : nullptr);
       if (r.status != statics::Status::Converged) {
-        p.ok = false;
+        p.status = PredictionStatus::SolveFailed;
         p.message = fmt::format("test ii, payload {}, step {} ({:g}°): {}", grams(m), k, units::rad_to_deg(c[0].theta),
                                 r.brief_report());
         return p;
@@ -191,6 +198,7 @@ SectionPrediction predict_section_test(const model::RobotModel& model, const Sec
     }
     p.runs.push_back(std::move(run));
   }
+  p.status = PredictionStatus::Predicted;
   return p;
 }
 
@@ -207,7 +215,7 @@ std::vector<double> measured_payloads(const SectionMeasurement& measurement) {
 }
 
 SectionComparison compare_section_test(const SectionPrediction& prediction, const SectionMeasurement& m) {
-  if (!prediction.ok) throw InvalidArgument("test ii: cannot compare with a failed prediction: " + prediction.message);
+  if (!prediction.is_predicted()) throw InvalidArgument("test ii: cannot compare with a failed prediction: " + prediction.message);
   if (m.samples.empty()) throw InvalidArgument(where(m.source, "no measured disk centres"));
   std::vector<double> run_payloads;
   for (const auto& r : prediction.runs) run_payloads.push_back(r.payload_mass);
@@ -402,12 +410,12 @@ CcPrediction predict_cc_test(const model::RobotModel& model, const CcTestOptions
   }
   p.circle = circle_of(p.cc.frames, options.first_circle_section);
   p.curvatures = section_curvatures(p.cc.frames);
-  p.ok = true;
+  p.status = PredictionStatus::Predicted;
   return p;
 }
 
 CcComparison compare_cc_test(const CcPrediction& prediction, const CcMeasurement& m) {
-  if (!prediction.ok) throw InvalidArgument("test iii: cannot compare with a failed prediction: " + prediction.message);
+  if (!prediction.is_predicted()) throw InvalidArgument("test iii: cannot compare with a failed prediction: " + prediction.message);
   const int frame_count = static_cast<int>(prediction.cc.frames.size());
   std::map<std::pair<int, int>, int> seen;  // (shape, frame) → row
   for (const auto& s : m.samples) {
@@ -486,7 +494,6 @@ StiffnessPrediction predict_stiffness_test(const model::RobotModel& model, const
   options.validate();
   const auto directions = statics::uniform_directions(model, options.friction);
   StiffnessPrediction p;
-  p.ok = true;
   for (TestShape shape : options.shapes) {
     const auto configuration = shape == TestShape::Cc ? kinematics::cc_configuration(model, options.cc_radius)
                                                       : kinematics::straight_configuration(model);
@@ -496,7 +503,7 @@ StiffnessPrediction predict_stiffness_test(const model::RobotModel& model, const
       const std::string curve_name = fmt::format("test iv, {} shape, {} hold", shape == TestShape::Cc ? "C-c" : "straight",
                                                  statics::to_string(hold));
       if (sweep.unloaded.status != statics::Status::Converged) {
-        p.ok = false;
+        p.status = PredictionStatus::SolveFailed;
         p.message = fmt::format("{}, unloaded: {}", curve_name, sweep.unloaded.brief_report());
         return p;
       }
@@ -510,7 +517,7 @@ StiffnessPrediction predict_stiffness_test(const model::RobotModel& model, const
         // failed or (tension hold) found an unstable equilibrium (statics/stiffness.hpp).
         const statics::StaticsResult& r = point.result;
         if (r.status != statics::Status::Converged) {
-          p.ok = false;
+          p.status = PredictionStatus::SolveFailed;
           p.message = fmt::format("{}, payload {}: {}", curve_name, grams(point.payload_mass), point.result.brief_report());
           return p;
         }
@@ -528,6 +535,7 @@ StiffnessPrediction predict_stiffness_test(const model::RobotModel& model, const
       p.curves.push_back(std::move(curve));
     }
   }
+  p.status = PredictionStatus::Predicted;
   return p;
 }
 
@@ -538,7 +546,7 @@ std::vector<double> measured_payloads(const StiffnessMeasurement& measurement) {
 }
 
 StiffnessComparison compare_stiffness_test(const StiffnessPrediction& prediction, const StiffnessMeasurement& m) {
-  if (!prediction.ok) throw InvalidArgument("test iv: cannot compare with a failed prediction: " + prediction.message);
+  if (!prediction.is_predicted()) throw InvalidArgument("test iv: cannot compare with a failed prediction: " + prediction.message);
   if (m.samples.empty()) throw InvalidArgument(where(m.source, "no measured deflections"));
   StiffnessComparison c;
   std::map<std::pair<int, int>, int> seen;  // (shape, payload index) → row
@@ -585,7 +593,7 @@ double standard_normal(std::mt19937_64& rng) {
 
 SectionMeasurement synthetic_section_measurement(const SectionPrediction& prediction, double noise,
                                                  std::mt19937_64& rng) {
-  if (!prediction.ok) throw InvalidArgument("test ii: no synthetic data from a failed prediction: " + prediction.message);
+  if (!prediction.is_predicted()) throw InvalidArgument("test ii: no synthetic data from a failed prediction: " + prediction.message);
   if (!(noise >= 0)) throw InvalidArgument(fmt::format("noise must be zero or positive, got {} m", noise));
   SectionMeasurement m;
   int row = 2;
@@ -608,7 +616,7 @@ SectionMeasurement synthetic_section_measurement(const SectionPrediction& predic
 
 CcMeasurement synthetic_cc_measurement(const CcPrediction& prediction, double position_noise, double heading_noise,
                                        std::mt19937_64& rng) {
-  if (!prediction.ok) throw InvalidArgument("test iii: no synthetic data from a failed prediction: " + prediction.message);
+  if (!prediction.is_predicted()) throw InvalidArgument("test iii: no synthetic data from a failed prediction: " + prediction.message);
   if (!(position_noise >= 0) || !(heading_noise >= 0))
     throw InvalidArgument(fmt::format("noise must be zero or positive, got {} m and {} rad", position_noise, heading_noise));
   CcMeasurement m;
@@ -633,7 +641,7 @@ CcMeasurement synthetic_cc_measurement(const CcPrediction& prediction, double po
 
 StiffnessMeasurement synthetic_stiffness_measurement(const StiffnessPrediction& prediction, double noise,
                                                      std::mt19937_64& rng) {
-  if (!prediction.ok) throw InvalidArgument("test iv: no synthetic data from a failed prediction: " + prediction.message);
+  if (!prediction.is_predicted()) throw InvalidArgument("test iv: no synthetic data from a failed prediction: " + prediction.message);
   if (!(noise >= 0)) throw InvalidArgument(fmt::format("noise must be zero or positive, got {} m", noise));
   StiffnessMeasurement m;
   int row = 2;

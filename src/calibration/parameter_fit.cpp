@@ -57,9 +57,9 @@ bool jacobian(Evaluator& evaluate, const VectorX& x, const VectorX& r, const std
     xm[free[c]] -= h;
     const Residuals rp = evaluate(xp), rm = evaluate(xm);
     const auto col = static_cast<Eigen::Index>(c);
-    if (rp.ok && rm.ok) J.col(col) = (rp.values - rm.values) / (2.0 * h);
-    else if (rp.ok) J.col(col) = (rp.values - r) / h;
-    else if (rm.ok) J.col(col) = (r - rm.values) / h;
+    if (rp.is_predicted() && rm.is_predicted()) J.col(col) = (rp.values - rm.values) / (2.0 * h);
+    else if (rp.is_predicted()) J.col(col) = (rp.values - r) / h;
+    else if (rm.is_predicted()) J.col(col) = (r - rm.values) / h;
     else {
       message = fmt::format("the model does not solve near the current parameters: {}", rp.message);
       return false;
@@ -69,7 +69,7 @@ bool jacobian(Evaluator& evaluate, const VectorX& x, const VectorX& r, const std
 }
 
 struct LmOutcome {
-  bool ok = false;
+  FitStatus status = FitStatus::SolveFailed;
   std::string message;
   VectorX x, r;
   MatrixX J;  ///< at x
@@ -110,7 +110,7 @@ LmOutcome levenberg_marquardt(Evaluator& evaluate, const VectorX& x0, const Vect
       VectorX x_new = out.x;
       for (size_t c = 0; c < free.size(); ++c) x_new[free[c]] += step[static_cast<Eigen::Index>(c)];
       const Residuals trial = evaluate(x_new);
-      if (trial.ok && trial.values.squaredNorm() < cost) {
+      if (trial.is_predicted() && trial.values.squaredNorm() < cost) {
         accepted = true;
         new_cost = trial.values.squaredNorm();
         out.x = x_new;
@@ -129,7 +129,7 @@ LmOutcome levenberg_marquardt(Evaluator& evaluate, const VectorX& x0, const Vect
     if (!jacobian(evaluate, out.x, out.r, free, options.difference_step, out.J, out.message)) return out;
     if (small_gain || step.cwiseAbs().maxCoeff() < kNegligibleStep) break;
   }
-  out.ok = true;
+  out.status = FitStatus::Fitted;
   return out;
 }
 
@@ -237,7 +237,7 @@ Residuals measurement_residuals(const model::RobotDescription& robot, const FitM
     o.payload_masses = measured_payloads(m);
     const auto model = model::RobotModel::compile(section_test_robot(robot, o, data.base));
     const auto p = predict_section_test(model, o);
-    if (!p.ok) return fail(m.source, p.message);
+    if (!p.is_predicted()) return fail(m.source, p.message);
     push2(compare_section_test(p, m).residuals);
   }
 
@@ -250,7 +250,7 @@ Residuals measurement_residuals(const model::RobotDescription& robot, const FitM
       o.straight = std::any_of(m.samples.begin(), m.samples.end(),
                                [](const CcSample& s) { return s.shape == TestShape::Straight; });
       const auto p = predict_cc_test(model, o);
-      if (!p.ok) return fail(m.source, p.message);
+      if (!p.is_predicted()) return fail(m.source, p.message);
       push2(compare_cc_test(p, m).residuals);
     }
     for (const auto& m : data.stiffness) {
@@ -263,12 +263,12 @@ Residuals measurement_residuals(const model::RobotDescription& robot, const FitM
           o.shapes.push_back(shape);
       if (o.shapes.empty()) throw InvalidArgument(fmt::format("{}: no measured deflections", m.source));
       const auto p = predict_stiffness_test(model, o);
-      if (!p.ok) return fail(m.source, p.message);
+      if (!p.is_predicted()) return fail(m.source, p.message);
       for (double e : compare_stiffness_test(p, m).residuals) r.push_back(e);
     }
   }
   out.values = Eigen::Map<const VectorX>(r.data(), static_cast<Eigen::Index>(r.size()));
-  out.ok = true;
+  out.status = PredictionStatus::Predicted;
   return out;
 }
 
@@ -307,7 +307,7 @@ ParameterFit fit_parameters(const model::RobotDescription& robot, const std::vec
   const auto n = static_cast<Eigen::Index>(parameters.size());
   VectorX x = VectorX::Zero(n);
   const Residuals start = evaluate(x);
-  if (!start.ok) {
+  if (!start.is_predicted()) {
     fit.message = "at the start: " + start.message;
     fit.evaluations = evaluate.evaluations;
     return fit;
@@ -326,7 +326,7 @@ ParameterFit fit_parameters(const model::RobotDescription& robot, const std::vec
       break;
     }
     const LmOutcome lm = levenberg_marquardt(evaluate, x, r, free, options, fit.iterations);
-    if (!lm.ok) {
+    if (lm.status != FitStatus::Fitted) {
       fit.message = lm.message;
       fit.evaluations = evaluate.evaluations;
       return fit;
@@ -381,7 +381,7 @@ ParameterFit fit_parameters(const model::RobotDescription& robot, const std::vec
     x[free[worst]] = 0.0;
     free.erase(free.begin() + worst);
     const Residuals again = evaluate(x);
-    if (!again.ok) {
+    if (!again.is_predicted()) {
       fit.message = "after holding " + f.name + " at its start: " + again.message;
       fit.evaluations = evaluate.evaluations;
       return fit;

@@ -382,11 +382,20 @@ std::string mm_text(double metres, int decimals) { return fixed(units::m_to_mm(m
 std::string percent_text(double value, int decimals) { return fixed(value, decimals); }
 std::string grams_text(double kg) { return fmt::format("{:g}", units::kg_to_g(kg)); }
 
+const char* to_string(ReportStatus status) {
+  switch (status) {
+    case ReportStatus::Complete: return "complete";
+    case ReportStatus::SolveFailed: return "solve failed";
+    case ReportStatus::Refused: return "refused";
+  }
+  return "?";
+}
+
 ExperimentReport failed_report(const std::string& name, const std::string& title, const std::string& message) {
   ExperimentReport report;
   report.name = name;
   report.title = title;
-  report.ok = false;
+  report.status = ReportStatus::SolveFailed;
   report.message = message;
   return report;
 }
@@ -518,11 +527,11 @@ ExperimentReport section_report(const ExperimentSetting& setting, const model::R
   j["base"] = setting.file_base ? "robot file" : "test rig";
   j["steps"] = o.steps;
   j["final_bend_deg"] = units::rad_to_deg(o.final_bend);
-  j["ok"] = p.ok;
+  j["ok"] = p.is_predicted();
   j["message"] = p.message;
   j["runs"] = nlohmann::json::array();
-  if (!p.ok) {
-    report.ok = false;
+  if (!p.is_predicted()) {
+    report.status = ReportStatus::SolveFailed;
     report.message = p.message;
     report.headline = "FAILED: " + p.message;
     out << "FAILED: " << p.message << "\n";
@@ -656,10 +665,10 @@ ExperimentReport cc_report(const ExperimentSetting& setting, const model::RobotM
   j["radius_commanded_mm"] = radius_mm;
   j["payload_g"] = payload_g;
   j["base"] = setting.file_base ? "robot file" : "test rig";
-  j["ok"] = p.ok;
+  j["ok"] = p.is_predicted();
   j["message"] = p.message;
-  if (!p.ok) {
-    report.ok = false;
+  if (!p.is_predicted()) {
+    report.status = ReportStatus::SolveFailed;
     report.message = p.message;
     report.headline = "FAILED: " + p.message;
     out << "FAILED: " << p.message << "\n";
@@ -760,10 +769,10 @@ ExperimentReport stiffness_report(const ExperimentSetting& setting, double radiu
   j["base"] = setting.file_base ? "robot file" : "test rig";
   j["payloads_g"] = nlohmann::json::array();
   for (double m : o.payload_masses) j["payloads_g"].push_back(units::kg_to_g(m));
-  j["ok"] = p.ok;
+  j["ok"] = p.is_predicted();
   j["message"] = p.message;
-  if (!p.ok) {
-    report.ok = false;
+  if (!p.is_predicted()) {
+    report.status = ReportStatus::SolveFailed;
     report.message = p.message;
     report.headline = "FAILED: " + p.message;
     out << "FAILED: " << p.message << "\n";
@@ -899,8 +908,8 @@ std::string experiment_index_html(const std::vector<ExperimentReport>& reports, 
   h += "<table>\n<tr><th>test</th><th>status</th><th>result</th><th>files</th></tr>\n";
   for (const auto& r : reports) {
     h += "<tr><td><a href=\"#" + e(r.name) + "\">" + e(r.title) + "</a></td>";
-    h += r.ok ? "<td class=\"ok\">ok</td>" : "<td class=\"fail\">FAILED</td>";
-    h += "<td>" + e(r.ok ? r.headline : r.message) + "</td>";
+    h += r.is_complete() ? "<td class=\"ok\">ok</td>" : "<td class=\"fail\">FAILED</td>";
+    h += "<td>" + e(r.is_complete() ? r.headline : r.message) + "</td>";
     h += "<td><a href=\"" + e(r.name) + ".txt\">table</a> · <a href=\"" + e(r.name) + ".json\">JSON</a>";
     for (const auto& [file, svg] : r.plots) h += " · <a href=\"" + e(file) + "\">" + e(file) + "</a>";
     h += "</td></tr>\n";
@@ -908,7 +917,7 @@ std::string experiment_index_html(const std::vector<ExperimentReport>& reports, 
   h += "</table>\n";
   for (const auto& r : reports) {
     h += "<h2 id=\"" + e(r.name) + "\">" + e(r.title) + "</h2>\n";
-    if (!r.ok) h += "<p class=\"fail\">FAILED: " + e(r.message) + "</p>\n";
+    if (!r.is_complete()) h += "<p class=\"fail\">FAILED: " + e(r.message) + "</p>\n";
     for (const auto& [file, svg] : r.plots) h += "<p><img src=\"" + e(file) + "\" alt=\"" + e(file) + "\"></p>\n";
     h += "<pre>" + e(r.text) + "</pre>\n";
   }
@@ -920,8 +929,8 @@ std::string experiments_summary_text(const std::vector<ExperimentReport>& report
   std::string summary;
   for (size_t i = 0; i < reports.size(); ++i) {
     const auto& r = reports[i];
-    summary += fmt::format("{:<27} {:<6} {:>5.2f} s  {}\n", r.title, r.ok ? "ok" : "FAILED", seconds[i],
-                           r.ok ? r.headline : r.message);
+    summary += fmt::format("{:<27} {:<6} {:>5.2f} s  {}\n", r.title, r.is_complete() ? "ok" : "FAILED", seconds[i],
+                           r.is_complete() ? r.headline : r.message);
   }
   return summary;
 }
@@ -936,8 +945,8 @@ nlohmann::json experiments_to_json(const std::vector<ExperimentReport>& reports,
   j["experiments"] = nlohmann::json::array();
   for (size_t i = 0; i < reports.size(); ++i) {
     const auto& r = reports[i];
-    ok = ok && r.ok;
-    nlohmann::json je{{"name", r.name},     {"title", r.title},     {"ok", r.ok},
+    ok = ok && r.is_complete();
+    nlohmann::json je{{"name", r.name},     {"title", r.title},     {"ok", r.is_complete()},
                       {"headline", r.headline}, {"message", r.message}, {"seconds", seconds[i]},
                       {"table", (dir / (r.name + ".txt")).string()}, {"json", (dir / (r.name + ".json")).string()},
                       {"plots", r.json.contains("plots") ? r.json["plots"] : nlohmann::json::array()}};

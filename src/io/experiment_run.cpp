@@ -104,7 +104,7 @@ ExperimentReport section_synthetic(const ExperimentRig& rig, const SectionExperi
   const auto truth = perturbed(robot, perturbation);
   const auto model = model::RobotModel::compile(calibration::section_test_robot(truth, o, base));
   const auto p = calibration::predict_section_test(model, o);
-  if (!p.ok) return failed_report("section", "Test ii: one body section", p.message);
+  if (!p.is_predicted()) return failed_report("section", "Test ii: one body section", p.message);
   std::mt19937_64 rng(e.synthetic.seed);
   auto m = calibration::synthetic_section_measurement(p, units::mm_to_m(e.synthetic.noise_mm), rng);
   std::string payloads;
@@ -128,7 +128,7 @@ ExperimentReport cc_synthetic(const ExperimentRig& rig, const CcExperiment& e, c
   check_synthetic_name(e.synthetic);
   const auto perturbation = parse_parameter_scales(e.synthetic.perturb, "--perturb");
   const auto p = calibration::predict_cc_test(model::RobotModel::compile(perturbed(robot, perturbation)), o);
-  if (!p.ok) return failed_report("cc", "Test iii: C-c shape", p.message);
+  if (!p.is_predicted()) return failed_report("cc", "Test iii: C-c shape", p.message);
   std::mt19937_64 rng(e.synthetic.seed);
   auto m = calibration::synthetic_cc_measurement(p, units::mm_to_m(e.synthetic.noise_mm),
                                                  units::deg_to_rad(e.synthetic.noise_deg), rng);
@@ -154,7 +154,7 @@ ExperimentReport stiffness_synthetic(const ExperimentRig& rig, const StiffnessEx
   const auto perturbation = parse_parameter_scales(e.synthetic.perturb, "--perturb");
   o.holds = {statics::Hold::Displacement};
   const auto p = calibration::predict_stiffness_test(model::RobotModel::compile(perturbed(robot, perturbation)), o);
-  if (!p.ok) return failed_report("stiffness", "Test iv: stiffness", p.message);
+  if (!p.is_predicted()) return failed_report("stiffness", "Test iv: stiffness", p.message);
   std::mt19937_64 rng(e.synthetic.seed);
   auto m = calibration::synthetic_stiffness_measurement(p, units::mm_to_m(e.synthetic.noise_mm), rng);
   return finish_synthetic(
@@ -193,7 +193,7 @@ ExperimentReport run_friction_experiment(const ExperimentRig& rig, const Frictio
                                 refused ? "" : e.write_robot, non_physical, rig.out_dir);
   report.written = written;
   if (refused) {
-    report.ok = false;
+    report.status = ReportStatus::Refused;
     report.message = fmt::format("not writing {}: {}; a friction coefficient must be ≥ 0", e.write_robot, non_physical);
   }
   return report;
@@ -216,7 +216,7 @@ ExperimentReport run_section_experiment(const ExperimentRig& rig, const SectionE
   const auto model = model::RobotModel::compile(calibration::section_test_robot(robot, o, base));
   const auto p = calibration::predict_section_test(model, o);
   std::optional<calibration::SectionComparison> cmp;
-  if (measured && p.ok) cmp = calibration::compare_section_test(p, *measured);
+  if (measured && p.is_predicted()) cmp = calibration::compare_section_test(p, *measured);
   return section_report(setting_of(rig, robot, robot_path), model, o, p, measured ? &*measured : nullptr,
                         cmp ? &*cmp : nullptr);
 }
@@ -234,7 +234,7 @@ ExperimentReport run_cc_experiment(const ExperimentRig& rig, const CcExperiment&
   const auto model = model::RobotModel::compile(robot);
   const auto p = calibration::predict_cc_test(model, o);
   std::optional<calibration::CcComparison> cmp;
-  if (measured && p.ok) cmp = calibration::compare_cc_test(p, *measured);
+  if (measured && p.is_predicted()) cmp = calibration::compare_cc_test(p, *measured);
   return cc_report(setting_of(rig, robot, robot_path), model, e.radius_mm, e.payload_g, p,
                    measured ? &*measured : nullptr, cmp ? &*cmp : nullptr);
 }
@@ -252,7 +252,7 @@ ExperimentReport run_stiffness_experiment(const ExperimentRig& rig, const Stiffn
   const auto model = model::RobotModel::compile(robot);
   const auto p = calibration::predict_stiffness_test(model, o);
   std::optional<calibration::StiffnessComparison> cmp;
-  if (measured && p.ok) cmp = calibration::compare_stiffness_test(p, *measured);
+  if (measured && p.is_predicted()) cmp = calibration::compare_stiffness_test(p, *measured);
   return stiffness_report(setting_of(rig, robot, robot_path), e.radius_mm, o, p, measured ? &*measured : nullptr,
                           cmp ? &*cmp : nullptr);
 }

@@ -154,7 +154,7 @@ TEST(SectionTest, TheRigRobotIsOneShortSectionWithOneCable) {
 
 TEST(SectionTest, BendsFromStraightToTheInterlockedQuarterCircle) {
   const auto& p = default_section_prediction();
-  ASSERT_TRUE(p.ok) << p.message;
+  ASSERT_TRUE(p.is_predicted()) << p.message;
   EXPECT_EQ(p.disk_count, 9);
   ASSERT_EQ(p.runs.size(), 2u);
   EXPECT_NEAR(p.runs[1].payload_mass, 0.0908, 1e-12);
@@ -186,7 +186,7 @@ TEST(SectionTest, AFailedSolveIsAFailedPredictionNotAResult) {
   SectionTestOptions o;
   o.payload_masses = {0.0, 20.0};  // 20 kg on a 54 mm section: beyond the cable's rated load
   const auto p = predict_section_test(section_model(o), o);
-  EXPECT_FALSE(p.ok);
+  EXPECT_FALSE(p.is_predicted());
   EXPECT_THAT(p.message, HasSubstr("test ii, payload 20000 g, step "));  // which step fails is the solver's business
   expect_invalid([&] { compare_section_test(p, SectionMeasurement{}); }, {"failed prediction"});
 }
@@ -297,7 +297,7 @@ const CcPrediction& default_cc_prediction() {
 
 TEST(CcTest, PredictsEverySectionFrameAndTheRadius) {
   const auto& p = default_cc_prediction();
-  ASSERT_TRUE(p.ok) << p.message;
+  ASSERT_TRUE(p.is_predicted()) << p.message;
   ASSERT_EQ(p.cc.frames.size(), 14u);
   ASSERT_TRUE(p.has_straight);
   ASSERT_EQ(p.straight.frames.size(), 14u);
@@ -414,7 +414,7 @@ const StiffnessPrediction& straight_stiffness() {
 
 TEST(StiffnessTest, DeflectionGrowsWithThePayloadFromZero) {
   const auto& p = straight_stiffness();
-  ASSERT_TRUE(p.ok) << p.message;
+  ASSERT_TRUE(p.is_predicted()) << p.message;
   const auto* c = p.find(TestShape::Straight, statics::Hold::Displacement);
   ASSERT_NE(c, nullptr);
   EXPECT_EQ(p.find(TestShape::Cc, statics::Hold::Displacement), nullptr);

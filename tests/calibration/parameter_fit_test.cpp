@@ -37,7 +37,7 @@ SectionMeasurement section_data(const model::RobotDescription& truth, double noi
                                 const SectionTestOptions& o = {}) {
   const auto model = model::RobotModel::compile(section_test_robot(truth, o, model::test_rig_base()));
   const auto p = predict_section_test(model, o);
-  EXPECT_TRUE(p.ok) << p.message;
+  EXPECT_TRUE(p.is_predicted()) << p.message;
   std::mt19937_64 rng(seed);
   auto m = synthetic_section_measurement(p, noise, rng);
   m.source = "synthetic-ii";
@@ -52,7 +52,7 @@ StiffnessMeasurement stiffness_data(const model::RobotDescription& truth, double
   o.shapes = {TestShape::Straight};
   o.holds = {statics::Hold::Displacement};
   const auto p = predict_stiffness_test(model::RobotModel::compile(mounted), o);
-  EXPECT_TRUE(p.ok) << p.message;
+  EXPECT_TRUE(p.is_predicted()) << p.message;
   std::mt19937_64 rng(seed);
   auto m = synthetic_stiffness_measurement(p, noise, rng);
   m.source = "synthetic-iv";
@@ -91,7 +91,7 @@ TEST(FitParameters, ResidualsVanishForDataMadeByTheSameRobot) {
   FitMeasurements data;
   data.section.push_back(section_data(robot(), 0.0, 1));
   const auto r = measurement_residuals(robot(), data);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.is_predicted()) << r.message;
   EXPECT_EQ(r.values.size(), data.residual_count());
   EXPECT_EQ(r.values.size(), 320);
   EXPECT_LT(r.values.cwiseAbs().maxCoeff(), 1e-12);

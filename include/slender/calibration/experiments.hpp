@@ -30,8 +30,8 @@
 ///   start solves fails the prediction. A measured deflection is compared with the displacement
 ///   hold (position control), which is how the motors hold the real arm.
 ///
-/// A prediction whose solve fails has ok = false and a message naming the solve and the solver's
-/// report; it is never a result. A measurement that does not fit the experiment (a step, disk,
+/// A prediction whose solve fails has the status SolveFailed and a message naming the solve and
+/// the solver's report; it is never a result. A measurement that does not fit the experiment (a step, disk,
 /// frame or payload the experiment does not have, duplicates, missing rows) is InvalidArgument
 /// naming the source and row.
 #include <cstdint>
@@ -114,6 +114,13 @@ struct SectionStep {
   VectorX joint_angles;              ///< [rad]
 };
 
+/// How a prediction ended.
+enum class PredictionStatus {
+  Predicted,    ///< every solve of the experiment converged: the prediction is whole
+  SolveFailed,  ///< a solve failed; `message` names it and the solver's report
+};
+const char* to_string(PredictionStatus status);
+
 struct SectionRun {
   double payload_mass = 0.0;  ///< [kg]
   std::vector<SectionStep> steps;
@@ -123,8 +130,9 @@ struct SectionPrediction {
   double section_length = 0.0;  ///< [m]
   int disk_count = 0;           ///< disks including the base disk
   std::vector<SectionRun> runs;
-  bool ok = false;
+  PredictionStatus status = PredictionStatus::SolveFailed;
   std::string message;  ///< the failed solve, when one failed
+  bool is_predicted() const { return status == PredictionStatus::Predicted; }
   /// The run with this payload (within 1e-7 kg), or nullptr.
   const SectionRun* find_run(double payload_mass) const;
 };
@@ -234,8 +242,9 @@ struct CcPrediction {
   CcPose straight;
   CircleFit circle;                ///< the paper's radius measure on the model's C-c frames
   std::vector<double> curvatures;  ///< per section, from the C-c frames [1/m]
-  bool ok = false;
-  std::string message;
+  PredictionStatus status = PredictionStatus::SolveFailed;
+  std::string message;  ///< the failed solve, when one failed
+  bool is_predicted() const { return status == PredictionStatus::Predicted; }
 };
 
 /// @pre model is mounted as the rig is (e.g. model::remount(model, model::test_rig_base())).
@@ -313,8 +322,9 @@ struct StiffnessCurve {
 
 struct StiffnessPrediction {
   std::vector<StiffnessCurve> curves;  ///< shapes × holds, in the options' order
-  bool ok = false;
-  std::string message;
+  PredictionStatus status = PredictionStatus::SolveFailed;
+  std::string message;  ///< the failed solve, when one failed
+  bool is_predicted() const { return status == PredictionStatus::Predicted; }
   const StiffnessCurve* find(TestShape shape, statics::Hold hold) const;
 };
 

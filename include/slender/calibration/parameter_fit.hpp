@@ -62,10 +62,13 @@ struct FitMeasurements {
   int residual_count() const;
 };
 
+/// The residuals exist only when every experiment's prediction solved (Predicted); else the status
+/// is SolveFailed and `message` names the measurement and the failed solve.
 struct Residuals {
-  bool ok = false;
+  PredictionStatus status = PredictionStatus::SolveFailed;
   std::string message;  ///< the failed solve
   VectorX values;       ///< measured − predicted [m]
+  bool is_predicted() const { return status == PredictionStatus::Predicted; }
 };
 
 /// The residuals of every measurement under `robot`.

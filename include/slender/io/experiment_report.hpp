@@ -19,6 +19,14 @@
 
 namespace slender::io {
 
+/// How an experiment's run ended.
+enum class ReportStatus {
+  Complete,     ///< its tables, JSON and plots are all there
+  SolveFailed,  ///< a prediction's or the fit's solve failed (exit 1)
+  Refused,      ///< a request refused: a fitted μ(ψ) below 0 is not written into a robot file (exit 1)
+};
+const char* to_string(ReportStatus status);
+
 /// What one experiment produced.
 struct ExperimentReport {
   std::string name;      ///< "friction", "section", "cc", "stiffness": file names in `experiment all`
@@ -27,8 +35,9 @@ struct ExperimentReport {
   std::string text;      ///< the human table
   nlohmann::json json;   ///< the JSON summary (its "plots" are added when they are written)
   std::vector<std::pair<std::string, std::string>> plots;  ///< file name → SVG document
-  bool ok = true;        ///< false: a solve failed (exit 1)
-  std::string message;   ///< why, when !ok
+  ReportStatus status = ReportStatus::Complete;
+  std::string message;   ///< why, when not complete
+  bool is_complete() const { return status == ReportStatus::Complete; }
   std::vector<std::string> written;  ///< files written besides the plots, each with what it holds:
                                      ///< "s.csv (SYNTHETIC, 54 disk centres)"
 };
