@@ -94,7 +94,15 @@ bool ArmPlant::settle(const statics::StaticsResult& from, const statics::Load& f
   return settle(half, mid_load, to, load, directions, depth + 1, out);
 }
 
-bool ArmPlant::move_to(const VectorX& displacements, const statics::Load& load) {
+const char* to_string(MoveStatus status) {
+  switch (status) {
+    case MoveStatus::Settled: return "settled";
+    case MoveStatus::NoEquilibrium: return "no equilibrium";
+  }
+  return "?";
+}
+
+MoveStatus ArmPlant::move_to(const VectorX& displacements, const statics::Load& load) {
   if (displacements.size() != model_.cable_count())
     throw InvalidArgument(fmt::format("plant: {} displacements for {} cables", displacements.size(),
                                       model_.cable_count()));
@@ -134,7 +142,7 @@ bool ArmPlant::move_to(const VectorX& displacements, const statics::Load& load) 
   statics::StaticsResult next;
   if (!settle(state_, has_load_ ? last_load_ : load, seen, load, directions, 0, next)) {
     message_ = "the arm found no equilibrium at the commanded displacements: " + next.message;
-    return false;
+    return MoveStatus::NoEquilibrium;
   }
   state_ = std::move(next);
   last_load_ = load;
@@ -144,7 +152,7 @@ bool ArmPlant::move_to(const VectorX& displacements, const statics::Load& load) 
   directions_ = std::move(directions);
   reversals_ += flips;
   message_.clear();
-  return true;
+  return MoveStatus::Settled;
 }
 
 }  // namespace slender::control

@@ -193,7 +193,7 @@ TrackingResult ShapeController::track(ArmPlant& plant, const VectorX& x_ref, con
   r.saturated = clamp_into_box(x);
   const VectorX base = u_ff + kinematics::cable_length_changes(model_, split_.joints(x_ref));
   for (int cycle = 0; cycle < options_.max_cycles; ++cycle) {
-    if (!plant.move_to(command_displacements(x, base), load)) {
+    if (plant.move_to(command_displacements(x, base), load) != MoveStatus::Settled) {
       r.plant_failed = true;
       r.message = plant.message();
       break;

@@ -66,7 +66,7 @@ TEST(ArmPlant, TheInversesOwnDisplacementsLeaveTheArmWhereTheInversePutIt) {
   // inverse ∘ forward = identity: the motors at the inverse's displacements hold its equilibrium.
   const auto inverse = cc_inverse(pulling());
   ArmPlant plant(robot(), inverse, pulling());
-  ASSERT_TRUE(plant.move_to(inverse.displacements, tool_load())) << plant.message();
+  ASSERT_EQ(plant.move_to(inverse.displacements, tool_load()), MoveStatus::Settled) << plant.message();
   EXPECT_LT((plant.state().joint_angles - inverse.joint_angles).cwiseAbs().maxCoeff(), 1e-6);
   EXPECT_LT((plant.state().tensions - inverse.tensions).cwiseAbs().maxCoeff(), 1e-3);
   EXPECT_EQ(plant.reversals(), 0);
@@ -79,7 +79,7 @@ TEST(ArmPlant, AMotorCreepingBackIsATurnOnceItHasCreptPastTheThreshold) {
   VectorX u = inverse.displacements;
   for (int i = 1; i <= 3; ++i) {  // back by 0.6 µm a move: each below the 1 µm threshold
     u[k] -= 0.6e-6;
-    ASSERT_TRUE(plant.move_to(u, tool_load())) << plant.message();
+    ASSERT_EQ(plant.move_to(u, tool_load()), MoveStatus::Settled) << plant.message();
   }
   EXPECT_EQ(plant.stuck_cables(), 1);  // 1.8 µm back from the furthest it went
 }
@@ -92,14 +92,14 @@ TEST(ArmPlant, AMotorTurnedBackLessThanItsStickTravelDoesNotMoveTheArm) {
   ASSERT_GT(travel, 10e-6);
   VectorX u = inverse.displacements;
   u[k] -= 0.5 * travel;  // paid out, within the stick phase
-  ASSERT_TRUE(plant.move_to(u, tool_load())) << plant.message();
+  ASSERT_EQ(plant.move_to(u, tool_load()), MoveStatus::Settled) << plant.message();
   EXPECT_EQ(plant.stuck_cables(), 1);
   EXPECT_EQ(plant.directions()[k], FrictionDirection::Pulling);
   EXPECT_LT((plant.state().joint_angles - inverse.joint_angles).cwiseAbs().maxCoeff(), 1e-6);
   EXPECT_DOUBLE_EQ(plant.motors()[k], u[k]);
   // Back to the turn point and on: it slides the old way again, no reversal.
   u[k] = inverse.displacements[k] + 1e-5;
-  ASSERT_TRUE(plant.move_to(u, tool_load())) << plant.message();
+  ASSERT_EQ(plant.move_to(u, tool_load()), MoveStatus::Settled) << plant.message();
   EXPECT_EQ(plant.stuck_cables(), 0);
   EXPECT_EQ(plant.reversals(), 0);
 }
@@ -111,7 +111,7 @@ TEST(ArmPlant, PastItsStickTravelACableSlidesTheOtherWayFromWhereTheArmWas) {
   VectorX u = inverse.displacements;
   u[k] -= 1.05 * travel;
   ArmPlant plant(robot(), inverse, pulling());
-  ASSERT_TRUE(plant.move_to(u, tool_load())) << plant.message();
+  ASSERT_EQ(plant.move_to(u, tool_load()), MoveStatus::Settled) << plant.message();
   EXPECT_EQ(plant.directions()[k], FrictionDirection::Releasing);
   EXPECT_EQ(plant.reversals(), 1);
   // The same motor position with the friction flipped at once (no stick phase): the arm would be

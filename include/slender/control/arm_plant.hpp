@@ -49,6 +49,13 @@ struct PlantOptions {
   void validate() const;
 };
 
+/// How a move of the motors ended.
+enum class MoveStatus {
+  Settled,        ///< the arm is at its equilibrium under the new displacements
+  NoEquilibrium,  ///< none reached, not even in halves of the move: the state is unchanged
+};
+const char* to_string(MoveStatus status);
+
 class ArmPlant {
  public:
   /// @param start an equilibrium of the arm (e.g. the inverse statics of the first command): its joint
@@ -59,8 +66,8 @@ class ArmPlant {
            std::vector<statics::FrictionDirection> directions, PlantOptions options = {});
 
   /// Drives the motors to `displacements` [m] (+ pulling in) under `load` and lets the arm settle.
-  /// False, with the state unchanged and message() saying why, when no equilibrium is reached.
-  bool move_to(const VectorX& displacements, const statics::Load& load);
+  /// NoEquilibrium, with the state unchanged and message() saying why, when no equilibrium is reached.
+  [[nodiscard]] MoveStatus move_to(const VectorX& displacements, const statics::Load& load);
 
   /// The arm's equilibrium; its `displacements` are what the arm sees of each cable (the motor's,
   /// or the turn point while the cable is stuck).
