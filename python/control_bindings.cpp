@@ -87,8 +87,11 @@ Loop run_closed_loop(const Plan& plan, const std::string& measure, const std::st
 void bind_control(py::module_& m) {
   using control::TrackingResult;
   py::class_<TrackingResult>(m, "TrackingResult", "How one command went in closed loop")
-      .def_readonly("met", &TrackingResult::met, "Every marker within tolerance at the end")
-      .def_readonly("plant_failed", &TrackingResult::plant_failed, "The arm found no equilibrium (message says why)")
+      .def_property_readonly("status", [](const TrackingResult& t) { return std::string(control::to_string(t.status)); },
+                             "'met', 'not met' or 'plant failed'")
+      .def_property_readonly("met", &TrackingResult::is_met, "Every marker within tolerance at the end (status 'met')")
+      .def_property_readonly("plant_failed", &TrackingResult::is_plant_failed,
+                             "The arm found no equilibrium, message says why (status 'plant failed')")
       .def_readonly("message", &TrackingResult::message)
       .def_readonly("cycles", &TrackingResult::cycles, "Plant moves made, the feedforward move included")
       .def_readonly("first_error", &TrackingResult::first_error, "Largest marker error after the first move [m]")

@@ -500,8 +500,9 @@ def fit(measured: Sequence[str], *, params: str = "cable_EA,mu,E_backbone", radi
 # --- the simulated closed loop (control_bindings.cpp) ------------------------------------------
 
 class TrackingResult:
-    met: bool
-    plant_failed: bool
+    status: str  # 'met', 'not met', 'plant failed'
+    met: bool  # status == 'met' (read-only)
+    plant_failed: bool  # status == 'plant failed' (read-only)
     message: str
     cycles: int
     first_error: float  # [m]

@@ -109,7 +109,7 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
     out.p_WT = (frames.back() * model.X_LT()).translation();
     result.steps.push_back(std::move(out));
     const ClosedLoopStep& done = result.steps.back();
-    if (done.tracking.plant_failed) {
+    if (done.tracking.is_plant_failed()) {
       result.status = ClosedLoopStatus::PlantFailed;
       result.message = fmt::format("{}: {}", where, done.tracking.message);
       break;
@@ -142,7 +142,7 @@ HoldResult hold_shape(const model::RobotModel& model, const kinematics::SectionC
   const VectorX x = kinematics::configuration_numbers(model, configuration);
   r.targets = controller.targets_of(x);
   if (!r.open_loop.is_converged()) {
-    r.tracking.plant_failed = true;
+    r.tracking.status = TrackingStatus::PlantFailed;
     r.tracking.message = "the open loop's inverse statics: " + r.open_loop.message;
     return r;
   }
@@ -164,7 +164,7 @@ ClosedLoopSummary summarize(const model::RobotModel& model, const ClosedLoopResu
       s.worst_tracking_step = st.index;
     }
     s.worst_first_move_error = std::max(s.worst_first_move_error, t.first_error);
-    s.steps_not_met += !t.met;
+    s.steps_not_met += !t.is_met();
     s.saturated_steps += t.saturated;
     s.cycles += t.cycles;
     s.reversals += st.reversals;

@@ -11,6 +11,15 @@
 
 namespace slender::control {
 
+const char* to_string(TrackingStatus status) {
+  switch (status) {
+    case TrackingStatus::Met: return "met";
+    case TrackingStatus::NotMet: return "not met";
+    case TrackingStatus::PlantFailed: return "plant failed";
+  }
+  return "?";
+}
+
 namespace {
 Vector3 marker_position(const kinematics::KinematicsResult& kin, const Marker& m) {
   const Isometry3& X = kin.X_WD[m.disk];
@@ -194,7 +203,7 @@ TrackingResult ShapeController::track(ArmPlant& plant, const VectorX& x_ref, con
   const VectorX base = u_ff + kinematics::cable_length_changes(model_, split_.joints(x_ref));
   for (int cycle = 0; cycle < options_.max_cycles; ++cycle) {
     if (plant.move_to(command_displacements(x, base), load) != MoveStatus::Settled) {
-      r.plant_failed = true;
+      r.status = TrackingStatus::PlantFailed;
       r.message = plant.message();
       break;
     }
@@ -220,7 +229,7 @@ TrackingResult ShapeController::track(ArmPlant& plant, const VectorX& x_ref, con
     const bool pulled = cycle + 1 < options_.max_cycles && guard_tensions(plant.state().tensions);
     r.tension_guarded |= pulled;
     if (close && !pulled) {
-      r.met = true;
+      r.status = TrackingStatus::Met;
       break;
     }
     if (cycle + 1 == options_.max_cycles) break;
@@ -260,7 +269,7 @@ TrackingResult ShapeController::track(ArmPlant& plant, const VectorX& x_ref, con
     for (int a = 0; a < n; ++a) x[numbers_[a]] += dx[a];
     r.saturated |= clamp_into_box(x);
   }
-  if (!r.met && !r.plant_failed)
+  if (r.status == TrackingStatus::NotMet)
     r.message = fmt::format("the markers stayed {:.2f} mm from their targets after {} cycles (marker {}: disk {}, {:.0f} mm ahead)",
                             r.error * 1e3, r.cycles, r.error_marker + 1, markers_[r.error_marker].disk,
                             markers_[r.error_marker].ahead * 1e3);

@@ -44,8 +44,8 @@ std::string markers_text(const std::vector<control::Marker>& markers) {
 nlohmann::json tracking_json(const control::TrackingResult& t) {
   nlohmann::json errors = nlohmann::json::array();
   for (const double e : t.errors) errors.push_back(e);
-  return {{"met", t.met},
-          {"plant_failed", t.plant_failed},
+  return {{"met", t.is_met()},
+          {"plant_failed", t.is_plant_failed()},
           {"message", t.message},
           {"cycles", t.cycles},
           {"open_loop_error_m", t.first_error},
@@ -98,7 +98,7 @@ std::string hold_to_text(const model::RobotModel& model, const control::HoldResu
   const control::TrackingResult& t = hold.tracking;
   std::string out;
   out += fmt::format("Closed-loop hold: {} (markers: {})\n",
-                     t.met ? "met" : (t.plant_failed ? "NO EQUILIBRIUM" : "NOT MET"), markers_text(hold.markers));
+                     t.is_met() ? "met" : (t.is_plant_failed() ? "NO EQUILIBRIUM" : "NOT MET"), markers_text(hold.markers));
   if (!t.message.empty()) out += "  " + t.message + "\n";
   if (t.cycles == 0) return out;
   out += fmt::format("  open loop        {:8.3f} mm from the target, at worst\n", m_to_mm(t.first_error));
@@ -214,7 +214,7 @@ std::string closed_loop_steps_csv(const model::RobotModel& model, const planning
     const control::ClosedLoopStep& st = result.steps[i];
     const planning::InsertionStep& open = plan.steps[st.index];
     out += fmt::format("{},{:.3f},{:.4f},{:.4f},{},{},{},{:.4f},{},{:.4f},{},{:.4f},{:.4f}", st.index, m_to_mm(st.feed),
-                       m_to_mm(st.tracking.first_error), m_to_mm(st.tracking.error), st.tracking.met ? 1 : 0,
+                       m_to_mm(st.tracking.first_error), m_to_mm(st.tracking.error), st.tracking.is_met() ? 1 : 0,
                        st.tracking.cycles, st.reversals, m_to_mm(st.deviation), st.deviation_disk,
                        m_to_mm(st.clearance.distance), st.clearance.surface, m_to_mm(open.loaded_deviation),
                        m_to_mm(open.loaded_clearance.distance));

@@ -236,7 +236,7 @@ ClosedLoopOptions all_sections() {
 TEST(HoldShape, WithoutFrictionTheLoopBringsTheSaggingToolBackOntoTheShape) {
   const auto none = statics::uniform_directions(robot(), FrictionDirection::None);
   const HoldResult r = hold_shape(robot(), cc(), tool_load(), none, all_sections());
-  ASSERT_FALSE(r.tracking.plant_failed) << r.tracking.message;
+  ASSERT_FALSE(r.tracking.is_plant_failed()) << r.tracking.message;
   EXPECT_GT(r.tracking.first_error, 0.020);  // the open-loop arm sags by centimetres (paper test iv: < 32 mm)
   EXPECT_TRUE(r.is_met()) << r.tracking.message;
   EXPECT_LE(r.tracking.error, 0.5e-3);

@@ -103,13 +103,13 @@ struct HoldResult {
   std::vector<Marker> markers;
   std::vector<Vector3> targets;      ///< where the markers should be [m]
   int reversals = 0;                 ///< friction reversals the loop caused
-  bool is_met() const { return tracking.met; }
+  bool is_met() const { return tracking.is_met(); }
 };
 
 /// Holds `configuration` under `load` in closed loop (see the header). Without markers in the
 /// options, the tool is tracked (tool_markers).
 /// @throws InvalidArgument for a bad configuration, load or options; an open loop whose inverse
-///         does not converge is returned with tracking.plant_failed and the inverse's message.
+///         does not converge is returned with the tracking status PlantFailed and the inverse's message.
 HoldResult hold_shape(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,
                       const statics::Load& load, const std::vector<statics::FrictionDirection>& directions,
                       ClosedLoopOptions options = {});

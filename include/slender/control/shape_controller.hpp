@@ -75,11 +75,20 @@ struct ControllerOptions {
   void validate() const;
 };
 
+/// How one command ended.
+enum class TrackingStatus {
+  Met,          ///< every marker within tolerance at the end
+  NotMet,       ///< the cycles ran out with a marker off (message says which and by how much)
+  PlantFailed,  ///< the arm found no equilibrium (message says why)
+};
+const char* to_string(TrackingStatus status);
+
 /// How one command went.
 struct TrackingResult {
-  bool met = false;            ///< every marker within tolerance at the end
-  bool plant_failed = false;   ///< the arm found no equilibrium (message says why)
+  TrackingStatus status = TrackingStatus::NotMet;
   std::string message;
+  bool is_met() const { return status == TrackingStatus::Met; }
+  bool is_plant_failed() const { return status == TrackingStatus::PlantFailed; }
   int cycles = 0;              ///< plant moves made (the feedforward move included)
   double first_error = 0.0;    ///< largest marker error after the first move [m]
   double error = 0.0;          ///< ... at the end [m]
