@@ -5,11 +5,15 @@
 #include "slender/core/units.hpp"
 #include "slender/io/csv_metadata.hpp"
 #include "slender/io/json_output.hpp"
-#include "slender/io/svg_plot.hpp"
+#include "io/detail/svg_plot.hpp"
 #include "slender/io/text_table.hpp"
 #include "slender/kinematics/configuration.hpp"
 
 namespace slender::io {
+
+using detail::Plot;
+using detail::PlotSeries;
+using detail::render_svg;
 
 namespace {
 

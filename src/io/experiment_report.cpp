@@ -9,10 +9,18 @@
 #include <fmt/format.h>
 
 #include "slender/core/units.hpp"
-#include "slender/io/svg_plot.hpp"
+#include "io/detail/svg_plot.hpp"
 #include "slender/io/text_table.hpp"
 
 namespace slender::io {
+
+using detail::LegendPosition;
+using detail::Plot;
+using detail::PlotCircle;
+using detail::PlotSeries;
+using detail::palette_colour;
+using detail::render_svg;
+using detail::xml_escape;
 
 namespace fs = std::filesystem;
 

@@ -4,10 +4,14 @@
 
 #include "slender/core/units.hpp"
 #include "slender/io/planning_output.hpp"
-#include "slender/io/svg_plot.hpp"
+#include "io/detail/svg_plot.hpp"
 #include "slender/io/text_table.hpp"
 
 namespace slender::io {
+
+using detail::Plot;
+using detail::PlotSeries;
+using detail::render_svg;
 
 using units::m_to_mm;
 

@@ -7,11 +7,16 @@
 
 #include "slender/core/units.hpp"
 #include "slender/io/json_output.hpp"
-#include "slender/io/svg_plot.hpp"
+#include "io/detail/svg_plot.hpp"
 #include "slender/planning/plan_check.hpp"
 #include "slender/io/text_table.hpp"
 
 namespace slender::io {
+
+using detail::LegendPosition;
+using detail::Plot;
+using detail::PlotSeries;
+using detail::render_svg;
 
 namespace {
 

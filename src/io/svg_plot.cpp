@@ -1,4 +1,4 @@
-#include "slender/io/svg_plot.hpp"
+#include "io/detail/svg_plot.hpp"
 
 #include <algorithm>
 #include <array>
@@ -8,7 +8,7 @@
 
 #include "slender/core/error.hpp"
 
-namespace slender::io {
+namespace slender::io::detail {
 
 namespace {
 
@@ -344,4 +344,4 @@ std::string render_svg(const Plot& plot) {
   return svg;
 }
 
-}  // namespace slender::io
+}  // namespace slender::io::detail

@@ -1,4 +1,4 @@
-#include "slender/io/svg_plot.hpp"
+#include "io/detail/svg_plot.hpp"
 
 #include <cmath>
 #include <limits>
@@ -11,7 +11,7 @@
 
 #include "slender/core/error.hpp"
 
-namespace slender::io {
+namespace slender::io::detail {
 namespace {
 
 using ::testing::ElementsAre;
@@ -187,4 +187,4 @@ TEST(SvgPlot, BadInputIsAnError) {
 TEST(SvgPlot, EscapesXml) { EXPECT_EQ(xml_escape("a<b>&\"'"), "a&lt;b&gt;&amp;&quot;&apos;"); }
 
 }  // namespace
-}  // namespace slender::io
+}  // namespace slender::io::detail

@@ -1,5 +1,6 @@
 #pragma once
-/// Plain-SVG line and scatter plots for the experiments and reports (no dependencies).
+/// Plain-SVG line and scatter plots for the experiments and reports (no dependencies). Private
+/// to io: the reports' plots reach the other modules and the CLI as SVG text.
 ///
 /// A Plot holds a title, two linear axes (label and unit, range fixed or from the data widened
 /// to "nice" 1-2-5 ticks), any number of series (markers, a line, vertical error bars), circles
@@ -14,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace slender::io {
+namespace slender::io::detail {
 
 /// One data series, in data coordinates.
 struct PlotSeries {
@@ -93,4 +94,4 @@ std::string palette_colour(size_t index);
 /// Escapes &, <, >, " and ' for SVG/XML text and attributes.
 std::string xml_escape(const std::string& text);
 
-}  // namespace slender::io
+}  // namespace slender::io::detail
