@@ -105,14 +105,6 @@ ErrorSummary summarize_errors(const std::vector<double>& errors) {
 
 const char* to_string(TestShape shape) { return shape == TestShape::Straight ? "straight" : "cc"; }
 
-const char* to_string(PredictionStatus status) {
-  switch (status) {
-    case PredictionStatus::Predicted: return "predicted";
-    case PredictionStatus::SolveFailed: return "solve failed";
-  }
-  return "?";
-}
-
 // ---------------------------------------------------------------------------------------------
 // Test ii
 

@@ -94,14 +94,6 @@ bool ArmPlant::settle(const statics::StaticsResult& from, const statics::Load& f
   return settle(half, mid_load, to, load, directions, depth + 1, out);
 }
 
-const char* to_string(MoveStatus status) {
-  switch (status) {
-    case MoveStatus::Settled: return "settled";
-    case MoveStatus::NoEquilibrium: return "no equilibrium";
-  }
-  return "?";
-}
-
 MoveStatus ArmPlant::move_to(const VectorX& displacements, const statics::Load& load) {
   if (displacements.size() != model_.cable_count())
     throw InvalidArgument(fmt::format("plant: {} displacements for {} cables", displacements.size(),

@@ -14,13 +14,7 @@
 
 namespace slender::io {
 
-using detail::LegendPosition;
-using detail::Plot;
-using detail::PlotCircle;
-using detail::PlotSeries;
-using detail::palette_colour;
-using detail::render_svg;
-using detail::xml_escape;
+using namespace detail;  // the plot writer, io/detail/svg_plot.hpp
 
 namespace fs = std::filesystem;
 

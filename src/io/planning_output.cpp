@@ -13,10 +13,7 @@
 
 namespace slender::io {
 
-using detail::LegendPosition;
-using detail::Plot;
-using detail::PlotSeries;
-using detail::render_svg;
+using namespace detail;  // the plot writer, io/detail/svg_plot.hpp
 
 namespace {
 

@@ -12,10 +12,7 @@
 
 namespace slender::io {
 
-using detail::Plot;
-using detail::PlotSeries;
-using detail::palette_colour;
-using detail::render_svg;
+using namespace detail;  // the plot writer, io/detail/svg_plot.hpp
 
 namespace {
 struct SectionSummary {

@@ -119,7 +119,6 @@ enum class PredictionStatus {
   Predicted,    ///< every solve of the experiment converged: the prediction is whole
   SolveFailed,  ///< a solve failed; `message` names it and the solver's report
 };
-const char* to_string(PredictionStatus status);
 
 struct SectionRun {
   double payload_mass = 0.0;  ///< [kg]

@@ -54,7 +54,6 @@ enum class MoveStatus {
   Settled,        ///< the arm is at its equilibrium under the new displacements
   NoEquilibrium,  ///< none reached, not even in halves of the move: the state is unchanged
 };
-const char* to_string(MoveStatus status);
 
 class ArmPlant {
  public:
