@@ -52,6 +52,7 @@ def test_hold_and_loop_members_equal_the_json(robot, cli):
     t, d = hold.tracking, doc["tracking"]
     assert (t.met, t.plant_failed, t.message, t.cycles, t.error_marker, t.saturated, t.tension_guarded) == (
         d["met"], d["plant_failed"], d["message"], d["cycles"], d["error_marker"], d["saturated"], d["tension_guarded"])
+    assert t.status == "met"  # met and plant_failed are read from it
     assert t.first_error == pytest.approx(d["open_loop_error_m"], abs=1e-12)
     np.testing.assert_allclose(t.errors, d["errors_m"], rtol=0, atol=1e-12)
     assert t.commanded.shape == (robot.dof,)
