@@ -70,7 +70,8 @@ int reach_command(const ReachCommandOptions& o, std::ostream& out, std::ostream&
 void register_reach_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<ReachCommandOptions>();
   auto* cmd = app.add_subcommand(
-      "reach", "Tool placement with the body fixed at full insertion: the three tip sections put the nozzle at the "
+      "reach", "Tool placement with the body fixed at full insertion: the tip sections (the last stage's, the default "
+               "robot's three) put the nozzle at the "
                "stand-off from a liner point, along its normal; judged on the loaded arm (inverse statics with the "
                "tool's mass) and its clearance; exit 1 when out of reach (the nearest pose is reported), not held "
                "within the rated loads, or in collision");

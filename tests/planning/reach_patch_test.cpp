@@ -1,6 +1,7 @@
 // Tool placement over the default repair patch (docs/planning.md, "Tool placement"): the body fixed
 // at full insertion, the three tip sections place the 125 g flame-spray tool; a target counts only
 // when the loaded nozzle (inverse statics) is within tolerance, held within the rated loads, clear.
+// Below them, the same solver on tips of other numbers and kinds of sections.
 #include <gtest/gtest.h>
 
 #include <algorithm>
