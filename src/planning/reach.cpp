@@ -436,7 +436,9 @@ ReachSolver::ReachSolver(const FeedMount& mount, const Combustor& combustor, con
       m.coord_factor[c - c0] = dq[c];
       for (const model::Joint& j : model.joints()) {
         if (c < j.coordinate || c >= j.coordinate + j.dof) continue;
-        const double b1 = j.lower / dq[c], b2 = j.upper / dq[c];
+        // A joint without limits (a continuous backbone's) is boxed at ±π: the box is also where
+        // the Halton starts are drawn, and a joint bent further would fold its segment through itself.
+        const double b1 = std::max(j.lower, -units::kPi) / dq[c], b2 = std::min(j.upper, units::kPi) / dq[c];
         // A hair inside the interlocks, so that the even split never passes one by rounding.
         m.lo[a] = std::max(m.lo[a], std::min(b1, b2) + 1e-9);
         m.hi[a] = std::min(m.hi[a], std::max(b1, b2) - 1e-9);

@@ -355,6 +355,46 @@ TEST(ReachPatch, TheLastBodySectionJoiningTheTipPlacesTheToolUnderLoad) {
   expect_placed_on_another_tip(robot, pose, site_body_on(robot), 9, o);
 }
 
+TEST(ReachPatch, TheTwoSegmentBenchmarkPlacesItsToolWithBothSegmentsUnderLoad) {
+  // The Rao et al. benchmark: two 2-DoF sections of a continuous backbone, no body (both sections
+  // of its one stage place the tool), no joint limits, no gravity — so the statics' split under the
+  // tool is the even one and a target made from a pose of its 4 numbers is in reach under load too.
+  // It does not pass the scene's port (24 mm disks): mounted on the site's feed, its clearance to
+  // the scene neither searched for nor checked.
+  const auto robot = io::load_robot(std::string(SLENDER_SOURCE_DIR) + "/robots/tdcr-two-segment.yaml");
+  const FeedMount mount(robot, site().path);
+  const SceneDistanceChecker unasked(site().scene, robot);
+  kinematics::SectionConfiguration pose(2);
+  pose[0] = {units::deg_to_rad(30), units::deg_to_rad(20)};
+  pose[1] = {units::deg_to_rad(50), units::deg_to_rad(110)};
+  ReachOptions o;
+  o.with_clearance = false;
+  statics::Load load;
+  load.payload_mass = site().scene.tool.mass;
+  const auto directions = statics::uniform_directions(mount.model(), statics::FrictionDirection::Pulling);
+  const auto nozzle = [&](const kinematics::SectionConfiguration& c, Vector3& z) {
+    const auto st = statics::solve_inverse(mount.model(), c, load, directions);
+    EXPECT_EQ(st.status, statics::Status::Converged) << st.message;
+    for (int k = 0; k < st.tensions.size(); ++k)
+      EXPECT_LE(st.tensions[k], mount.model().cables()[k].rated_load) << mount.model().cables()[k].name;
+    const Isometry3 X_WT = mount.disk_frames(site().full.feed, st.joint_angles).back() * mount.model().X_LT();
+    z = X_WT.linear().col(2);
+    return Vector3(X_WT.translation() + site().scene.tool.nozzle_offset * z);
+  };
+  Vector3 z_made;
+  const Vector3 p_made = nozzle(pose, z_made);
+  ReachTarget t;
+  t.normal_W = -z_made;
+  t.point_W = p_made + site().scene.tool.stand_off * z_made;
+  const ReachSolver solver(mount, site().scene.combustor, unasked, site().full.feed,
+                           kinematics::straight_configuration(robot), site().scene.tool, o);
+  const ReachResult r = solver.solve(t);
+  ASSERT_TRUE(r.is_success()) << r.message;
+  Vector3 z;
+  EXPECT_LT((nozzle(r.configuration, z) - p_made).norm(), 0.5e-3);
+  EXPECT_LT(std::acos(std::clamp(z.dot(z_made), -1.0, 1.0)), units::deg_to_rad(1.0));
+}
+
 TEST(ReachPatch, MoreTipSectionsThanTheRobotHasAreRejectedByName) {
   ReachOptions o;
   o.tip_sections = 14;
