@@ -35,7 +35,7 @@ int doctor(const DoctorOptions& o, std::ostream& out) {
     write_json(out, io::doctor_to_json(r));
   else
     out << io::doctor_text(r);
-  return r.ok() ? kExitDone : kExitAnswerNo;
+  return r.is_ok() ? kExitDone : kExitAnswerNo;
 }
 
 }  // namespace

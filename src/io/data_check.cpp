@@ -30,12 +30,12 @@ std::vector<fs::path> files_in(const fs::path& dir, const std::string& extension
 // Runs `load` on a file; its exception's message is the verdict.
 template <class Load>
 DataFileCheck check_file(const fs::path& data, const fs::path& file, Load load) {
-  DataFileCheck c{fs::relative(file, data).string(), "ok", true};
+  DataFileCheck c{fs::relative(file, data).string(), "ok", FileStatus::Loads};
   try {
     load(file.string());
   } catch (const std::exception& e) {
     c.verdict = e.what();
-    c.ok = false;
+    c.status = FileStatus::Fails;
   }
   return c;
 }
@@ -67,8 +67,8 @@ std::vector<DataFileCheck> check_data_files(const std::filesystem::path& dir) {
   return checks;
 }
 
-bool DoctorReport::ok() const {
-  return data_directory_error.empty() && std::all_of(files.begin(), files.end(), [](const auto& c) { return c.ok; });
+bool DoctorReport::is_ok() const {
+  return data_directory_error.empty() && std::all_of(files.begin(), files.end(), [](const auto& c) { return c.is_ok(); });
 }
 
 nlohmann::json doctor_to_json(const DoctorReport& r) {
@@ -82,8 +82,8 @@ nlohmann::json doctor_to_json(const DoctorReport& r) {
   j["data_directory"] = r.data_directory.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.data_directory);
   if (!r.data_directory_error.empty()) j["data_directory_error"] = r.data_directory_error;
   j["files"] = nlohmann::json::array();
-  for (const auto& c : r.files) j["files"].push_back({{"file", c.file}, {"ok", c.ok}, {"verdict", c.verdict}});
-  j["ok"] = r.ok();
+  for (const auto& c : r.files) j["files"].push_back({{"file", c.file}, {"ok", c.is_ok()}, {"verdict", c.verdict}});
+  j["ok"] = r.is_ok();
   return j;
 }
 
@@ -93,10 +93,10 @@ std::string doctor_text(const DoctorReport& r) {
   text += "data directory:   " + (r.data_directory.empty() ? "NOT FOUND: " + r.data_directory_error : r.data_directory) + "\n";
   if (!r.files.empty()) {
     TextTable t({"file", "verdict"});
-    for (const auto& c : r.files) t.add_row({c.file, c.ok ? "ok" : "FAIL: " + c.verdict});
+    for (const auto& c : r.files) t.add_row({c.file, c.is_ok() ? "ok" : "FAIL: " + c.verdict});
     text += "\n" + t.render();
   }
-  text += r.ok() ? "\nEverything slender needs is in place.\n" : "\nSomething is wrong (above).\n";
+  text += r.is_ok() ? "\nEverything slender needs is in place.\n" : "\nSomething is wrong (above).\n";
   return text;
 }
 

@@ -10,11 +10,18 @@
 
 namespace slender::io {
 
+/// Whether a file of the data directory loads.
+enum class FileStatus {
+  Loads,  ///< it loads (a scene: and the default robot fits it)
+  Fails,  ///< its loader refused it: the verdict is the loader's message
+};
+
 /// One file of the data directory and whether it loads.
 struct DataFileCheck {
   std::string file;     ///< relative to the data directory
   std::string verdict;  ///< "ok" or what is wrong (the loader's message)
-  bool ok = false;
+  FileStatus status = FileStatus::Fails;
+  bool is_ok() const { return status == FileStatus::Loads; }
 };
 
 /// Loads every robots/*.yaml, scenes/*.yaml (and checks that the default robot fits each scene)
@@ -34,7 +41,7 @@ struct DoctorReport {
   std::string data_directory_error;         ///< why it was not found
   std::vector<DataFileCheck> files;
   /// The data directory was found and every file in it loads.
-  bool ok() const;
+  bool is_ok() const;
 };
 
 /// Schema "slender.doctor/1".
