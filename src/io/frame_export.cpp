@@ -97,7 +97,12 @@ VectorX joint_angles_from_result_file(const model::RobotModel& model, const std:
 
 std::vector<PlanStepFrames> plan_frames_from_file(const model::RobotModel& model, const std::string& path, bool loaded,
                                                   bool with_tool, int step) {
-  const nlohmann::json j = read_json_file(path, "plan");
+  return plan_frames_from_json(model, read_json_file(path, "plan"), path, loaded, with_tool, step);
+}
+
+std::vector<PlanStepFrames> plan_frames_from_json(const model::RobotModel& model, const nlohmann::json& j,
+                                                  const std::string& path, bool loaded, bool with_tool, int step) {
+  if (!j.is_object()) throw ParseError(path, 0, "", "expected a plan (a JSON object with step_details)");
   check_robot(model, j, path, "plan");
   if (!j.contains("step_details") || !j["step_details"].is_array())
     throw ParseError(path, 0, "step_details", "missing: the plan written by `slender navigate --out DIR` (DIR/insertion.json)");

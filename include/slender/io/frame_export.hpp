@@ -40,6 +40,11 @@ struct PlanStepFrames {
 std::vector<PlanStepFrames> plan_frames_from_file(const model::RobotModel& model, const std::string& path, bool loaded,
                                                   bool with_tool, int step = -1);
 
+/// The same of a plan document already read (`path` names it in messages: a file, or where it came from).
+/// @throws ParseError as plan_frames_from_file.
+std::vector<PlanStepFrames> plan_frames_from_json(const model::RobotModel& model, const nlohmann::json& plan,
+                                                  const std::string& path, bool loaded, bool with_tool, int step = -1);
+
 /// The frames of several steps: frames_n16_csv's columns after a `step` column, each step's rows
 /// in order (a step's rows are its n×16 block).
 std::string plan_frames_csv(const std::vector<PlanStepFrames>& steps);
