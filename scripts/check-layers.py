@@ -4,7 +4,7 @@
 Every file under include/slender/<module>/ and src/<module>/ belongs to <module>; every file under
 apps/ to the top layer. A file may include a header of its own module or of a module below it:
 
-    core < model < kinematics < statics < {calibration, planning} < control < sim < io < apps
+    core < model < kinematics < statics < {calibration, planning} < control < sim < io < net < apps
 
 (calibration and planning are siblings: neither includes the other). A module's private headers
 (src/<module>/detail/, included as "<module>/detail/...") are for that module alone. A folder
@@ -28,7 +28,8 @@ LAYERS = {
     "control": 5,
     "sim": 6,
     "io": 7,
-    "apps": 8,
+    "net": 8,
+    "apps": 9,
 }
 # "slender/<module>/..." (public) or "<module>/detail/..." (private, from src/).
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"](?:slender/(?P<public>\w+)/|(?P<private>\w+)/detail/)')
