@@ -11,6 +11,10 @@ option(SLENDER_BUILD_TESTS "Build the GoogleTest suite" ${_slender_top})
 option(SLENDER_BUILD_BENCHMARKS "Build the Google Benchmark suite" ${_slender_top})
 option(SLENDER_BUILD_APPS "Build the slender command-line tool" ON)
 option(SLENDER_BUILD_LONG_TESTS "Build the long tests (tests/*/*_long_test.cpp); the sanitizer build, which never runs them, does not" ON)
+# `slender view` (docs/viewer.md): the viewer's loopback server (cpp-httplib, via pkg-config) and its
+# page, bundled with three.js from node_modules at build time. OFF: no server, no page, and
+# `mission --out` writes its report without the 3D view.
+option(SLENDER_VIEWER "Build the viewer: slender view and the 3D view of the mission's report" ON)
 option(SLENDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SLENDER_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; the library with ASan + UBSan and fuzzer coverage)" OFF)
 # The Python module (python/, docs/python.md). Not under the sanitizers: an extension built with
@@ -73,6 +77,9 @@ endif()
 
 if(SLENDER_BUILD_APPS)
   find_package(CLI11 REQUIRED)
+  if(SLENDER_VIEWER)
+    add_subdirectory(apps/viewer)
+  endif()
   add_subdirectory(apps/slender)
 endif()
 

@@ -19,7 +19,27 @@ packages=(
   python3-matplotlib  # python/examples/ plot with it
   python3-yaml  # python/tests read the scene file to compare with; python/examples/tolerance_study.py edits robot files
   python3-dask python3-distributed  # python/examples/tolerance_study.py on a dask.distributed cluster
+  libcpp-httplib-dev  # `slender view`'s loopback server (apps/viewer, docs/viewer.md)
+  chromium  # the viewer's end-to-end test in headless Chromium (tests/viewer)
 )
+# The viewer's page is bundled from npm packages (apps/viewer/package-lock.json): the machine's
+# node and npm when it has them (node ≥ 20 for playwright-core), else Debian's.
+if ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
+
+# three.js, esbuild and playwright-core into apps/viewer/node_modules, exactly as locked; the build
+# bundles the page from there offline. Only when node_modules is older
+# than the lockfile (or missing).
+npm_packages() {
+  local dir
+  dir="$(cd "$(dirname "$0")/.." && pwd)/apps/viewer"
+  if [ "$dir/node_modules/.package-lock.json" -nt "$dir/package-lock.json" ]; then
+    return 0
+  fi
+  echo "install-deps: npm ci in apps/viewer" >&2
+  (cd "$dir" && npm ci --no-audit --no-fund >&2)
+}
 
 missing=()
 for p in "${packages[@]}"; do
@@ -29,6 +49,7 @@ for p in "${packages[@]}"; do
 done
 
 if [ ${#missing[@]} -eq 0 ]; then
+  npm_packages
   exit 0
 fi
 
@@ -42,3 +63,4 @@ export DEBIAN_FRONTEND=noninteractive
 # A fresh machine has no package lists yet; update once before installing.
 "${sudo_cmd[@]}" apt-get update -q >&2
 "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}" >&2
+npm_packages

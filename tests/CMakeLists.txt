@@ -122,3 +122,23 @@ if(TARGET slender_cli)
     set_tests_properties(OutputFormats.EveryJsonOfTheSlowCommandsToo PROPERTIES LABELS long)
   endif()
 endif()
+
+# The viewer end to end in headless Chromium (tests/viewer/e2e.mjs, docs/viewer.md), labelled
+# `browser` (`make test` runs it): `slender view`, a slider against `statics inverse --json`, a plan
+# played to its end, pixels at the projected disks. Needs the bundled page, node, playwright-core
+# (apps/viewer/node_modules) and Debian's chromium; not under the sanitizers (a browser against an
+# ASan server would only be slower, and test nothing the Release run does not).
+if(TARGET slender_viewer_server AND NOT SLENDER_SANITIZE)
+  find_program(SLENDER_CHROMIUM chromium)
+  if(SLENDER_VIEWER_BUNDLED AND SLENDER_NODE AND SLENDER_CHROMIUM
+     AND EXISTS ${PROJECT_SOURCE_DIR}/apps/viewer/node_modules/playwright-core)
+    add_test(NAME Viewer.EndToEndInHeadlessChromium
+             COMMAND ${SLENDER_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/e2e.mjs --slender $<TARGET_FILE:slender_cli>
+                     --work ${CMAKE_CURRENT_BINARY_DIR}/viewer-e2e)
+    set_tests_properties(Viewer.EndToEndInHeadlessChromium PROPERTIES LABELS browser TIMEOUT 120
+                         ENVIRONMENT "SLENDER_DATA_DIR=${PROJECT_SOURCE_DIR};CHROMIUM=${SLENDER_CHROMIUM}")
+  else()
+    message(WARNING "slender: the viewer's browser test is left out: it needs the bundled page, node, "
+                    "apps/viewer/node_modules/playwright-core and chromium (scripts/install-deps.sh)")
+  endif()
+endif()

@@ -13,6 +13,10 @@ add_custom_target(slender_version
 add_dependencies(slender_cli_lib slender_version)
 target_link_libraries(slender_cli_lib PUBLIC slender::slender CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
                       PRIVATE slender_build_options slender_app_options)
+# `slender view` and the 3D view of the mission's report (apps/viewer); without, they say so.
+if(TARGET slender_viewer_server)
+  target_link_libraries(slender_cli_lib PUBLIC slender_viewer_server)
+endif()
 slender_precompile(slender_cli_lib CLI/CLI.hpp nlohmann/json.hpp fmt/format.h Eigen/Dense)
 add_executable(slender_cli main.cpp)
 set_target_properties(slender_cli PROPERTIES OUTPUT_NAME slender)

@@ -229,7 +229,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   for (auto* add : {register_robot_command, register_check_command, register_fk_command, register_cables_command,
                     register_statics_command, register_stiffness_command, register_experiment_command,
                     register_navigate_command, register_reach_command, register_mission_command,
-                    register_control_command, register_fit_command, register_export_command, register_doctor_command})
+                    register_control_command, register_fit_command, register_export_command, register_view_command, register_doctor_command})
     add(app, action);
   check_every_value(app);
   try {

@@ -114,5 +114,6 @@ void register_control_command(CLI::App& app, Action& action);
 void register_fit_command(CLI::App& app, Action& action);
 void register_export_command(CLI::App& app, Action& action);
 void register_doctor_command(CLI::App& app, Action& action);
+void register_view_command(CLI::App& app, Action& action);
 
 }  // namespace slender::cli
