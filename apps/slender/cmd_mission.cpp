@@ -10,11 +10,32 @@
 
 #include "planning_support.hpp"
 #include "slender/io/mission_output.hpp"
+#include "slender/io/mission_report.hpp"
+#include "slender/net/viewer_api.hpp"
 #include "slender/planning/mission.hpp"
+#if SLENDER_HAS_VIEWER
+#include "server.hpp"
+#endif
 
 namespace slender::cli {
 
 namespace {
+
+// The viewer's page with the mission's plan embedded, or empty when this build has none.
+std::string report_viewer_page(const planning::PlanningSetup& s, const std::string& plan_json) {
+#if SLENDER_HAS_VIEWER
+  if (!viewer::page_is_bundled()) return {};
+  const net::ViewerApi api(s.robot, s.scene);
+  // At most 120 steps of the disks and the tool (the report stays a few MB).
+  nlohmann::json data = {{"robot", api.robot()}, {"scene", api.scene()},
+                         {"plan", api.plan_frames(nlohmann::json::parse(plan_json), "insertion.json", 120, false)}};
+  return viewer::page(data);
+#else
+  (void)s;
+  (void)plan_json;
+  return {};
+#endif
+}
 
 struct MissionOptions {
   PlanningOptions planning;
@@ -53,6 +74,12 @@ int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
   auto j = io::mission_to_json(model, r);
   j["complete"] = r.is_done();
   files.emplace_back("summary.json", j.dump(1) + "\n");
+  // index.html: the report of it all, with the 3D view when this build has the viewer.
+  const std::string text = io::mission_text(model, s->scene.tool.mass, options, r);
+  std::string viewer_page;
+  for (const auto& [name, content] : files)
+    if (name == "insertion.json") viewer_page = report_viewer_page(*s, content);
+  files.emplace_back("index.html", io::mission_report_html("slender mission", r.is_done(), text, files, viewer_page));
   std::vector<std::string> names;
   for (const auto& [name, content] : files) {
     write_text_file(staged.path() / name, content);
@@ -71,7 +98,7 @@ int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
   if (o.planning.robot.json) {
     write_json(out, j);
   } else {
-    out << io::mission_text(model, s->scene.tool.mass, options, r) << "\nWrote " << written.string() << "/ ("
+    out << text << "\nWrote " << written.string() << "/ ("
         << fmt::format("{}", fmt::join(names, ", ")) << ")" << (r.is_done() ? "" : " — PARTIAL") << "\n";
   }
   return r.is_done() ? kExitDone : kExitAnswerNo;
