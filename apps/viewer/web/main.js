@@ -141,7 +141,8 @@ function fitCamera(points) {
   const box = new THREE.Box3().setFromPoints(points);
   const centre = box.getCenter(new THREE.Vector3()), size = box.getSize(new THREE.Vector3()).length();
   controls.target.copy(centre);
-  camera.position.copy(centre).add(new THREE.Vector3(size * 1.6, 0.0, size * 0.35));
+  // From the engine's front, a little to the side and above: the C lies in W's Y–Z plane.
+  camera.position.copy(centre).add(new THREE.Vector3(size * 1.5, -size * 0.45, size * 0.35));
   camera.near = size / 100;
   camera.far = size * 20;
   camera.updateProjectionMatrix();
@@ -169,6 +170,7 @@ renderer.domElement.addEventListener('mousemove', (e) => {
 
 // ---- the tension table and the status ----
 function showTensions(cables) {
+  $('tensions-box').style.display = '';
   const body = $('tensions').querySelector('tbody');
   body.innerHTML = '';
   for (const c of cables) {
@@ -269,7 +271,16 @@ function showStep(i) {
   const arms = [{ shape: s.planned, tensions: s.cables ? tensions : undefined, color: clearanceColor(cl) }];
   if (s.loaded && $('show-loaded').checked) arms.push({ shape: s.loaded, tensions: undefined, color: 0xef6c00, opacity: 0.45 });
   if (s.cables) showTensions(s.cables.map((c) => ({ ...c, section: '' })));
+  $('tensions-box').style.display = s.cables ? '' : 'none';
   showArms(arms);
+  // A small clearance marked: a sphere on the disk nearest the scene, the colour of its clearance.
+  if (cl !== undefined && cl < 0.003 && s.clearance.disk >= 0 && s.clearance.disk < s.planned.disks.length) {
+    const m = new THREE.Mesh(new THREE.SphereGeometry(0.006, 16, 12),
+      new THREE.MeshBasicMaterial({ color: clearanceColor(cl), transparent: true, opacity: 0.5, depthWrite: false }));
+    m.position.copy(v3(s.planned.disks[s.clearance.disk].position_m));
+    armGroup.add(m);
+    render();
+  }
   if (cl !== undefined) setStatus(cl < 0 ? `step ${s.step}: collision with the ${s.clearance.surface}` :
     `step ${s.step}: clear of the scene by ${(1000 * cl).toFixed(1)} mm`, cl < 0);
 }
@@ -282,7 +293,10 @@ function loadPlan(p) {
   // The path the tool followed, and the arm at its last step framed.
   pathGroup.clear();
   const tips = p.steps.map((s) => v3(s.planned.tool.position_m));
-  pathGroup.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(tips), new THREE.LineDashedMaterial({ color: 0x6a1b9a })));
+  const path = new THREE.Line(new THREE.BufferGeometry().setFromPoints(tips),
+    new THREE.LineDashedMaterial({ color: 0x6a1b9a, dashSize: 0.004, gapSize: 0.003 }));
+  path.computeLineDistances();
+  pathGroup.add(path);
   const last = p.steps[p.steps.length - 1].planned.disks.map((d) => v3(d.position_m));
   fitCamera(last.concat(tips));
   showStep(0);
