@@ -67,7 +67,7 @@ json shape_of(const model::RobotModel& model, const std::vector<Isometry3>& X_WD
 // or the CLI's text "90,-5.6,...,5.6:270") as the CLI's text, which io::parse_sections_deg reads.
 std::string sections_text(const json& v) {
   if (v.is_string()) return v.get<std::string>();
-  if (!v.is_array()) throw RequestError{"sections_deg", "expected a list of angles [deg] or the CLI's text"};
+  if (!v.is_array()) throw RequestError("sections_deg", "expected a list of angles [deg] or the CLI's text");
   std::string text;
   for (size_t i = 0; i < v.size(); ++i) {
     const auto& item = v[i];
@@ -78,7 +78,7 @@ std::string sections_text(const json& v) {
     } else if (item.is_array() && item.size() == 2 && item[0].is_number() && item[1].is_number()) {
       one = fmt::format("{:.17g}:{:.17g}", item[0].get<double>(), item[1].get<double>());
     } else {
-      throw RequestError{field, "expected an angle [deg] or [bend, direction] [deg]"};
+      throw RequestError(field, "expected an angle [deg] or [bend, direction] [deg]");
     }
     text += (i ? "," : "") + one;
   }
@@ -164,37 +164,37 @@ json ViewerApi::shape(const VectorX& q) const {
 }
 
 json ViewerApi::inverse(const json& request) const {
-  if (!request.is_object()) throw RequestError{"body", "expected a JSON object"};
+  if (!request.is_object()) throw RequestError("body", "expected a JSON object");
   for (const auto& [key, value] : request.items())
     if (key != "sections_deg" && key != "payload_g" && key != "friction")
-      throw RequestError{key, "not a field of the request (sections_deg, payload_g, friction)"};
-  if (!request.contains("sections_deg")) throw RequestError{"sections_deg", "missing"};
+      throw RequestError(key, "not a field of the request (sections_deg, payload_g, friction)");
+  if (!request.contains("sections_deg")) throw RequestError("sections_deg", "missing");
   statics::Load load;
   if (request.contains("payload_g")) {
     const auto& g = request["payload_g"];
     if (!g.is_number() || !std::isfinite(g.get<double>()) || g.get<double>() < 0)
-      throw RequestError{"payload_g", "expected a number ≥ 0 [g]"};
+      throw RequestError("payload_g", "expected a number ≥ 0 [g]");
     load.payload_mass = units::g_to_kg(g.get<double>());
   }
   std::string friction = "pull";
   if (request.contains("friction")) {
-    if (!request["friction"].is_string()) throw RequestError{"friction", "expected text: pull, release, none or a list"};
+    if (!request["friction"].is_string()) throw RequestError("friction", "expected text: pull, release, none or a list");
     friction = request["friction"].get<std::string>();
   }
   // As `slender statics inverse` does it: the configuration's even split (which refuses a shape
   // beyond an interlock with the CLI's message), its sections, the friction, the solve.
+  const std::string text = sections_text(request["sections_deg"]);
   VectorX q;
   try {
-    q = kinematics::joints_from_sections(model_, io::parse_sections_deg(model_, sections_text(request["sections_deg"]),
-                                                                        "sections_deg"));
+    q = kinematics::joints_from_sections(model_, io::parse_sections_deg(model_, text, "sections_deg"));
   } catch (const Error& e) {
-    throw RequestError{"sections_deg", e.what()};
+    throw RequestError("sections_deg", e.what());
   }
   std::vector<statics::FrictionDirection> directions;
   try {
     directions = io::parse_friction_directions(model_, friction);
   } catch (const Error& e) {
-    throw RequestError{"friction", e.what()};
+    throw RequestError("friction", e.what());
   }
   const auto configuration = kinematics::sections_from_joints(model_, q);
   const auto r = statics::solve_inverse(model_, configuration, load, directions, statics::Options{});
@@ -219,7 +219,7 @@ json ViewerApi::plan_frames(const json& plan, const std::string& name, int max_s
   try {
     planned = io::plan_frames_from_json(model_, plan, name, false, true);
   } catch (const Error& e) {
-    throw RequestError{"plan", e.what()};
+    throw RequestError("plan", e.what());
   }
   std::vector<io::PlanStepFrames> loaded;
   try {
@@ -267,7 +267,7 @@ ApiResponse ViewerApi::handle(std::string_view method, std::string_view path, st
     const bool get = method == "GET", post = method == "POST";
     auto parse_body = [&]() {
       json j = json::parse(body.begin(), body.end(), nullptr, false);
-      if (j.is_discarded()) throw RequestError{"body", "not JSON"};
+      if (j.is_discarded()) throw RequestError("body", "not JSON");
       return j;
     };
     if (path == "/api/robot") {
@@ -293,7 +293,7 @@ ApiResponse ViewerApi::handle(std::string_view method, std::string_view path, st
     (void)query;
     return error(404, "path", fmt::format("no such API path: {}", path));
   } catch (const RequestError& e) {
-    return error(400, e.field, e.message);
+    return error(400, e.field(), e.message());
   } catch (const Error& e) {
     return error(400, "body", e.what());
   } catch (const std::exception& e) {

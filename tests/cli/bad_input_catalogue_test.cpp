@@ -270,6 +270,14 @@ std::vector<Case> catalogue() {
   c.push_back({"FitIterationsHuge", "fit --measured " + std::string(SLENDER_SOURCE_DIR) + "/data/cc-test-iii-synthetic.csv --max-iterations 5000",
                2, "--max-iterations", {}});
   c.push_back({"ExportUrdfSamplesZero", "export urdf --samples 0", 2, "--samples", {}});
+  // --- slender view: refused before it serves
+  c.push_back({"ViewRemoteHost", "view --listen 0.0.0.0:8024", 2, "--allow-remote", {}});
+  c.push_back({"ViewListenNoPort", "view --listen 127.0.0.1", 2, "HOST:PORT", {}});
+  c.push_back({"ViewPortTooLarge", "view --listen 127.0.0.1:70000", 2, "0 to 65535", {}});
+  c.push_back({"ViewPlanNotJson", "view --listen 127.0.0.1:0 --plan {d}/plan.json", 2, "plan.json",
+               {text("plan.json", "{ not json")}});
+  c.push_back({"ViewPlanNotAPlan", "view --listen 127.0.0.1:0 --plan {d}/plan.json", 2, "step_details",
+               {text("plan.json", "{\"schema\": \"slender.plan/1\"}")}});
   return c;
 }
 

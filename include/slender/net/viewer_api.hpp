@@ -8,9 +8,11 @@
 /// throws out of handle().
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
+#include "slender/core/error.hpp"
 #include "slender/model/robot_model.hpp"
 #include "slender/planning/scene.hpp"
 
@@ -23,9 +25,16 @@ struct ApiResponse {
 };
 
 /// A request the API refuses: the field it names ("sections_deg[3]", "payload_g", "body") and why.
-struct RequestError {
-  std::string field;
-  std::string message;
+class RequestError : public InvalidArgument {
+ public:
+  RequestError(std::string field, std::string message)
+      : InvalidArgument(message), field_(std::move(field)), message_(std::move(message)) {}
+  const std::string& field() const { return field_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string field_;
+  std::string message_;
 };
 
 class ViewerApi {
