@@ -299,7 +299,8 @@ function loadPlan(p) {
   pathGroup.add(path);
   const last = p.steps[p.steps.length - 1].planned.disks.map((d) => v3(d.position_m));
   fitCamera(last.concat(tips));
-  showStep(0);
+  // The report opens at full insertion; the live page at the plan's start, ready to play.
+  showStep(embedded ? p.steps.length - 1 : 0);
 }
 function play() {
   if (!plan || !plan.steps.length) return;
