@@ -35,7 +35,7 @@ generated=$(mktemp)
 trap 'rm -f "$generated"' EXIT
 {
   echo "$begin"
-  for label in unit cli python long; do
+  for label in unit cli python browser long; do
     names=$(list_label "$label")
     count=$(printf '%s\n' "$names" | grep -c . || true)
     echo
