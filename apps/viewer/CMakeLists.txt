@@ -25,6 +25,8 @@ else()
   message(WARNING "slender: the viewer's page is NOT bundled: no node, or no apps/viewer/node_modules (run "
                   "scripts/install-deps.sh, which runs `npm ci` there). `slender view` serves the API and a page "
                   "that says so; `mission --out` writes its report without the 3D view.")
+  # Another file than the bundle's, which a later configure with node_modules must still build.
+  set(bundle_js ${CMAKE_CURRENT_BINARY_DIR}/viewer-not-bundled.js)
   file(WRITE ${bundle_js} "")
   set(bundled OFF)
 endif()
