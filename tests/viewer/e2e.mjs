@@ -1,7 +1,7 @@
 // The viewer end to end in headless Chromium (docs/viewer.md, ctest label `browser`): starts
 // `slender view` on a free loopback port with a short plan, moves a section's slider, reads the
 // page's tension table back and compares it with `slender statics inverse --json` for the same
-// shape to 1e-6 N; plays the plan to its end; takes a screenshot and samples its pixels at the
+// shape to 1e-6 N, hovers over a cable for its tension; plays the plan to its end; takes a screenshot and samples its pixels at the
 // projected first, middle and last disk (the arm is there) and at a corner (the background).
 //
 // Usage: node tests/viewer/e2e.mjs --slender PATH [--work DIR] [--plan FILE] [--screenshots DIR]
@@ -81,6 +81,16 @@ try {
   }
   check(worst <= 1e-6, `the page's tensions are the CLI's to 1e-6 N (worst ${worst.toExponential(2)} N)`);
   check(!(await page.locator('#status.bad').count()), 'the status is not red at θ1 = 25°');
+
+  // Hovering over a cable gives its name and tension, the table's.
+  // A tip cable, which runs the whole arm, with the camera fitted to the arm: its middle is on the screen.
+  const at = await page.evaluate((name) => { window.slenderViewer.fit(); return window.slenderViewer.projectCable(name); },
+    table[table.length - 1].name);
+  await page.mouse.move(at.x, at.y);
+  const tip = (await page.locator('#tip').textContent()) || '';
+  const hovered = tip.match(/^cable (\S+) \(section \d+\): ([\d.]+) N/);
+  const row = hovered && table.find((r) => r.name === hovered[1]);
+  check(!!row && Math.abs(Number(hovered[2]) - row.tension) < 5e-4, `hovering over a cable shows its tension: "${tip}" at (${at.x.toFixed(0)}, ${at.y.toFixed(0)})`);
 
   // A shape beyond an interlock: the red state with the CLI's message.
   await page.locator('#theta-1-value').fill('170');

@@ -103,6 +103,7 @@ const diskGeometry = new THREE.CylinderGeometry(1, 1, 1, 32);
 const turn = new THREE.Matrix4().makeRotationX(Math.PI / 2);
 let hoverables = [];
 let lastDisks = [];
+let lastShape = null;
 
 // One arm: its disks (coloured `diskColor`), backbone and cables (by `tensions`: name → N).
 function armObject(shape, tensions, diskColor, opacity = 1) {
@@ -133,6 +134,7 @@ function showArms(arms) {
   hoverables = [];
   for (const a of arms) armGroup.add(armObject(a.shape, a.tensions, a.color, a.opacity));
   lastDisks = arms[0].shape.disks.map((d) => v3(d.position_m));
+  lastShape = arms[0].shape;
   drawFeedTube(lastDisks[0]);
   render();
 }
@@ -359,6 +361,11 @@ async function start() {
   window.slenderViewer.ready = true;
 }
 
+function toPage(point) {
+  const p = point.clone().project(camera), rect = renderer.domElement.getBoundingClientRect();
+  return { x: rect.left + (p.x + 1) / 2 * rect.width, y: rect.top + (1 - p.y) / 2 * rect.height };
+}
+
 // For the end-to-end test (tests/viewer) and the screenshots: where a disk is on the screen, and
 // whether the page is done with its requests and its playback.
 window.slenderViewer = {
@@ -371,9 +378,11 @@ window.slenderViewer = {
   diskCount: () => lastDisks.length,
   fit: () => fitCamera(lastDisks),
   // A disk's centre in CSS pixels of the page.
-  project(i) {
-    const p = lastDisks[i].clone().project(camera), rect = renderer.domElement.getBoundingClientRect();
-    return { x: rect.left + (p.x + 1) / 2 * rect.width, y: rect.top + (1 - p.y) / 2 * rect.height };
+  project(i) { return toPage(lastDisks[i]); },
+  // The middle point of a cable's polyline in CSS pixels (to hover over it).
+  projectCable(name) {
+    const c = lastShape.cables.find((x) => x.name === name);
+    return toPage(v3(c.points_m[Math.floor(c.points_m.length / 2)]));
   },
 };
 start();
