@@ -20,11 +20,17 @@ namespace {
 
 /// A round of the loaded-shape iteration with less clearance than this counts as colliding [m].
 constexpr double kRoundMargin = 0.0001;
-/// The port wall in the statics (InsertionOptions::port_contact): its penalty stiffness [N/m] and
-/// how far inside the measured clearance it starts to push [m] (20 N before a disk's centre
-/// reaches the clearance the checker measures).
+/// The port's wall as a penalty channel (PortWall::Penalty): its stiffness [N/m] and how far inside
+/// the measured clearance it starts to push [m] (20 N before a disk's centre reaches the
+/// clearance the checker measures).
 constexpr double kPortWallStiffness = 1e5;
 constexpr double kPortContactAllowance = 0.0002;
+/// The port's rim wall (PortWall::Rim) stands this far inside the bore
+/// the checker measures [m]: the wall's gap function (statics/walls.hpp) is exact for a disk square
+/// to the bore and short by at most r²·sin²α/(2ρ) for one tilted by α, 1 µm at the 0.01 rad the
+/// disks tilt in the port; and a contact converges to |g| ≤ 1e-9 m. So a disk resting on it is
+/// measured clear, not a few tenths of a micrometre into the wall.
+constexpr double kPortWallAllowance = 0.00001;
 
 std::string mm(double m) { return fmt::format("{:.1f} mm", units::m_to_mm(m)); }
 
@@ -100,20 +106,44 @@ statics::Load InsertionPlanner::step_load(double feed) const {
   statics::Load load;
   load.payload_mass = options_.payload_mass;
   if (!options_.port_contact) return load;
-  // The port's wall carries the arm: a disk centre pressing on it is pushed back (in the
-  // carriage's frame F, as the follow objective sees the port). It pushes from a little
-  // inside the clearance the checker measures, so that a disk held by up to
-  // kPortWallStiffness·kPortContactAllowance stays clear of the wall; past the mouth the push
-  // fades over one segment, the edge carrying the backbone there.
   const Port& port = scene_.port;
-  statics::Channel wall;
-  wall.entry_W = mount().to_F(port.entry_W, feed);
-  wall.direction_W = port.direction_W;
-  wall.length = port.length;
-  wall.free_radius = std::max(0.0, 0.5 * port.diameter - 0.5 * model().outer_diameter() - kPortContactAllowance);
-  wall.stiffness = kPortWallStiffness;
-  wall.mouth_taper = follower_.longest_segment();
-  load.channels.push_back(wall);
+  if (options_.port_wall == PortWall::Penalty) {
+    // The port's wall carries the arm: a disk centre pressing on it is pushed back (in the
+    // carriage's frame F, as the follow objective sees the port). It pushes from a little
+    // inside the clearance the checker measures, so that a disk held by up to
+    // kPortWallStiffness·kPortContactAllowance stays clear of the wall; past the mouth the push
+    // fades over one segment, the edge carrying the backbone there.
+    statics::Channel wall;
+    wall.entry_W = mount().to_F(port.entry_W, feed);
+    wall.direction_W = port.direction_W;
+    wall.length = port.length;
+    wall.free_radius = std::max(0.0, 0.5 * port.diameter - 0.5 * model().outer_diameter() - kPortContactAllowance);
+    wall.stiffness = kPortWallStiffness;
+    wall.mouth_taper = follower_.longest_segment();
+    load.channels.push_back(wall);
+    return load;
+  }
+  // The port's bore as a rigid wall on the disks' rims (statics::Wall, a unilateral contact of
+  // the engine's active set), in the carriage's frame F (FeedMount), as the follow objective sees
+  // the port. It holds every disk some part of which is inside the bore, which reaches to where it
+  // meets the outer liner: past the port's length by up to port_mouth_reach on its deepest side,
+  // taken all round (the liner's tilt across the mouth is a few tenths of a millimetre).
+  const double bore_length = port.length + port_mouth_reach(scene_);
+  statics::Wall bore;
+  bore.name = "port wall";
+  bore.shape = statics::WallShape::InsideCylinder;
+  bore.point_W = mount().to_F(port.entry_W, feed);
+  bore.direction_W = port.direction_W;
+  bore.radius = 0.5 * port.diameter - kPortWallAllowance;
+  bore.axial_begin = 0.0;
+  bore.axial_end = bore_length;
+  load.walls.push_back(bore);
+  // Its mouth's edge holds the backbone between the last disk inside and the first outside.
+  statics::Wall mouth = bore;
+  mouth.name = "port mouth";
+  mouth.shape = statics::WallShape::Ring;
+  mouth.point_W = bore.point_W + bore_length * port.direction_W;
+  load.walls.push_back(mouth);
   return load;
 }
 
@@ -338,9 +368,15 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
     // reach): the arm snaps to another. Seek one from this step's planned shape with the last
     // step's directions, the geometric ones, and then every cable as the first step has it (all
     // pulled in, or all paid out in a retraction): which of them a cold solve converges with
-    // differs from step to step. One it finds is an equilibrium of this step, reported as a
-    // restart (docs/planning.md).
-    for (const auto& d : {dirs, geometric_directions(), uniform}) {
+    // differs from step to step. A retraction's step last tries the friction state its shape had
+    // on the way in (the insertion's directions, which the step carries): an equilibrium of this
+    // very shape, and one friction can hold, since a hole's friction may take any value up to its
+    // sliding limit. One it finds is an equilibrium of this step, reported as a restart
+    // (docs/planning.md).
+    std::vector<std::vector<statics::FrictionDirection>> candidates{dirs, geometric_directions(), uniform};
+    if (result.retraction && static_cast<int>(step.directions.size()) == model.cable_count())
+      candidates.push_back(step.directions);
+    for (const auto& d : candidates) {
       auto cold = attempt(d, nullptr, true);
       if (cold.is_converged()) {
         out = std::move(cold);
@@ -391,6 +427,11 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
   for (const auto& w : out.wall_forces)
     if (w.force_W.norm() > step.wall_force) {
       step.wall_force = w.force_W.norm();
+      step.wall_force_disk = w.disk;
+    }
+  for (const auto& w : out.wall_contacts)
+    if (w.force > step.wall_force) {
+      step.wall_force = w.force;
       step.wall_force_disk = w.disk;
     }
   return true;

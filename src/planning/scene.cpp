@@ -1,5 +1,6 @@
 #include "slender/planning/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -45,6 +46,28 @@ double port_offset(const Scene& scene) {
   // The two axes are perpendicular (validated): the offset is the part of w along neither.
   const Vector3 n = c.axis_direction_W.cross(scene.port.direction_W);
   return std::abs(n.normalized().dot(w));
+}
+
+double port_mouth_reach(const Scene& scene) {
+  const Combustor& c = scene.combustor;
+  const Port& port = scene.port;
+  const Vector3& a = c.axis_direction_W;
+  const Vector3& d = port.direction_W;  // square to a (validated): it keeps its length under P = I − a·aᵀ
+  const Vector3 side = d.cross(a);
+  const Vector3 e = port.entry_W - c.axis_point_W;
+  const Vector3 e_perp = e - e.dot(a) * a;
+  const double R_p = 0.5 * port.diameter, R_o = c.outer_radius();
+  // The bore's line at angle ψ around the axis, e + t·d + R_p·(cos ψ·a + sin ψ·side), leaves the
+  // outer liner where |w₀ + t·d| = R_o with w₀ its point at t = 0 off the engine axis (the part
+  // along a does not count): the smaller root of t² + 2(w₀·d)t + |w₀|² − R_o² = 0.
+  constexpr int kSamples = 720;
+  double deepest = port.length;
+  for (int k = 0; k < kSamples; ++k) {
+    const Vector3 w0 = e_perp + R_p * std::sin(2 * std::numbers::pi * k / kSamples) * side;
+    const double b = w0.dot(d), disc = b * b - w0.squaredNorm() + R_o * R_o;
+    if (disc >= 0) deepest = std::max(deepest, -b - std::sqrt(disc));
+  }
+  return deepest - port.length;
 }
 
 void validate_scene(Scene& scene) {

@@ -418,13 +418,13 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
       result.min_wall_gap_wall = c.wall;
     }
   }
+  VectorX contact_gradient(nq);
   for (size_t a = 0; a < e.contacts.size(); ++a) {
     const int i = e.contacts[a];
     const WallCandidate c = wall_candidate(model, i);
     Vector6 W;
-    disk_gap(p.load.walls[c.wall], disk_radius(model, c.disk), disk_half_thickness(model, c.disk),
-             e.terms.kinematics.X_WD[c.disk], &W);
-    const Vector3 force_W = s.lambda[i] * W.head<3>();
+    wall_gap_gradient(model, p.load, e.terms, i, contact_gradient, &W);
+    const Vector3 force_W = wall_contact_force(p.load.walls[c.wall], W, s.lambda[i]);
     result.wall_contacts.push_back({c.wall, p.load.walls[c.wall].name, c.disk, s.lambda[i], e.gaps[i], force_W});
     result.wall_forces.push_back({c.disk, force_W});
   }

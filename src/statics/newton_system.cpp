@@ -147,7 +147,7 @@ void evaluate_derivatives(const Problem& p, const State& s, Evaluation& e) {
     Matrix6 H;
     for (int i : e.contacts) {
       wall_gap_gradient(model, p.load, e.terms, i, gradient, &W, &H);
-      add_wall_hessian(model, s.q, e.terms, i, s.lambda[i], W, H, e.dQ_dq);
+      add_wall_hessian(model, p.load, s.q, e.terms, i, s.lambda[i], W, H, e.dQ_dq);
     }
   }
   if (p.mode != Mode::Displacement) return;

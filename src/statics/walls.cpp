@@ -65,6 +65,102 @@ double disk_gap_at(const Wall& wall, double r, double h, const Vector3& p, const
   return g;
 }
 
+// The gap of the segment from a to b (radius r) to a ring's edge (WallShape::Ring), where the
+// segment crosses the ring's plane at p_m = a + s·(b − a), s = −t_a/(t_b − t_a) with t the axial
+// position from the ring's centre:  g = R − ρ(p_m) − r;  +inf where the segment does not cross the
+// plane (t_a < 0 ≤ t_b, or t_b < 0 ≤ t_a: at a disk on the plane, the segment that ends there),
+// or crosses it further than R + r from the axis (not through the opening: let go). With (Ga, Gb)
+// = (∂g/∂a, ∂g/∂b): with Δ = t_b − t_a, d = b − a and e the radial direction at p_m,
+//   ∂g/∂a = −(1 − s)·e + (t_b/Δ²)·(e·d)·ν,   ∂g/∂b = −s·e − (t_a/Δ²)·(e·d)·ν   (ν the axis);
+// their sum, the contact's force per unit λ, is perpendicular to the segment.
+double ring_gap_at(const Wall& ring, double r, const Vector3& a, const Vector3& b, Vector3* Ga, Vector3* Gb) {
+  const Vector3& axis = ring.direction_W;
+  const double ta = (a - ring.point_W).dot(axis), tb = (b - ring.point_W).dot(axis);
+  if (!((ta < 0 && tb >= 0) || (tb < 0 && ta >= 0))) return std::numeric_limits<double>::infinity();
+  const double delta = tb - ta, s = -ta / delta;
+  const Vector3 d = b - a;
+  const Vector3 w = a + s * d - ring.point_W;
+  const Vector3 radial = w - w.dot(axis) * axis;
+  const double rho = radial.norm();
+  if (rho > ring.radius + r) return std::numeric_limits<double>::infinity();
+  if (Ga && Gb) {
+    const Vector3 e = rho > 0 ? Vector3(radial / rho) : Vector3(axis.unitOrthogonal());
+    const double ed = e.dot(d);
+    *Ga = -(1 - s) * e + (tb / (delta * delta)) * ed * axis;
+    *Gb = -s * e - (ta / (delta * delta)) * ed * axis;
+  }
+  return ring.radius - rho - r;
+}
+
+// The radius of the segment that ends at disk b: the larger of its two disks' (the base disk as
+// the first joint's).
+double segment_radius(const model::RobotModel& model, int b) {
+  return std::max(disk_radius(model, std::max(1, b - 1)), disk_radius(model, b));
+}
+
+// How each coordinate moves a disk: ξ_c = (∂p/∂q_c, w_c) for the coordinates proximal of it, with
+// the joint of each (for the chain's order) and its lever p − o_{j+1}.
+struct DiskMotion {
+  int moved = 0;
+  Matrix6X xi;
+  std::vector<int> joint_of;
+  std::vector<Vector3> lever;
+};
+
+DiskMotion disk_motion(const model::RobotModel& model, const ConfigurationTerms& terms, int disk) {
+  const auto& X_WD = terms.kinematics.X_WD;
+  const auto& v = terms.twists.v_W;
+  const auto& w = terms.twists.w_W;
+  const Vector3& p = X_WD[disk].translation();
+  DiskMotion m;
+  if (disk == 0) return m;
+  const model::Joint& last = model.joints()[disk - 1];
+  m.moved = last.coordinate + last.dof;
+  m.xi.resize(6, m.moved);
+  m.joint_of.resize(m.moved);
+  m.lever.resize(m.moved);
+  for (int ji = 0; ji < disk; ++ji) {
+    const model::Joint& j = model.joints()[ji];
+    for (int k = j.coordinate; k < j.coordinate + j.dof; ++k) {
+      m.joint_of[k] = ji;
+      m.lever[k] = p - X_WD[ji + 1].translation();
+      m.xi.col(k).head<3>() = v.col(k) + w.col(k).cross(m.lever[k]);
+      m.xi.col(k).tail<3>() = w.col(k);
+    }
+  }
+  return m;
+}
+
+// The change of a disk's motion at a fixed wrench (W_p at its centre, W_phi), W·∂ξ_c/∂q_d, added to dQ:
+//   d distal of c: ∂ξ_c/∂q_d = (w_c × ξ_d^p, 0);
+//   d proximal of c: the chain distal of d turns with w_d, ∂ξ_c/∂q_d = (w_d × ξ_c^p, w_d × w_c);
+//   the same joint: its own step's second derivatives.
+void add_motion_change(const model::RobotModel& model, const VectorX& q, const ConfigurationTerms& terms,
+                       const DiskMotion& m, const Vector3& W_p, const Vector3& W_phi, MatrixX& dQ) {
+  const auto& X_WD = terms.kinematics.X_WD;
+  const auto& w = terms.twists.w_W;
+  for (int c = 0; c < m.moved; ++c) {
+    const Vector3 a_c = W_p.cross(w.col(c));                                         // W_p·(w_c × x) = a_c·x
+    const Vector3 b_c = Vector3(m.xi.col(c).head<3>()).cross(W_p) + Vector3(w.col(c)).cross(W_phi);  // ·w_d
+    for (int d = 0; d < m.moved; ++d) {
+      if (m.joint_of[d] > m.joint_of[c]) {
+        dQ(c, d) += a_c.dot(m.xi.col(d).head<3>());
+      } else if (m.joint_of[d] < m.joint_of[c]) {
+        dQ(c, d) += b_c.dot(w.col(d));
+      } else {
+        const model::Joint& j = model.joints()[m.joint_of[c]];
+        Vector3 P_cd, Omega_cd;
+        joint_step_second_derivatives(j, q, c - j.coordinate, d - j.coordinate, P_cd, Omega_cd);
+        const Matrix3& R_WP = X_WD[m.joint_of[c]].linear();
+        const Vector3 v_cd = R_WP * P_cd, w_cd = R_WP * Omega_cd;
+        dQ(c, d) += W_p.dot(v_cd + w_cd.cross(m.lever[c]) +
+                            Vector3(w.col(c)).cross(Vector3(w.col(d)).cross(m.lever[c]))) +
+                    W_phi.dot(w_cd);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 int wall_candidate_count(const model::RobotModel& model, const Load& load) {
@@ -75,10 +171,15 @@ WallCandidate wall_candidate(const model::RobotModel& model, int index) {
   return {index / model.joint_count(), index % model.joint_count() + 1};
 }
 
-bool wall_holds(const Wall& wall, const Vector3& p_W) {
+bool wall_holds(const Wall& wall, double radius, double half_thickness, const Isometry3& X_WD) {
+  const Vector3& p_W = X_WD.translation();
   if (wall.shape != WallShape::Plane) {
+    // Any part of the disk in the range: its centre within its half extent along the axis,
+    // r·√(1 − c²) + h·|c| with c the cosine of its tilt from the axis.
     const double t = (p_W - wall.point_W).dot(wall.direction_W);
-    if (t < wall.axial_begin || t > wall.axial_end) return false;
+    const double c = std::min(1.0, std::abs(X_WD.linear().col(2).dot(wall.direction_W)));
+    const double extent = radius * std::sqrt(1.0 - c * c) + half_thickness * c;
+    if (t + extent < wall.axial_begin || t - extent > wall.axial_end) return false;
   }
   if (wall.hole_radius > 0) {
     const Vector3 w = p_W - wall.hole_point_W;
@@ -126,25 +227,57 @@ void evaluate_wall_gaps(const model::RobotModel& model, const Load& load, const 
   for (int i = 0; i < count; ++i) {
     const WallCandidate c = wall_candidate(model, i);
     const Wall& wall = load.walls[c.wall];
-    gaps[i] = wall_holds(wall, X_WD[c.disk].translation())
-                  ? disk_gap(wall, disk_radius(model, c.disk), disk_half_thickness(model, c.disk), X_WD[c.disk])
-                  : std::numeric_limits<double>::infinity();
+    if (wall.shape == WallShape::Ring) {
+      gaps[i] = ring_gap_at(wall, segment_radius(model, c.disk), X_WD[c.disk - 1].translation(),
+                            X_WD[c.disk].translation(), nullptr, nullptr);
+      continue;
+    }
+    const double r = disk_radius(model, c.disk), h = disk_half_thickness(model, c.disk);
+    gaps[i] = wall_holds(wall, r, h, X_WD[c.disk]) ? disk_gap(wall, r, h, X_WD[c.disk])
+                                                  : std::numeric_limits<double>::infinity();
   }
 }
 
 void wall_gap_gradient(const model::RobotModel& model, const Load& load, const ConfigurationTerms& terms,
                        int candidate, Eigen::Ref<VectorX> gradient, Vector6* pose_gradient, Matrix6* pose_hessian) {
   const WallCandidate c = wall_candidate(model, candidate);
+  const Wall& wall = load.walls[c.wall];
   const auto& X_WD = terms.kinematics.X_WD;
-  Vector6 W;
-  disk_gap(load.walls[c.wall], disk_radius(model, c.disk), disk_half_thickness(model, c.disk), X_WD[c.disk], &W,
-           pose_hessian);
-  if (pose_gradient) *pose_gradient = W;
-  gradient.setZero();
-  // ∂g/∂q_c = ∂g/∂p·(v_c + w_c × (p − o_{j(c)+1})) + (n × ∂g/∂n)·w_c, for the joints proximal of the disk.
-  const Vector3& p = X_WD[c.disk].translation();
   const auto& v = terms.twists.v_W;
   const auto& w = terms.twists.w_W;
+  gradient.setZero();
+  if (wall.shape == WallShape::Ring) {
+    // g(a, b) of the segment's two ends: ∂g/∂q_c = Ga·∂a/∂q_c + Gb·∂b/∂q_c.
+    const double r = segment_radius(model, c.disk);
+    const Vector3 &a = X_WD[c.disk - 1].translation(), &b = X_WD[c.disk].translation();
+    Vector3 Ga, Gb;
+    ring_gap_at(wall, r, a, b, &Ga, &Gb);
+    if (pose_gradient) *pose_gradient << Ga, Gb;
+    if (pose_hessian) {
+      // Central differences of the analytic (Ga, Gb) in the six coordinates of (a, b).
+      for (int k = 0; k < 6; ++k) {
+        const Vector3 step = kPoseStep * Vector3::Unit(k % 3);
+        Vector3 Ga_p, Gb_p, Ga_m, Gb_m;
+        ring_gap_at(wall, r, k < 3 ? Vector3(a + step) : a, k < 3 ? b : Vector3(b + step), &Ga_p, &Gb_p);
+        ring_gap_at(wall, r, k < 3 ? Vector3(a - step) : a, k < 3 ? b : Vector3(b - step), &Ga_m, &Gb_m);
+        pose_hessian->col(k) << (Ga_p - Ga_m) / (2 * kPoseStep), (Gb_p - Gb_m) / (2 * kPoseStep);
+      }
+    }
+    for (int ji = 0; ji < c.disk; ++ji) {
+      const model::Joint& j = model.joints()[ji];
+      const Vector3& o = X_WD[ji + 1].translation();
+      for (int k = j.coordinate; k < j.coordinate + j.dof; ++k) {
+        gradient[k] = Gb.dot(v.col(k) + w.col(k).cross(b - o));
+        if (ji < c.disk - 1) gradient[k] += Ga.dot(v.col(k) + w.col(k).cross(a - o));
+      }
+    }
+    return;
+  }
+  Vector6 W;
+  disk_gap(wall, disk_radius(model, c.disk), disk_half_thickness(model, c.disk), X_WD[c.disk], &W, pose_hessian);
+  if (pose_gradient) *pose_gradient = W;
+  // ∂g/∂q_c = ∂g/∂p·(v_c + w_c × (p − o_{j(c)+1})) + (n × ∂g/∂n)·w_c, for the joints proximal of the disk.
+  const Vector3& p = X_WD[c.disk].translation();
   for (int ji = 0; ji < c.disk; ++ji) {
     const model::Joint& j = model.joints()[ji];
     const Vector3 lever = p - X_WD[ji + 1].translation();
@@ -153,55 +286,35 @@ void wall_gap_gradient(const model::RobotModel& model, const Load& load, const C
   }
 }
 
-void add_wall_hessian(const model::RobotModel& model, const VectorX& q, const ConfigurationTerms& terms,
-                      int candidate, double lambda, const Vector6& pose_gradient, const Matrix6& pose_hessian,
-                      MatrixX& dQ) {
+Vector3 wall_contact_force(const Wall& wall, const Vector6& pose_gradient, double lambda) {
+  return wall.shape == WallShape::Ring ? Vector3(lambda * (pose_gradient.head<3>() + pose_gradient.tail<3>()))
+                                       : Vector3(lambda * pose_gradient.head<3>());
+}
+
+void add_wall_hessian(const model::RobotModel& model, const Load& load, const VectorX& q,
+                      const ConfigurationTerms& terms, int candidate, double lambda, const Vector6& pose_gradient,
+                      const Matrix6& pose_hessian, MatrixX& dQ) {
   const WallCandidate cand = wall_candidate(model, candidate);
-  const auto& X_WD = terms.kinematics.X_WD;
-  const auto& v = terms.twists.v_W;
-  const auto& w = terms.twists.w_W;
-  const Vector3& p = X_WD[cand.disk].translation();
-  const Vector3 W_p = lambda * pose_gradient.head<3>(), W_phi = lambda * pose_gradient.tail<3>();
-  const model::Joint& last = model.joints()[cand.disk - 1];
-  const int moved = last.coordinate + last.dof;
-  // ξ_c = (∂p/∂q_c, w_c): the disk's motion per unit q̇_c; joint_of for the order of the chain.
-  Matrix6X xi(6, moved);
-  std::vector<int> joint_of(moved);
-  std::vector<Vector3> lever(moved);
-  for (int ji = 0; ji < cand.disk; ++ji) {
-    const model::Joint& j = model.joints()[ji];
-    for (int k = j.coordinate; k < j.coordinate + j.dof; ++k) {
-      joint_of[k] = ji;
-      lever[k] = p - X_WD[ji + 1].translation();
-      xi.col(k).head<3>() = v.col(k) + w.col(k).cross(lever[k]);
-      xi.col(k).tail<3>() = w.col(k);
-    }
-  }
-  // The wrench's change with the pose: ξ_cᵀ·λH·ξ_d.
-  dQ.topLeftCorner(moved, moved).noalias() += xi.transpose() * (lambda * pose_hessian) * xi;
-  // The motion's change at a fixed wrench, W·∂ξ_c/∂q_d:
-  //   d distal of c: ∂ξ_c/∂q_d = (w_c × ξ_d^p, 0);
-  //   d proximal of c: the chain distal of d turns with w_d, ∂ξ_c/∂q_d = (w_d × ξ_c^p, w_d × w_c);
-  //   the same joint: its own step's second derivatives.
-  for (int c = 0; c < moved; ++c) {
-    const Vector3 a_c = W_p.cross(w.col(c));                                       // W_p·(w_c × x) = a_c·x
-    const Vector3 b_c = Vector3(xi.col(c).head<3>()).cross(W_p) + Vector3(w.col(c)).cross(W_phi);  // ·w_d
-    for (int d = 0; d < moved; ++d) {
-      if (joint_of[d] > joint_of[c]) {
-        dQ(c, d) += a_c.dot(xi.col(d).head<3>());
-      } else if (joint_of[d] < joint_of[c]) {
-        dQ(c, d) += b_c.dot(w.col(d));
-      } else {
-        const model::Joint& j = model.joints()[joint_of[c]];
-        Vector3 P_cd, Omega_cd;
-        joint_step_second_derivatives(j, q, c - j.coordinate, d - j.coordinate, P_cd, Omega_cd);
-        const Matrix3& R_WP = X_WD[joint_of[c]].linear();
-        const Vector3 v_cd = R_WP * P_cd, w_cd = R_WP * Omega_cd;
-        dQ(c, d) += W_p.dot(v_cd + w_cd.cross(lever[c]) + Vector3(w.col(c)).cross(Vector3(w.col(d)).cross(lever[c]))) +
-                    W_phi.dot(w_cd);
+  if (load.walls[cand.wall].shape == WallShape::Ring) {
+    // Two points, a = disk − 1 and b = disk, each moved by its own chain: the gradient's change with
+    // the points, Σ_xy J_xᵀ·λH_xy·J_y (J_x the position rows of ξ at x), and each point's motion's
+    // change at its fixed force λ·G_x.
+    const DiskMotion motion[2] = {disk_motion(model, terms, cand.disk - 1), disk_motion(model, terms, cand.disk)};
+    for (int x = 0; x < 2; ++x)
+      for (int y = 0; y < 2; ++y) {
+        const DiskMotion &mx = motion[x], &my = motion[y];
+        if (mx.moved == 0 || my.moved == 0) continue;
+        dQ.topLeftCorner(mx.moved, my.moved).noalias() +=
+            mx.xi.topRows<3>().transpose() * (lambda * pose_hessian.block<3, 3>(3 * x, 3 * y)) * my.xi.topRows<3>();
       }
-    }
+    for (int x = 0; x < 2; ++x)
+      add_motion_change(model, q, terms, motion[x], lambda * pose_gradient.segment<3>(3 * x), Vector3::Zero(), dQ);
+    return;
   }
+  // The wrench's change with the pose, ξ_cᵀ·λH·ξ_d, and the motion's change at a fixed wrench.
+  const DiskMotion m = disk_motion(model, terms, cand.disk);
+  dQ.topLeftCorner(m.moved, m.moved).noalias() += m.xi.transpose() * (lambda * pose_hessian) * m.xi;
+  add_motion_change(model, q, terms, m, lambda * pose_gradient.head<3>(), lambda * pose_gradient.tail<3>(), dQ);
 }
 
 void validate_walls(const std::vector<Wall>& walls) {

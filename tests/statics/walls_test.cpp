@@ -110,6 +110,43 @@ VectorX all_gaps(const model::RobotModel& model, const Load& load, const VectorX
   return gaps;
 }
 
+// ∂g/∂q of the candidates and the derivative of their forces λ·∂g/∂q against central differences
+// of the gaps and of the forces.
+void expect_gap_derivatives_match(const model::RobotModel& model, const Load& load, const VectorX& q,
+                                  const std::vector<int>& candidates, const std::vector<double>& lambda) {
+  ConfigurationTerms t;
+  evaluate_terms(model, q, load, direction_mask(uniform_directions(model, FrictionDirection::None)), true, t);
+  const int nq = model.coordinate_count();
+  MatrixX gradients(candidates.size(), nq), dQ = MatrixX::Zero(nq, nq);
+  VectorX g(nq);
+  Vector6 W;
+  Matrix6 H;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    wall_gap_gradient(model, load, t, candidates[i], g, &W, &H);
+    gradients.row(i) = g.transpose();
+    add_wall_hessian(model, load, q, t, candidates[i], lambda[i], W, H, dQ);
+  }
+  const double step = std::getenv("SLENDER_STEP") ? std::atof(std::getenv("SLENDER_STEP")) : 1e-6;
+  double worst_gradient = 0, worst_hessian = 0, scale = 0;
+  for (int d = 0; d < nq; ++d) {
+    VectorX qp = q, qm = q;
+    qp[d] += step;
+    qm[d] -= step;
+    const VectorX gp = all_gaps(model, load, qp), gm = all_gaps(model, load, qm);
+    for (size_t i = 0; i < candidates.size(); ++i)
+      worst_gradient = std::max(worst_gradient, std::abs((gp[candidates[i]] - gm[candidates[i]]) / (2 * step) - gradients(i, d)));
+    const VectorX col = (wall_Q(model, load, qp, candidates, lambda) - wall_Q(model, load, qm, candidates, lambda)) / (2 * step);
+    Eigen::Index at = 0;
+    const double err = (col - dQ.col(d)).cwiseAbs().maxCoeff(&at);
+    if (std::getenv("SLENDER_DEBUG") && err > 3e-6)
+      fprintf(stderr, "d %d c %ld fd %.9g analytic %.9g\n", d, static_cast<long>(at), col[at], dQ(at, d));
+    worst_hessian = std::max(worst_hessian, err);
+    scale = std::max(scale, col.cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_gradient, 1e-7) << "∂g/∂q [m/rad]";
+  EXPECT_LT(worst_hessian, 1e-6 * std::max(1.0, scale)) << "∂(λ·∂g/∂q)/∂q [N·m/rad], scale " << scale;
+}
+
 TEST(Walls, GapGradientsAndTheirDerivativesMatchFiniteDifferences) {
   // A bent arm and three walls through its disks: a bore around its base axis, a liner outside an
   // axis beside it, a plane across it.
@@ -158,37 +195,57 @@ TEST(Walls, GapGradientsAndTheirDerivativesMatchFiniteDifferences) {
   for (int w = 0; w < 3; ++w)
     EXPECT_TRUE(std::any_of(candidates.begin(), candidates.end(), [&](int i) { return wall_candidate(model, i).wall == w; }))
         << "wall " << w;
+  expect_gap_derivatives_match(model, load, q, candidates, lambda);
+}
+
+TEST(Walls, AMouthsRingHoldsTheSegmentThatCrossesItsPlaneWithExactDerivatives) {
+  // A ring across the bent arm at the segment from disk 49 to 50, its centre 3 mm beside the
+  // crossing point: only that segment is held, its gap is R − ρ − r at the crossing, and its
+  // gradient and its force's derivative match finite differences.
+  const auto& model = default_robot();
+  std::mt19937 rng(5);
+  VectorX q(model.coordinate_count());
+  for (const auto& j : model.joints()) {
+    std::uniform_real_distribution<double> u(0.7 * j.lower, 0.7 * j.upper);
+    for (int k = 0; k < j.dof; ++k) q[j.coordinate + k] = u(rng);
+  }
+  const auto kin = kinematics::forward(model, q);
+  const Vector3 a = kin.X_WD[49].translation(), b = kin.X_WD[50].translation();
+  Wall ring;
+  ring.name = "mouth";
+  ring.shape = WallShape::Ring;
+  ring.direction_W = ((b - a).normalized() + Vector3(0.2, -0.1, 0.1)).normalized();
+  const Vector3 side = ring.direction_W.unitOrthogonal();
+  const double s = 0.4;
+  ring.point_W = a + s * (b - a) + 0.003 * side;
+  ring.radius = 0.003 + disk_radius(model, 50) + 0.002;
+  Load load;
+  load.walls = {ring};
+  const VectorX gaps = all_gaps(model, load, q);
+  std::vector<int> candidates;
+  for (int i = 0; i < gaps.size(); ++i)
+    if (std::isfinite(gaps[i])) candidates.push_back(i);
+  ASSERT_EQ(candidates.size(), 1u);
+  EXPECT_EQ(wall_candidate(model, candidates[0]).disk, 50);
+  // The crossing point by bisection along the segment.
+  double lo = 0, hi = 1;
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    ((a + mid * (b - a) - ring.point_W).dot(ring.direction_W) < 0 ? lo : hi) = mid;
+  }
+  const Vector3 w = a + lo * (b - a) - ring.point_W;
+  const double rho = (w - w.dot(ring.direction_W) * ring.direction_W).norm();
+  EXPECT_NEAR(gaps[candidates[0]], ring.radius - rho - disk_radius(model, 50), 1e-12);
+  expect_gap_derivatives_match(model, load, q, candidates, {2.5});
+  // The contact's force on the segment is perpendicular to it and pushes it towards the axis.
   ConfigurationTerms t;
-  evaluate_terms(model, q, load, direction_mask(uniform_directions(model, FrictionDirection::None)), true, t);
-  const int nq = model.coordinate_count();
-  MatrixX gradients(candidates.size(), nq), dQ = MatrixX::Zero(nq, nq);
-  VectorX g(nq);
+  evaluate_terms(model, q, load, direction_mask(uniform_directions(model, FrictionDirection::None)), false, t);
+  VectorX g(model.coordinate_count());
   Vector6 W;
-  Matrix6 H;
-  for (size_t i = 0; i < candidates.size(); ++i) {
-    wall_gap_gradient(model, load, t, candidates[i], g, &W, &H);
-    gradients.row(i) = g.transpose();
-    add_wall_hessian(model, q, t, candidates[i], lambda[i], W, H, dQ);
-  }
-  const double step = std::getenv("SLENDER_STEP") ? std::atof(std::getenv("SLENDER_STEP")) : 1e-6;
-  double worst_gradient = 0, worst_hessian = 0, scale = 0;
-  for (int d = 0; d < nq; ++d) {
-    VectorX qp = q, qm = q;
-    qp[d] += step;
-    qm[d] -= step;
-    const VectorX gp = all_gaps(model, load, qp), gm = all_gaps(model, load, qm);
-    for (size_t i = 0; i < candidates.size(); ++i)
-      worst_gradient = std::max(worst_gradient, std::abs((gp[candidates[i]] - gm[candidates[i]]) / (2 * step) - gradients(i, d)));
-    const VectorX col = (wall_Q(model, load, qp, candidates, lambda) - wall_Q(model, load, qm, candidates, lambda)) / (2 * step);
-    Eigen::Index at = 0;
-    const double err = (col - dQ.col(d)).cwiseAbs().maxCoeff(&at);
-    if (std::getenv("SLENDER_DEBUG") && err > 3e-6)
-      fprintf(stderr, "d %d c %ld fd %.9g analytic %.9g\n", d, static_cast<long>(at), col[at], dQ(at, d));
-    worst_hessian = std::max(worst_hessian, err);
-    scale = std::max(scale, col.cwiseAbs().maxCoeff());
-  }
-  EXPECT_LT(worst_gradient, 1e-7) << "∂g/∂q [m/rad]";
-  EXPECT_LT(worst_hessian, 1e-6 * std::max(1.0, scale)) << "∂(λ·∂g/∂q)/∂q [N·m/rad], scale " << scale;
+  wall_gap_gradient(model, load, t, candidates[0], g, &W);
+  const Vector3 force = wall_contact_force(ring, W, 2.5);
+  EXPECT_NEAR(force.dot((b - a).normalized()), 0.0, 1e-12);
+  EXPECT_LT(force.dot(w - w.dot(ring.direction_W) * ring.direction_W), 0.0);
 }
 
 // The complementarity of a solution's walls: every contact with λ ≥ 0 and g = 0, every other held

@@ -40,6 +40,17 @@
 
 namespace slender::planning {
 
+/// How the port's wall is in the statics (InsertionOptions::port_contact).
+enum class PortWall {
+  /// A penalty on the disk centres (statics::Channel): it pushes from 0.2 mm inside the measured
+  /// clearance and fades over one segment past the mouth. The default.
+  Penalty,
+  /// Rigid walls of the engine's active set (statics::Wall, experimental: docs/planning.md): the
+  /// bore on the disks' rims, to where it meets the outer liner, and the mouth's edge as a ring on
+  /// the backbone segment that crosses it.
+  Rim,
+};
+
 struct InsertionOptions {
   double step = 0.001;          ///< feed step [m]
   double payload_mass = paper::kToolMass;  ///< tool payload carried through the insertion [kg]
@@ -64,6 +75,7 @@ struct InsertionOptions {
   /// it is pushed back rather than passing through (experimental: docs/planning.md). Off: the
   /// statics sees no wall, and the loaded arm may be reported inside it.
   bool port_contact = false;
+  PortWall port_wall = PortWall::Penalty;  ///< how the port's wall is modelled (port_contact)
   /// Where the feed stops; NaN: full insertion (tip at the path's end).
   double final_feed = std::numeric_limits<double>::quiet_NaN();
   statics::Options statics;     ///< defaults: stability not checked (a plan solves hundreds of shapes)

@@ -101,6 +101,12 @@ Scene default_scene(double first_section_length = 0.055);
 /// Distance of the port axis from the engine axis [m] (r_c of model-notes §6).
 double port_offset(const Scene& scene);
 
+/// How far past its length the port's bore reaches on its deepest side [m]: the bore ends where it
+/// meets the outer liner, a curve that lies in the plane square to its axis only when the axis
+/// passes through the engine's; offset by r_c the liner there is tilted by about r_c/R_o across
+/// it (0.46 mm over the default port's radius).
+double port_mouth_reach(const Scene& scene);
+
 /// Checks the scene on its own: positive sizes, unit directions (normalised in place), the port
 /// axis perpendicular to the engine axis, its inner end on the outer liner (within 1 mm), the feed
 /// tube fitting the port, the repair patch's offset within half the outer liner's circumference.

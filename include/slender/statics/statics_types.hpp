@@ -45,6 +45,11 @@ enum class WallShape {
   InsideCylinder,   ///< the disks stay inside: a port's bore, the outer liner
   OutsideCylinder,  ///< the disks stay outside: the inner liner
   Plane,            ///< the disks stay on the side the normal points to: an axial wall
+  /// An edge: a circle (centre point_W, axis direction_W, radius) that the arm passes through,
+  /// the mouth of a port. It holds the segment between two adjacent disks that crosses its plane,
+  /// not the disks: the segment's crossing point stays within radius − the segment's radius of
+  /// the axis (statics/walls.hpp).
+  Ring,
 };
 
 /// A rigid wall the disks' rims may rest on: a unilateral contact of the active set (model-notes
@@ -57,8 +62,9 @@ struct Wall {
   /// Unit axis (cylinder), or the plane's unit normal pointing into the free side, in W.
   Vector3 direction_W = Vector3::UnitZ();
   double radius = 0.0;                     ///< (cylinder) [m]
-  /// (cylinder) The wall holds a disk whose centre's axial position (p − point)·direction lies in
-  /// [axial_begin, axial_end] [m]; outside that range the disk is not held (the port's mouth).
+  /// (cylinder) The wall holds a disk some part of which lies in [axial_begin, axial_end] of the
+  /// axial position (p − point)·direction [m]: its centre within its half extent along the axis of
+  /// the range; a disk wholly outside it is not held (past the port's mouth).
   double axial_begin = -std::numeric_limits<double>::infinity();
   double axial_end = std::numeric_limits<double>::infinity();
   /// A hole through the wall (the port through the outer liner): a disk whose centre lies within

@@ -14,6 +14,12 @@
 /// rounded off over 1e-3 (at most 0.6 µm on the default disks) so that g is smooth where the
 /// farther face swaps.
 ///
+/// A ring (WallShape::Ring, a port's mouth) holds the segment from disk i − 1 to disk i where it
+/// crosses the ring's plane, at p_m: g = R − ρ(p_m) − r with r the larger of the two disks' radii
+/// (a capsule between them, as the clearance checker measures the backbone); candidate (ring, i).
+/// Its pose gradient is (∂g/∂p_{i−1}, ∂g/∂p_i), the two ends' positions, and the contact's force
+/// λ·(∂g/∂p_{i−1} + ∂g/∂p_i) is perpendicular to the segment.
+///
 /// Each (wall, disk) is a candidate contact with multiplier λ ≥ 0: g ≥ 0, λ·g = 0. One per disk,
 /// not per rim: a disk square to a wall touches it with both rims at once, and two contacts
 /// there would be the same constraint twice (no unique forces, a singular Newton system). Its
@@ -38,8 +44,9 @@ struct WallCandidate {
 int wall_candidate_count(const model::RobotModel& model, const Load& load);
 WallCandidate wall_candidate(const model::RobotModel& model, int index);
 
-/// Whether the wall holds a disk centred at p_W (its axial range, its hole).
-bool wall_holds(const Wall& wall, const Vector3& p_W);
+/// Whether the wall holds a disk (rim radius, half thickness, pose X_WD): some part of it in the
+/// wall's axial range (a cylinder), its centre outside the wall's hole.
+bool wall_holds(const Wall& wall, double radius, double half_thickness, const Isometry3& X_WD);
 
 /// The gap of a disk (rim radius, half thickness, pose X_WD with its axis as z) to the wall [m],
 /// with, when asked, its gradient with respect to the disk's pose, (∂g/∂p, n × ∂g/∂n) (a
@@ -57,16 +64,20 @@ void evaluate_wall_gaps(const model::RobotModel& model, const Load& load, const 
                         VectorX& gaps);
 
 /// ∂g/∂q of one candidate (coordinates), from the terms' kinematics and twists; its pose gradient
-/// and derivative when asked (for add_wall_hessian).
+/// and derivative when asked (for add_wall_hessian; a ring's: of its segment's two ends).
 void wall_gap_gradient(const model::RobotModel& model, const Load& load, const ConfigurationTerms& terms,
                        int candidate, Eigen::Ref<VectorX> gradient, Vector6* pose_gradient = nullptr,
                        Matrix6* pose_hessian = nullptr);
 
+/// The force in W [N] of a contact with multiplier λ on the arm, from its pose gradient: on the
+/// disk's centre, or (a ring) on the segment.
+Vector3 wall_contact_force(const Wall& wall, const Vector6& pose_gradient, double lambda);
+
 /// Adds λ·∂²g/∂q² of one candidate to dQ (coordinates × coordinates): the derivative of its
 /// generalized force λ·∂g/∂q, from its pose gradient and derivative.
-void add_wall_hessian(const model::RobotModel& model, const VectorX& q, const ConfigurationTerms& terms,
-                      int candidate, double lambda, const Vector6& pose_gradient, const Matrix6& pose_hessian,
-                      MatrixX& dQ);
+void add_wall_hessian(const model::RobotModel& model, const Load& load, const VectorX& q,
+                      const ConfigurationTerms& terms, int candidate, double lambda, const Vector6& pose_gradient,
+                      const Matrix6& pose_hessian, MatrixX& dQ);
 
 /// @throws InvalidArgument naming the wall for a non-unit direction, a negative radius or an
 /// empty axial range.
