@@ -69,6 +69,8 @@ TEST(Cli, MalformedRequestsExitTwoWithAMessage) {
   expect_refused("navigate --follow loaded --no-statics", "--follow loaded needs the statics");
   expect_refused("navigate --follow sideways", "--follow");
   expect_refused("navigate --port-contact --no-statics", "--port-contact needs the statics");
+  expect_refused("navigate --port-wall rim", "--port-wall rim needs --port-contact");
+  expect_refused("navigate --port-contact --port-wall soft", "--port-wall");
   const auto bad_config = write_temp("bad-config.yaml", "sections_deg: [1, 2]\n");
   expect_refused("fk --config " + bad_config, ":1");
 }

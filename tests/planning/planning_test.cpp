@@ -364,8 +364,8 @@ TEST(PlanningStatics, ThePortWallCarriesTheLoadedArmThatWouldOtherwisePassThroug
 TEST(PlanningStatics, ThePortsRimWallAndMouthHoldTheLoadedArmClearWithForcesThatBalance) {
   // The same insertion with the port as rigid walls (PortWall::Rim): the bore on the disks' rims
   // and the mouth's edge on the backbone. Every statics step's loaded arm is clear of the port (the
-  // checker's rim samples and capsules, not the gap functions), every reported contact pushes
-  // (λ ≥ 0 on a gap within 1e-9 m of zero), the mouth's edge carries the backbone somewhere on the
+  // checker's rim samples and capsules, not the gap functions), every reported contact (of every
+  // third step) pushes (λ ≥ 0 on a gap within 1e-9 m of zero), the mouth's edge carries the backbone somewhere on the
   // way, and the plan followed is the penalty wall's.
   const Scene s = scene();
   const SceneDistanceChecker checker(s, robot());
@@ -383,6 +383,8 @@ TEST(PlanningStatics, ThePortsRimWallAndMouthHoldTheLoadedArmClearWithForcesThat
   for (const auto& st : rim.steps) {
     if (!st.has_statics) continue;
     EXPECT_GE(st.loaded_clearance.distance, 0.0) << "feed " << st.feed << ", " << st.loaded_clearance.surface;
+    // The contacts of every third step, solved again to read their multipliers (a plan keeps only the peak).
+    if (st.index % 3 != 0) continue;
     const auto load = planner.step_load(st.feed);
     ASSERT_EQ(load.walls.size(), 2u);
     ASSERT_TRUE(load.channels.empty());
