@@ -110,6 +110,17 @@ VectorX all_gaps(const model::RobotModel& model, const Load& load, const VectorX
   return gaps;
 }
 
+// Joint angles drawn within 70 % of every interlock (a bent arm), from a seed.
+VectorX bent_configuration(const model::RobotModel& model, unsigned seed) {
+  std::mt19937 rng(seed);
+  VectorX q(model.coordinate_count());
+  for (const auto& j : model.joints()) {
+    std::uniform_real_distribution<double> u(0.7 * j.lower, 0.7 * j.upper);
+    for (int k = 0; k < j.dof; ++k) q[j.coordinate + k] = u(rng);
+  }
+  return q;
+}
+
 // ∂g/∂q of the candidates and the derivative of their forces λ·∂g/∂q against central differences
 // of the gaps and of the forces.
 void expect_gap_derivatives_match(const model::RobotModel& model, const Load& load, const VectorX& q,
@@ -151,12 +162,7 @@ TEST(Walls, GapGradientsAndTheirDerivativesMatchFiniteDifferences) {
   // A bent arm and three walls through its disks: a bore around its base axis, a liner outside an
   // axis beside it, a plane across it.
   const auto& model = default_robot();
-  std::mt19937 rng(3);
-  VectorX q(model.coordinate_count());
-  for (const auto& j : model.joints()) {
-    std::uniform_real_distribution<double> u(0.7 * j.lower, 0.7 * j.upper);
-    for (int k = 0; k < j.dof; ++k) q[j.coordinate + k] = u(rng);
-  }
+  const VectorX q = bent_configuration(model, 3);
   const Isometry3& X_WB = model.X_WB();
   const auto kin = kinematics::forward(model, q);
   // Each wall a few millimetres from one disk's centre: a bore around the base axis, a liner
@@ -203,12 +209,7 @@ TEST(Walls, AMouthsRingHoldsTheSegmentThatCrossesItsPlaneWithExactDerivatives) {
   // crossing point: only that segment is held, its gap is R − ρ − r at the crossing, and its
   // gradient and its force's derivative match finite differences.
   const auto& model = default_robot();
-  std::mt19937 rng(5);
-  VectorX q(model.coordinate_count());
-  for (const auto& j : model.joints()) {
-    std::uniform_real_distribution<double> u(0.7 * j.lower, 0.7 * j.upper);
-    for (int k = 0; k < j.dof; ++k) q[j.coordinate + k] = u(rng);
-  }
+  const VectorX q = bent_configuration(model, 5);
   const auto kin = kinematics::forward(model, q);
   const Vector3 a = kin.X_WD[49].translation(), b = kin.X_WD[50].translation();
   Wall ring;
