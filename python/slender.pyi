@@ -189,7 +189,8 @@ class DeflectionPoint:
 class StiffnessSweep:
     unloaded: StaticsResult
     points: list[DeflectionPoint]
-    ok: bool
+    ok: bool  # status == "complete"
+    status: str  # "complete", "unloaded failed" or "point failed"
     message: str
 
 def stiffness(robot: Robot, sections: ArrayLike, payloads_kg: Sequence[float], hold: str = "displacement",

@@ -287,7 +287,15 @@ void bind_stiffness(py::module_& m) {
   py::class_<W>(m, "StiffnessSweep", "Tool deflection under payload (test iv in model form)")
       .def_readonly("unloaded", &W::unloaded, "The inverse solve that set the shape")
       .def_readonly("points", &W::points)
-      .def_readonly("ok", &W::ok, "Every solve converged within the rated loads")
+      .def_property_readonly("ok", &W::is_complete, "Every solve converged within the rated loads")
+      .def_property_readonly("status", [](const W& w) {
+        switch (w.status) {
+          case statics::SweepStatus::Complete: return "complete";
+          case statics::SweepStatus::UnloadedFailed: return "unloaded failed";
+          case statics::SweepStatus::PointFailed: return "point failed";
+        }
+        return "?";
+      }, "'complete', 'unloaded failed' (the shape's inverse) or 'point failed' (a loaded solve)")
       .def_readonly("message", &W::message);
   m.def("stiffness", &stiffness, py::arg("robot"), py::arg("sections"), py::arg("payloads_kg"),
         py::arg("hold") = "displacement", py::arg("friction") = "pull", py::arg("options") = py::none(),

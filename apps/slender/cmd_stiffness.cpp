@@ -40,7 +40,7 @@ int stiffness(const StiffnessOptions& o, std::ostream& out, std::ostream& err) {
   const auto sweep = statics::stiffness_sweep(model, configuration, payloads, setting.hold, directions);
   if (o.robot.json) write_json(out, io::stiffness_sweep_to_json(model, setting, sweep));
   else out << io::stiffness_sweep_text(setting, sweep);
-  if (!sweep.ok) {
+  if (!sweep.is_complete()) {
     err << "slender: " << sweep.message << "\n";
     return kExitAnswerNo;
   }

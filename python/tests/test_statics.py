@@ -147,6 +147,7 @@ def test_external_force_and_moment(robot, cc_q, cc_loaded):
 def test_stiffness_sweep(robot):
     sweep = slender.stiffness(robot, slender.shape(robot, "cc"), [0.0, 0.0454])
     assert sweep.ok, sweep.message
+    assert sweep.status == "complete"
     assert len(sweep.points) == 2
     assert sweep.points[0].deflection == pytest.approx(0.0, abs=1e-9)
     assert sweep.points[1].deflection > 0

@@ -48,7 +48,7 @@ nlohmann::json stiffness_sweep_to_json(const model::RobotModel& model, const Sti
   j["shape"] = s.shape;
   j["hold"] = statics::to_string(s.hold);
   j["base"] = s.file_base ? "robot file" : "test rig (model-notes §5)";
-  j["ok"] = sweep.ok;
+  j["ok"] = sweep.is_complete();
   j["message"] = sweep.message;
   j["all_stable"] = all_stable;
   j["unloaded_tool_W"] = transform_to_json(sweep.unloaded.X_WT);

@@ -21,7 +21,7 @@ StiffnessSweep stiffness_sweep(const model::RobotModel& model, const kinematics:
     return sweep;
   }
   const Vector3 p0 = sweep.unloaded.X_WT.translation();
-  sweep.ok = true;
+  sweep.status = SweepStatus::Complete;
   const VectorX straight = VectorX::Zero(model.coordinate_count());
   VectorX previous;  // the previous payload's loaded shape; empty for the first
   const auto converged = [](const StaticsResult& x) { return x.status == Status::Converged; };
@@ -60,8 +60,8 @@ StiffnessSweep stiffness_sweep(const model::RobotModel& model, const kinematics:
     point.displacement_W = point.result.X_WT.translation() - p0;
     point.deflection = point.displacement_W.norm();
     point.max_tension = point.result.tensions.maxCoeff();
-    if (point.result.status != Status::Converged && sweep.ok) {
-      sweep.ok = false;
+    if (point.result.status != Status::Converged && sweep.is_complete()) {
+      sweep.status = SweepStatus::PointFailed;
       sweep.message = fmt::format("payload {:.1f} g: {}", m * 1e3, point.result.brief_report());
     }
     previous = point.result.joint_angles;

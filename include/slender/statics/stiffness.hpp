@@ -34,11 +34,19 @@ struct DeflectionPoint {
 /// A payload at or below this is the unloaded reference point [kg].
 inline constexpr double kUnloadedPayload = 1e-7;
 
+/// How a sweep ended.
+enum class SweepStatus {
+  Complete,        ///< every solve converged within the rated loads
+  UnloadedFailed,  ///< the inverse that sets the shape did not converge: no points
+  PointFailed,     ///< a loaded solve did not converge or exceeded a rating (the first named in message)
+};
+
 struct StiffnessSweep {
   StaticsResult unloaded;      ///< the inverse solve that set the shape
   std::vector<DeflectionPoint> points;
-  bool ok = false;             ///< every solve converged within the rated loads
+  SweepStatus status = SweepStatus::UnloadedFailed;
   std::string message;         ///< which solve failed, when one did
+  bool is_complete() const { return status == SweepStatus::Complete; }
 };
 
 /// @throws InvalidArgument for a negative payload or a configuration beyond an interlock.
