@@ -74,6 +74,18 @@ TEST(RobustnessLong, QuarterMillimetreStepsWithTheToolAndThePortsWallPass200mm) 
   EXPECT_GE(plan["restarted_steps"].get<int>(), 1);
 }
 
+// The 1 mm retraction with 150 g and the port's wall stopped at 203 mm (section 10 planned 0.05°
+// inside its interlock sum; every warm, walked and pseudo-time attempt and the three cold restarts
+// stalled). Cold with the friction state the shape had on the way in it converges: the last
+// restart of a retraction step (docs/planning.md). Retracting from 260 mm meets the same step.
+TEST(RobustnessLong, TheHeavyRetractionWithThePortsWallPasses203mm) {
+  const auto r = run_cli("navigate --retract --port-contact --payload-g 150 --to-feed-mm 260 --json --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto plan = nlohmann::json::parse(r.output)["retraction"];
+  EXPECT_TRUE(plan["complete"].get<bool>());
+  EXPECT_GE(plan["restarted_steps"].get<int>(), 1);
+}
+
 TEST(RobustnessLong, TheRetractionWithThePortsWallPasses660mm) {
   expect_no_solver_failure("navigate --retract --port-contact");
 }
