@@ -162,6 +162,10 @@ def test_bad_planning_requests(robot, scene, cli):
         slender.Planner(robot, scene, follow="sideways")
     with pytest.raises(slender.InvalidArgument, match="needs the statics"):
         slender.Planner(robot, scene, with_statics=False, port_contact=True)
+    with pytest.raises(slender.InvalidArgument, match="port_wall: 'soft' is not one of penalty, rim"):
+        slender.Planner(robot, scene, port_contact=True, port_wall="soft")
+    with pytest.raises(slender.InvalidArgument, match="'rim' needs port_contact"):
+        slender.Planner(robot, scene, port_wall="rim")
     with pytest.raises(slender.InvalidArgument, match="payload_kg: -1 is out of range"):
         slender.Planner(robot, scene, payload_kg=-1.0)
     with pytest.raises(slender.InvalidArgument, match="waypoints_W: expected an array of shape"):
