@@ -22,10 +22,13 @@ namespace slender::cli {
 namespace {
 
 // The viewer's page with the mission's plan embedded, or empty when this build has none.
-std::string report_viewer_page(const planning::PlanningSetup& s, const std::string& plan_json) {
+// With the repair patch placed where the mission mapped it (`site`: when the insertion is complete).
+std::string report_viewer_page(const planning::PlanningSetup& s, const std::string& plan_json,
+                               const std::optional<planning::WorkSite>& site, const planning::PatchOptions& patch) {
 #if SLENDER_HAS_VIEWER
   if (!viewer::page_is_bundled()) return {};
-  const net::ViewerApi api(s.robot, s.scene);
+  net::ViewerApi api(s.robot, s.scene);
+  if (site) api.set_work_site(*site, patch);
   // At most 120 steps of the disks and the tool (the report stays a few MB).
   nlohmann::json data = {{"robot", api.robot()}, {"scene", api.scene()},
                          {"plan", api.plan_frames(nlohmann::json::parse(plan_json), "insertion.json", 120, false)}};
@@ -33,6 +36,8 @@ std::string report_viewer_page(const planning::PlanningSetup& s, const std::stri
 #else
   (void)s;
   (void)plan_json;
+  (void)site;
+  (void)patch;
   return {};
 #endif
 }
@@ -77,8 +82,11 @@ int mission(const MissionOptions& o_in, std::ostream& out, std::ostream& err) {
   // index.html: the report of it all, with the 3D view when this build has the viewer.
   const std::string text = io::mission_text(model, s->scene.tool.mass, options, r);
   std::string viewer_page;
+  // The work site the patch was mapped from (planning::run_mission's).
+  std::optional<planning::WorkSite> site;
+  if (r.patch) site = planning::work_site(*s->planner, r.plan);
   for (const auto& [name, content] : files)
-    if (name == "insertion.json") viewer_page = report_viewer_page(*s, content);
+    if (name == "insertion.json") viewer_page = report_viewer_page(*s, content, site, options.patch);
   files.emplace_back("index.html", io::mission_report_html("slender mission", r.is_done(), text, files, viewer_page));
   std::vector<std::string> names;
   for (const auto& [name, content] : files) {

@@ -2,6 +2,7 @@
 // (docs/viewer.md), backed by the same library calls as the other commands.
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -10,6 +11,8 @@
 #include "slender/io/json_output.hpp"
 #include "slender/io/scene_file.hpp"
 #include "slender/net/viewer_api.hpp"
+#include "slender/planning/setup.hpp"
+#include "slender/planning/work_site.hpp"
 #if SLENDER_HAS_VIEWER
 #include "server.hpp"
 #endif
@@ -48,9 +51,27 @@ int view(const ViewOptions& o, std::ostream& out, std::ostream& err) {
     if (!in) throw ParseError(o.plan_path, 0, "", "cannot open the plan");
     plan = io::parse_json(in, o.plan_path);
   }
-  const net::ViewerApi api(std::move(model), std::move(scene), plan, o.plan_path);
+  net::ViewerApi api(model, scene, plan, o.plan_path);
   // A plan that is not one fails now, not in the browser.
   if (!plan.is_null()) api.plan_frames(plan, o.plan_path);
+  // The repair patch is placed from the work site, the body at full insertion (kinematic, as
+  // `slender reach` does it): a robot or scene the planner cannot take gets the view without it.
+  try {
+    planning::InsertionOptions options;
+    options.with_statics = false;
+    const auto setup = planning::make_planning(std::move(model), std::move(scene), std::nullopt, options);
+    const auto insertion = setup->planner->insert();
+    if (insertion.is_complete()) {
+      planning::PatchOptions patch;
+      patch.offset = setup->scene.repair_patch.circumferential_offset;
+      api.set_work_site(planning::work_site(*setup->planner, insertion), patch);
+    } else {
+      err << "slender: warning: the repair patch is not drawn: the insertion to the work site is not complete ("
+          << insertion.message << ")\n";
+    }
+  } catch (const Error& e) {
+    err << "slender: warning: the repair patch is not drawn: " << e.what() << "\n";
+  }
   if (!viewer::page_is_bundled())
     err << "slender: warning: this build has no 3D page (not bundled: no node_modules at build time); the JSON API "
            "works\n";

@@ -16,6 +16,7 @@
 #include "slender/io/statics_output.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "slender/kinematics/forward_kinematics.hpp"
+#include "slender/planning/work_site.hpp"
 #include "slender/statics/solvers.hpp"
 
 namespace slender::net {
@@ -97,8 +98,19 @@ ApiResponse error(int status, const std::string& field, const std::string& messa
 
 }  // namespace
 
+// The patch's surface as drawn: a grid this many points a side.
+constexpr int kPatchSurface = 9;
+
 ViewerApi::ViewerApi(model::RobotModel model, planning::Scene scene, json plan, std::string plan_name)
-    : model_(std::move(model)), scene_(std::move(scene)), plan_(std::move(plan)), plan_name_(std::move(plan_name)) {}
+    : model_(std::move(model)), scene_(std::move(scene)), plan_(std::move(plan)), plan_name_(std::move(plan_name)) {
+  patch_options_.offset = scene_.repair_patch.circumferential_offset;
+}
+
+void ViewerApi::set_work_site(const planning::WorkSite& site, const planning::PatchOptions& options) {
+  site_ = site;
+  patch_options_ = options;
+  patch_options_.progress = nullptr;
+}
 
 json ViewerApi::robot() const {
   json j;
@@ -146,11 +158,56 @@ json ViewerApi::scene() const {
   j["port"] = {{"entry_m", point(p.entry_W)}, {"direction", point(p.direction_W)}, {"diameter_m", p.diameter},
                {"length_m", p.length}, {"inner_end_m", point(p.inner_end_W())}};
   j["feed_tube"] = {{"diameter_m", scene_.feed.tube_diameter}, {"travel_m", scene_.feed.travel}};
-  j["repair_patch"] = {{"circumferential_offset_m", scene_.repair_patch.circumferential_offset}};
+  json patch = {{"circumferential_offset_m", patch_options_.offset}, {"placed", site_.has_value()}};
+  if (site_) {
+    // Every point is the library's own: planning::patch_targets (liner_patch about the work site's
+    // tool and heading) with the patch's size and offset, at 1, 2, the map's and kPatchSurface
+    // points a side: its centre, its corners, the reach map's grid and a finer grid to draw it by.
+    const auto targets = [&](int n) {
+      planning::PatchOptions o = patch_options_;
+      o.points = n;
+      o.progress = nullptr;
+      return planning::patch_targets(scene_, *site_, o);
+    };
+    const auto points_of = [&](const std::vector<planning::ReachTarget>& ts) {
+      json a = json::array();
+      for (const auto& t : ts) a.push_back(point(t.point_W));
+      return a;
+    };
+    const auto centre = targets(1).front();
+    patch["size_m"] = patch_options_.size;
+    patch["points_per_side"] = patch_options_.points;
+    patch["work_site"] = {{"feed_m", site_->feed}, {"tool_m", point(site_->p_WT)}, {"heading", point(site_->heading_W)}};
+    patch["centre_m"] = point(centre.point_W);
+    patch["normal"] = point(centre.normal_W);
+    patch["corners_m"] = points_of(targets(2));
+    patch["points_m"] = points_of(targets(patch_options_.points));
+    patch["surface_points_per_side"] = kPatchSurface;
+    patch["surface_m"] = points_of(targets(kPatchSurface));
+  }
+  j["repair_patch"] = patch;
   json obstacles = json::array();
-  for (const auto& o : scene_.obstacles)
-    obstacles.push_back({{"name", o.name}, {"point_m", point(o.point_W)}, {"point2_m", point(o.point2_W)},
-                         {"radius_m", o.radius}});
+  for (const auto& o : scene_.obstacles) {
+    json ob = {{"name", o.name}};
+    switch (o.kind) {
+      case planning::ObstacleKind::Cylinder:
+        ob.update({{"kind", "cylinder"}, {"point_m", point(o.point_W)}, {"point2_m", point(o.point2_W)},
+                   {"radius_m", o.radius}});
+        break;
+      case planning::ObstacleKind::Plane:
+        ob.update({{"kind", "plane"}, {"point_m", point(o.point_W)}, {"normal", point(o.normal_W)}});
+        break;
+      case planning::ObstacleKind::Box: {
+        const Matrix3& R = o.R_WB;
+        ob.update({{"kind", "box"}, {"point_m", point(o.point_W)}, {"half_extents_m", point(o.half_extents)},
+                   {"rotation", json::array({json::array({R(0, 0), R(0, 1), R(0, 2)}),
+                                             json::array({R(1, 0), R(1, 1), R(1, 2)}),
+                                             json::array({R(2, 0), R(2, 1), R(2, 2)})})}});
+        break;
+      }
+    }
+    obstacles.push_back(ob);
+  }
   j["obstacles"] = obstacles;
   return j;
 }

@@ -15,6 +15,7 @@
 #include "slender/planning/distance.hpp"
 #include "slender/planning/insertion.hpp"
 #include "slender/planning/path.hpp"
+#include "slender/planning/work_site.hpp"
 #include "slender/statics/solvers.hpp"
 #include "test_support.hpp"
 
@@ -131,6 +132,75 @@ TEST(ViewerApi, PlanPlaybackHasEveryStepsPlannedShapeAndTheLoadedOneWhereSolved)
     loaded += s.contains("loaded");
   }
   EXPECT_GT(loaded, 0);
+}
+
+TEST(ViewerApi, TheScenesRepairPatchPointsAreTheLibrarysPatchTargets) {
+  const auto& robot = test::default_robot();
+  planning::Scene scene = planning::default_scene();
+  // Without a work site the patch is not placed: its offset alone.
+  const json unplaced = api().handle("GET", "/api/scene", "", "").body["repair_patch"];
+  EXPECT_FALSE(unplaced["placed"].get<bool>());
+  EXPECT_EQ(unplaced["circumferential_offset_m"].get<double>(), scene.repair_patch.circumferential_offset);
+  EXPECT_FALSE(unplaced.contains("centre_m"));
+  // A work site from a short insertion (the patch lies radially outward of its tool).
+  const planning::SceneDistanceChecker checker{scene, robot};
+  planning::InsertionOptions o;
+  o.final_feed = 0.004;
+  o.with_statics = false;
+  const planning::InsertionPlanner planner(robot, scene, planning::path_from_scene(scene, robot.total_length()), checker, o);
+  const auto site = planning::work_site(planner, planner.insert());
+  planning::PatchOptions options;
+  options.size = 0.030;
+  options.points = 4;
+  options.offset = 0.012;
+  ViewerApi placed(robot, scene);
+  placed.set_work_site(site, options);
+  const auto r = placed.handle("GET", "/api/scene", "", "");
+  ASSERT_EQ(r.status, 200);
+  const json& p = r.body["repair_patch"];
+  ASSERT_TRUE(p["placed"].get<bool>()) << p.dump();
+  EXPECT_EQ(p["size_m"].get<double>(), 0.030);
+  EXPECT_EQ(p["circumferential_offset_m"].get<double>(), 0.012);
+  // Every point served equals planning::patch_targets' (bit for bit: JSON keeps the doubles).
+  const auto expect_points = [&](const json& served, int n) {
+    planning::PatchOptions at = options;
+    at.points = n;
+    const auto targets = planning::patch_targets(scene, site, at);
+    ASSERT_EQ(served.size(), targets.size()) << n;
+    for (size_t k = 0; k < targets.size(); ++k)
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(served[k][c].get<double>(), targets[k].point_W[c]) << n << " " << k;
+  };
+  expect_points(json::array({p["centre_m"]}), 1);
+  expect_points(p["corners_m"], 2);
+  expect_points(p["points_m"], 4);
+  expect_points(p["surface_m"], p["surface_points_per_side"].get<int>());
+  // On the outer liner.
+  const Vector3 centre(p["centre_m"][0].get<double>(), p["centre_m"][1].get<double>(), p["centre_m"][2].get<double>());
+  const Vector3 w = centre - scene.combustor.axis_point_W;
+  EXPECT_NEAR((w - scene.combustor.axis_direction_W.dot(w) * scene.combustor.axis_direction_W).norm(),
+              scene.combustor.outer_radius(), 1e-12);
+}
+
+TEST(ViewerApi, TheScenesObstaclesCarryTheirKindAndGeometry) {
+  planning::Scene scene = planning::default_scene();
+  planning::Obstacle box;
+  box.name = "bracket";
+  box.kind = planning::ObstacleKind::Box;
+  box.point_W = Vector3(0.01, 0.02, 0.03);
+  box.half_extents = Vector3(0.001, 0.002, 0.003);
+  planning::Obstacle plane;
+  plane.name = "shield";
+  plane.kind = planning::ObstacleKind::Plane;
+  plane.normal_W = Vector3::UnitY();
+  scene.obstacles = {box, plane};
+  const ViewerApi a(test::default_robot(), scene);
+  const json obstacles = a.handle("GET", "/api/scene", "", "").body["obstacles"];
+  ASSERT_EQ(obstacles.size(), 2u);
+  EXPECT_EQ(obstacles[0]["kind"], "box");
+  EXPECT_EQ(obstacles[0]["half_extents_m"][2].get<double>(), 0.003);
+  EXPECT_EQ(obstacles[0]["rotation"][1][1].get<double>(), 1.0);
+  EXPECT_EQ(obstacles[1]["kind"], "plane");
+  EXPECT_EQ(obstacles[1]["normal"][1].get<double>(), 1.0);
 }
 
 // Random edits of good requests (seeded): every answer is a 200 or a 400 with its field, and

@@ -2,7 +2,8 @@
 // `slender view` on a free loopback port with a short plan, moves a section's slider, reads the
 // page's tension table back and compares it with `slender statics inverse --json` for the same
 // shape to 1e-6 N, hovers over a cable for its tension; plays the plan to its end; takes a screenshot and samples its pixels at the
-// projected first, middle and last disk (the arm is there) and at a corner (the background).
+// projected first, middle and last disk (the arm is there) and at a corner (the background), and
+// beside the repair patch's projected centre (the patch is there).
 //
 // Usage: node tests/viewer/e2e.mjs --slender PATH [--work DIR] [--plan FILE] [--screenshots DIR]
 //   --screenshots DIR also writes the docs' screenshots there (the C-c shape, the plan at three
@@ -142,6 +143,27 @@ try {
   check(samples.background.every((x) => x > 200), `the background is light (${samples.background})`);
   for (const k of ['first', 'middle', 'last'])
     check(far(samples[k], samples.background) > 120, `the arm is at the ${k} disk's projection (${samples[k]} vs ${samples.background})`);
+
+  // The repair patch on the outer liner, with the camera fitted to it: the page draws something
+  // at its projected centre (the server's patch points, planning::patch_targets).
+  const patchAt = await page.evaluate(() => { window.slenderViewer.fitPatch(); return window.slenderViewer.projectPatch(); });
+  check(!!patchAt, 'the scene has the repair patch placed (GET /api/scene repair_patch.placed)');
+  if (patchAt) {
+    const shot = await page.screenshot({ path: path.join(work, 'e2e-patch.png') });
+    const patch = await page.evaluate(async ([b64, p]) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.width; c.height = img.height;
+      const g = c.getContext('2d');
+      g.drawImage(img, 0, 0);
+      // 6 px beside the centre's grid dot: the patch's surface.
+      return Array.from(g.getImageData(Math.round(p.x) + 6, Math.round(p.y) + 6, 1, 1).data.slice(0, 3));
+    }, [shot.toString('base64'), patchAt]);
+    check(patch[0] - patch[2] > 100, `the patch is drawn (orange) at its centre's projection (${patch})`);
+    if (shots) await page.screenshot({ path: path.join(shots, 'viewer-patch.png') });
+  }
 
   if (shots) {
     for (const [name, fraction] of [['viewer-plan-start.png', 0], ['viewer-plan-middle.png', 0.5], ['viewer-plan-end.png', 1]]) {

@@ -81,6 +81,72 @@ function drawScene(s) {
   const port = s.port;
   sceneGroup.add(cylinder(v3(port.entry_m), v3(port.inner_end_m), port.diameter_m / 2,
     new THREE.MeshStandardMaterial({ color: 0x9e9e9e, transparent: true, opacity: 0.35, side: THREE.DoubleSide, depthWrite: false }), true));
+  drawPatch(s.repair_patch);
+  for (const o of s.obstacles || []) drawObstacle(o, c);
+}
+
+// The repair patch on the outer liner: the server's grid of surface points (row-major, axial outer)
+// as a mesh, its edge through the corners, and the reach map's grid points as dots.
+let patchObject = null;
+function drawPatch(p) {
+  patchObject = null;
+  if (!p || !p.placed) return;
+  const n = p.surface_points_per_side, pts = p.surface_m;
+  const position = new Float32Array(pts.flat()), index = [];
+  for (let i = 0; i + 1 < n; ++i) {
+    for (let j = 0; j + 1 < n; ++j) {
+      const a = i * n + j, b = a + 1, c = a + n, d = c + 1;
+      index.push(a, b, d, a, d, c);
+    }
+  }
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.BufferAttribute(position, 3));
+  g.setIndex(index);
+  g.computeVertexNormals();
+  const group = new THREE.Group();
+  group.add(new THREE.Mesh(g, new THREE.MeshStandardMaterial({ color: 0xff8f00, side: THREE.DoubleSide, transparent: true,
+    opacity: 0.75, depthWrite: false })));
+  const edge = [0, n - 1, n * n - 1, n * (n - 1)].map((k) => v3(pts[k]));
+  const borderPoints = [];
+  for (let j = 0; j < n; ++j) borderPoints.push(v3(pts[j]));
+  for (let i = 1; i < n; ++i) borderPoints.push(v3(pts[i * n + n - 1]));
+  for (let j = n - 2; j >= 0; --j) borderPoints.push(v3(pts[(n - 1) * n + j]));
+  for (let i = n - 2; i >= 0; --i) borderPoints.push(v3(pts[i * n]));
+  group.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(borderPoints),
+    new THREE.LineBasicMaterial({ color: 0xe65100 })));
+  const dot = new THREE.SphereGeometry(Math.max(p.size_m / 80, 0.0003), 10, 8);
+  const dotMaterial = new THREE.MeshBasicMaterial({ color: 0x4e342e });
+  for (const q of p.points_m) {
+    const m = new THREE.Mesh(dot, dotMaterial);
+    m.position.copy(v3(q));
+    group.add(m);
+  }
+  group.userData = { corners: edge, centre: v3(p.centre_m) };
+  patchObject = group;
+  sceneGroup.add(group);
+}
+
+// An obstacle as the scene defines it: a cylinder between its two points, a box at its centre
+// and rotation, a plane as a square across the annulus through its point, square to its normal.
+const obstacleMaterial = new THREE.MeshStandardMaterial({ color: 0x6d4c41, transparent: true, opacity: 0.6, side: THREE.DoubleSide });
+function drawObstacle(o, combustor) {
+  let m = null;
+  if (o.kind === 'cylinder') {
+    m = cylinder(v3(o.point_m), v3(o.point2_m), o.radius_m, obstacleMaterial);
+  } else if (o.kind === 'box') {
+    const h = o.half_extents_m;
+    m = new THREE.Mesh(new THREE.BoxGeometry(2 * h[0], 2 * h[1], 2 * h[2]), obstacleMaterial);
+    m.applyMatrix4(matrixOf({ rotation: o.rotation, position_m: o.point_m }));
+  } else if (o.kind === 'plane') {
+    const side = 2 * combustor.outer_radius_m;
+    m = new THREE.Mesh(new THREE.PlaneGeometry(side, side), obstacleMaterial);
+    m.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), v3(o.normal).normalize());
+    m.position.copy(v3(o.point_m));
+  }
+  if (m) {
+    m.name = `obstacle ${o.name}`;
+    sceneGroup.add(m);
+  }
 }
 // The feed tube from the arm's base disk back out through the port.
 function drawFeedTube(base) {
@@ -379,6 +445,10 @@ window.slenderViewer = {
   fit: () => fitCamera(lastDisks),
   // A disk's centre in CSS pixels of the page.
   project(i) { return toPage(lastDisks[i]); },
+  // The repair patch's centre in CSS pixels, or null when it is not drawn.
+  projectPatch() { return patchObject ? toPage(patchObject.userData.centre) : null; },
+  // Frame the camera on the repair patch (for the screenshot and the test).
+  fitPatch() { if (patchObject) fitCamera([...patchObject.userData.corners, patchObject.userData.centre]); },
   // The middle point of a cable's polyline in CSS pixels (to hover over it).
   projectCable(name) {
     const c = lastShape.cables.find((x) => x.name === name);

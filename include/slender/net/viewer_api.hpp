@@ -6,6 +6,7 @@
 /// statics::solve_inverse, io::statics_to_json, io::plan_frames_from_json): the page does no
 /// physics. A malformed request is a 400 whose JSON names the field; nothing a client sends
 /// throws out of handle().
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -15,6 +16,7 @@
 #include "slender/core/error.hpp"
 #include "slender/model/robot_model.hpp"
 #include "slender/planning/scene.hpp"
+#include "slender/planning/work_site.hpp"
 
 namespace slender::net {
 
@@ -54,7 +56,15 @@ class ViewerApi {
   ApiResponse handle(std::string_view method, std::string_view path, std::string_view query,
                      std::string_view body) const;
 
+  /// Places the repair patch: GET /api/scene then serves its centre, corners, grid and surface
+  /// points, all planning::patch_targets(scene, site, …) of the work site (the body at full
+  /// insertion, planning::work_site) with `options`' size, grid and offset. Without it the scene
+  /// gives the patch's offset alone.
+  void set_work_site(const planning::WorkSite& site, const planning::PatchOptions& options);
+
   nlohmann::json robot() const;
+  /// The scene in W: liners, port, feed tube, the repair patch (placed when set_work_site() was
+  /// called) and the obstacles with their kind and geometry.
   nlohmann::json scene() const;
   /// The inverse statics of a request body; @throws RequestError.
   nlohmann::json inverse(const nlohmann::json& request) const;
@@ -75,6 +85,8 @@ class ViewerApi {
   planning::Scene scene_;
   nlohmann::json plan_;
   std::string plan_name_;
+  std::optional<planning::WorkSite> site_;
+  planning::PatchOptions patch_options_;
 };
 
 }  // namespace slender::net
