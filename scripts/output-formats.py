@@ -95,6 +95,7 @@ TITLES = {  # schema → what writes it
     "slender.mission/1": "slender mission --json and out/mission/summary.json",
     "slender.control-hold/1": "slender control hold --json",
     "slender.control-insert/1": "slender control insert --json and --out DIR/closed-loop.json",
+    "slender.closed-loop-steps/1": "control insert --out DIR/closed-loop-steps.json: the loop's steps as a plan's (slender view --plan plays it)",
     "slender.export-urdf-report/1": "slender export urdf --report --json: hinge chain against the arc step",
     "slender.export-frames/1": "slender export frames --json: disk frames, n×16",
     "slender.export-plan-frames/1": "slender export frames --plan FILE --json: every step's disk frames",

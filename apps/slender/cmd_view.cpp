@@ -99,7 +99,8 @@ void register_view_command(CLI::App& app, Action& action) {
   cmd->add_option("--robot", o->robot_path, "Robot file (YAML); default: robots/aeroengine-16dof.yaml");
   cmd->add_option("--scene", o->scene_path, "Scene file (YAML); default: scenes/combustor.yaml");
   cmd->add_option("--plan", o->plan_path,
-                  "A plan to play back: NAME.json of `navigate --out DIR` or insertion.json of `mission --out DIR`");
+                  "A plan to play back: NAME.json of `navigate --out DIR`, insertion.json of `mission --out DIR`, "
+                  "or a closed-loop log, closed-loop-steps.json of `control insert --out DIR`");
   cmd->add_option("--listen", o->listen, "HOST:PORT to serve on (default 127.0.0.1:8024; port 0: any free one)");
   cmd->add_flag("--allow-remote", o->allow_remote,
                 "Also serve on a host that is not loopback (the API solves for whoever asks: only on a trusted network)");

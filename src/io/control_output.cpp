@@ -274,6 +274,42 @@ std::string closed_loop_steps_table(const control::ClosedLoopResult& r, double e
   return t.render();
 }
 
+nlohmann::json closed_loop_steps_to_json(const model::RobotModel& model, const planning::InsertionResult& plan,
+                                         const control::ClosedLoopResult& result) {
+  nlohmann::json j;
+  j["schema"] = "slender.closed-loop-steps/1";
+  j["robot"] = model.description().name;
+  j["motion"] = "closed-loop insertion";
+  j["status"] = control::to_string(result.status);
+  j["partial"] = !result.is_complete() || !plan.is_complete();
+  j["message"] = result.message;
+  nlohmann::json steps = nlohmann::json::array();
+  for (const control::ClosedLoopStep& st : result.steps) {
+    const planning::InsertionStep& open = plan.steps[st.index];
+    const planning::Clearance& c = st.clearance;
+    nlohmann::json s;
+    s["step"] = st.index;
+    s["feed_m"] = st.feed;
+    s["X_WB"] = transform_to_json(open.X_WB);
+    s["joint_angles_rad"] = vector_to_json(st.joint_angles);
+    s["planned_joint_angles_rad"] = vector_to_json(open.joint_angles);
+    s["clearance"] = {{"clearance_m", c.distance}, {"surface", c.surface}, {"robot_part", c.robot_part()},
+                      {"disk", c.disk}, {"section", c.section + 1}};
+    nlohmann::json cables = nlohmann::json::array();
+    for (int k = 0; k < model.cable_count() && k < st.tensions.size() && k < st.displacements.size(); ++k)
+      cables.push_back({{"cable", model.cables()[k].name}, {"tension_n", st.tensions[k]},
+                        {"displacement_m", st.displacements[k]}});
+    s["cables"] = cables;
+    s["tracking_error_m"] = st.tracking.error;
+    s["tracking_met"] = st.tracking.is_met();
+    s["deviation_m"] = st.deviation;
+    s["deviation_disk"] = st.deviation_disk;
+    steps.push_back(s);
+  }
+  j["step_details"] = steps;
+  return j;
+}
+
 std::vector<std::pair<std::string, std::string>> closed_loop_files(const model::RobotModel& model,
                                                                    const planning::InsertionResult& plan,
                                                                    const planning::PlanSummary& open_loop,
@@ -283,6 +319,7 @@ std::vector<std::pair<std::string, std::string>> closed_loop_files(const model::
   std::vector<std::pair<std::string, std::string>> files;
   add_csv_with_sidecar(files, "closed-loop-steps.csv", closed_loop_steps_csv(model, plan, result), steps);
   files.emplace_back("closed-loop.json", closed_loop_to_json(model, plan, open_loop, result, summary).dump(1) + "\n");
+  files.emplace_back("closed-loop-steps.json", closed_loop_steps_to_json(model, plan, result).dump(1) + "\n");
   files.emplace_back("closed-loop-deviation.svg", closed_loop_svg(plan, result, "deviation"));
   files.emplace_back("closed-loop-clearance.svg", closed_loop_svg(plan, result, "clearance"));
   return files;

@@ -53,8 +53,13 @@ TEST(CliControl, InsertWritesItsStepsAndComparesWithThePlan) {
   EXPECT_FALSE(j["partial"].get<bool>());
   EXPECT_EQ(j["closed_loop"]["steps"], 61);
   EXPECT_NEAR(j["closed_loop"]["feed_reached_m"].get<double>(), 0.060, 1e-9);
-  for (const char* f : {"closed-loop-steps.csv", "closed-loop.json", "closed-loop-deviation.svg", "closed-loop-clearance.svg"})
+  for (const char* f : {"closed-loop-steps.csv", "closed-loop.json", "closed-loop-steps.json", "closed-loop-deviation.svg",
+                        "closed-loop-clearance.svg"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  // The steps as a plan's, for `slender view --plan` (tests/net has it played).
+  const auto steps = nlohmann::json::parse(std::ifstream(dir / "closed-loop-steps.json"));
+  EXPECT_EQ(steps["schema"], "slender.closed-loop-steps/1");
+  EXPECT_EQ(steps["step_details"].size(), 61u);
   std::ifstream csv(dir / "closed-loop-steps.csv");
   std::string header;
   std::getline(csv, header);  // a plain CSV: its status is in its sidecar

@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 
 #include "slender/core/error.hpp"
+#include "slender/control/closed_loop.hpp"
 #include "slender/io/configuration_input.hpp"
+#include "slender/io/control_output.hpp"
 #include "slender/io/planning_output.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "slender/planning/distance.hpp"
@@ -201,6 +203,44 @@ TEST(ViewerApi, TheScenesObstaclesCarryTheirKindAndGeometry) {
   EXPECT_EQ(obstacles[0]["rotation"][1][1].get<double>(), 1.0);
   EXPECT_EQ(obstacles[1]["kind"], "plane");
   EXPECT_EQ(obstacles[1]["normal"][1].get<double>(), 1.0);
+}
+
+TEST(ViewerApi, AClosedLoopLogPlaysAsAPlanWithTheArmsShapeAtEveryStep) {
+  // `control insert --out DIR`'s closed-loop-steps.json, of a short closed loop.
+  const auto& robot = test::default_robot();
+  const planning::Scene scene = planning::default_scene();
+  const planning::SceneDistanceChecker checker{scene, robot};
+  planning::InsertionOptions o;
+  o.final_feed = 0.003;
+  const planning::InsertionPlanner planner(robot, scene, planning::path_from_scene(scene, robot.total_length()), checker, o);
+  const auto plan = planner.insert();
+  ASSERT_TRUE(plan.is_complete()) << plan.message;
+  const auto loop = control::run_closed_loop(planner, plan, control::ClosedLoopOptions{});
+  ASSERT_TRUE(loop.is_complete()) << loop.message;
+  ASSERT_FALSE(loop.steps.empty());
+  const json doc = io::closed_loop_steps_to_json(planner.model(), plan, loop);
+  EXPECT_EQ(doc["schema"], "slender.closed-loop-steps/1");
+  const auto r = api().handle("POST", "/api/plan", "", doc.dump());
+  ASSERT_EQ(r.status, 200) << r.body.dump().substr(0, 400);
+  EXPECT_EQ(r.body["motion"], "closed-loop insertion");
+  ASSERT_EQ(r.body["steps"].size(), loop.steps.size());
+  for (size_t i = 0; i < loop.steps.size(); ++i) {
+    const auto& st = loop.steps[i];
+    const json& s = r.body["steps"][i];
+    EXPECT_EQ(s["step"].get<int>(), st.index);
+    EXPECT_EQ(s["feed_m"].get<double>(), st.feed);
+    EXPECT_FALSE(s.contains("loaded"));  // the arm's shape is the one drawn
+    ASSERT_EQ(s["cables"].size(), static_cast<size_t>(robot.cable_count()));
+    EXPECT_EQ(s["cables"][0]["tension_n"].get<double>(), st.tensions[0]);
+    EXPECT_EQ(s["clearance"]["clearance_m"].get<double>(), st.clearance.distance);
+    // The disks drawn are the loop's arm at the step's feed (the planner's frames, to the µm of display).
+    const auto frames = planner.disk_frames(st.feed, st.joint_angles);
+    ASSERT_EQ(s["planned"]["disks"].size(), frames.size());
+    for (size_t d = 0; d < frames.size(); ++d)
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(s["planned"]["disks"][d]["position_m"][c].get<double>(), frames[d].translation()[c], 1e-6)
+            << "step " << i << " disk " << d;
+  }
 }
 
 // Random edits of good requests (seeded): every answer is a 200 or a 400 with its field, and

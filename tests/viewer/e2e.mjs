@@ -3,7 +3,8 @@
 // page's tension table back and compares it with `slender statics inverse --json` for the same
 // shape to 1e-6 N, hovers over a cable for its tension; plays the plan to its end; takes a screenshot and samples its pixels at the
 // projected first, middle and last disk (the arm is there) and at a corner (the background), and
-// beside the repair patch's projected centre (the patch is there).
+// beside the repair patch's projected centre (the patch is there); then plays a short closed-loop
+// log (control insert --out DIR/closed-loop-steps.json) to its end.
 //
 // Usage: node tests/viewer/e2e.mjs --slender PATH [--work DIR] [--plan FILE] [--screenshots DIR]
 //   --screenshots DIR also writes the docs' screenshots there (the C-c shape, the plan at three
@@ -175,6 +176,19 @@ try {
       await page.screenshot({ path: path.join(shots, name) });
     }
   }
+
+  // A closed-loop log plays the same way: `control insert --out DIR`'s closed-loop-steps.json,
+  // loaded through the page's file picker (POST /api/plan), one frame per step.
+  const loopDir = path.join(work, 'loop');
+  execFileSync(slender, ['control', 'insert', '--to-feed-mm', '30', '--out', loopDir], { stdio: ['ignore', 'ignore', 'inherit'] });
+  await page.locator('#plan-file').setInputFiles(path.join(loopDir, 'closed-loop-steps.json'));
+  await page.waitForFunction(() => document.querySelector('#playback h2').textContent.startsWith('Closed loop'), null,
+    { timeout: 20000 });
+  check(Number(await page.locator('#step').getAttribute('max')) === 30, 'a closed-loop log loads with its 31 steps');
+  await page.locator('#play').click();
+  await page.waitForFunction(() => window.slenderViewer.playbackDone(), null, { timeout: 30000 });
+  const loopLast = await page.locator('#step-label').textContent();
+  check(loopLast.startsWith('step 30, feed 30.0 mm'), `the closed-loop log played to its last step (${loopLast})`);
 } finally {
   await browser.close();
   server.kill('SIGTERM');

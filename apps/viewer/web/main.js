@@ -121,7 +121,7 @@ function drawPatch(p) {
     m.position.copy(v3(q));
     group.add(m);
   }
-  group.userData = { corners: edge, centre: v3(p.centre_m) };
+  group.userData = { corners: edge, centre: v3(p.centre_m), tool: v3(p.work_site.tool_m) };
   patchObject = group;
   sceneGroup.add(group);
 }
@@ -358,6 +358,9 @@ function loadPlan(p) {
   $('playback').style.display = p.steps.length ? '' : 'none';
   if (!p.steps.length) return;
   $('step').max = p.steps.length - 1;
+  // A closed-loop log (control insert --out DIR/closed-loop-steps.json) plays the loop's arm.
+  $('playback').querySelector('h2').textContent =
+    p.motion === 'closed-loop insertion' ? 'Closed loop: the arm as the loop left it' : 'Plan';
   // The path the tool followed, and the arm at its last step framed.
   pathGroup.clear();
   const tips = p.steps.map((s) => v3(s.planned.tool.position_m));
@@ -447,8 +450,11 @@ window.slenderViewer = {
   project(i) { return toPage(lastDisks[i]); },
   // The repair patch's centre in CSS pixels, or null when it is not drawn.
   projectPatch() { return patchObject ? toPage(patchObject.userData.centre) : null; },
-  // Frame the camera on the repair patch (for the screenshot and the test).
-  fitPatch() { if (patchObject) fitCamera([...patchObject.userData.corners, patchObject.userData.centre]); },
+  // Frame the camera on the repair patch and the tool at the work site (for the screenshot and the test).
+  fitPatch() {
+    const u = patchObject && patchObject.userData;
+    if (u) fitCamera([...u.corners, u.centre, u.tool]);
+  },
   // The middle point of a cable's polyline in CSS pixels (to hover over it).
   projectCable(name) {
     const c = lastShape.cables.find((x) => x.name === name);

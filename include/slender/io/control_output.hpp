@@ -34,11 +34,20 @@ std::string closed_loop_steps_csv(const model::RobotModel& model, const planning
 std::string closed_loop_svg(const planning::InsertionResult& plan, const control::ClosedLoopResult& result,
                             const std::string& what);
 
+/// Every closed-loop step as a plan's step (schema "slender.closed-loop-steps/1"): `step`,
+/// `feed_m`, the base pose `X_WB` (the plan step's, at its feed), `joint_angles_rad` (the arm's,
+/// where the loop left it at the end of the step), `planned_joint_angles_rad` (the plan's even
+/// split it tracked), its least `clearance` over the step's moves, the `cables`' tensions and motor
+/// displacements, the tracking error and the deviation from the path. io::plan_frames_from_json
+/// reads it as it reads a plan (`slender view --plan`, `export frames --plan`).
+nlohmann::json closed_loop_steps_to_json(const model::RobotModel& model, const planning::InsertionResult& plan,
+                                         const control::ClosedLoopResult& result);
+
 /// The step table of `control insert`: a row every `every_mm` of feed and the last step; a step
 /// whose first move found no equilibrium says so instead of errors.
 std::string closed_loop_steps_table(const control::ClosedLoopResult& result, double every_mm);
 /// What `control insert --out DIR` writes: file name → contents (the steps CSV, the JSON, the
-/// deviation and clearance plots), so that every front end writes the same set.
+/// steps as a plan, closed-loop-steps.json, the deviation and clearance plots), so that every front end writes the same set.
 std::vector<std::pair<std::string, std::string>> closed_loop_files(const model::RobotModel& model,
                                                                    const planning::InsertionResult& plan,
                                                                    const planning::PlanSummary& open_loop,
