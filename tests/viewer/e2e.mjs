@@ -163,7 +163,10 @@ try {
       return Array.from(g.getImageData(Math.round(p.x) + 6, Math.round(p.y) + 6, 1, 1).data.slice(0, 3));
     }, [shot.toString('base64'), patchAt]);
     check(patch[0] - patch[2] > 100, `the patch is drawn (orange) at its centre's projection (${patch})`);
-    if (shots) await page.screenshot({ path: path.join(shots, 'viewer-patch.png') });
+    if (shots) {
+      await page.evaluate(() => { document.getElementById('tip').style.display = 'none'; });  // the hover's, long ago
+      await page.screenshot({ path: path.join(shots, 'viewer-patch.png') });
+    }
   }
 
   if (shots) {
