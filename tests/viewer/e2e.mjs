@@ -2,7 +2,9 @@
 // `slender view` on a free loopback port with a short plan, moves a section's slider, reads the
 // page's tension table back and compares it with `slender statics inverse --json` for the same
 // shape to 1e-6 N, hovers over a cable for its tension; plays the plan to its end; takes a screenshot and samples its pixels at the
-// projected first, middle and last disk (the arm is there) and at a corner (the background).
+// projected first, middle and last disk (the arm is there) and at a corner (the background), and
+// beside the repair patch's projected centre (the patch is there); then plays a short closed-loop
+// log (control insert --out DIR/closed-loop-steps.json) to its end.
 //
 // Usage: node tests/viewer/e2e.mjs --slender PATH [--work DIR] [--plan FILE] [--screenshots DIR]
 //   --screenshots DIR also writes the docs' screenshots there (the C-c shape, the plan at three
@@ -143,6 +145,30 @@ try {
   for (const k of ['first', 'middle', 'last'])
     check(far(samples[k], samples.background) > 120, `the arm is at the ${k} disk's projection (${samples[k]} vs ${samples.background})`);
 
+  // The repair patch on the outer liner, with the camera fitted to it: the page draws something
+  // at its projected centre (the server's patch points, planning::patch_targets).
+  const patchAt = await page.evaluate(() => { window.slenderViewer.fitPatch(); return window.slenderViewer.projectPatch(); });
+  check(!!patchAt, 'the scene has the repair patch placed (GET /api/scene repair_patch.placed)');
+  if (patchAt) {
+    const shot = await page.screenshot({ path: path.join(work, 'e2e-patch.png') });
+    const patch = await page.evaluate(async ([b64, p]) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.width; c.height = img.height;
+      const g = c.getContext('2d');
+      g.drawImage(img, 0, 0);
+      // 6 px beside the centre's grid dot: the patch's surface.
+      return Array.from(g.getImageData(Math.round(p.x) + 6, Math.round(p.y) + 6, 1, 1).data.slice(0, 3));
+    }, [shot.toString('base64'), patchAt]);
+    check(patch[0] - patch[2] > 100, `the patch is drawn (orange) at its centre's projection (${patch})`);
+    if (shots) {
+      await page.evaluate(() => { document.getElementById('tip').style.display = 'none'; });  // the hover's, long ago
+      await page.screenshot({ path: path.join(shots, 'viewer-patch.png') });
+    }
+  }
+
   if (shots) {
     for (const [name, fraction] of [['viewer-plan-start.png', 0], ['viewer-plan-middle.png', 0.5], ['viewer-plan-end.png', 1]]) {
       await page.evaluate((f) => {
@@ -153,6 +179,19 @@ try {
       await page.screenshot({ path: path.join(shots, name) });
     }
   }
+
+  // A closed-loop log plays the same way: `control insert --out DIR`'s closed-loop-steps.json,
+  // loaded through the page's file picker (POST /api/plan), one frame per step.
+  const loopDir = path.join(work, 'loop');
+  execFileSync(slender, ['control', 'insert', '--to-feed-mm', '30', '--out', loopDir], { stdio: ['ignore', 'ignore', 'inherit'] });
+  await page.locator('#plan-file').setInputFiles(path.join(loopDir, 'closed-loop-steps.json'));
+  await page.waitForFunction(() => document.querySelector('#playback h2').textContent.startsWith('Closed loop'), null,
+    { timeout: 20000 });
+  check(Number(await page.locator('#step').getAttribute('max')) === 30, 'a closed-loop log loads with its 31 steps');
+  await page.locator('#play').click();
+  await page.waitForFunction(() => window.slenderViewer.playbackDone(), null, { timeout: 30000 });
+  const loopLast = await page.locator('#step-label').textContent();
+  check(loopLast.startsWith('step 30, feed 30.0 mm'), `the closed-loop log played to its last step (${loopLast})`);
 } finally {
   await browser.close();
   server.kill('SIGTERM');
