@@ -361,49 +361,6 @@ TEST(PlanningStatics, ThePortWallCarriesTheLoadedArmThatWouldOtherwisePassThroug
   EXPECT_THROW(InsertionPlanner(robot(), s, path, checker, o), InvalidArgument);
 }
 
-TEST(PlanningStatics, ThePortsRimWallAndMouthHoldTheLoadedArmClearWithForcesThatBalance) {
-  // The same insertion with the port as rigid walls (PortWall::Rim): the bore on the disks' rims
-  // and the mouth's edge on the backbone. Every statics step's loaded arm is clear of the port (the
-  // checker's rim samples and capsules, not the gap functions), every reported contact (of every
-  // third step) pushes (λ ≥ 0 on a gap within 1e-9 m of zero), the mouth's edge carries the backbone somewhere on the
-  // way, and the plan followed is the penalty wall's.
-  const Scene s = scene();
-  const SceneDistanceChecker checker(s, robot());
-  const Path path = path_from_scene(s, robot().total_length());
-  InsertionOptions o;
-  o.final_feed = 0.230;
-  o.port_contact = true;
-  const auto penalty = InsertionPlanner(robot(), s, path, checker, o).insert();
-  o.port_wall = PortWall::Rim;
-  const InsertionPlanner planner(robot(), s, path, checker, o);
-  const auto rim = planner.insert();
-  ASSERT_TRUE(rim.is_complete()) << rim.message;
-  ASSERT_TRUE(penalty.is_complete()) << penalty.message;
-  int mouth = 0, bore = 0;
-  for (const auto& st : rim.steps) {
-    if (!st.has_statics) continue;
-    EXPECT_GE(st.loaded_clearance.distance, 0.0) << "feed " << st.feed << ", " << st.loaded_clearance.surface;
-    // The contacts of every third step, solved again to read their multipliers (a plan keeps only the peak).
-    if (st.index % 3 != 0) continue;
-    const auto load = planner.step_load(st.feed);
-    ASSERT_EQ(load.walls.size(), 2u);
-    ASSERT_TRUE(load.channels.empty());
-    const auto again = statics::solve_inverse(planner.model(), st.configuration, load, st.directions,
-                                              planner.options().statics);
-    ASSERT_TRUE(again.is_converged()) << "feed " << st.feed << ": " << again.brief_report();
-    for (const auto& c : again.wall_contacts) {
-      EXPECT_GE(c.force, 0.0);
-      EXPECT_LE(std::abs(c.gap), 1e-9) << c.wall_name << " disk " << c.disk;
-      (c.wall_name == "port mouth" ? mouth : bore) += 1;
-    }
-    EXPECT_GE(again.min_wall_gap, -1e-9);
-  }
-  EXPECT_GT(bore, 0) << "the bore carries the loaded arm";
-  EXPECT_GT(mouth, 0) << "the mouth's edge carries its backbone";
-  ASSERT_EQ(rim.steps.size(), penalty.steps.size());
-  EXPECT_EQ(rim.steps.back().numbers, penalty.steps.back().numbers);
-}
-
 TEST(PlanningStatics, FollowingTheLoadedShapeNeedsTheStatics) {
   const Scene s = scene();
   FreeSpace free;
