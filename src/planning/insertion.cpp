@@ -424,14 +424,10 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
   step.statics_iterations = out.iterations;
   step.friction_fraction = out.friction_fraction;
   step.wall_force = 0.0;
+  // A channel's pushes and every rim or ring contact's force (the engine reports both there).
   for (const auto& w : out.wall_forces)
     if (w.force_W.norm() > step.wall_force) {
       step.wall_force = w.force_W.norm();
-      step.wall_force_disk = w.disk;
-    }
-  for (const auto& w : out.wall_contacts)
-    if (w.force > step.wall_force) {
-      step.wall_force = w.force;
       step.wall_force_disk = w.disk;
     }
   return true;

@@ -16,20 +16,13 @@
 #include "slender/planning/scene.hpp"
 #include "slender/planning/trajectory.hpp"
 #include "slender/statics/solvers.hpp"
+#include "planning_test_support.hpp"
 
 namespace slender::planning {
 namespace {
 
-const model::RobotModel& robot() {
-  static const model::RobotModel m = io::load_robot(std::string(SLENDER_SOURCE_DIR) + "/robots/aeroengine-16dof.yaml");
-  return m;
-}
-
-Scene scene() {
-  Scene s = default_scene(robot().sections()[0].length);
-  validate_scene(s);
-  return s;
-}
+const model::RobotModel& robot() { return test::default_robot(); }
+Scene scene() { return test::default_robot_scene(); }
 
 /// A checker that sees no obstacles: the planner knows nothing of how distances are computed.
 class FreeSpace final : public DistanceChecker {

@@ -7,26 +7,18 @@
 #include <cmath>
 #include <string>
 
-#include "slender/io/robot_file.hpp"
 #include "slender/planning/distance.hpp"
 #include "slender/planning/insertion.hpp"
 #include "slender/planning/path.hpp"
 #include "slender/planning/scene.hpp"
 #include "slender/statics/solvers.hpp"
+#include "planning_test_support.hpp"
 
 namespace slender::planning {
 namespace {
 
-const model::RobotModel& robot() {
-  static const model::RobotModel m = io::load_robot(std::string(SLENDER_SOURCE_DIR) + "/robots/aeroengine-16dof.yaml");
-  return m;
-}
-
-Scene scene() {
-  Scene s = default_scene(robot().sections()[0].length);
-  validate_scene(s);
-  return s;
-}
+const model::RobotModel& robot() { return test::default_robot(); }
+Scene scene() { return test::default_robot_scene(); }
 
 TEST(PlanningStatics, ThePortsRimWallAndMouthHoldTheLoadedArmClearWithForcesThatBalance) {
   // The same insertion with the port as rigid walls (PortWall::Rim): the bore on the disks' rims
