@@ -7,7 +7,7 @@
 #
 # Usage: scripts/robustness.sh [build-dir] [out-file]
 #   STEPS="0.25 0.5 1 2 5" PAYLOADS="0 45.4 90.8 125 150" WALLS="in out" to choose a subset.
-#   JOBS=2 runs that many at once.
+#   JOBS=2 runs that many at once; PORT_WALL=penalty|rim chooses the port wall's model (walls in).
 # Runs for as long as it needs (about an hour on two cores at the default matrix); not in CI. A
 # two-minute subset is the `long` test tests/cli/robustness_long_test.cpp.
 set -u
@@ -19,16 +19,18 @@ steps=${STEPS:-"0.25 0.5 1 2 5"}
 payloads=${PAYLOADS:-"0 45.4 90.8 125 150"}
 walls=${WALLS:-"in out"}
 jobs=${JOBS:-1}
+port_wall=${PORT_WALL:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 run_one() {  # step payload walls → one table row
   local step=$1 payload=$2 wall=$3 flag
-  [ "$wall" = in ] && flag=--port-contact || flag=--no-port-contact
+  [ "$wall" = in ] && flag="--port-contact${port_wall:+ --port-wall $port_wall}" || flag=--no-port-contact
   local log="$work/run-$step-$payload-$wall"
   local t0 t1 code
   t0=$(date +%s.%N)
-  "$cli" navigate --retract --step-mm "$step" --payload-g "$payload" "$flag" --table-every-mm 1000 >"$log.out" 2>"$log.err"
+  # shellcheck disable=SC2086  # $flag is one or three words
+  "$cli" navigate --retract --step-mm "$step" --payload-g "$payload" $flag --table-every-mm 1000 >"$log.out" 2>"$log.err"
   code=$?
   t1=$(date +%s.%N)
   local insertion retraction reason
@@ -42,10 +44,10 @@ run_one() {  # step payload walls → one table row
   printf '| %s | %s | %s | %s | %.0f | %s |\n' "$step" "$payload" "$wall" "$verdict" "$(echo "$t1 - $t0" | bc)" "${reason:--}"
 }
 export -f run_one
-export cli work
+export cli work port_wall
 
 {
-  echo "# Robustness matrix: \`slender navigate --retract\` ($(date -u +%Y-%m-%dT%H:%MZ), $(git rev-parse --short HEAD 2>/dev/null))"
+  echo "# Robustness matrix: \`slender navigate --retract${port_wall:+ --port-wall $port_wall}\` ($(date -u +%Y-%m-%dT%H:%MZ), $(git rev-parse --short HEAD 2>/dev/null))"
   echo
   echo "| step mm | payload g | walls | result | s | reason |"
   echo "|---|---|---|---|---|---|"

@@ -11,7 +11,7 @@ import slender
 from documents import assert_same_document
 
 TOL = 1e-12
-STEP_MM, TO_FEED_MM = 5, 200  # a short insertion: a second or so
+STEP_MM, TO_FEED_MM = 5, 240  # a short insertion (a second or so) whose loaded arm meets the port (no wall)
 
 
 @pytest.fixture(scope="module")

@@ -100,6 +100,7 @@ SceneDistanceChecker::SceneDistanceChecker(const Scene& scene, const model::Robo
   }
   tube_radius_ = 0.5 * model.outer_diameter();
   feed_radius_ = 0.5 * scene.feed.tube_diameter;
+  port_mouth_reach_ = port_mouth_reach(scene);
 }
 
 Clearance SceneDistanceChecker::clearance(const std::vector<Isometry3>& X_WD) const {
@@ -131,7 +132,8 @@ Clearance SceneDistanceChecker::clearance(const std::vector<Isometry3>& X_WD) co
     const double r_engine = radial(c, c0, a);
     if (r_engine > casing + r) continue;  // outside the casing: free space
     const double t_port = axial_port(c);
-    const bool near_port = t_port >= -h && t_port <= port.length + h && radial(c, port.entry_W, port.direction_W) < R_p + r;
+    const bool near_port = t_port >= -(r + h) && t_port <= port.length + port_mouth_reach_ + r + h &&
+                           radial(c, port.entry_W, port.direction_W) < R_p + r;
     const bool near_hole = radial(c, port.entry_W, port.direction_W) < R_p + r;  // some rim point may be in the hole
     double max_engine = -1e9, min_engine = 1e9, max_port = -1e9;
     for (int side = -1; side <= 1; side += 2) {
@@ -140,14 +142,18 @@ Clearance SceneDistanceChecker::clearance(const std::vector<Isometry3>& X_WD) co
         const Vector3 p = c + side * h * n + r * (std::cos(psi) * u + std::sin(psi) * v);
         f_engine[k] = radial(p, c0, a);
         f_out[k] = near_hole && in_channel(p) ? -1e9 : f_engine[k];
-        if (near_port) f_port[k] = radial(p, port.entry_W, port.direction_W);
+        // A rim point bears on the port's wall where it is in the bore: past the entry and outside
+        // the outer liner, which the bore meets obliquely (port_mouth_reach); past that it is in the
+        // combustor, where a disk across the mouth has its far side.
+        if (near_port)
+          f_port[k] = axial_port(p) >= 0 && f_engine[k] >= R_o ? radial(p, port.entry_W, port.direction_W) : -1e9;
       }
       max_engine = std::max(max_engine, refined_extreme(f_out, 1));
       min_engine = std::min(min_engine, refined_extreme(f_engine, -1));
       if (near_port) max_port = std::max(max_port, refined_extreme(f_port, 1));
     }
     const int disk = static_cast<int>(i);
-    if (near_port && t_port <= port.length + h) t.offer(R_p - max_port, "port wall", disk, false, section);
+    if (near_port && max_port > -1e8) t.offer(R_p - max_port, "port wall", disk, false, section);
     if (max_engine > -1e8) t.offer(R_o - max_engine, "outer liner", disk, false, section);
     t.offer(min_engine - R_i, "inner liner", disk, false, section);
     const double an = std::min(1.0, std::abs(a.dot(n)));

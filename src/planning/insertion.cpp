@@ -138,10 +138,14 @@ statics::Load InsertionPlanner::step_load(double feed) const {
   bore.axial_begin = 0.0;
   bore.axial_end = bore_length;
   load.walls.push_back(bore);
-  // Its mouth's edge holds the backbone between the last disk inside and the first outside.
-  statics::Wall mouth = bore;
+  // Its two edges, the entry's and the mouth's, hold the backbone between the last disk on one
+  // side and the first on the other.
+  statics::Wall entry = bore;
+  entry.name = "port entry";
+  entry.shape = statics::WallShape::Ring;
+  load.walls.push_back(entry);
+  statics::Wall mouth = entry;
   mouth.name = "port mouth";
-  mouth.shape = statics::WallShape::Ring;
   mouth.point_W = bore.point_W + bore_length * port.direction_W;
   load.walls.push_back(mouth);
   return load;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -63,6 +64,103 @@ double disk_gap_at(const Wall& wall, double r, double h, const Vector3& p, const
     W->tail<3>() = n.cross(Vector3(dg_ds * e));
   }
   return g;
+}
+
+// Whether a disk (centre p, axis n) reaches across an end of a cylinder's axial range: its
+// axial extent r·√(1 − c²) + h·|c| about its centre (c the axis' cosine to the cylinder's) spans
+// axial_begin or axial_end.
+bool straddles_range_end(const Wall& wall, double r, double h, const Vector3& p, const Vector3& n) {
+  if (wall.shape == WallShape::Plane) return false;
+  const double t = (p - wall.point_W).dot(wall.direction_W);
+  const double c = std::min(1.0, std::abs(n.dot(wall.direction_W)));
+  const double extent = r * std::sqrt(1.0 - c * c) + h * c;
+  auto spans = [&](double end) { return std::isfinite(end) && t - extent < end && t + extent > end; };
+  return spans(wall.axial_begin) || spans(wall.axial_end);
+}
+
+// Rim samples of the clipped gap's search, and the golden-section steps that refine the best.
+constexpr int kClipSamples = 48;
+constexpr int kClipRefinements = 48;
+
+// The gap of the part of a disk inside a cylinder's axial range, for a disk across an end of it
+// (the port's bore at its mouth): only that part bears on the wall. The disk is the union of its
+// side's generators x(ψ, s) = p + s·h·n + r·u(ψ), s ∈ [−1, 1]; each is clipped to the range, and
+// the radial distance, convex along a line, is largest at a clipped end. So with φ = ρ inside the
+// cylinder (−ρ outside it)
+//   g = ±R − max_ψ max(φ(x(ψ, s_lo)), φ(x(ψ, s_hi))),
+// the max over ψ found on kClipSamples rim samples and refined by golden sections. Continuous as
+// the disk enters: the first part in is one corner, at the mouth. Its pose gradient, by the
+// envelope theorem at the extreme point x: ∂g/∂p = −k, n × ∂g/∂n = −(x − p) × k with k = ∂φ/∂x,
+// and where x is where a generator crosses the range's end (s follows the pose to stay on it)
+// k − (k·n)/(a·n)·a in place of k. +inf if no part of the disk is in the range.
+double clipped_disk_gap_at(const Wall& wall, double r, double h, const Vector3& p, const Vector3& n, Vector6* W) {
+  const Vector3& a = wall.direction_W;
+  const bool inside = wall.shape == WallShape::InsideCylinder;
+  const Vector3 u0 = n.unitOrthogonal(), v0 = n.cross(u0);
+  const double an = a.dot(n), t_p = (p - wall.point_W).dot(a);
+  struct Extreme {
+    double phi = -std::numeric_limits<double>::infinity();
+    double s = 0;
+    bool crossing = false;
+  };
+  auto phi_at = [&](const Vector3& x) {
+    const Vector3 w = x - wall.point_W;
+    const double rho = (w - w.dot(a) * a).norm();
+    return inside ? rho : -rho;
+  };
+  auto generator = [&](double psi) {
+    const Vector3 ru = r * (std::cos(psi) * u0 + std::sin(psi) * v0);
+    const double t0 = t_p + ru.dot(a), dt = h * an;  // t(s) = t0 + s·dt
+    double lo = -1, hi = 1;
+    bool lo_crossing = false, hi_crossing = false;
+    if (std::abs(dt) < 1e-15) {
+      if (t0 < wall.axial_begin || t0 > wall.axial_end) return Extreme{};
+    } else {
+      // s where the generator meets each end, ordered along s.
+      double s_begin = (wall.axial_begin - t0) / dt, s_end = (wall.axial_end - t0) / dt;
+      if (s_begin > s_end) std::swap(s_begin, s_end);
+      if (s_begin > lo) lo = s_begin, lo_crossing = true;
+      if (s_end < hi) hi = s_end, hi_crossing = true;
+      if (lo > hi) return Extreme{};
+    }
+    const Extreme at_lo{phi_at(p + lo * h * n + ru), lo, lo_crossing};
+    const Extreme at_hi{phi_at(p + hi * h * n + ru), hi, hi_crossing};
+    return at_lo.phi >= at_hi.phi ? at_lo : at_hi;
+  };
+  int best = -1;
+  double best_phi = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < kClipSamples; ++k) {
+    const double phi = generator(2 * std::numbers::pi * k / kClipSamples).phi;
+    if (phi > best_phi) best_phi = phi, best = k;
+  }
+  if (best < 0) return std::numeric_limits<double>::infinity();
+  // Golden sections over the samples either side of the best.
+  const double step = 2 * std::numbers::pi / kClipSamples, golden = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x0 = (best - 1) * step, x1 = (best + 1) * step;
+  double c = x1 - golden * (x1 - x0), d = x0 + golden * (x1 - x0);
+  double fc = generator(c).phi, fd = generator(d).phi;
+  for (int i = 0; i < kClipRefinements; ++i) {
+    if (fc >= fd) {
+      x1 = d, d = c, fd = fc, c = x1 - golden * (x1 - x0), fc = generator(c).phi;
+    } else {
+      x0 = c, c = d, fc = fd, d = x0 + golden * (x1 - x0), fd = generator(d).phi;
+    }
+  }
+  double psi = fc >= fd ? c : d;
+  Extreme e = generator(psi);
+  if (e.phi < best_phi) psi = best * step, e = generator(psi);  // never worse than the best sample
+  const Vector3 x = p + e.s * h * n + r * (std::cos(psi) * u0 + std::sin(psi) * v0);
+  if (W) {
+    const Vector3 w = x - wall.point_W;
+    const Vector3 radial = w - w.dot(a) * a;
+    const double rho = radial.norm();
+    const Vector3 e_rho = rho > 0 ? Vector3(radial / rho) : Vector3(a.unitOrthogonal());
+    Vector3 k = inside ? e_rho : Vector3(-e_rho);
+    if (e.crossing) k -= (k.dot(n) / an) * a;
+    W->head<3>() = -k;
+    W->tail<3>() = -(x - p).cross(k);
+  }
+  return (inside ? wall.radius : -wall.radius) - e.phi;
 }
 
 // The gap of the segment from a to b (radius r) to a ring's edge (WallShape::Ring), where the
@@ -191,19 +289,26 @@ bool wall_holds(const Wall& wall, double radius, double half_thickness, const Is
 double disk_gap(const Wall& wall, double radius, double half_thickness, const Isometry3& X_WD, Vector6* gradient,
                 Matrix6* hessian) {
   const Vector3 p = X_WD.translation(), n = X_WD.linear().col(2);
-  const double g = disk_gap_at(wall, radius, half_thickness, p, n, gradient);
+  // Across an end of the range only the part inside bears (clipped_disk_gap_at); the central
+  // differences below stay with the form the disk has at its pose.
+  const bool clipped = straddles_range_end(wall, radius, half_thickness, p, n);
+  auto gap_at = [&](const Vector3& p_at, const Vector3& n_at, Vector6* W) {
+    return clipped ? clipped_disk_gap_at(wall, radius, half_thickness, p_at, n_at, W)
+                   : disk_gap_at(wall, radius, half_thickness, p_at, n_at, W);
+  };
+  const double g = gap_at(p, n, gradient);
   if (hessian) {
     for (int k = 0; k < 6; ++k) {
       Vector6 plus, minus;
       if (k < 3) {
         const Vector3 d = kPoseStep * Vector3::Unit(k);
-        disk_gap_at(wall, radius, half_thickness, p + d, n, &plus);
-        disk_gap_at(wall, radius, half_thickness, p - d, n, &minus);
+        gap_at(p + d, n, &plus);
+        gap_at(p - d, n, &minus);
       } else {
         const Vector3 axis = Vector3::Unit(k - 3);
         const Vector3 n_plus = Eigen::AngleAxisd(kPoseStep, axis) * n, n_minus = Eigen::AngleAxisd(-kPoseStep, axis) * n;
-        disk_gap_at(wall, radius, half_thickness, p, n_plus, &plus);
-        disk_gap_at(wall, radius, half_thickness, p, n_minus, &minus);
+        gap_at(p, n_plus, &plus);
+        gap_at(p, n_minus, &minus);
       }
       hessian->col(k) = (plus - minus) / (2 * kPoseStep);
     }

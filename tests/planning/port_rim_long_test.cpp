@@ -45,15 +45,21 @@ TEST(PlanningStatics, ThePortsRimWallAndMouthHoldTheLoadedArmClearWithForcesThat
     // The contacts of every third step, solved again to read their multipliers (a plan keeps only the peak).
     if (st.index % 3 != 0) continue;
     const auto load = planner.step_load(st.feed);
-    ASSERT_EQ(load.walls.size(), 2u);
+    ASSERT_EQ(load.walls.size(), 3u);  // the bore, its entry's edge and its mouth's
     ASSERT_TRUE(load.channels.empty());
+    // From the step's own loaded shape and tensions: a cold solve need not find the branch the
+    // plan followed.
+    statics::StaticsResult start;
+    start.joint_angles = st.statics_joint_angles;
+    start.tensions = st.tensions;
     const auto again = statics::solve_inverse(planner.model(), st.configuration, load, st.directions,
-                                              planner.options().statics);
+                                              planner.options().statics, &start);
     ASSERT_TRUE(again.is_converged()) << "feed " << st.feed << ": " << again.brief_report();
     for (const auto& c : again.wall_contacts) {
       EXPECT_GE(c.force, 0.0);
       EXPECT_LE(std::abs(c.gap), 1e-9) << c.wall_name << " disk " << c.disk;
-      (c.wall_name == "port mouth" ? mouth : bore) += 1;
+      if (c.wall_name == "port mouth") ++mouth;
+      if (c.wall_name == "port wall") ++bore;
     }
     EXPECT_GE(again.min_wall_gap, -1e-9);
   }

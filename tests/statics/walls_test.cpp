@@ -249,6 +249,108 @@ TEST(Walls, AMouthsRingHoldsTheSegmentThatCrossesItsPlaneWithExactDerivatives) {
   EXPECT_LT(force.dot(w - w.dot(ring.direction_W) * ring.direction_W), 0.0);
 }
 
+// The largest radial distance of the part of a disk inside [0, end] of a bore's axis, by brute
+// force: points of its side's generators, the generator's own crossing of the end added so that
+// sampling along it does not miss the corner.
+double sampled_clipped_reach(const Wall& bore, double r, double h, const Isometry3& X) {
+  const Vector3 u = X.linear().col(0), v = X.linear().col(1), n = X.linear().col(2), p = X.translation();
+  const Vector3& a = bore.direction_W;
+  auto rho = [&](const Vector3& x) {
+    const Vector3 w = x - bore.point_W;
+    return (w - w.dot(a) * a).norm();
+  };
+  auto in_range = [&](const Vector3& x) {
+    const double t = (x - bore.point_W).dot(a);
+    return t >= bore.axial_begin - 1e-15 && t <= bore.axial_end + 1e-15;
+  };
+  double reach = -std::numeric_limits<double>::infinity();
+  constexpr int kAround = 20000, kAlong = 40;
+  for (int k = 0; k < kAround; ++k) {
+    const double psi = 2 * std::numbers::pi * k / kAround;
+    const Vector3 base = p + r * (std::cos(psi) * u + std::sin(psi) * v);
+    for (int j = 0; j <= kAlong; ++j) {
+      const Vector3 x = base + (-1.0 + 2.0 * j / kAlong) * h * n;
+      if (in_range(x)) reach = std::max(reach, rho(x));
+    }
+    const double s_end = (bore.axial_end - (base - bore.point_W).dot(a)) / (h * a.dot(n));
+    if (std::abs(s_end) <= 1) reach = std::max(reach, rho(base + s_end * h * n));
+  }
+  return reach;
+}
+
+TEST(Walls, ADiskAcrossTheMouthIsHeldOnTheSideOfItInsideTheBore) {
+  // The port's bore (ø16 mm) ending at its mouth, and disks of the default robot tilted by up to
+  // 0.15 rad across the mouth: the gap is that of the disk's part inside the bore (against brute
+  // force), comes on at the first corner in and meets the whole disk's gap as the last goes in,
+  // and its pose gradient matches central differences.
+  const auto& model = default_robot();
+  const double r = disk_radius(model, 40), h = disk_half_thickness(model, 40);
+  Wall bore;
+  bore.name = "port wall";
+  bore.radius = 0.008;
+  bore.axial_begin = 0.0;
+  bore.axial_end = 0.040;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 12; ++trial) {
+    // A disk sagging out of the mouth: its centre below the axis, its axis tilted down.
+    const double tilt = 0.15 * std::abs(u(rng)), turn = std::numbers::pi * u(rng);
+    const Vector3 down(std::cos(turn), std::sin(turn), 0);
+    Isometry3 X = Isometry3::Identity();
+    X.linear() = Eigen::AngleAxisd(tilt, Vector3::UnitZ().cross(down).normalized()).toRotationMatrix() *
+                 Eigen::AngleAxisd(3 * u(rng), Vector3::UnitZ()).toRotationMatrix();
+    // Across the mouth: the centre within 90 % of the disk's axial extent of it.
+    const double c = std::cos(tilt), extent = r * std::sin(tilt) + h * c;
+    X.translation() = 0.0012 * std::abs(u(rng)) * down + Vector3(0, 0, 0.040 + 0.9 * extent * u(rng));
+    const double g = disk_gap(bore, r, h, X);
+    const double reach = sampled_clipped_reach(bore, r, h, X);
+    // Sampling the rim 20,000 times finds its extreme to (2π/20000)²·r/2 ≈ 3e-10 m.
+    if (std::isfinite(reach)) {
+      EXPECT_NEAR(g, bore.radius - reach, 1e-9) << "trial " << trial;
+    } else {
+      EXPECT_TRUE(std::isinf(g)) << "trial " << trial;
+    }
+    if (!std::isfinite(g)) continue;
+    Vector6 W;
+    disk_gap(bore, r, h, X, &W);
+    constexpr double kStep = 1e-7;
+    for (int k = 0; k < 6; ++k) {
+      Isometry3 Xp = X, Xm = X;
+      if (k < 3) {
+        Xp.translation() += kStep * Vector3::Unit(k);
+        Xm.translation() -= kStep * Vector3::Unit(k);
+      } else {
+        Xp.linear() = Eigen::AngleAxisd(kStep, Vector3::Unit(k - 3)) * X.linear();
+        Xm.linear() = Eigen::AngleAxisd(-kStep, Vector3::Unit(k - 3)) * X.linear();
+      }
+      EXPECT_NEAR((disk_gap(bore, r, h, Xp) - disk_gap(bore, r, h, Xm)) / (2 * kStep), W[k], 1e-6)
+          << "trial " << trial << " pose coordinate " << k;
+    }
+  }
+  // Continuity: a disk tilted by 0.1 rad, 1 mm below the axis, moved along it into the bore. Out
+  // of the range it is not held; the first gap held is its leading corner's, and each further
+  // 10 µm of travel changes the gap by less than the travel times its tilt; the last clipped gap
+  // meets the whole disk's closed form to the bore's curvature across the rim (walls.hpp).
+  Isometry3 X = Isometry3::Identity();
+  X.linear() = Eigen::AngleAxisd(0.1, Vector3::UnitY()).toRotationMatrix();
+  double last = std::numeric_limits<double>::infinity();
+  int held = 0;
+  for (double t = 0.046; t > 0.034; t -= 1e-5) {
+    X.translation() = Vector3(0.001, 0, t);
+    const double g = wall_holds(bore, r, h, X) ? disk_gap(bore, r, h, X) : std::numeric_limits<double>::infinity();
+    if (std::isfinite(last)) {
+      ASSERT_TRUE(std::isfinite(g)) << "let go at " << t;
+      EXPECT_LT(std::abs(g - last), 1e-5 * 0.2 + 2e-6) << "at " << t;
+      ++held;
+    }
+    last = g;
+  }
+  EXPECT_GT(held, 500);
+  X.translation() = Vector3(0.001, 0, 0.034);
+  EXPECT_NEAR(disk_gap(bore, r, h, X), bore.radius - sampled_clipped_reach(bore, r, h, X),
+              r * r * 0.01 / (2 * 0.001) + 1e-9);
+}
+
 // The complementarity of a solution's walls: every contact with λ ≥ 0 and g = 0, every other held
 // rim open (g ≥ 0), |λ·g| ≤ 1e-9.
 void expect_complementarity(const model::RobotModel& model, const Load& load, const StaticsResult& r) {

@@ -55,6 +55,7 @@ class SceneDistanceChecker final : public DistanceChecker {
   std::vector<double> disk_radius_, disk_half_thickness_;
   double tube_radius_ = 0.0;     ///< of the backbone capsules [m]
   double feed_radius_ = 0.0;
+  double port_mouth_reach_ = 0.0;  ///< how far past its length the bore's wall reaches (port_mouth_reach) [m]
   double feed_length_ = 0.0;
 };
 

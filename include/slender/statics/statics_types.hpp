@@ -64,7 +64,8 @@ struct Wall {
   double radius = 0.0;                     ///< (cylinder) [m]
   /// (cylinder) The wall holds a disk some part of which lies in [axial_begin, axial_end] of the
   /// axial position (p − point)·direction [m]: its centre within its half extent along the axis of
-  /// the range; a disk wholly outside it is not held (past the port's mouth).
+  /// the range, and a disk across an end on its part inside (walls.hpp); a disk wholly outside it
+  /// is not held (past the port's mouth).
   double axial_begin = -std::numeric_limits<double>::infinity();
   double axial_end = std::numeric_limits<double>::infinity();
   /// A hole through the wall (the port through the outer liner): a disk whose centre lies within

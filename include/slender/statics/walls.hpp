@@ -14,6 +14,15 @@
 /// rounded off over 1e-3 (at most 0.6 µm on the default disks) so that g is smooth where the
 /// farther face swaps.
 ///
+/// A disk across an end of a cylinder's axial range (a disk half in the port's mouth) is held on
+/// its part inside the range alone: the disk is the union of its side's generators
+/// p + s·h·n + r·u(ψ), s ∈ [−1, 1]; each is clipped to the range, and ρ, convex along a line, is
+/// largest at a clipped end, so g = R − max_ψ ρ(clipped ends) (inside; min ρ − R outside), the
+/// max over ψ sampled and refined. The hold so comes on at the first corner in, with that
+/// corner's gap (a hold that switched on with the whole disk's gap jumped by up to h·sin α plus
+/// the sag across the disk), and meets the closed form above when the last corner is in (to its
+/// curvature and face rounding, about a micrometre).
+///
 /// A ring (WallShape::Ring, a port's mouth) holds the segment from disk i − 1 to disk i where it
 /// crosses the ring's plane, at p_m: g = R − ρ(p_m) − r with r the larger of the two disks' radii
 /// (a capsule between them, as the clearance checker measures the backbone); candidate (ring, i).
