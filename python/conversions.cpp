@@ -5,6 +5,7 @@
 
 #include "bindings.hpp"
 #include "slender/core/error.hpp"
+#include "slender/io/configuration_input.hpp"
 #include "slender/io/statics_input.hpp"
 #include "slender/io/text_table.hpp"
 
@@ -13,7 +14,7 @@ namespace slender::python {
 VectorX checked_joint_angles(const model::RobotModel& model, const Eigen::Ref<const VectorX>& q, const std::string& what) {
   // The CLI's words for --joints-deg (io::parse_joints_deg), the argument's name for the flag's.
   if (q.size() != model.coordinate_count())
-    throw InvalidArgument(fmt::format("{}: expected {} joint angles, got {}", what, model.coordinate_count(), q.size()));
+    throw InvalidArgument(io::joint_count_message(model, what, static_cast<std::size_t>(q.size())));
   for (Eigen::Index i = 0; i < q.size(); ++i)
     if (!std::isfinite(q[i])) throw InvalidArgument(fmt::format("{}: item {} '{}' is not a number", what, i + 1, q[i]));
   VectorX checked = q;

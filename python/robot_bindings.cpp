@@ -3,6 +3,7 @@
 
 #include "bindings.hpp"
 #include "slender/io/robot_file.hpp"
+#include "slender/kinematics/configuration.hpp"
 
 namespace slender::python {
 
@@ -35,7 +36,7 @@ std::vector<int> section_dofs(const Robot& r) {
 Eigen::MatrixX2d joint_limits(const Robot& r) {
   Eigen::MatrixX2d limits(r.get().coordinate_count(), 2);
   for (const auto& j : r.get().joints())
-    for (int k = 0; k < j.dof; ++k) limits.row(j.coordinate + k) << j.lower, j.upper;
+    for (int k = 0; k < j.dof; ++k) limits.row(j.coordinate + k) << j.lower_of(k), j.upper_of(k);
   return limits;
 }
 
@@ -52,6 +53,10 @@ void bind_robot(py::module_& m) {
                              "Section-configuration numbers: 1 per 1-DoF section, 2 per 2-DoF section")
       .def_property_readonly("coordinate_count", [](const Robot& r) { return r.get().coordinate_count(); },
                              "Joint coordinates: the length of q")
+      .def_property_readonly("coordinate_names",
+                             [](const Robot& r) { return kinematics::coordinate_names(r.get()); },
+                             "The name of each joint coordinate: 's2j7' (a 1-DoF joint), 's1j3.bend_x', 's1j3.bend_y', "
+                             "'s1j3.twist' (a continuous joint)")
       .def_property_readonly("joint_count", [](const Robot& r) { return r.get().joint_count(); })
       .def_property_readonly("section_count", [](const Robot& r) { return r.get().section_count(); })
       .def_property_readonly("cable_count", [](const Robot& r) { return r.get().cable_count(); })

@@ -32,6 +32,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 SCHEMAS = ROOT / "docs" / "schemas"
 TENSIONS_6N = ",".join(["6"] * 29)
 DISPLACEMENTS_MM = ",".join(["0.05"] * 29)
+TDCR = str(ROOT / "robots" / "tdcr-two-segment.yaml")
 
 # (name, arguments, exit codes accepted, slow). {out} is a fresh directory for the sample's files,
 # {work} the directory of all samples' (a sample may read what an earlier one wrote).
@@ -44,6 +45,11 @@ SAMPLES = [
     ("inverse", ["statics", "inverse", "--shape", "cc", "--json"], {0}, False),
     ("inverse-overload", ["statics", "inverse", "--shape", "cc", "--payload-g", "3000", "--json"], {1}, False),
     ("forward-tension", ["statics", "forward", "--tensions-n", TENSIONS_6N, "--json"], {0}, False),
+    # A continuous backbone that twists: its joint vectors come with their coordinates' names.
+    ("robot-tdcr", ["robot", "show", "--robot", TDCR, "--json"], {0}, False),
+    ("fk-tdcr", ["fk", "--robot", TDCR, "--sections-deg", "30:90,20:330", "--json"], {0}, False),
+    ("forward-tdcr", ["statics", "forward", "--robot", TDCR, "--friction", "none", "--tensions-n", "2,0,0,0,1,0",
+                      "--tool-force-n", "0.05,0,0", "--json"], {0}, False),
     ("forward-displacement", ["statics", "forward", "--displacements-mm", DISPLACEMENTS_MM, "--json"], {0}, False),
     ("forward-mixed", ["statics", "forward", "--displacements-mm", DISPLACEMENTS_MM, "--tensions-n", TENSIONS_6N,
                        "--hold", "s1+=tension", "--json"], {0}, False),

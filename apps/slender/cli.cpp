@@ -117,7 +117,9 @@ void add_configuration_options(CLI::App& app, ConfigurationOptions& options) {
   auto* sections = app.add_option("--sections-deg", options.sections_deg,
                                   "Section configuration in degrees, in section order: one angle for a 1-DoF "
                                   "section, bend:direction for a 2-DoF section (e.g. 90,-5.6,...,5.6:270)");
-  auto* joints = app.add_option("--joints-deg", options.joints_deg, "Every joint angle in degrees, from the base");
+  auto* joints = app.add_option("--joints-deg", options.joints_deg,
+                                "Every joint coordinate in degrees, from the base: one per bevelled or twin-pivot "
+                                "joint, three (bend_x, bend_y, twist) per continuous one");
   auto* file = app.add_option("--config", options.config_file,
                               "Configuration file (YAML/JSON) with sections_deg or joints_deg");
   auto* shape = app.add_option("--shape", options.shape, "A named configuration: straight or cc (model-notes §5)")

@@ -118,3 +118,22 @@ def test_clamp_keeps_joints_within_their_interlocks(robot):
         slender.joints_from_sections(robot, far)
     q = slender.joints_from_sections(robot, far, clamp=True)
     assert np.all(q <= robot.joint_limits[:, 1] + 1e-12) and np.all(q >= robot.joint_limits[:, 0] - 1e-12)
+
+
+def test_a_continuous_robot_names_its_twist_coordinates(cli):
+    """The TDCR's joints have three coordinates each (bend_x, bend_y, twist); the CLI's JSON names
+    them in the same order, and a twist turns the tool about the straight backbone's axis."""
+    import pathlib
+    path = str(pathlib.Path(__file__).resolve().parents[2] / "robots" / "tdcr-two-segment.yaml")
+    tdcr = slender.load_robot(path)
+    assert tdcr.coordinate_count == 60
+    assert tdcr.coordinate_names[:3] == ["s1j1.bend_x", "s1j1.bend_y", "s1j1.twist"]
+    assert cli.json("robot", "show", "--robot", path)["joint_coordinates"] == tdcr.coordinate_names
+    lower, upper = tdcr.joint_limits[2]
+    assert np.isinf(lower) and np.isinf(upper)
+    q = np.zeros(60)
+    q[2::3] = 0.01
+    X = slender.forward(tdcr, q).X_WT
+    assert abs(np.arctan2(X[1, 0], X[0, 0]) - 0.2) < 1e-12
+    with pytest.raises(ValueError, match="3 per continuous joint: bend_x, bend_y, twist"):
+        slender.forward(tdcr, np.zeros(40))

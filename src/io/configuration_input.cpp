@@ -97,10 +97,19 @@ kinematics::SectionConfiguration parse_sections_deg(const model::RobotModel& mod
   return c;
 }
 
+std::string joint_count_message(const model::RobotModel& model, const std::string& what, std::size_t got) {
+  // A robot of 1-DoF joints has one angle per joint; a continuous backbone's joint has more,
+  // and the message says how many and in what order.
+  if (!kinematics::has_multi_coordinate_joints(model))
+    return fmt::format("{}: expected {} joint angles, got {}", what, model.coordinate_count(), got);
+  return fmt::format("{}: expected {} joint coordinates for {} joints ({}), got {}", what, model.coordinate_count(),
+                     model.joint_count(), kinematics::coordinate_layout(model), got);
+}
+
 VectorX parse_joints_deg(const model::RobotModel& model, const std::string& text, const std::string& what) {
   const auto values = parse_number_list(text, what);
   if (static_cast<int>(values.size()) != model.coordinate_count())
-    throw InvalidArgument(fmt::format("{}: expected {} joint angles, got {}", what, model.coordinate_count(), values.size()));
+    throw InvalidArgument(joint_count_message(model, what, values.size()));
   VectorX q(model.coordinate_count());
   for (int i = 0; i < q.size(); ++i) q[i] = units::deg_to_rad(values[i]);
   kinematics::check_joint_limits(model, q);
@@ -149,7 +158,11 @@ VectorX load_configuration_file(const model::RobotModel& model, const std::strin
   if (joints) {
     const YAML::Node& list = require_list(c, *joints, "joint angles");
     if (static_cast<int>(list.size()) != model.coordinate_count())
-      c.fail(joints->line, joints->path, fmt::format("expected a list of {} angles", model.coordinate_count()));
+      c.fail(joints->line, joints->path,
+             kinematics::has_multi_coordinate_joints(model)
+                 ? fmt::format("expected a list of {} joint coordinates ({})", model.coordinate_count(),
+                               kinematics::coordinate_layout(model))
+                 : fmt::format("expected a list of {} angles", model.coordinate_count()));
     const auto values = read_numbers(c, *joints, list.size(), kDeg, kAngle);
     VectorX q = Eigen::Map<const VectorX>(values.data(), static_cast<Eigen::Index>(values.size()));
     try {

@@ -41,6 +41,15 @@ class JsonWriter {
     for (const auto& choice : choices)
       if (choice.value == v) object[key] = choice.word;
   }
+  void optional_number(const char* key, bool applies, double& v, double, const detail::Unit& unit,
+                       const detail::Range& range, const char* meaning) {
+    if (applies) number(key, v, unit, range, meaning, detail::Check::Reader);
+  }
+  template <class E>
+  void optional_choice(const char* key, bool applies, E& v, E, const std::vector<detail::Choice<E>>& choices,
+                       const char* meaning) {
+    if (applies) choice(key, v, choices, meaning);
+  }
   template <class F>
   void map(const char* key, bool applies, F&& visit, const char*) {
     if (!applies) return;
@@ -132,12 +141,17 @@ nlohmann::json parse_json(std::istream& in, const std::string& file) {
   }
 }
 
+void add_coordinate_names(nlohmann::json& j, const model::RobotModel& model, const char* key) {
+  if (kinematics::has_multi_coordinate_joints(model)) j[key] = kinematics::coordinate_names(model);
+}
+
 nlohmann::json configuration_to_json(const model::RobotModel& model, const VectorX& q) {
   const auto c = kinematics::sections_from_joints(model, q);
   nlohmann::json a = nlohmann::json::array();
   for (int s = 0; s < model.section_count(); ++s) {
     nlohmann::json e = {{"section", s + 1}, {"dof", model.sections()[s].dof}, {"theta_rad", c[s].theta}};
     if (model.sections()[s].dof == 2) e["phi_rad"] = c[s].phi;
+    if (kinematics::section_twists(model, s)) e["twist_rad"] = kinematics::section_twist(model, q, s);
     a.push_back(e);
   }
   return a;
@@ -176,8 +190,15 @@ nlohmann::json robot_to_json(const model::RobotModel& model) {
                       {"lower_rad", limit(jt.lower)}, {"upper_rad", limit(jt.upper)},
                       {"face_slope_positive_rad", jt.face_slope_positive},
                       {"face_slope_negative_rad", jt.face_slope_negative}, {"disk_mass_kg", jt.disk_mass}});
+    if (jt.dof > 1) {
+      nlohmann::json kinds = nlohmann::json::array();
+      for (int k = 0; k < jt.dof; ++k) kinds.push_back(model::to_string(jt.coordinate_kind(k)));
+      joints.back()["coordinates"] = kinds;
+    }
+    if (jt.twists) joints.back()["torsional_stiffness_nm_per_rad"] = jt.torsional_stiffness;
   }
   j["joints"] = joints;
+  add_coordinate_names(j, model);
   nlohmann::json cables = nlohmann::json::array();
   for (const auto& c : model.cables()) {
     nlohmann::json pieces = nlohmann::json::array();

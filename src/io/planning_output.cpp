@@ -111,6 +111,7 @@ nlohmann::json plan_steps_to_json(const model::RobotModel& model, const planning
     j["feed_m"] = st.feed;
     j["X_WB"] = transform_to_json(st.X_WB);
     j["joint_angles_rad"] = vector_to_json(st.joint_angles);
+    add_coordinate_names(j, model);
     if (st.has_statics) j["statics_joint_angles_rad"] = vector_to_json(st.statics_joint_angles);
     nlohmann::json cfg = nlohmann::json::array();
     for (size_t s = 0; s < st.configuration.size(); ++s)

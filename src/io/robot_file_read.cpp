@@ -84,6 +84,17 @@ class FieldReader {
   void choice(const char* key, E& v, const std::vector<Choice<E>>& choices, const char*) {
     if (const Entry* e = pick(key, true)) v = read_choice(c_, note(key, *e), choices);
   }
+  /// Read wherever given: compile() refuses a value on a joint it does not belong to, naming it.
+  void optional_number(const char* key, bool, double& v, double default_value, const Unit& unit, const Range& range,
+                       const char*) {
+    const Entry* e = pick(key, false);
+    v = e ? read_number(c_, note(key, *e), unit, range) : default_value;
+  }
+  template <class E>
+  void optional_choice(const char* key, bool, E& v, E default_value, const std::vector<Choice<E>>& choices, const char*) {
+    const Entry* e = pick(key, false);
+    v = e ? read_choice(c_, note(key, *e), choices) : default_value;
+  }
   template <class F>
   void map(const char* key, bool applies, F&& visit, const char*) {
     if (!applies && mode_ == Mode::Resolve) return;

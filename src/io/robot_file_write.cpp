@@ -64,6 +64,15 @@ class YamlWriter {
     for (const auto& choice : choices)
       if (choice.value == v) add(key, choice.word);
   }
+  void optional_number(const char* key, bool applies, double& v, double default_value, const Unit& unit,
+                       const Range& range, const char* meaning) {
+    if (applies && v != default_value) number(key, v, unit, range, meaning, Check::Reader);
+  }
+  template <class E>
+  void optional_choice(const char* key, bool applies, E& v, E default_value, const std::vector<Choice<E>>& choices,
+                       const char* meaning) {
+    if (applies && v != default_value) choice(key, v, choices, meaning);
+  }
   template <class F>
   void map(const char* key, bool applies, F&& visit, const char*) {
     if (!applies) return;
@@ -141,6 +150,22 @@ class TableWriter {
     std::vector<std::string> words;
     for (const auto& choice : choices) words.push_back(fmt::format("`{}`", choice.word));
     row(key, "–", join(words, " \\| "), required_, meaning);
+  }
+  void optional_number(const char* key, bool, double&, double default_value, const Unit& unit, const Range& range,
+                       const char* meaning) {
+    row(key, unit_label(unit), range.text(unit), "no", meaning);
+    (void)default_value;
+  }
+  template <class E>
+  void optional_choice(const char* key, bool, E&, E default_value, const std::vector<Choice<E>>& choices,
+                       const char* meaning) {
+    std::vector<std::string> words;
+    std::string fallback;
+    for (const auto& choice : choices) {
+      words.push_back(fmt::format("`{}`", choice.word));
+      if (choice.value == default_value) fallback = choice.word;
+    }
+    row(key, "–", join(words, " \\| "), fmt::format("no (`{}`)", fallback), meaning);
   }
   template <class F>
   void map(const char* key, bool, F&& visit, const char* meaning) {

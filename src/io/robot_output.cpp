@@ -37,13 +37,23 @@ std::string robot_to_text(const model::RobotModel& model) {
                     "θs− [°]", "disk [g]"});
   for (int i = 0; i < model.joint_count(); ++i) {
     const auto& j = model.joints()[i];
-    const char* axis = j.axis == model::JointAxis::X ? "x" : j.axis == model::JointAxis::Y ? "y" : "xy";
+    const char* axis = j.axis == model::JointAxis::X ? "x" : j.axis == model::JointAxis::Y ? "y" : j.twists ? "xy+twist" : "xy";
     joints.add_row({std::to_string(i + 1), std::to_string(j.section + 1), std::to_string(j.index_in_section + 1), axis,
                     fixed(units::m_to_mm(j.segment_length), 3), fmt::format("{:.5f}", j.stiffness), limit_deg(j.lower),
                     limit_deg(j.upper), fixed(units::rad_to_deg(j.face_slope_positive), 3),
                     fixed(units::rad_to_deg(j.face_slope_negative), 3), fixed(units::kg_to_g(j.disk_mass), 4)});
   }
   text += "Joints (from the base)\n" + joints.render() + "\n";
+  if (model.has_twist()) {
+    // K above is the bending stiffness; a twisting joint's third coordinate has its own.
+    std::string list;
+    for (int s = 0; s < model.section_count(); ++s) {
+      const auto& j = model.joints()[model.sections()[s].first_joint];
+      if (j.twists)
+        list += fmt::format("{}section {} {:.5f} N·m/rad", list.empty() ? "" : ", ", s + 1, j.torsional_stiffness);
+    }
+    text += "Twist: each continuous joint's third coordinate ψ, torsional stiffness G·J/Δℓ: " + list + "\n\n";
+  }
   TextTable cables({"cable", "section", "anchor joint", "gaps", "hole x [mm]", "hole y [mm]", "ø hole [mm]", "EA [N]",
                     "rated [N]", "pretension [N]", "outside [mm]"});
   for (const auto& c : model.cables()) {
@@ -90,6 +100,7 @@ nlohmann::json fk_to_json(const model::RobotModel& model, const VectorX& q, cons
   j["schema"] = "slender.fk/1";
   j["robot"] = model.description().name;
   j["joint_angles_rad"] = vector_to_json(q);
+  add_coordinate_names(j, model);
   j["configuration"] = configuration_to_json(model, q);
   j["X_WT"] = transform_to_json(kin.X_WT);
   if (!tool_only) {

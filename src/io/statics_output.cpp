@@ -23,6 +23,7 @@ SectionSummary summarise(const model::RobotModel& model, const statics::StaticsR
   const auto& sec = model.sections()[s];
   SectionSummary out{1e9, -1e9, 0};
   for (int c = sec.first_coordinate; c < sec.first_coordinate + sec.coordinate_count; ++c) {
+    if (model.joints()[model.joint_of_coordinate(c)].is_twist(model.index_in_joint(c))) continue;  // bends only
     out.joint_min = std::min(out.joint_min, r.joint_angles[c]);
     out.joint_max = std::max(out.joint_max, r.joint_angles[c]);
     if (r.at_limit[c]) ++out.at_interlock;
@@ -56,9 +57,11 @@ nlohmann::json statics_to_json(const model::RobotModel& model, const statics::St
     nlohmann::json e = {{"section", s + 1}, {"theta_rad", config[s].theta}, {"joint_min_rad", sum.joint_min},
                         {"joint_max_rad", sum.joint_max}, {"joints_at_interlock", sum.at_interlock}};
     if (model.sections()[s].dof == 2) e["phi_rad"] = config[s].phi;
+    if (kinematics::section_twists(model, s)) e["twist_rad"] = kinematics::section_twist(model, r.joint_angles, s);
     j["sections"].push_back(e);
   }
   j["joint_angles_rad"] = vector_to_json(r.joint_angles);
+  add_coordinate_names(j, model);
   j["contact_moments_nm"] = vector_to_json(r.contact_moments);
   j["X_WT"] = transform_to_json(r.X_WT);
   j["slack_cables"] = r.slack_cables;
@@ -88,6 +91,14 @@ std::string statics_to_text(const model::RobotModel& model, const statics::Stati
                       fmt::format("{}/{}", sum.at_interlock, model.sections()[s].coordinate_count)});
   }
   out += sections.render() + "\n";
+  if (model.has_twist()) {
+    std::string twists;
+    for (int s = 0; s < model.section_count(); ++s)
+      if (kinematics::section_twists(model, s))
+        twists += fmt::format("{}section {} {}°", twists.empty() ? "" : ", ", s + 1,
+                              fixed(units::rad_to_deg(kinematics::section_twist(model, r.joint_angles, s)), 4));
+    out += "Twist about the backbone: " + twists + "\n";
+  }
   const Vector3 p = r.X_WT.translation() * 1e3;
   const Vector3 z = r.X_WT.linear().col(2);
   out += fmt::format("Tool in W: position [{}, {}, {}] mm, z axis [{:.4f}, {:.4f}, {:.4f}]\n", fixed(p.x(), 3),

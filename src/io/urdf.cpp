@@ -125,7 +125,16 @@ std::string robot_to_urdf(const model::RobotModel& model) {
       case model::JointAxis::XY:
         hinge_joint(out, stem + "_bx", proximal, stem + "_bx", half, Vector3::UnitY(), joint.lower, joint.upper, 0.0);
         plain_link(out, stem + "_bx");
-        hinge_joint(out, stem + "_by", stem + "_bx", hinge, Vector3::Zero(), -Vector3::UnitX(), joint.lower, joint.upper, 0.0);
+        if (!joint.twists) {
+          hinge_joint(out, stem + "_by", stem + "_bx", hinge, Vector3::Zero(), -Vector3::UnitX(), joint.lower, joint.upper, 0.0);
+          break;
+        }
+        // A twisting piece: a third hinge at the same point, about the distal z (hinge_chain.hpp).
+        hinge_joint(out, stem + "_by", stem + "_bx", stem + "_by", Vector3::Zero(), -Vector3::UnitX(), joint.lower,
+                    joint.upper, 0.0);
+        plain_link(out, stem + "_by");
+        hinge_joint(out, stem + "_tz", stem + "_by", hinge, Vector3::Zero(), Vector3::UnitZ(),
+                    joint.lower_of(model::Joint::kTwist), joint.upper_of(model::Joint::kTwist), 0.0);
         break;
     }
     plain_link(out, hinge);

@@ -53,15 +53,15 @@ PieceLength piece_length(const model::RobotModel& model, const model::CablePiece
   PieceLength out;
   if (j.axis != model::JointAxis::XY) return piece_length(piece, bevel_factors(j, q[j.coordinate]));
   JointStep step;
-  joint_step(j.segment_length, bend_vector(j, q), step);
+  joint_step(j, q, step);
   const Vector3 h(piece.hole_xy.x(), piece.hole_xy.y(), 0.0);
   const Vector3 Rh = step.R * h;
   const Vector3 chord = step.P + Rh - h;
   const double length = chord.norm();
   out.delta = length - piece.rest_length;
   const Vector3 u = chord / length;
-  for (int k = 0; k < 2; ++k) {
-    const Vector3 dchord = step.dP_dbeta.col(k) + step.omega_dbeta.col(k).cross(Rh);
+  for (int k = 0; k < j.dof; ++k) {
+    const Vector3 dchord = step_linear(j, step, k) + step_angular(j, step, k).cross(Rh);
     out.d_dq[k] = u.dot(dchord);
   }
   return out;

@@ -25,6 +25,41 @@ std::string joint_label(const model::RobotModel& model, int joint) {
   return fmt::format("section {}, joint {}", j.section + 1, j.index_in_section + 1);
 }
 
+std::string coordinate_name(const model::RobotModel& model, int c) {
+  const model::Joint& j = model.joints()[model.joint_of_coordinate(c)];
+  const std::string stem = fmt::format("s{}j{}", j.section + 1, j.index_in_section + 1);
+  if (j.dof == 1) return stem;
+  return stem + "." + model::to_string(j.coordinate_kind(model.index_in_joint(c)));
+}
+
+std::vector<std::string> coordinate_names(const model::RobotModel& model) {
+  std::vector<std::string> names;
+  for (int c = 0; c < model.coordinate_count(); ++c) names.push_back(coordinate_name(model, c));
+  return names;
+}
+
+bool has_multi_coordinate_joints(const model::RobotModel& model) {
+  for (const model::Joint& j : model.joints())
+    if (j.dof > 1) return true;
+  return false;
+}
+
+std::string coordinate_layout(const model::RobotModel& model) {
+  std::vector<std::string> parts;
+  bool one = false, bend_only = false, twisting = false;
+  for (const model::Joint& j : model.joints()) {
+    one = one || j.dof == 1;
+    bend_only = bend_only || (j.dof == 2);
+    twisting = twisting || j.twists;
+  }
+  if (one) parts.push_back("1 per bevelled or twin-pivot joint");
+  if (bend_only) parts.push_back("2 per torsion-rigid continuous joint: bend_x, bend_y");
+  if (twisting) parts.push_back("3 per continuous joint: bend_x, bend_y, twist");
+  std::string out;
+  for (std::size_t i = 0; i < parts.size(); ++i) out += (i ? "; " : "") + parts[i];
+  return out;
+}
+
 SectionConfiguration straight_configuration(const model::RobotModel& model) {
   return SectionConfiguration(model.section_count());
 }
@@ -70,11 +105,11 @@ std::optional<LimitViolation> first_beyond_limit(const model::RobotModel& model,
       if (!std::isfinite(v))
         return LimitViolation{j.coordinate + k, j.section, i,
                               fmt::format("{}: joint angle is not a finite number", joint_label(model, i))};
-      if (v > j.upper + kLimitTolerance || v < j.lower - kLimitTolerance)
+      if (v > j.upper_of(k) + kLimitTolerance || v < j.lower_of(k) - kLimitTolerance)
         return LimitViolation{j.coordinate + k, j.section, i,
                               fmt::format("{}: angle {:.4f}° is beyond its interlock [{:.4f}°, {:.4f}°]",
-                                          joint_label(model, i), units::rad_to_deg(v), units::rad_to_deg(j.lower),
-                                          units::rad_to_deg(j.upper))};
+                                          joint_label(model, i), units::rad_to_deg(v), units::rad_to_deg(j.lower_of(k)),
+                                          units::rad_to_deg(j.upper_of(k)))};
     }
   }
   return std::nullopt;
@@ -125,9 +160,9 @@ VectorX even_split(const model::RobotModel& model, const SectionConfiguration& c
   for (const model::Joint& j : model.joints()) {
     for (int k = 0; k < j.dof; ++k) {
       double& v = q[j.coordinate + k];
-      if (std::abs(v - j.upper) <= kLimitTolerance) v = j.upper;
-      if (std::abs(v - j.lower) <= kLimitTolerance) v = j.lower;
-      if (clamp) v = std::clamp(v, j.lower, j.upper);
+      if (std::abs(v - j.upper_of(k)) <= kLimitTolerance) v = j.upper_of(k);
+      if (std::abs(v - j.lower_of(k)) <= kLimitTolerance) v = j.lower_of(k);
+      if (clamp) v = std::clamp(v, j.lower_of(k), j.upper_of(k));
     }
   }
   return q;
@@ -160,6 +195,20 @@ SectionSums section_sums(const model::RobotModel& model, const VectorX& q, int s
     }
   }
   return sums;
+}
+
+double section_twist(const model::RobotModel& model, const VectorX& q, int section) {
+  const model::Section& sec = model.sections()[section];
+  double sum = 0.0;
+  for (int k = 0; k < sec.joint_count; ++k) {
+    const model::Joint& j = model.joints()[sec.first_joint + k];
+    if (j.twists) sum += q[j.coordinate + model::Joint::kTwist];
+  }
+  return sum;
+}
+
+bool section_twists(const model::RobotModel& model, int section) {
+  return model.joints()[model.sections()[section].first_joint].twists;
 }
 
 SectionConfiguration sections_from_joints(const model::RobotModel& model, const VectorX& q) {
@@ -216,6 +265,11 @@ EvenSplitMap even_split_map(const model::RobotModel& model) {
         case model::JointAxis::XY:
           assign(j.coordinate, kx, count_x);
           assign(j.coordinate + 1, ky, count_y);
+          // The kinematic default has no twist: the twist follows no number (its share is 0).
+          if (j.twists) {
+            m.number[j.coordinate + model::Joint::kTwist] = kx;
+            m.factor[j.coordinate + model::Joint::kTwist] = 0.0;
+          }
           break;
       }
     }

@@ -35,6 +35,38 @@ ArcCoefficients arc_coefficients(double theta) {
 
 }  // namespace
 
+void joint_step(double segment_length, const Eigen::Vector2d& beta, double twist, JointStep& step) {
+  joint_step(segment_length, beta, step);
+  if (twist != 0.0) {
+    const Matrix3 Z = Eigen::AngleAxisd(twist / 2, Vector3::UnitZ()).toRotationMatrix();
+    step.R = Z * step.R * Z;
+    step.P = Z * step.P;
+    step.dP_dbeta = Z * step.dP_dbeta;
+    step.omega_dbeta = Z * step.omega_dbeta;
+  }
+  step.dP_dtwist = 0.5 * Vector3::UnitZ().cross(step.P);
+  step.omega_dtwist = 0.5 * (Vector3::UnitZ() + step.R.col(2));
+}
+
+void joint_step(const model::Joint& joint, const VectorX& q, JointStep& step) {
+  if (joint.twists)
+    joint_step(joint.segment_length, bend_vector(joint, q), q[joint.coordinate + model::Joint::kTwist], step);
+  else
+    joint_step(joint.segment_length, bend_vector(joint, q), step);
+}
+
+double twist_angle(const model::Joint& joint, const VectorX& q) {
+  return joint.twists ? q[joint.coordinate + model::Joint::kTwist] : 0.0;
+}
+
+Vector3 step_linear(const model::Joint& joint, const JointStep& step, int k) {
+  return joint.is_twist(k) ? step.dP_dtwist : Vector3(step.dP_dbeta * bend_direction(joint, k));
+}
+
+Vector3 step_angular(const model::Joint& joint, const JointStep& step, int k) {
+  return joint.is_twist(k) ? step.omega_dtwist : Vector3(step.omega_dbeta * bend_direction(joint, k));
+}
+
 void joint_step(double segment_length, const Eigen::Vector2d& beta, JointStep& step) {
   const double bx = beta.x(), by = beta.y();
   const double theta = beta.norm();
@@ -65,7 +97,8 @@ Eigen::Vector2d bend_direction(const model::Joint& joint, int k) {
   switch (joint.axis) {
     case model::JointAxis::X: return {0.0, 1.0};
     case model::JointAxis::Y: return {1.0, 0.0};
-    case model::JointAxis::XY: return k == 0 ? Eigen::Vector2d(1.0, 0.0) : Eigen::Vector2d(0.0, 1.0);
+    case model::JointAxis::XY:
+      return k == 0 ? Eigen::Vector2d(1.0, 0.0) : k == 1 ? Eigen::Vector2d(0.0, 1.0) : Eigen::Vector2d::Zero();
   }
   return Eigen::Vector2d::Zero();
 }
@@ -84,7 +117,7 @@ void forward(const model::RobotModel& model, const Isometry3& X_WB, const Vector
   result.steps.resize(n);
   for (int i = 0; i < n; ++i) {
     JointStep& step = result.steps[i];
-    joint_step(joints[i].segment_length, bend_vector(joints[i], q), step);
+    joint_step(joints[i], q, step);
     const Isometry3& X_WP = result.X_WD[i];
     Isometry3& X_WC = result.X_WD[i + 1];
     X_WC.linear().noalias() = X_WP.linear() * step.R;
@@ -102,9 +135,8 @@ void forward(const model::RobotModel& model, const Isometry3& X_WB, const Vector
     const Matrix3& R_WP = result.X_WD[i].linear();
     const Vector3& o_WC = result.X_WD[i + 1].translation();
     for (int k = 0; k < j.dof; ++k) {
-      const Eigen::Vector2d dbeta = bend_direction(j, k);
-      const Vector3 w = R_WP * (step.omega_dbeta * dbeta);
-      const Vector3 v = R_WP * (step.dP_dbeta * dbeta) + w.cross(p_WT - o_WC);
+      const Vector3 w = R_WP * step_angular(j, step, k);
+      const Vector3 v = R_WP * step_linear(j, step, k) + w.cross(p_WT - o_WC);
       result.J_T_q.block<3, 1>(0, j.coordinate + k) = v;
       result.J_T_q.block<3, 1>(3, j.coordinate + k) = w;
     }
@@ -126,13 +158,12 @@ void joint_twists(const model::RobotModel& model, const VectorX& q, const Kinema
   JointStep computed;
   for (const model::Joint& j : model.joints()) {
     const int i = static_cast<int>(&j - model.joints().data());
-    if (!kept) joint_step(j.segment_length, bend_vector(j, q), computed);
+    if (!kept) joint_step(j, q, computed);
     const JointStep& step = kept ? kin.steps[i] : computed;
     const Matrix3& R_WP = kin.X_WD[i].linear();
     for (int k = 0; k < j.dof; ++k) {
-      const Eigen::Vector2d dbeta = bend_direction(j, k);
-      twists.w_W.col(j.coordinate + k) = R_WP * (step.omega_dbeta * dbeta);
-      twists.v_W.col(j.coordinate + k) = R_WP * (step.dP_dbeta * dbeta);
+      twists.w_W.col(j.coordinate + k) = R_WP * step_angular(j, step, k);
+      twists.v_W.col(j.coordinate + k) = R_WP * step_linear(j, step, k);
     }
   }
 }

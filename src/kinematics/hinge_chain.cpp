@@ -9,12 +9,16 @@
 
 namespace slender::kinematics {
 
-Matrix3 hinge_rotation(const model::Joint& joint, const Eigen::Vector2d& beta) {
+Matrix3 hinge_rotation(const model::Joint& joint, const Eigen::Vector2d& beta, double twist) {
   using Eigen::AngleAxisd;
   switch (joint.axis) {
     case model::JointAxis::X: return AngleAxisd(-beta.y(), Vector3::UnitX()).toRotationMatrix();
     case model::JointAxis::Y: return AngleAxisd(beta.x(), Vector3::UnitY()).toRotationMatrix();
     case model::JointAxis::XY:
+      if (twist != 0.0)
+        return (AngleAxisd(beta.x(), Vector3::UnitY()) * AngleAxisd(-beta.y(), Vector3::UnitX()) *
+                AngleAxisd(twist, Vector3::UnitZ()))
+            .toRotationMatrix();
       return (AngleAxisd(beta.x(), Vector3::UnitY()) * AngleAxisd(-beta.y(), Vector3::UnitX())).toRotationMatrix();
   }
   return Matrix3::Identity();
@@ -29,7 +33,7 @@ HingeChainFrames hinge_forward(const model::RobotModel& model, const VectorX& q)
     const Vector3 half(0, 0, joint.segment_length / 2);
     const Isometry3& X_WP = frames.X_WD.back();
     Isometry3 X_WC = Isometry3::Identity();
-    X_WC.linear() = X_WP.linear() * hinge_rotation(joint, bend_vector(joint, q));
+    X_WC.linear() = X_WP.linear() * hinge_rotation(joint, bend_vector(joint, q), twist_angle(joint, q));
     X_WC.translation() = X_WP.translation() + X_WP.linear() * half + X_WC.linear() * half;
     frames.X_WD.push_back(X_WC);
   }
@@ -50,9 +54,11 @@ HingeArcDifference hinge_arc_difference(const model::RobotModel& model, int samp
   double sum = 0;
   for (int s = 0; s < samples; ++s) {
     for (const auto& joint : model.joints()) {
-      const double lo = std::isfinite(joint.lower) ? joint.lower : -max_unlimited_angle;
-      const double hi = std::isfinite(joint.upper) ? joint.upper : max_unlimited_angle;
-      for (int k = 0; k < joint.dof; ++k) q[joint.coordinate + k] = lo + (hi - lo) * unit(rng);
+      for (int k = 0; k < joint.dof; ++k) {
+        const double lo = std::isfinite(joint.lower_of(k)) ? joint.lower_of(k) : -max_unlimited_angle;
+        const double hi = std::isfinite(joint.upper_of(k)) ? joint.upper_of(k) : max_unlimited_angle;
+        q[joint.coordinate + k] = lo + (hi - lo) * unit(rng);
+      }
     }
     const auto arc = forward(model, q);
     const auto hinge = hinge_forward(model, q);

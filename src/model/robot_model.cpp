@@ -30,6 +30,20 @@ Isometry3 pose_to_isometry(const PoseDescription& pose) {
   return X;
 }
 
+const char* to_string(CoordinateKind kind) {
+  switch (kind) {
+    case CoordinateKind::Bend: return "bend";
+    case CoordinateKind::BendX: return "bend_x";
+    case CoordinateKind::BendY: return "bend_y";
+    case CoordinateKind::Twist: return "twist";
+  }
+  return "?";
+}
+
+double shear_modulus(const BackboneDescription& b) {
+  return b.shear_modulus > 0.0 ? b.shear_modulus : b.youngs_modulus / (2.0 * (1.0 + b.poisson_ratio));
+}
+
 double bevel_rest_gap(double lever, double face_slope) { return 2.0 * std::abs(lever) * std::tan(face_slope); }
 
 namespace {
@@ -117,6 +131,21 @@ void validate_section(const SectionDescription& s, int i) {
     fail(p + ".backbone.rod_offset_mm", "two rods on the pivot line must not overlap each other");
   if (s.joint_kind == JointKind::Continuous && b.rod_offset != 0.0)
     fail(p + ".backbone.rod_offset_mm", "a continuous backbone must lie on the axis (offset 0)");
+  if (s.joint_kind == JointKind::Continuous) {
+    // ν of an isotropic material lies in (−1, 0.5); G follows from it unless given.
+    if (!std::isfinite(b.poisson_ratio) || b.poisson_ratio <= -1.0 || b.poisson_ratio >= 0.5)
+      fail(p + ".backbone.poisson_ratio", fmt::format("must lie in (−1, 0.5), got {}", b.poisson_ratio));
+    if (b.shear_modulus != 0.0) {
+      require_positive(b.shear_modulus, p + ".backbone.shear_modulus_gpa", "GPa");
+      if (b.poisson_ratio != kDefaultPoissonRatio)
+        fail(p + ".backbone.shear_modulus_gpa",
+             "give poisson_ratio (G = E/(2(1 + ν))) or shear_modulus_gpa (G itself), not both");
+    }
+  } else {
+    if (b.poisson_ratio != kDefaultPoissonRatio || b.shear_modulus != 0.0 || b.torsion != Torsion::Free)
+      fail(p + ".backbone", "poisson_ratio, shear_modulus_gpa and torsion belong to continuous backbones: "
+                            "bevelled and twin-pivot joints are torsion-rigid (their rod pairs resist it)");
+  }
   if (b.rod_count == 2 && b.rod_offset + b.rod_diameter / 2 > s.disk.outer_diameter / 2)
     fail(p + ".backbone.rod_offset_mm", "the rods lie outside the disk");
   if (b.rod_count == 2 && b.rod_offset - b.rod_diameter / 2 < s.disk.inner_diameter / 2)
@@ -243,11 +272,16 @@ RobotModel RobotModel::compile(const RobotDescription& d) {
                : sd.joint_kind == JointKind::Continuous ? JointAxis::XY
                : (k % 2 == 0)                           ? JointAxis::Y
                                                         : JointAxis::X;
-      j.dof = j.axis == JointAxis::XY ? 2 : 1;
+      j.twists = j.axis == JointAxis::XY && sd.backbone.torsion == Torsion::Free;
+      j.dof = j.axis == JointAxis::XY ? (j.twists ? 3 : 2) : 1;
       j.coordinate = coordinate;
       coordinate += j.dof;
       j.segment_length = pitch;
       j.stiffness = sd.backbone.youngs_modulus * inertia / pitch;
+      // A round rod's polar moment is twice its bending moment: G·J/Δℓ = G·2I/Δℓ.
+      if (j.twists) j.torsional_stiffness = shear_modulus(sd.backbone) * 2.0 * inertia / pitch;
+      m.has_twist_ = m.has_twist_ || j.twists;
+      for (int c = 0; c < j.dof; ++c) m.coordinate_joint_.push_back(static_cast<int>(m.joints_.size()));
       if (sd.has_limits) {
         j.upper = sd.interlock_positive;
         j.lower = -sd.interlock_negative;

@@ -193,7 +193,7 @@ struct ReachSolver::Impl {
     frames[0] = X_W_first;
     for (int i = first_joint; i < n; ++i) {
       kinematics::JointStep& st = steps[i - first_joint];
-      kinematics::joint_step(joints[i].segment_length, kinematics::bend_vector(joints[i], q), st);
+      kinematics::joint_step(joints[i], q, st);
       const Isometry3& P = frames[i - first_joint];
       Isometry3& C = frames[i - first_joint + 1];
       C.linear().noalias() = P.linear() * st.R;
@@ -214,9 +214,8 @@ struct ReachSolver::Impl {
         const int local = j.coordinate + k - c0;
         const int a = coord_var[local];
         if (a < 0) continue;
-        const Eigen::Vector2d db = kinematics::bend_direction(j, k);
-        const Vector3 w = R_WP * (st.omega_dbeta * db);
-        const Vector3 v = R_WP * (st.dP_dbeta * db) + w.cross(p_WT - o_WC);
+        const Vector3 w = R_WP * kinematics::step_angular(j, st, k);
+        const Vector3 v = R_WP * kinematics::step_linear(j, st, k) + w.cross(p_WT - o_WC);
         out.J.block<3, 1>(0, a) += coord_factor[local] * v;
         out.J.block<3, 1>(3, a) += coord_factor[local] * w;
       }
@@ -257,9 +256,8 @@ struct ReachSolver::Impl {
           const int local = j.coordinate + k - c0;
           const int a = coord_var[local];
           if (a < 0) continue;
-          const Eigen::Vector2d db = kinematics::bend_direction(j, k);
-          const Vector3 w = coord_factor[local] * (R_WP * (st.omega_dbeta * db));
-          const Vector3 v = coord_factor[local] * (R_WP * (st.dP_dbeta * db));
+          const Vector3 w = coord_factor[local] * (R_WP * kinematics::step_angular(j, st, k));
+          const Vector3 v = coord_factor[local] * (R_WP * kinematics::step_linear(j, st, k));
           V.col(a) += v;
           W.col(a) += w;
           Z.col(a) += w.cross(o);
@@ -438,7 +436,8 @@ ReachSolver::ReachSolver(const FeedMount& mount, const Combustor& combustor, con
         if (c < j.coordinate || c >= j.coordinate + j.dof) continue;
         // A joint without limits (a continuous backbone's) is boxed at ±π: the box is also where
         // the Halton starts are drawn, and a joint bent further would fold its segment through itself.
-        const double b1 = std::max(j.lower, -units::kPi) / dq[c], b2 = std::min(j.upper, units::kPi) / dq[c];
+        const int k = c - j.coordinate;
+        const double b1 = std::max(j.lower_of(k), -units::kPi) / dq[c], b2 = std::min(j.upper_of(k), units::kPi) / dq[c];
         // A hair inside the interlocks, so that the even split never passes one by rounding.
         m.lo[a] = std::max(m.lo[a], std::min(b1, b2) + 1e-9);
         m.hi[a] = std::min(m.hi[a], std::max(b1, b2) - 1e-9);

@@ -220,7 +220,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
         int past = -1;
         for (int c = 0; c < nq && past < 0; ++c) {
           const auto& j = model.joints()[joint_of[c]];
-          if (s.q[c] > j.upper + 1e-9 || s.q[c] < j.lower - 1e-9) past = c;
+          if (s.q[c] > j.upper_of(c - j.coordinate) + 1e-9 || s.q[c] < j.lower_of(c - j.coordinate) - 1e-9) past = c;
         }
         if (past >= 0 && limit_retries > 0 && iteration < options.max_iterations) {
           --limit_retries;
@@ -402,8 +402,9 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     // On a limit to rounding: a coordinate held there by a section sum lands within an ulp of it.
     const auto& j = model.joints()[joint_of[c]];
     constexpr double kOnLimit = 1e-12;
-    if (s.q[c] < j.upper - kOnLimit && s.q[c] > j.lower + kOnLimit) continue;
-    result.joint_angles[c] = s.q[c] >= j.upper - kOnLimit ? j.upper : j.lower;
+    const double upper = j.upper_of(c - j.coordinate), lower = j.lower_of(c - j.coordinate);
+    if (s.q[c] < upper - kOnLimit && s.q[c] > lower + kOnLimit) continue;
+    result.joint_angles[c] = s.q[c] >= upper - kOnLimit ? upper : lower;
     result.at_limit[c] = true;
     result.contact_moments[c] = -e.Q[c];
   }
@@ -484,8 +485,8 @@ std::vector<Limit> limits_at(const model::RobotModel& model, const VectorX& q) {
   for (const auto& j : model.joints())
     for (int k = 0; k < j.dof; ++k) {
       const double v = q[j.coordinate + k];
-      if (v >= j.upper) limit[j.coordinate + k] = Limit::Upper;
-      if (v <= j.lower) limit[j.coordinate + k] = Limit::Lower;
+      if (v >= j.upper_of(k)) limit[j.coordinate + k] = Limit::Upper;
+      if (v <= j.lower_of(k)) limit[j.coordinate + k] = Limit::Lower;
     }
   return limit;
 }

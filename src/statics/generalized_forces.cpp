@@ -101,6 +101,7 @@ void evaluate_cable_derivatives(const model::RobotModel& model, const VectorX& q
   const int m = model.cable_count(), nq = model.coordinate_count();
   t.H_L_diagonal.setZero(m, nq);
   t.H_L_cross.setZero(m, nq);
+  t.H_L_skip.setZero(m, nq);
   const auto factors = bevel_factors_at(model, q);
   VectorX qp = q, qm = q;  // only the joint in question differs, and is put back
   for (int k = 0; k < m; ++k) {
@@ -111,19 +112,18 @@ void evaluate_cable_derivatives(const model::RobotModel& model, const VectorX& q
             piece.lever == 0 ? 0.0 : std::abs(piece.lever) * factors[piece.joint].curvature[kinematics::bevel_side(piece.lever)];
         continue;
       }
-      // Chords: central differences of the analytic first derivative.
-      for (int b = 0; b < 2; ++b) {
+      // Chords: central differences of the analytic first derivative; row b of the joint's own
+      // Hessian gives the diagonal and the pairs (b − 1, b) and (0, 2) before it.
+      for (int b = 0; b < j.dof; ++b) {
         const int c = j.coordinate + b;
         qp[c] += kSecondDerivativeStep;
         qm[c] -= kSecondDerivativeStep;
         const auto lp = kinematics::piece_length(model, piece, qp), lm = kinematics::piece_length(model, piece, qm);
         qp[c] = qm[c] = q[c];
-        const Eigen::Vector2d d2 = (lp.d_dq - lm.d_dq) / (2 * kSecondDerivativeStep);
-        if (b == 0) t.H_L_diagonal(k, j.coordinate) = d2[0];
-        if (b == 1) {
-          t.H_L_diagonal(k, j.coordinate + 1) = d2[1];
-          t.H_L_cross(k, j.coordinate) = d2[0];
-        }
+        const Eigen::Vector3d d2 = (lp.d_dq - lm.d_dq) / (2 * kSecondDerivativeStep);
+        t.H_L_diagonal(k, c) = d2[b];
+        if (b >= 1) t.H_L_cross(k, c - 1) = d2[b - 1];
+        if (b == 2) t.H_L_skip(k, j.coordinate) = d2[0];
       }
     }
   }
@@ -179,7 +179,7 @@ void evaluate_passive(const model::RobotModel& model, const VectorX& q, const Lo
     for (int k = 0; k < j.dof; ++k) {
       const int c = j.coordinate + k;
       t.Q_passive[c] =
-          d.F[ji].dot(v.col(c)) + w.col(c).dot(d.N[ji] - o.cross(d.F[ji])) + M.dot(w.col(c)) - j.stiffness * q[c];
+          d.F[ji].dot(v.col(c)) + w.col(c).dot(d.N[ji] - o.cross(d.F[ji])) + M.dot(w.col(c)) - j.stiffness_of(k) * q[c];
     }
   }
 }
@@ -234,7 +234,7 @@ void evaluate_passive_derivatives(const model::RobotModel& model, const VectorX&
         const Matrix3& R_WP = X_WD[ji].linear();
         const Vector3 v_ab = R_WP * P_ab, w_ab = R_WP * Omega_ab;
         double h = F[ji].dot(v_ab) + ((skew(w_ab) + skew(w.col(c)) * skew(w.col(d))) * S_rho[ji]).trace() + M.dot(w_ab);
-        if (c == d) h -= j.stiffness;
+        if (c == d) h -= j.stiffness_of(c - first);
         t.dQ_passive(c, d) = h;
       }
     }
@@ -260,16 +260,33 @@ void evaluate_passive_derivatives(const model::RobotModel& model, const VectorX&
 // proximal disk frame: ∂²P/∂q_a∂q_b and ∂Ω_a/∂q_b.
 void second_derivative_steps(const model::Joint& joint, const VectorX& q, int b, SecondDerivativeSteps& steps) {
   const Eigen::Vector2d beta = bend_vector(joint, q);
-  const Eigen::Vector2d eb = bend_direction(joint, b);
-  kinematics::joint_step(joint.segment_length, beta + kSecondDerivativeStep * eb, steps.plus);
-  kinematics::joint_step(joint.segment_length, beta - kSecondDerivativeStep * eb, steps.minus);
+  if (!joint.twists) {
+    const Eigen::Vector2d eb = bend_direction(joint, b);
+    kinematics::joint_step(joint.segment_length, beta + kSecondDerivativeStep * eb, steps.plus);
+    kinematics::joint_step(joint.segment_length, beta - kSecondDerivativeStep * eb, steps.minus);
+    return;
+  }
+  const double psi = kinematics::twist_angle(joint, q);
+  const Eigen::Vector2d eb = bend_direction(joint, b);  // zero for the twist
+  const double et = joint.is_twist(b) ? 1.0 : 0.0;
+  kinematics::joint_step(joint.segment_length, beta + kSecondDerivativeStep * eb, psi + kSecondDerivativeStep * et,
+                         steps.plus);
+  kinematics::joint_step(joint.segment_length, beta - kSecondDerivativeStep * eb, psi - kSecondDerivativeStep * et,
+                         steps.minus);
 }
 
 void second_derivatives_from(const model::Joint& joint, const SecondDerivativeSteps& steps, int a, Vector3& P_ab,
                              Vector3& Omega_ab) {
-  const Eigen::Vector2d ea = bend_direction(joint, a);
-  P_ab = (steps.plus.dP_dbeta - steps.minus.dP_dbeta) * ea / (2 * kSecondDerivativeStep);
-  Omega_ab = (steps.plus.omega_dbeta - steps.minus.omega_dbeta) * ea / (2 * kSecondDerivativeStep);
+  if (!joint.twists) {
+    const Eigen::Vector2d ea = bend_direction(joint, a);
+    P_ab = (steps.plus.dP_dbeta - steps.minus.dP_dbeta) * ea / (2 * kSecondDerivativeStep);
+    Omega_ab = (steps.plus.omega_dbeta - steps.minus.omega_dbeta) * ea / (2 * kSecondDerivativeStep);
+    return;
+  }
+  using kinematics::step_angular;
+  using kinematics::step_linear;
+  P_ab = (step_linear(joint, steps.plus, a) - step_linear(joint, steps.minus, a)) / (2 * kSecondDerivativeStep);
+  Omega_ab = (step_angular(joint, steps.plus, a) - step_angular(joint, steps.minus, a)) / (2 * kSecondDerivativeStep);
 }
 
 void joint_step_second_derivatives(const model::Joint& joint, const VectorX& q, int a, int b, Vector3& P_ab, Vector3& Omega_ab) {
@@ -366,10 +383,14 @@ void add_cable_force_jacobian(const model::RobotModel& model, const Configuratio
         const double s = tensions[k] * factor[piece.joint];
         const int c = j.coordinate;
         dQ(c, c) -= s * terms.H_L_diagonal(k, c);
-        if (j.dof == 2) {
-          dQ(c + 1, c + 1) -= s * terms.H_L_diagonal(k, c + 1);
-          dQ(c, c + 1) -= s * terms.H_L_cross(k, c);
-          dQ(c + 1, c) -= s * terms.H_L_cross(k, c);
+        for (int b = 1; b < j.dof; ++b) {
+          dQ(c + b, c + b) -= s * terms.H_L_diagonal(k, c + b);
+          dQ(c + b - 1, c + b) -= s * terms.H_L_cross(k, c + b - 1);
+          dQ(c + b, c + b - 1) -= s * terms.H_L_cross(k, c + b - 1);
+        }
+        if (j.dof == 3) {
+          dQ(c, c + 2) -= s * terms.H_L_skip(k, c);
+          dQ(c + 2, c) -= s * terms.H_L_skip(k, c);
         }
       }
     }

@@ -75,11 +75,13 @@ std::vector<int> joint_of_coordinate(const model::RobotModel& model) {
 }
 
 double lower_of(const model::RobotModel& model, const std::vector<int>& joint_of, int c) {
-  return model.joints()[joint_of[c]].lower;
+  const model::Joint& j = model.joints()[joint_of[c]];
+  return j.lower_of(c - j.coordinate);
 }
 
 double upper_of(const model::RobotModel& model, const std::vector<int>& joint_of, int c) {
-  return model.joints()[joint_of[c]].upper;
+  const model::Joint& j = model.joints()[joint_of[c]];
+  return j.upper_of(c - j.coordinate);
 }
 
 // Values at the state: tensions in force, Q. Enough for the active set and the merit.
@@ -182,7 +184,7 @@ void build_residual(const Problem& p, const State& s, const Evaluation& e, const
       sys.free_coordinates.push_back(c);
       sys.F[c] = e.Q[c];
     } else {
-      sys.F[c] = kContactScale * (s.q[c] - (s.limit[c] == Limit::Upper ? j.upper : j.lower));
+      sys.F[c] = kContactScale * (s.q[c] - (s.limit[c] == Limit::Upper ? j.upper_of(c - j.coordinate) : j.lower_of(c - j.coordinate)));
     }
   }
   for (size_t r = 0; r < p.rows.size(); ++r) {
@@ -276,7 +278,8 @@ void update_active_set(const Problem& p, const std::vector<int>& joint_of, State
   for (int c = 0; c < model.coordinate_count(); ++c) {
     const auto& j = model.joints()[joint_of[c]];
     const double z = s.q[c] + Q[c] / kContactScale;
-    s.limit[c] = z >= j.upper ? Limit::Upper : z <= j.lower ? Limit::Lower : Limit::Free;
+    const int k = c - j.coordinate;
+    s.limit[c] = z >= j.upper_of(k) ? Limit::Upper : z <= j.lower_of(k) ? Limit::Lower : Limit::Free;
   }
   free_least_pressing(p, joint_of, s, Q);
 }
@@ -306,7 +309,7 @@ void free_least_pressing(const Problem& p, const std::vector<int>& joint_of, Sta
     for (int c : row.coordinates) {
       const auto& j = model.joints()[joint_of[c]];
       const double z = s.q[c] + Q[c] / kContactScale;
-      const double pressure = s.limit[c] == Limit::Upper ? z - j.upper : j.lower - z;
+      const double pressure = s.limit[c] == Limit::Upper ? z - j.upper_of(c - j.coordinate) : j.lower_of(c - j.coordinate) - z;
       const double at = s.limit[c] == Limit::Upper ? upper_of(model, joint_of, c) : lower_of(model, joint_of, c);
       const double implied = row.target - (locked_sum - at);
       const bool admissible = implied >= lower_of(model, joint_of, c) - kWithin && implied <= upper_of(model, joint_of, c) + kWithin;

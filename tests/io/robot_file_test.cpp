@@ -162,7 +162,7 @@ TEST(RobotFile, FrictionInDegreesIsConvertedToRadians) {
 TEST(RobotFile, TdcrParses) {
   const model::RobotModel m = load_robot(kTdcrPath);
   EXPECT_EQ(m.section_count(), 2);
-  EXPECT_EQ(m.coordinate_count(), 40);
+  EXPECT_EQ(m.coordinate_count(), 60);  // 20 continuous joints × (bend_x, bend_y, twist)
   EXPECT_EQ(m.cable_count(), 6);
   EXPECT_EQ(m.dof(), 4);
   EXPECT_FALSE(m.description().sections[0].has_limits);

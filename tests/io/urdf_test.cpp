@@ -80,9 +80,12 @@ TEST(Urdf, KdlFromTheParsedUrdfIsTheHingeChainAndNearTheArcChain) {
       const auto hinge = kinematics::hinge_forward(*model, q);
       EXPECT_LT((X_kdl.translation() - hinge.X_WT.translation()).norm(), 1e-12) << model->description().name;
       EXPECT_LT((X_kdl.linear() - hinge.X_WT.linear()).norm(), 1e-12);
-      // The model's own (arc) chain: within the bound docs/interop.md states for it.
+      // The model's own (arc) chain: within the bound docs/interop.md states for it (4 mm where
+      // the pieces also twist: the hinge's bend-then-twist and the arc's split twist differ at
+      // second order too).
       const auto arc = kinematics::forward(*model, q);
-      EXPECT_LT((X_kdl.translation() - arc.X_WT.translation()).norm(), 2e-3) << model->description().name;
+      EXPECT_LT((X_kdl.translation() - arc.X_WT.translation()).norm(), model->has_twist() ? 4e-3 : 2e-3)
+          << model->description().name;
     }
   }
 }
@@ -122,6 +125,13 @@ TEST(Urdf, ContinuousPiecesAreTwoHingesAtOnePoint) {
   ASSERT_TRUE(bx && by);
   EXPECT_EQ(by->parent_link_name, bx->child_link_name);
   EXPECT_DOUBLE_EQ(by->parent_to_joint_origin_transform.position.z, 0.0);
+  // A twisting piece's third hinge, about +z at the same point, without limits.
+  const auto tz = urdf->getJoint("s01_j01_tz");
+  ASSERT_TRUE(tz);
+  EXPECT_EQ(tz->parent_link_name, by->child_link_name);
+  EXPECT_DOUBLE_EQ(tz->parent_to_joint_origin_transform.position.z, 0.0);
+  EXPECT_DOUBLE_EQ(tz->axis.z, 1.0);
+  EXPECT_EQ(tz->type, urdf::Joint::CONTINUOUS);
 }
 
 TEST(Urdf, RollPitchYawRebuildsTheRotation) {

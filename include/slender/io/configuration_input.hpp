@@ -34,6 +34,10 @@ std::pair<std::vector<calibration::FitParameter>, std::vector<double>> parse_par
 kinematics::SectionConfiguration parse_sections_deg(const model::RobotModel& model, const std::string& text,
                                                     const std::string& what = "--sections-deg");
 
+/// "what: expected N joint angles, got M", or for a robot with continuous joints "expected N joint
+/// coordinates for J joints (3 per continuous joint: bend_x, bend_y, twist), got M".
+std::string joint_count_message(const model::RobotModel& model, const std::string& what, std::size_t got);
+
 /// Parses a --joints-deg list into q [rad]. @throws InvalidArgument.
 VectorX parse_joints_deg(const model::RobotModel& model, const std::string& text,
                          const std::string& what = "--joints-deg");

@@ -18,6 +18,10 @@ nlohmann::json transform_to_json(const Isometry3& X);
 /// Section configuration of q: [{"section":1,"theta_rad":..,"phi_rad":..}, ...]
 nlohmann::json configuration_to_json(const model::RobotModel& model, const VectorX& q);
 nlohmann::json vector_to_json(const VectorX& v);
+/// Puts the names of the joint coordinates (kinematics::coordinate_names) under `key` when the robot
+/// has a joint of more than one coordinate (a continuous backbone's), so that a reader of a joint
+/// vector knows which number is which; a robot of 1-DoF joints (one angle per joint) gets none.
+void add_coordinate_names(nlohmann::json& j, const model::RobotModel& model, const char* key = "joint_coordinates");
 
 /// The JSON document of a stream read from `file`. @throws ParseError naming the file when it is
 /// not JSON.

@@ -7,7 +7,8 @@
 ///   Δl = 2|d|·[sin(θ_s − sgn(d)·θ/2) − sin θ_s] / cos θ_s,
 /// which closes the rest gap 2|d|·tan θ_s exactly at the interlock θ = 2θ_s.
 /// On a continuous joint the piece is the chord between the hole points of the two disks:
-/// Δl = |P + R·h − h| − Δℓ, with h the hole point in the disk frame.
+/// Δl = |P + R·h − h| − Δℓ, with h the hole point in the disk frame; R includes the joint's
+/// twist, which turns the distal hole about the axis and so lengthens the chord (a helix).
 #include <cmath>
 
 #include "slender/core/types.hpp"
@@ -18,7 +19,7 @@ namespace slender::kinematics {
 /// Length change of one piece and its derivative with respect to the joint's coordinates.
 struct PieceLength {
   double delta = 0.0;                              ///< Δl [m]
-  Eigen::Vector2d d_dq = Eigen::Vector2d::Zero();  ///< ∂Δl/∂q for the joint's 1 or 2 coordinates [m/rad]
+  Eigen::Vector3d d_dq = Eigen::Vector3d::Zero();  ///< ∂Δl/∂q for the joint's 1 to 3 coordinates [m/rad]
 };
 
 /// Gap-length change of a hole at lever d, face slope θ_s, joint angle θ (eq. 3–5, general form).
@@ -44,7 +45,7 @@ PieceLength piece_length(const model::RobotModel& model, const model::CablePiece
 inline PieceLength piece_length(const model::CablePiece& piece, const BevelFactors& f) {
   const int side = bevel_side(piece.lever);
   const double d = std::abs(piece.lever);
-  return {d * f.gap[side], Eigen::Vector2d(d * f.slope[side], 0.0)};
+  return {d * f.gap[side], Eigen::Vector3d(d * f.slope[side], 0.0, 0.0)};
 }
 
 /// ΔL_k for every cable (m), positive when the cable's path through the arm gets longer.

@@ -4,7 +4,8 @@
 /// A 1-DoF section's configuration is θ, the sum of its joint angles. A 2-DoF section's is
 /// (θ, φ), θ ≥ 0 and φ ∈ [0, 2π) from +x towards +y: its y-bending coordinates sum to θ·cos φ
 /// and its x-bending coordinates to θ·sin φ. The kinematic default splits these evenly over
-/// the section's joints; statics computes the real split.
+/// the section's joints; statics computes the real split. A continuous joint's twist is no part of
+/// the section configuration: the even split leaves it at 0, and statics finds it from the loads.
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,6 +76,11 @@ SectionConfiguration sections_from_joints(const model::RobotModel& model, const 
 /// The bending-coordinate sums of section `section` at joint coordinates q.
 SectionSums section_sums(const model::RobotModel& model, const VectorX& q, int section);
 
+/// The total twist Σψ of section `section`'s joints at q [rad] (0 for a section that does not twist).
+double section_twist(const model::RobotModel& model, const VectorX& q, int section);
+/// Whether section `section`'s joints twist.
+bool section_twists(const model::RobotModel& model, int section);
+
 /// The first coordinate outside its joint's limits (or not finite), and what is wrong with it.
 struct LimitViolation {
   int coordinate = 0;  ///< index into q
@@ -99,5 +105,16 @@ void check_joint_limits(const model::RobotModel& model, const VectorX& q);
 
 /// "section 3, joint 5" (1-based, as the paper counts).
 std::string joint_label(const model::RobotModel& model, int joint);
+
+/// The name of coordinate c of q: "s2j7" for a 1-DoF joint's angle; "s1j3.bend_x", "s1j3.bend_y"
+/// and, when it twists, "s1j3.twist" for a continuous joint's (1-based section and joint).
+std::string coordinate_name(const model::RobotModel& model, int c);
+std::vector<std::string> coordinate_names(const model::RobotModel& model);
+/// Whether some joint has more than one coordinate (a continuous backbone's): then a joint vector
+/// is not one angle per joint, and outputs name its coordinates.
+bool has_multi_coordinate_joints(const model::RobotModel& model);
+/// How q is laid out, for messages: "1 per joint", or e.g. "3 per continuous joint: bend_x,
+/// bend_y, twist" (every kind of joint the robot has).
+std::string coordinate_layout(const model::RobotModel& model);
 
 }  // namespace slender::kinematics

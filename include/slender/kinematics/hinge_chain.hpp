@@ -4,7 +4,7 @@
 /// Each joint of length Δℓ becomes a hinge at its middle: from the proximal disk frame,
 ///   X = Trans(0, 0, Δℓ/2) · R_hinge(q) · Trans(0, 0, Δℓ/2),
 /// with R_hinge = R_x(−θ) for an X joint, R_y(θ) for a Y joint and R_y(β_x)·R_x(−β_y) for a
-/// continuous piece (two hinges at one point). The model's own step is the arc of
+/// continuous piece (two hinges at one point), followed by R_z(ψ) when it twists (a third). The model's own step is the arc of
 /// forward_kinematics.hpp; the two agree to first order and differ at second: the arc's
 /// translation along the proximal z is Δℓ·sin θ/θ, the hinge's Δℓ·(1 + cos θ)/2, a difference
 /// of about Δℓ·θ²/12 per joint (docs/interop.md reports it on the tool).
@@ -25,8 +25,8 @@ struct HingeChainFrames {
 /// The hinge chain's frames at joint coordinates q (size model.coordinate_count()).
 HingeChainFrames hinge_forward(const model::RobotModel& model, const VectorX& q);
 
-/// The hinge rotation of joint `joint` at its bend vector β (see above).
-Matrix3 hinge_rotation(const model::Joint& joint, const Eigen::Vector2d& beta);
+/// The hinge rotation of joint `joint` at its bend vector β and twist ψ (see above).
+Matrix3 hinge_rotation(const model::Joint& joint, const Eigen::Vector2d& beta, double twist = 0.0);
 
 /// How far the hinge chain's tool is from the arc chain's over random admissible shapes.
 struct HingeArcDifference {

@@ -19,10 +19,20 @@ enum class JointKind {
   /// 1-DoF twin-pivot joints alternating y, x, y, x, ... (tip sections): a y-joint bends
   /// towards ±x, an x-joint towards ±y. Each has bevelled faces that interlock.
   TwinPivot,
-  /// 2-DoF constant-curvature piece of a continuous elastic backbone between two spacer
-  /// disks (bending about x and about y, no torsion). Cable pieces are chords.
+  /// Constant-curvature piece of a continuous elastic backbone between two spacer disks:
+  /// bending about x and about y and, unless its torsion is rigid, twist about its axis
+  /// (3 coordinates). Cable pieces are chords between the (twisted) disks' holes.
   Continuous,
 };
+
+/// Whether a continuous backbone twists about its axis (docs/statics.md, "Torsion").
+enum class Torsion {
+  Free,   ///< a twist coordinate per joint with stiffness G·J/Δℓ (the default: it is physics)
+  Rigid,  ///< no twist coordinate (the model before issue 17, for comparison)
+};
+
+/// The default Poisson ratio of a backbone rod (NiTi and spring steel are near 0.3).
+inline constexpr double kDefaultPoissonRatio = 0.3;
 
 /// Backbone rods through a joint [SI].
 struct BackboneDescription {
@@ -31,7 +41,14 @@ struct BackboneDescription {
   int rod_count = 0;            ///< rods per joint (on the pivot line, or on the axis when offset is 0)
   double rod_offset = 0.0;      ///< distance of each rod from the section axis [m]
   std::string material;         ///< the rod material's name, for reports (e.g. "NiTi"); empty: not given
+  /// Continuous backbones only: ν, from which G = E/(2(1 + ν)) unless shear_modulus is given.
+  double poisson_ratio = kDefaultPoissonRatio;
+  double shear_modulus = 0.0;   ///< G [Pa]; 0: from E and ν (continuous backbones only)
+  Torsion torsion = Torsion::Free;  ///< continuous backbones only; bevelled and twin-pivot joints are rigid
 };
+
+/// G of a backbone: shear_modulus when given, else E/(2(1 + ν)) [Pa].
+double shear_modulus(const BackboneDescription& backbone);
 
 /// One disk of a section [SI]. Every joint ends at one such disk.
 struct DiskDescription {

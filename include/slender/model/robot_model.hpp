@@ -31,8 +31,18 @@ class DescriptionError : public InvalidArgument {
 enum class JointAxis {
   X,   ///< 1 coordinate: rotation R_x(−θ), bends towards +y for θ > 0
   Y,   ///< 1 coordinate: rotation R_y(θ), bends towards +x for θ > 0
-  XY,  ///< 2 coordinates (β_x, β_y): constant-curvature bend towards (β_x, β_y)
+  XY,  ///< 2 coordinates (β_x, β_y): constant-curvature bend towards (β_x, β_y), and a third,
+       ///< the twist ψ about the axis, when the joint twists (Joint::twists)
 };
+
+/// What one joint coordinate is, for names in outputs and inputs.
+enum class CoordinateKind {
+  Bend,       ///< the one angle of a 1-DoF joint
+  BendX,      ///< β_x of a continuous joint (bends towards +x)
+  BendY,      ///< β_y of a continuous joint (bends towards +y)
+  Twist,      ///< ψ of a continuous joint (twist about its axis, right-handed about +z)
+};
+const char* to_string(CoordinateKind kind);
 
 struct Joint {
   int section = 0;            ///< 0-based section index
@@ -40,10 +50,24 @@ struct Joint {
   JointKind kind = JointKind::Bevelled;
   JointAxis axis = JointAxis::X;
   int coordinate = 0;         ///< index of its first coordinate in the joint vector q
-  int dof = 1;                ///< 1 or 2 coordinates
+  int dof = 1;                ///< 1, 2 (bending only) or 3 (bending and twist) coordinates
   double segment_length = 0;  ///< Δℓ [m]
-  double stiffness = 0;       ///< E·I/Δℓ per coordinate [N·m/rad]
-  double lower = 0, upper = 0;  ///< limits of each coordinate [rad] (±inf without limits)
+  double stiffness = 0;       ///< E·I/Δℓ per bending coordinate [N·m/rad]
+  double lower = 0, upper = 0;  ///< limits of each bending coordinate [rad] (±inf without limits)
+  bool twists = false;        ///< a continuous joint whose torsion is free: its coordinate 2 is the twist ψ
+  double torsional_stiffness = 0;  ///< G·J/Δℓ of the twist [N·m/rad] (twists only)
+  /// The twist's own coordinate index in the joint (2), when it twists.
+  static constexpr int kTwist = 2;
+  bool is_twist(int k) const { return twists && k == kTwist; }
+  /// Stiffness, limits and kind of the joint's k-th coordinate: the twist has G·J/Δℓ and no limits
+  /// (an elastic backbone has no torsion stop; a few degrees is what loads give it).
+  double stiffness_of(int k) const { return is_twist(k) ? torsional_stiffness : stiffness; }
+  double lower_of(int k) const { return is_twist(k) ? -std::numeric_limits<double>::infinity() : lower; }
+  double upper_of(int k) const { return is_twist(k) ? std::numeric_limits<double>::infinity() : upper; }
+  CoordinateKind coordinate_kind(int k) const {
+    if (axis != JointAxis::XY) return CoordinateKind::Bend;
+    return k == 0 ? CoordinateKind::BendX : k == 1 ? CoordinateKind::BendY : CoordinateKind::Twist;
+  }
   double face_slope_positive = 0;  ///< θ_s on the side the joint bends towards for θ > 0 [rad]
   double face_slope_negative = 0;  ///< θ_s on the other side [rad]
   /// sin and cos of the face slopes, [0] the positive side, [1] the negative (for the gap formula).
@@ -110,6 +134,11 @@ class RobotModel {
   int section_count() const { return static_cast<int>(sections_.size()); }
   /// Section-configuration numbers: 1 per 1-DoF section, 2 per 2-DoF section.
   int dof() const { return dof_; }
+  /// Whether any joint twists (has a twist coordinate).
+  bool has_twist() const { return has_twist_; }
+  /// The joint whose coordinates include coordinate c of q, and c's index in that joint.
+  int joint_of_coordinate(int c) const { return coordinate_joint_[c]; }
+  int index_in_joint(int c) const { return c - joints_[coordinate_joint_[c]].coordinate; }
 
   /// Index of the cable with this name, or -1.
   int find_cable(const std::string& name) const;
@@ -129,6 +158,8 @@ class RobotModel {
   std::vector<Cable> cables_;
   int coordinate_count_ = 0;
   int dof_ = 0;
+  bool has_twist_ = false;
+  std::vector<int> coordinate_joint_;
   Isometry3 X_WB_ = Isometry3::Identity();
   Isometry3 X_LT_ = Isometry3::Identity();
   double total_length_ = 0;

@@ -42,7 +42,8 @@ struct ConfigurationTerms {
   };
   std::vector<WallContact> wall_contacts;
   MatrixX H_L_diagonal;    ///< ∂²L_{k,j(c)}/∂q_c² (cables × coordinates)
-  MatrixX H_L_cross;       ///< ∂²L/∂q_c∂q_{c+1} at the first coordinate c of a 2-DoF joint, else 0
+  MatrixX H_L_cross;       ///< ∂²L/∂q_c∂q_{c+1} where q_c and q_{c+1} are of one joint, else 0
+  MatrixX H_L_skip;        ///< ∂²L/∂q_c∂q_{c+2} at the first coordinate c of a 3-DoF (twisting) joint, else 0
   /// Per friction direction (index = FrictionDirection): the cumulative tension factor of the
   /// piece across joint j, Π_{i≤j} x_i, and ∂ln x_{j(d)}/∂q_d, ∂ln x_{j(d)+1}/∂q_d per coordinate d.
   std::array<VectorX, 3> factor;
@@ -82,13 +83,13 @@ double stretch_compliance(const model::RobotModel& model, const ConfigurationTer
 void stretch_compliance_gradient(const model::RobotModel& model, const ConfigurationTerms& terms, int cable,
                                  FrictionDirection direction, Eigen::Ref<VectorX> gradient);
 
-/// Second derivatives of one joint's step, for coordinate pair (a, b) of that joint (0 or 1), in the
+/// Second derivatives of one joint's step, for coordinate pair (a, b) of that joint (0 … dof − 1), in the
 /// proximal disk frame: ∂²P/∂q_a∂q_b of the distal disk's origin and ∂Ω_a/∂q_b of its rotation
 /// axis (central differences of the analytic first derivatives, h = 1e-6 rad).
 void joint_step_second_derivatives(const model::Joint& joint, const VectorX& q, int a, int b, Vector3& P_ab,
                                    Vector3& Omega_ab);
 
-/// The two steps of the central differences above for coordinate b of the joint (β ± h·e_b),
+/// The two steps of the central differences above for coordinate b of the joint (β ± h·e_b, or ψ ± h),
 /// shared by every a: second_derivatives_from(steps, a) is joint_step_second_derivatives(a, b).
 struct SecondDerivativeSteps {
   kinematics::JointStep plus, minus;

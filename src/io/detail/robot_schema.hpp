@@ -11,6 +11,8 @@
 ///   index(key, int& zero_based, meaning)                 a 1-based number in the file
 ///   vector3(key, Vector3&, Unit, Range, meaning)
 ///   choice(key, E&, const std::vector<Choice<E>>&, meaning)
+///   optional_number(key, applies, double&, default, Unit, Range, meaning)   absent: the default
+///   optional_choice(key, applies, E&, default, choices, meaning)             absent: the default
 ///   map(key, applies, visit, meaning)                    a sub-map whose keys are all required
 ///   optional_map(key, applies, bool& present, visit, meaning)
 ///   either(key, double&, Unit, Range, meaning, other_key, Unit, Range, other_meaning, from_other)
@@ -54,6 +56,7 @@ inline constexpr Range kAxialStiffness = {0.0, 1e8, true, false};             //
 inline constexpr Range kLoad = {0.0, 1e5, true, false};                       ///< (0, 100 kN]
 inline constexpr Range kPretension = Range::closed_open(0.0, 1e5);            ///< [0, 100 kN), < rated (compile)
 inline constexpr Range kGravity = Range::symmetric(100.0);                    ///< [m/s²]
+inline constexpr Range kPoissonRatio = Range::open(-1.0, 0.5);                ///< isotropic materials
 /// Only a guard against overflow: compile() holds μ(ψ) itself in [0, 10] over the turns a cable can
 /// make, which bounds the coefficients far tighter, and in rad as well as in degrees (so that a file
 /// in degrees writes back, in rad, to one that reads).
@@ -72,6 +75,8 @@ inline const std::vector<Choice<model::JointKind>> kJointKinds = {
     {"bevelled", model::JointKind::Bevelled},
     {"twin_pivot", model::JointKind::TwinPivot},
     {"continuous", model::JointKind::Continuous}};
+inline const std::vector<Choice<model::Torsion>> kTorsions = {{"free", model::Torsion::Free},
+                                                               {"rigid", model::Torsion::Rigid}};
 inline const std::vector<Choice<PsiUnit>> kPsiUnits = {{"deg", PsiUnit::Deg}, {"rad", PsiUnit::Rad}};
 
 template <class A>
@@ -121,14 +126,22 @@ void visit_angle_pair(A& a, model::SectionDescription& s, const char* what) {
   a.number("negative", s.interlock_negative, kDeg, kInterlock, what, Check::Compile);
 }
 
+/// `continuous`: the keys of a continuous backbone's torsion apply (compile() refuses them elsewhere).
 template <class A>
-void visit_backbone(A& a, model::BackboneDescription& b) {
+void visit_backbone(A& a, model::BackboneDescription& b, bool continuous) {
   a.number("youngs_modulus_gpa", b.youngs_modulus, kGpa, kModulus, "E of the rod material", Check::Reader);
   a.number("rod_diameter_mm", b.rod_diameter, kMm, kLength, "diameter of one rod", Check::Reader);
   a.integer("rod_count", b.rod_count, kRodCount, "1 (on the axis) or 2 (on the pivot line, ± offset)");
   a.number("rod_offset_mm", b.rod_offset, kMm, kLengthOrZero,
            "distance of each rod from the axis (0 for one rod and for a continuous backbone)", Check::Reader);
   a.text("material", b.material, false, "the rod material's name, for reports such as Table I of check (e.g. NiTi)");
+  a.optional_number("poisson_ratio", continuous, b.poisson_ratio, model::kDefaultPoissonRatio, kPlain, kPoissonRatio,
+                    "ν of the rod (continuous backbones): G = E/(2(1 + ν)) for the twist's stiffness G·J/Δℓ");
+  a.optional_number("shear_modulus_gpa", continuous, b.shear_modulus, 0.0, kGpa, kModulus,
+                    "G of the rod instead of poisson_ratio (continuous backbones)");
+  a.optional_choice("torsion", continuous, b.torsion, model::Torsion::Free, kTorsions,
+                    "free: each continuous joint twists (a third coordinate ψ); rigid: no twist coordinate "
+                    "(bevelled and twin-pivot joints are always rigid)");
 }
 
 template <class A>
@@ -143,7 +156,7 @@ template <class A>
 void visit_section_keys(A& a, model::SectionDescription& s) {
   a.choice("joint", s.joint_kind, kJointKinds,
            "bevelled (1-DoF, body), twin_pivot (1-DoF joints alternating y, x; even count) or continuous "
-           "(2-DoF piece of an elastic backbone)");
+           "(a piece of an elastic backbone: 2 bends and, unless backbone.torsion is rigid, a twist)");
   a.number("length_mm", s.length, kMm, kLength, "arc length of the section; its joints share it equally", Check::Reader);
   a.integer("joints", s.joint_count, kJointsPerSection, "joints (= disks after the base disk) per section");
   a.map("disk", true, [&](auto& m) { visit_disk(m, s.disk); }, "the disk of every joint");
@@ -154,7 +167,7 @@ void visit_section_keys(A& a, model::SectionDescription& s) {
   a.optional_map("limits_deg", continuous, s.has_limits,
                  [&](auto& m) { visit_angle_pair(m, s, "bending limit of each coordinate"); },
                  "bending limits of a continuous joint (optional: none without it)");
-  a.map("backbone", true, [&](auto& m) { visit_backbone(m, s.backbone); }, "the backbone rods of every joint");
+  a.map("backbone", true, [&](auto& m) { visit_backbone(m, s.backbone, continuous); }, "the backbone rods of every joint");
 }
 
 /// The cable properties a cable entry or its stage's cable defaults give.
@@ -197,6 +210,13 @@ class KeyCollector {
   void vector3(const char* key, Vector3&, const Unit&, const Range&, const char*) { keys.emplace_back(key); }
   template <class E>
   void choice(const char* key, E&, const std::vector<Choice<E>>&, const char*) {
+    keys.emplace_back(key);
+  }
+  void optional_number(const char* key, bool, double&, double, const Unit&, const Range&, const char*) {
+    keys.emplace_back(key);
+  }
+  template <class E>
+  void optional_choice(const char* key, bool, E&, E, const std::vector<Choice<E>>&, const char*) {
     keys.emplace_back(key);
   }
   template <class F>
