@@ -71,6 +71,7 @@ SAMPLES = [
     ("mission-partial", ["mission", "--to-feed-mm", "80", "--out", "{out}/mission", "--json"], {1}, False),
     ("mission", ["mission", "--out", "{out}/mission", "--json"], {0}, True),
     ("urdf-report", ["export", "urdf", "--report", "--json"], {0}, False),
+    ("urdf-report-tdcr", ["export", "urdf", "--report", "--robot", TDCR, "--json"], {0}, False),
     ("frames", ["export", "frames", "--shape", "cc", "--json"], {0}, False),
     ("frames-csv", ["export", "frames", "--shape", "cc", "--out", "{out}/frames.csv"], {0}, False),
     ("plan-frames", ["export", "frames", "--plan", "{work}/navigate/plan/insertion.json", "--loaded", "--json"], {0}, False),

@@ -279,6 +279,7 @@ nlohmann::json closed_loop_steps_to_json(const model::RobotModel& model, const p
   nlohmann::json j;
   j["schema"] = "slender.closed-loop-steps/1";
   j["robot"] = model.description().name;
+  add_coordinate_names(j, model);
   j["motion"] = "closed-loop insertion";
   j["status"] = control::to_string(result.status);
   j["partial"] = !result.is_complete() || !plan.is_complete();

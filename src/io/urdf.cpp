@@ -164,6 +164,7 @@ nlohmann::json hinge_arc_report_json(const model::RobotModel& model, const kinem
   j["mean_tool_distance_m"] = d.mean_tool_distance;
   j["worst_tool_angle_rad"] = d.worst_tool_angle;
   j["worst_joint_angles_rad"] = vector_to_json(d.worst_q);
+  add_coordinate_names(j, model);
   j["urdf_written"] = urdf_written.empty() ? nlohmann::json(nullptr) : nlohmann::json(urdf_written);
   return j;
 }
