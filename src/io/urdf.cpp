@@ -125,7 +125,16 @@ std::string robot_to_urdf(const model::RobotModel& model) {
       case model::JointAxis::XY:
         hinge_joint(out, stem + "_bx", proximal, stem + "_bx", half, Vector3::UnitY(), joint.lower, joint.upper, 0.0);
         plain_link(out, stem + "_bx");
-        hinge_joint(out, stem + "_by", stem + "_bx", hinge, Vector3::Zero(), -Vector3::UnitX(), joint.lower, joint.upper, 0.0);
+        if (!joint.twists) {
+          hinge_joint(out, stem + "_by", stem + "_bx", hinge, Vector3::Zero(), -Vector3::UnitX(), joint.lower, joint.upper, 0.0);
+          break;
+        }
+        // A twisting piece: a third hinge at the same point, about the distal z (hinge_chain.hpp).
+        hinge_joint(out, stem + "_by", stem + "_bx", stem + "_by", Vector3::Zero(), -Vector3::UnitX(), joint.lower,
+                    joint.upper, 0.0);
+        plain_link(out, stem + "_by");
+        hinge_joint(out, stem + "_tz", stem + "_by", hinge, Vector3::Zero(), Vector3::UnitZ(),
+                    joint.lower_of(model::Joint::kTwist), joint.upper_of(model::Joint::kTwist), 0.0);
         break;
     }
     plain_link(out, hinge);
@@ -155,6 +164,7 @@ nlohmann::json hinge_arc_report_json(const model::RobotModel& model, const kinem
   j["mean_tool_distance_m"] = d.mean_tool_distance;
   j["worst_tool_angle_rad"] = d.worst_tool_angle;
   j["worst_joint_angles_rad"] = vector_to_json(d.worst_q);
+  add_coordinate_names(j, model);
   j["urdf_written"] = urdf_written.empty() ? nlohmann::json(nullptr) : nlohmann::json(urdf_written);
   return j;
 }
