@@ -35,7 +35,7 @@ std::shared_ptr<Planner> make_planner(const Robot& robot, const std::optional<pl
                                             const std::optional<MatrixX>& waypoints_W,
                                             const std::optional<std::string>& path_csv, double step,
                                             const std::optional<double>& payload_kg, bool with_statics,
-                                            int statics_every, bool port_contact, const std::string& port_wall,
+                                            int statics_every, bool port_contact, const std::optional<std::string>& port_wall,
                                             const std::string& follow, const std::optional<double>& final_feed,
                                             bool midline_c,
                                             const py::object& progress) {
@@ -63,17 +63,17 @@ std::shared_ptr<Planner> make_planner(const Robot& robot, const std::optional<pl
                                       io::readable_number(kMinStep)));
   if (follow != "even" && follow != "loaded")
     throw InvalidArgument(fmt::format("follow: '{}' is not one of even, loaded", follow));
-  if (port_wall != "penalty" && port_wall != "rim")
-    throw InvalidArgument(fmt::format("port_wall: '{}' is not one of penalty, rim", port_wall));
-  if (port_wall == "rim" && !port_contact)
-    throw InvalidArgument("port_wall: 'rim' needs port_contact=True (the port's wall in the statics)");
+  if (port_wall && *port_wall != "penalty" && *port_wall != "rim")
+    throw InvalidArgument(fmt::format("port_wall: '{}' is not one of penalty, rim", *port_wall));
+  if (port_wall && !port_contact)
+    throw InvalidArgument(fmt::format("port_wall: '{}' needs port_contact=True (the port's wall in the statics)", *port_wall));
   planning::InsertionOptions o;
   o.step = step;
   o.payload_mass = scene.tool.mass;
   o.with_statics = with_statics;
   o.statics_every = statics_every;
   o.port_contact = port_contact;
-  o.port_wall = port_wall == "rim" ? planning::PortWall::Rim : planning::PortWall::Penalty;
+  o.port_wall = port_wall == "penalty" ? planning::PortWall::Penalty : planning::PortWall::Rim;
   o.follow_loaded_shape = follow == "loaded";
   if (final_feed) {
     check_non_negative(*final_feed, "final_feed", "m");
@@ -500,7 +500,7 @@ void bind_planner(py::module_& m) {
       .def(py::init([](const Robot& robot, const std::optional<planning::Scene>& scene,
                        const std::optional<MatrixX>& waypoints_W, const std::optional<std::string>& path_csv,
                        double step, const std::optional<double>& payload_kg, bool with_statics, int statics_every,
-                       bool port_contact, const std::string& port_wall, const std::string& follow,
+                       bool port_contact, const std::optional<std::string>& port_wall, const std::string& follow,
                        const std::optional<double>& final_feed, bool midline_c, const py::object& progress) {
              return make_planner(robot, scene, waypoints_W, path_csv, step, payload_kg, with_statics, statics_every,
                                  port_contact, port_wall, follow, final_feed, midline_c, progress);
@@ -508,11 +508,11 @@ void bind_planner(py::module_& m) {
            py::arg("robot"), py::arg("scene") = py::none(), py::kw_only(), py::arg("waypoints_W") = py::none(),
            py::arg("path_csv") = py::none(), py::arg("step") = 0.001, py::arg("payload_kg") = py::none(),
            py::arg("with_statics") = true, py::arg("statics_every") = 1, py::arg("port_contact") = false,
-           py::arg("port_wall") = "penalty", py::arg("follow") = "even", py::arg("final_feed") = py::none(), py::arg("midline_c") = false,
+           py::arg("port_wall") = py::none(), py::arg("follow") = "even", py::arg("final_feed") = py::none(), py::arg("midline_c") = false,
            py::arg("progress") = py::none(),
            "As the CLI's navigate flags, in SI: scene (None: scenes/combustor.yaml); waypoints_W (n, 3) in W [m]\n"
            "or path_csv (x_mm,y_mm,z_mm) instead of the scene's path; step [m] (≥ 5e-5); payload_kg (None: the\n"
-           "scene's tool mass); with_statics; statics_every (steps); port_contact; port_wall 'penalty' or 'rim'\n"
+           "scene's tool mass); with_statics; statics_every (steps); port_contact; port_wall 'rim' (None: the default) or 'penalty'\n"
            "(--port-wall); follow 'even' or 'loaded';\n"
            "final_feed [m] (None: full insertion); midline_c (the C on the liner mid-line); progress: called as\n"
            "progress(step, step_count) with the GIL held. Raises slender.InvalidArgument / ParseError.")

@@ -408,7 +408,7 @@ class Planner:
     def __init__(self, robot: Robot, scene: Optional[Scene] = None, *, waypoints_W: Optional[ArrayLike] = None,
                  path_csv: Optional[str] = None, step: float = 0.001, payload_kg: Optional[float] = None,
                  with_statics: bool = True, statics_every: int = 1, port_contact: bool = False,
-                 port_wall: str = "penalty", follow: str = "even", final_feed: Optional[float] = None, midline_c: bool = False,
+                 port_wall: Optional[str] = None, follow: str = "even", final_feed: Optional[float] = None, midline_c: bool = False,
                  progress: Optional[Callable[[int, int], None]] = None) -> None: ...
     robot: Robot  # mounted on the feed at feed 0
     scene: Scene

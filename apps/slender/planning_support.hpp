@@ -31,7 +31,8 @@ struct PlanningOptions {
   double statics_every_mm = step_mm;  // every step (the whole default insertion: about 4 s)
   bool no_statics = false;
   bool port_contact = false;  ///< the port's wall carries the loaded arm in the statics
-  std::string port_wall = "penalty";  ///< how: penalty (statics::Channel) or rim (statics::Wall)
+  /// how: rim (statics::Wall, the default) or penalty (statics::Channel); empty: not given
+  std::string port_wall;
   std::string follow = "even";  ///< the shape planned on: "even" (split) or "loaded" (the statics')
   double feed_speed_mm_s = units::m_to_mm(planning::TrajectoryOptions{}.feed_speed);
   double max_cable_speed_mm_s = units::m_to_mm(planning::TrajectoryOptions{}.max_cable_speed);
@@ -82,11 +83,11 @@ inline void add_planning_options(CLI::App& app, PlanningOptions& o, PlanningFlag
                "passing through (docs/planning.md); --no-port-contact: the statics sees no wall")
       ->capture_default_str();
   app.add_option("--port-wall", o.port_wall,
-                 "How the port's wall is in the statics (with --port-contact): penalty (a spring on the disk centres "
-                 "from 0.2 mm inside the clearance, fading past the mouth) or rim (rigid contacts on the disks' rims "
-                 "and the mouth's edge on the backbone; experimental, docs/planning.md)")
-      ->check(CLI::IsMember({"penalty", "rim"}))
-      ->capture_default_str();
+                 "How the port's wall is in the statics (with --port-contact): rim (the default: rigid contacts on "
+                 "the part of each disk's rim inside the bore, and the entry's and mouth's edges on the backbone) or "
+                 "penalty (a spring on the disk centres from 0.2 mm inside the clearance, fading past the mouth; "
+                 "the model before session 13), docs/planning.md")
+      ->check(CLI::IsMember({"penalty", "rim"}));
   app.add_option("--follow", o.follow,
                  "The shape the path is followed with: even (the kinematics' even split; the loaded arm is "
                  "reported beside it) or loaded (the statics' shape; experimental, docs/planning.md)")
@@ -122,9 +123,9 @@ inline std::unique_ptr<PlanningSetup> make_planning(const PlanningOptions& o, st
   io.with_statics = !o.no_statics;
   io.follow_loaded_shape = o.follow == "loaded";
   io.port_contact = o.port_contact;
-  io.port_wall = o.port_wall == "rim" ? planning::PortWall::Rim : planning::PortWall::Penalty;
-  if (o.port_wall == "rim" && !o.port_contact)
-    throw InvalidArgument("--port-wall rim needs --port-contact (the port's wall in the statics)");
+  io.port_wall = o.port_wall == "penalty" ? planning::PortWall::Penalty : planning::PortWall::Rim;
+  if (!o.port_wall.empty() && !o.port_contact)
+    throw InvalidArgument(fmt::format("--port-wall {} needs --port-contact (the port's wall in the statics)", o.port_wall));
   if (o.port_contact && o.no_statics)
     throw InvalidArgument("--port-contact needs the statics: drop --no-statics, or give --no-port-contact (on by default for mission)");
   if (io.follow_loaded_shape && o.no_statics)

@@ -66,8 +66,9 @@ TEST(RobustnessLong, HalfMillimetreStepsWithThePortsWallInsertPast239mm) {
 // ("stalled at residual 2.0 N·m, a section sum 2.4 rad off"): the branch of equilibria its statics
 // followed from 199 mm ends there, and a cold solve from the step's planned shape finds the
 // equilibrium the arm snaps to (a restart, docs/planning.md). Statics every 1 mm, as the CLI's default.
+// With the penalty wall, where it happened (the rim wall is the default since session 13).
 TEST(RobustnessLong, QuarterMillimetreStepsWithTheToolAndThePortsWallPass200mm) {
-  const auto r = run_cli("navigate --step-mm 0.25 --payload-g 125 --port-contact --to-feed-mm 201 --json --quiet");
+  const auto r = run_cli("navigate --step-mm 0.25 --payload-g 125 --port-contact --port-wall penalty --to-feed-mm 201 --json --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto plan = nlohmann::json::parse(r.output)["insertion"];
   EXPECT_TRUE(plan["complete"].get<bool>());
@@ -78,8 +79,9 @@ TEST(RobustnessLong, QuarterMillimetreStepsWithTheToolAndThePortsWallPass200mm) 
 // inside its interlock sum; every warm, walked and pseudo-time attempt and the three cold restarts
 // stalled). Cold with the friction state the shape had on the way in it converges: the last
 // restart of a retraction step (docs/planning.md). Retracting from 260 mm meets the same step.
+// With the penalty wall, where it happened.
 TEST(RobustnessLong, TheHeavyRetractionWithThePortsWallPasses203mm) {
-  const auto r = run_cli("navigate --retract --port-contact --payload-g 150 --to-feed-mm 260 --json --quiet");
+  const auto r = run_cli("navigate --retract --port-contact --port-wall penalty --payload-g 150 --to-feed-mm 260 --json --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto plan = nlohmann::json::parse(r.output)["retraction"];
   EXPECT_TRUE(plan["complete"].get<bool>());

@@ -319,7 +319,7 @@ TEST(PlanningStatics, FollowingTheLoadedShapeBringsTheLoadedArmCloserToThePath) 
 }
 
 TEST(PlanningStatics, ThePortWallCarriesTheLoadedArmThatWouldOtherwisePassThroughIt) {
-  // Into the C (feed 185–230 mm) the loaded arm of the even plan presses sideways on the port:
+  // The penalty wall (PortWall::Penalty). Into the C (feed 185–230 mm) the loaded arm of the even plan presses sideways on the port:
   // without the wall in the statics it is reported a fraction of a millimetre inside the wall;
   // with it, it is held clear (the wall pushes from 0.2 mm inside the measured clearance). At
   // 226–228 mm the warm solve stalls where a disk comes onto the wall, and the planner walks to the
@@ -331,6 +331,7 @@ TEST(PlanningStatics, ThePortWallCarriesTheLoadedArmThatWouldOtherwisePassThroug
   const Path path = path_from_scene(s, robot().total_length());
   const auto open = InsertionPlanner(robot(), s, path, checker, o).insert();
   o.port_contact = true;
+  o.port_wall = PortWall::Penalty;  // the rim walls: port_rim_long_test.cpp
   const auto walled = InsertionPlanner(robot(), s, path, checker, o).insert();
   ASSERT_TRUE(open.is_complete()) << open.message;
   ASSERT_TRUE(walled.is_complete()) << walled.message;

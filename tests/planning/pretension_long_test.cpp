@@ -29,6 +29,7 @@ TEST(PlanningPretension, ACycleOfSpareChoicesTakesTheLeastShortfallAndSaysSo) {
   InsertionOptions o;
   o.step = 0.002;
   o.port_contact = true;
+  o.port_wall = PortWall::Penalty;  // the case was found with the penalty wall
   o.final_feed = 0.240;
   const auto path = path_from_scene(scene, robot.total_length());
   const InsertionPlanner planner(robot, scene, path, checker, o);

@@ -43,11 +43,12 @@ namespace slender::planning {
 /// How the port's wall is in the statics (InsertionOptions::port_contact).
 enum class PortWall {
   /// A penalty on the disk centres (statics::Channel): it pushes from 0.2 mm inside the measured
-  /// clearance and fades over one segment past the mouth. The default.
+  /// clearance and fades over one segment past the mouth (the model before session 13).
   Penalty,
-  /// Rigid walls of the engine's active set (statics::Wall, experimental: docs/planning.md): the
-  /// bore on the disks' rims, to where it meets the outer liner, and the mouth's edge as a ring on
-  /// the backbone segment that crosses it.
+  /// Rigid walls of the engine's active set (statics::Wall, docs/planning.md): the bore on the
+  /// disks' rims (on the part of a disk inside it, for a disk across its entry or mouth), to where
+  /// it meets the outer liner, and the entry's and mouth's edges as rings on the backbone segment
+  /// that crosses them. The default.
   Rim,
 };
 
@@ -75,7 +76,7 @@ struct InsertionOptions {
   /// it is pushed back rather than passing through (experimental: docs/planning.md). Off: the
   /// statics sees no wall, and the loaded arm may be reported inside it.
   bool port_contact = false;
-  PortWall port_wall = PortWall::Penalty;  ///< how the port's wall is modelled (port_contact)
+  PortWall port_wall = PortWall::Rim;  ///< how the port's wall is modelled (port_contact)
   /// Where the feed stops; NaN: full insertion (tip at the path's end).
   double final_feed = std::numeric_limits<double>::quiet_NaN();
   statics::Options statics;     ///< defaults: stability not checked (a plan solves hundreds of shapes)
