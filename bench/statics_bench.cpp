@@ -10,6 +10,7 @@
 #include "slender/kinematics/configuration.hpp"
 #include "slender/statics/reversal.hpp"
 #include "slender/statics/solvers.hpp"
+#include "slender/statics/stick_slip.hpp"
 
 namespace slender::bench {
 namespace {
@@ -126,6 +127,39 @@ void BM_ForwardStatics_Displacement_Warm(benchmark::State& state) {
   report(state, r);
 }
 BENCHMARK(BM_ForwardStatics_Displacement_Warm)->Unit(benchmark::kMicrosecond);
+
+// One increment of a hold (issue 14): the C-c arm of the inverse above, its motors fixed, 15.13 g
+// more payload (a third of test iv's 45.4 g step). Sliding: the displacement-controlled solve
+// warm-started from the inverse. Stick–slip: solve_hold from the inverse's sliding state, every
+// hole sticking or slipping.
+statics::Load increment_load() {
+  statics::Load load = statics_case().load;
+  load.payload_mass += 0.0454 / 3;
+  return load;
+}
+
+void BM_HoldIncrement_Sliding_Warm(benchmark::State& state) {
+  const auto& c = statics_case();
+  const auto load = increment_load();
+  statics::StaticsResult r;
+  for (auto _ : state)
+    r = statics::solve_forward_displacement(default_robot(), c.at_target.displacements, load, c.directions, c.at_target,
+                                            c.options, &workspace());
+  report(state, r);
+}
+BENCHMARK(BM_HoldIncrement_Sliding_Warm)->Unit(benchmark::kMillisecond);
+
+void BM_HoldIncrement_StickSlip_Warm(benchmark::State& state) {
+  const auto& c = statics_case();
+  const auto load = increment_load();
+  const auto friction = statics::stick_all(default_robot(), c.directions);
+  statics::StaticsResult r;
+  for (auto _ : state)
+    r = statics::solve_hold(default_robot(), c.at_target.displacements, load, friction, c.at_target, c.options,
+                            &workspace());
+  report(state, r);
+}
+BENCHMARK(BM_HoldIncrement_StickSlip_Warm)->Unit(benchmark::kMillisecond);
 
 // The two-segment TDCR of Rao et al. (robots/tdcr-two-segment.yaml), tension control: its first
 // cable 3 N above pretension. Cold from straight; warm from the equilibrium at 0.1 N less.

@@ -47,6 +47,7 @@ SAMPLES = [
     ("forward-displacement", ["statics", "forward", "--displacements-mm", DISPLACEMENTS_MM, "--json"], {0}, False),
     ("forward-mixed", ["statics", "forward", "--displacements-mm", DISPLACEMENTS_MM, "--tensions-n", TENSIONS_6N,
                        "--hold", "s1+=tension", "--json"], {0}, False),
+    ("forward-stick", ["statics", "forward", "--friction", "stick", "--tool-force-n", "0,0.2,0", "--json"], {0}, False),
     ("reversal", ["statics", "reversal", "--shape", "cc", "--json"], {0}, False),
     ("stiffness", ["stiffness", "--json"], {0}, False),
     ("friction", ["experiment", "friction", "--out", "{out}", "--json"], {0}, False),

@@ -146,7 +146,8 @@ void add_load_options(CLI::App& app, LoadOptions& options) {
   app.add_option("--tool-moment-nm", options.tool_moment_nm, "External moment on the tool, world frame: MX,MY,MZ [N·m]");
   app.add_option("--friction", options.friction,
                  "Friction direction: pull, release or none for every cable, or a list like "
-                 "release,s1+=pull (a bare word sets the default; default pull)");
+                 "release,s1+=pull (a bare word sets the default; default pull). `statics forward` also takes "
+                 "stick: each hole sticks until its friction reaches mu*F_N (a hold; with --state)");
 }
 
 void warn_if_weightless(const model::RobotModel& model, double payload_mass, const std::string& what,

@@ -1,15 +1,19 @@
 // slender statics inverse | forward | reversal: the static model's solves (model-notes §3), and what
 // reversing one cable's friction does to the loaded arm.
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "cli.hpp"
 #include "slender/core/units.hpp"
 #include "slender/io/configuration_input.hpp"
+#include "slender/io/friction_state.hpp"
 #include "slender/io/statics_input.hpp"
 #include "slender/io/statics_output.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "slender/statics/reversal.hpp"
 #include "slender/statics/solvers.hpp"
+#include "slender/statics/stick_slip.hpp"
 
 namespace slender::cli {
 
@@ -23,6 +27,7 @@ struct StaticsOptions {
   std::string displacements_mm;
   std::string hold;  ///< forward: each cable on displacement or tension; empty: the given values' kind
   std::string plot;  ///< reversal: the bar chart's SVG file
+  std::string state;  ///< forward --friction stick: the result whose friction state the hold starts from
   int max_iterations = statics::Options{}.max_iterations;
   bool accept_sticking = false;  ///< statics::Options::accept_sticking
 };
@@ -38,11 +43,12 @@ statics::Options solver_options(const StaticsOptions& o, std::ostream& err) {
 }
 
 int report(const model::RobotModel& model, const statics::StaticsResult& r,
-           const std::vector<statics::FrictionDirection>& directions, bool json, std::ostream& out, std::ostream& err) {
+           const std::vector<statics::FrictionDirection>& directions, bool json, std::ostream& out, std::ostream& err,
+           const std::vector<bool>* stick = nullptr) {
   if (json)
-    write_json(out, io::statics_to_json(model, r, directions));
+    write_json(out, io::statics_to_json(model, r, directions, stick));
   else
-    out << io::statics_to_text(model, r, directions);
+    out << io::statics_to_text(model, r, directions, stick);
   if (r.status == statics::Status::Converged) return kExitDone;
   // The answer is no: say so on stderr too, so a script sees it.
   err << "slender: " << (r.is_converged() ? "" : "NOT A RESULT: ") << r.brief_report() << "\n";
@@ -58,8 +64,48 @@ int statics_inverse(const StaticsOptions& o, std::ostream& out, std::ostream& er
   return report(model, r, directions, o.robot.json, out, err);
 }
 
+// statics forward with a stick cable: one increment of a hold from a friction state (the given
+// result's, or the pulled inverse's at the configuration), the motors where that state has them
+// unless --displacements-mm moves them.
+int statics_hold(const StaticsOptions& o, const model::RobotModel& model, statics::HoldFriction friction,
+                 std::ostream& out, std::ostream& err) {
+  if (!o.hold.empty() || !o.tensions_n.empty())
+    throw InvalidArgument("statics forward --friction stick: the motors hold displacements; give --displacements-mm "
+                          "(or none: the start's), not --hold or --tensions-n");
+  const auto load = resolve_load(model, o.load, err);
+  statics::StaticsResult start;
+  if (!o.state.empty()) {
+    auto from = io::hold_start_from_file(model, o.state);
+    start = std::move(from.start);
+    // A start without a state of its own (an inverse answer) slid as its file says.
+    for (int k = 0; k < model.cable_count(); ++k)
+      if (friction.stick[k]) friction.directions[k] = from.directions[k];
+  } else {
+    // The shape reached by pulling every cable, unloaded; the hold then takes the load.
+    const VectorX q = resolve_configuration(model, o.configuration);
+    start = statics::solve_inverse(model, kinematics::sections_from_joints(model, q), {},
+                                   statics::uniform_directions(model, statics::FrictionDirection::Pulling),
+                                   solver_options(o, err));
+    if (!start.is_converged()) {
+      err << "slender: NOT A RESULT: the inverse the hold starts from: " << start.brief_report() << "\n";
+      return kExitAnswerNo;
+    }
+  }
+  const VectorX u = o.displacements_mm.empty() ? start.displacements
+                                               : io::parse_cable_values(model, o.displacements_mm, 1e-3, "--displacements-mm");
+  const auto r = statics::solve_hold(model, u, load, friction, start, solver_options(o, err));
+  return report(model, r, friction.directions, o.robot.json, out, err, &friction.stick);
+}
+
 int statics_forward(const StaticsOptions& o, std::ostream& out, std::ostream& err) {
   const auto model = load_model(o.robot);
+  const auto friction = io::parse_hold_friction(model, o.load.friction);
+  const bool any_stick = std::find(friction.stick.begin(), friction.stick.end(), true) != friction.stick.end();
+  if (!o.state.empty() && !any_stick)
+    throw InvalidArgument(fmt::format("--state {}: a friction state starts a hold with stick cables, and --friction {} "
+                                      "has none (give --friction stick, or leave --state out)",
+                                      o.state, o.load.friction));
+  if (any_stick) return statics_hold(o, model, friction, out, err);
   if (o.hold.empty() && o.tensions_n.empty() == o.displacements_mm.empty())
     throw InvalidArgument("statics forward: give exactly one of --tensions-n or --displacements-mm (or both with --hold)");
   if (o.tensions_n.empty() && o.displacements_mm.empty())
@@ -135,7 +181,8 @@ void register_statics_command(CLI::App& app, Action& action) {
   auto fwd = std::make_shared<StaticsOptions>();
   auto* forward = statics->add_subcommand(
       "forward", "Tensions or motor displacements + load → joint angles, tool pose (and tensions under displacement "
-                 "control). The configuration flags give the start of the continuation (default straight)");
+                 "control). The configuration flags give the start of the continuation (default straight). With "
+                 "--friction stick: one increment of a hold, each hole sticking until its friction reaches mu*F_N");
   add_common(*forward, *fwd);
   add_configuration_options(*forward, fwd->configuration);
   forward->add_option("--tensions-n", fwd->tensions_n, "Input tension of every cable [N], in the robot file's order");
@@ -145,6 +192,10 @@ void register_statics_command(CLI::App& app, Action& action) {
                       "Each cable on displacement or on tension, e.g. s1+=displacement,s3-=tension (a bare word sets "
                       "the rest); the held values from --displacements-mm and --tensions-n. Default: every cable on "
                       "the kind of value given");
+  forward->add_option("--state", fwd->state,
+                      "(--friction stick) The JSON result (`statics … --json`) whose friction state the hold starts "
+                      "from: a hold's friction_state, or an inverse answer's sliding state. Default: the inverse of the "
+                      "configuration, unloaded, every cable pulled");
   on_chosen(*forward, action, fwd, statics_forward);
   auto rev = std::make_shared<StaticsOptions>();
   auto* reversal = statics->add_subcommand(

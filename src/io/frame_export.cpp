@@ -9,8 +9,11 @@
 #include "slender/core/error.hpp"
 #include "slender/io/json_output.hpp"
 #include "slender/kinematics/forward_kinematics.hpp"
+#include "io/detail/json_read.hpp"
 
 namespace slender::io {
+
+using namespace detail;  // reading JSON back, io/detail/json_read.hpp
 
 namespace {
 
@@ -38,39 +41,6 @@ std::string frames_n16_csv(const std::vector<Isometry3>& frames) {
 }
 
 namespace {
-
-nlohmann::json read_json_file(const std::string& path, const char* what) {
-  std::ifstream in(path);
-  if (!in) throw ParseError(path, 0, "", fmt::format("cannot open the {}", what));
-  return parse_json(in, path);
-}
-
-void check_robot(const model::RobotModel& model, const nlohmann::json& j, const std::string& path, const char* what) {
-  if (j.contains("robot") && j["robot"].is_string() && j["robot"].get<std::string>() != model.description().name)
-    throw ParseError(path, 0, "robot",
-                     fmt::format("the {} is of robot '{}', not of '{}'", what, j["robot"].get<std::string>(),
-                                 model.description().name));
-}
-
-// `count` finite numbers in the array a; `where` names it in messages (e.g. "step_details[3].joint_angles_rad").
-VectorX numbers_of(const nlohmann::json& a, int count, const std::string& path, const std::string& where) {
-  if (!a.is_array()) throw ParseError(path, 0, where, "expected a list of numbers");
-  if (static_cast<int>(a.size()) != count)
-    throw ParseError(path, 0, where, fmt::format("{} values, expected {}", a.size(), count));
-  VectorX v(count);
-  for (int i = 0; i < count; ++i) {
-    if (!a[i].is_number() || !std::isfinite(a[i].get<double>()))
-      throw ParseError(path, 0, fmt::format("{}[{}]", where, i), "not a finite number");
-    v[i] = a[i].get<double>();
-  }
-  return v;
-}
-
-VectorX numbers_at(const nlohmann::json& j, const char* key, int count, const std::string& path, const std::string& where,
-                   const char* missing) {
-  if (!j.contains(key)) throw ParseError(path, 0, where, missing);
-  return numbers_of(j[key], count, path, where);
-}
 
 // A transform written by transform_to_json: position_m and the rotation's rows.
 Isometry3 transform_at(const nlohmann::json& j, const char* key, const std::string& path, const std::string& where) {

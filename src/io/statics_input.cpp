@@ -43,10 +43,36 @@ std::vector<statics::FrictionDirection> parse_friction_directions(const model::R
     if (word == "pull") return statics::FrictionDirection::Pulling;
     if (word == "release") return statics::FrictionDirection::Releasing;
     if (word == "none") return statics::FrictionDirection::None;
+    if (word == "stick")
+      throw InvalidArgument(fmt::format("--friction: '{}' in '{}': stick is a hold's law, only `statics forward` "
+                                        "takes it (docs/statics.md, \"Friction that can stick\")",
+                                        word, item));
     throw InvalidArgument(fmt::format("--friction: '{}' in '{}' is not pull, release or none", word, item));
   };
   return parse_per_cable(model, text, "--friction", statics::FrictionDirection::Pulling, direction_from,
                          "pull, release, none or a list of cable=direction");
+}
+
+statics::HoldFriction parse_hold_friction(const model::RobotModel& model, const std::string& text) {
+  // A stick cable's direction is how its start slid when the start has no state of its own: pulled.
+  enum class Law { Pull, Release, None, Stick };
+  auto law_from = [](const std::string& word, const std::string& item) {
+    if (word == "pull") return Law::Pull;
+    if (word == "release") return Law::Release;
+    if (word == "none") return Law::None;
+    if (word == "stick") return Law::Stick;
+    throw InvalidArgument(fmt::format("--friction: '{}' in '{}' is not pull, release, none or stick", word, item));
+  };
+  const auto laws = parse_per_cable(model, text, "--friction", Law::Pull, law_from,
+                                    "pull, release, none, stick or a list of cable=law");
+  statics::HoldFriction friction;
+  for (Law law : laws) {
+    friction.stick.push_back(law == Law::Stick);
+    friction.directions.push_back(law == Law::Release ? statics::FrictionDirection::Releasing
+                                  : law == Law::None  ? statics::FrictionDirection::None
+                                                      : statics::FrictionDirection::Pulling);
+  }
+  return friction;
 }
 
 std::vector<statics::CableHold> parse_cable_holds(const model::RobotModel& model, const std::string& text,

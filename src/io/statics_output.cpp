@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "slender/core/units.hpp"
+#include "slender/io/friction_state.hpp"
 #include "slender/io/json_output.hpp"
 #include "io/detail/svg_plot.hpp"
 #include "slender/io/text_table.hpp"
@@ -31,10 +32,18 @@ SectionSummary summarise(const model::RobotModel& model, const statics::StaticsR
 }
 }  // namespace
 
+namespace {
+std::string friction_word(const std::vector<statics::FrictionDirection>& directions, const std::vector<bool>* stick,
+                          int k) {
+  return stick && (*stick)[k] ? "stick" : statics::to_string(directions[k]);
+}
+}  // namespace
+
 nlohmann::json statics_to_json(const model::RobotModel& model, const statics::StaticsResult& r,
-                               const std::vector<statics::FrictionDirection>& directions) {
+                               const std::vector<statics::FrictionDirection>& directions, const std::vector<bool>* stick) {
   nlohmann::json j;
   j["schema"] = "slender.statics/1";
+  j["robot"] = model.description().name;
   j["status"] = statics::to_string(r.status);
   j["converged"] = r.is_converged();
   j["message"] = r.message;
@@ -48,7 +57,7 @@ nlohmann::json statics_to_json(const model::RobotModel& model, const statics::St
     j["cables"].push_back({{"name", c.name}, {"section", c.section + 1}, {"tension_n", r.tensions[k]},
                            {"displacement_m", r.displacements[k]}, {"length_change_m", r.length_changes[k]},
                            {"stretch_m", r.stretches[k]}, {"rated_load_n", c.rated_load},
-                           {"friction", statics::to_string(directions[k])}});
+                           {"friction", friction_word(directions, stick, k)}});
   }
   const auto config = kinematics::sections_from_joints(model, r.joint_angles);
   for (int s = 0; s < model.section_count(); ++s) {
@@ -64,16 +73,17 @@ nlohmann::json statics_to_json(const model::RobotModel& model, const statics::St
   j["slack_cables"] = r.slack_cables;
   j["wall_forces"] = nlohmann::json::array();
   for (const auto& w : r.wall_forces) j["wall_forces"].push_back({{"disk", w.disk}, {"force_n", vector_to_json(w.force_W)}});
+  if (!r.friction_state.empty()) j["friction_state"] = friction_state_to_json(model, r.joint_angles, r.friction_state);
   return j;
 }
 
 std::string statics_to_text(const model::RobotModel& model, const statics::StaticsResult& r,
-                            const std::vector<statics::FrictionDirection>& directions) {
+                            const std::vector<statics::FrictionDirection>& directions, const std::vector<bool>* stick) {
   std::string out = r.brief_report() + "\n\n";
   TextTable cables({"cable", "section", "friction", "tension [N]", "rated [N]", "displacement [mm]", "ΔL [mm]", "stretch [mm]"});
   for (int k = 0; k < model.cable_count(); ++k) {
     const auto& c = model.cables()[k];
-    cables.add_row({c.name, std::to_string(c.section + 1), statics::to_string(directions[k]), fixed(r.tensions[k], 3),
+    cables.add_row({c.name, std::to_string(c.section + 1), friction_word(directions, stick, k), fixed(r.tensions[k], 3),
                     fixed(c.rated_load, 0), fixed(units::m_to_mm(r.displacements[k]), 4),
                     fixed(units::m_to_mm(r.length_changes[k]), 4), fixed(units::m_to_mm(r.stretches[k]), 4)});
   }
@@ -92,6 +102,13 @@ std::string statics_to_text(const model::RobotModel& model, const statics::Stati
   const Vector3 z = r.X_WT.linear().col(2);
   out += fmt::format("Tool in W: position [{}, {}, {}] mm, z axis [{:.4f}, {:.4f}, {:.4f}]\n", fixed(p.x(), 3),
                      fixed(p.y(), 3), fixed(p.z(), 3), z.x() + 0.0, z.y() + 0.0, z.z() + 0.0);
+  if (!r.friction_state.empty()) {
+    const auto f = friction_state_to_json(model, r.joint_angles, r.friction_state);
+    out += fmt::format("Friction state: {} holes, {} slipped in this increment, {} at their limit μF_N; the most "
+                       "a hole's |T_out − T_in| exceeds μF_N: {:.2e} N (--json has every hole)\n",
+                       f["holes"].get<int>(), f["holes_slipped"].get<int>(), f["holes_at_limit"].get<int>(),
+                       f["largest_friction_excess_n"].get<double>());
+  }
   return out;
 }
 

@@ -430,6 +430,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   }
   for (int k = 0; k < m; ++k)
     if (e.slack[k]) result.slack_cables.push_back(model.cables()[k].name);
+  if (p.mode == Mode::Hold) finish_hold(p, e, result);
 
   if (!converged) {
     result.status = failure.empty() ? Status::MaxIterations : failure_status;
@@ -444,8 +445,9 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     linearize(s, e, sys);
     result.sum_sensitivity = sum_sensitivity(sys, nq, static_cast<int>(p.rows.size()), b.reduced);
   }
-  if (p.mode == Mode::Tension) {
-    check_stability(options, s, e.dQ_dq, "tension", result);
+  if (p.mode == Mode::Tension || p.mode == Mode::Hold) {
+    // A hold's ∂Q/∂q has the cables' stiffness in it already (the tensions eliminated).
+    check_stability(options, s, e.dQ_dq, p.mode == Mode::Hold ? "hold" : "tension", result);
   } else if (options.stability != StabilityCheck::None) {
     check_stability(options, s, displacement_control_jacobian(p, e), "displacement", result);
   } else {
@@ -462,7 +464,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     result.status = p.mode == Mode::Inverse ? Status::Infeasible : Status::RatedLoadExceeded;
     result.message = "beyond the rated load: " + cable_list(over);
   }
-  if (p.mode == Mode::Displacement && !result.slack_cables.empty())
+  if ((p.mode == Mode::Displacement || p.mode == Mode::Hold) && !result.slack_cables.empty())
     result.message += (result.message.empty() ? "" : "; ") + std::string("slack: ") + cable_list(result.slack_cables);
   for (int sec = 0; sec < model.section_count(); ++sec) {
     if (!frozen[sec]) continue;

@@ -69,7 +69,31 @@ S ratio(const model::FrictionDescription& friction, const Vec2<S>& beta_in, cons
   return direction == FrictionDirection::Releasing ? larger : S(a0 / (a2 * larger));
 }
 
+template <typename S>
+S limit(const model::FrictionDescription& friction, const Vec2<S>& beta_in, const Vec2<S>& beta_out, const S& t_in,
+        const S& t_out) {
+  using std::sqrt;
+  const Vec2<S> A = lean(beta_out), B = Vec2<S>(-lean(beta_in));
+  const Vec2<S> normal = t_out * A - t_in * B;
+  const S n2 = normal.squaredNorm();
+  const S norm = n2 > S(1e-300) ? S(sqrt(n2)) : S(0.0) * n2;
+  return friction.mu(turn(A, B)) * norm;
+}
+
 }  // namespace
+
+double hole_friction_limit(const model::FrictionDescription& friction, const Eigen::Vector2d& beta_in,
+                           const Eigen::Vector2d& beta_out, double tension_in, double tension_out,
+                           Eigen::Matrix<double, 6, 1>* gradient) {
+  if (!gradient) return limit<double>(friction, beta_in, beta_out, tension_in, tension_out);
+  using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
+  const Vec2<AD> in(AD(beta_in.x(), 6, 0), AD(beta_in.y(), 6, 1));
+  const Vec2<AD> out(AD(beta_out.x(), 6, 2), AD(beta_out.y(), 6, 3));
+  const AD value = limit<AD>(friction, in, out, AD(tension_in, 6, 4), AD(tension_out, 6, 5));
+  *gradient = value.derivatives();
+  if (!gradient->allFinite()) gradient->setZero();
+  return value.value();
+}
 
 Eigen::Vector2d piece_lean(const Eigen::Vector2d& beta) { return lean<double>(beta); }
 

@@ -102,9 +102,13 @@ void evaluate_values(const Problem& p, const State& s, Evaluation& e) {
       e.spring[k] = e.slack[k] ? 0.0 : raw;
     }
   }
-  e.tensions = p.mode == Mode::Tension ? p.given : s.tensions;
-  e.Q = e.terms.Q_passive;
-  add_cable_forces(model, e.terms, e.tensions, p.directions, e.Q);
+  if (p.mode == Mode::Hold) {
+    evaluate_hold_values(p, s.q, e);
+  } else {
+    e.tensions = p.mode == Mode::Tension ? p.given : s.tensions;
+    e.Q = e.terms.Q_passive;
+    add_cable_forces(model, e.terms, e.tensions, p.directions, e.Q);
+  }
   if (!p.load.walls.empty()) evaluate_wall_gaps(model, p.load, e.terms, e.gaps);
 }
 
@@ -138,8 +142,12 @@ void evaluate_derivatives(const Problem& p, const State& s, Evaluation& e) {
   const int m = model.cable_count(), nq = model.coordinate_count();
   add_derivatives(model, s.q, p.load, p.mask, e.terms);
   e.dQ_dq = e.terms.dQ_passive;
-  add_cable_force_jacobian(model, e.terms, e.tensions, p.directions, e.dQ_dq);
-  cable_force_tension_jacobian(model, e.terms, p.directions, e.dQ_dT);
+  if (p.mode == Mode::Hold) {
+    add_hold_jacobian(p, e);
+  } else {
+    add_cable_force_jacobian(model, e.terms, e.tensions, p.directions, e.dQ_dq);
+    cable_force_tension_jacobian(model, e.terms, p.directions, e.dQ_dT);
+  }
   if (!e.contacts.empty()) {
     // The contacts' forces λ·∂g/∂q change with q through the rims' poses and the arm's motion.
     VectorX gradient(nq);

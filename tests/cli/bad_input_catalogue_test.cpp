@@ -190,6 +190,21 @@ std::vector<Case> catalogue() {
   c.push_back({"ShapeUnknown", "fk --shape s", 2, "--shape", {}});
   c.push_back({"CcRadiusZero", "fk --shape cc --cc-radius-mm 0", 2, "--cc-radius-mm: 0 is out of range (must be > 0)", {}});
   c.push_back({"CcRadiusNan", "cables --shape cc --cc-radius-mm nan", 2, "--cc-radius-mm: nan is not a finite number", {}});
+  // --- friction that can stick: the law and its state file
+  c.push_back({"StickOnInverse", "statics inverse --friction stick", 2, "stick is a hold's law", {}});
+  c.push_back({"StateWithFrictionNone", "statics forward --friction none --state {d}/s.json", 2,
+               "s.json: a friction state starts a hold with stick cables", {text("s.json", "{}")}});
+  c.push_back({"StateMissing", "statics forward --friction stick --state {d}/none.json", 2, "none.json", {}});
+  c.push_back({"StateNotJson", "statics forward --friction stick --state {d}/s.json", 2, "s.json",
+               {text("s.json", "{ not json")}});
+  c.push_back({"StateOtherRobot", "statics forward --friction stick --state {d}/s.json", 2, "robot",
+               {text("s.json", R"({"robot": "tdcr-two-segment", "converged": true, "cables": []})")}});
+  c.push_back({"StateWrongCableCount", "statics forward --friction stick --state {d}/s.json", 2,
+               "key 'cables': 1 cables, the robot 'aeroengine-16dof' has 29",
+               {text("s.json", R"({"robot": "aeroengine-16dof", "converged": true, "cables": [{"name": "s1+"}]})")}});
+  c.push_back({"StateNotConverged", "statics forward --friction stick --state {d}/s.json", 2, "converged",
+               {text("s.json", R"({"robot": "aeroengine-16dof", "converged": false})")}});
+  c.push_back({"StickWithTensions", "statics forward --friction stick --tensions-n 5", 2, "not --hold or --tensions-n", {}});
   // --- flags: loads
   c.push_back({"PayloadNan", "statics inverse --payload-g nan", 2, "--payload-g: nan is not a finite number", {}});
   c.push_back({"PayloadInf", "statics inverse --payload-g inf", 2, "--payload-g: inf is not a finite number", {}});

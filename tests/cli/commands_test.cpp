@@ -113,6 +113,39 @@ TEST(Cli, StaticsInverseThenForwardDisplacementReturnsTheShape) {
   EXPECT_NEAR(fwd["X_WT"]["position_m"][1].get<double>(), inv["X_WT"]["position_m"][1].get<double>(), 2e-4);
 }
 
+// A hold from the straight arm's inverse answer: a sideways force on the tool, then taken off,
+// starting from the loaded result's state. Each result carries the state the next starts from.
+// (The straight arm's holes turn the cable by nothing at the start, so they hold no friction and
+// the tool comes back; the C-c arm's hysteresis is StickSlipHold's, a long test.)
+TEST(Cli, AStickHoldStartsFromAResultsState) {
+  const auto dir = test::scratch_directory("stick-hold");
+  const std::string inverse = (dir / "inverse.json").string(), loaded = (dir / "loaded.json").string();
+  ASSERT_EQ(run_cli("statics inverse --json > '" + inverse + "'").exit_code, 0);
+  ASSERT_EQ(run_cli("statics forward --friction stick --state '" + inverse + "' --tool-force-n 0,0.2,0 --json > '" +
+                    loaded + "'").exit_code, 0);
+  const auto inv = nlohmann::json::parse(test::read_file(inverse));
+  const auto load = nlohmann::json::parse(test::read_file(loaded));
+  ASSERT_TRUE(load["converged"].get<bool>()) << load["message"];
+  ASSERT_TRUE(load.contains("friction_state"));
+  EXPECT_EQ(load["robot"], "aeroengine-16dof");
+  EXPECT_EQ(load["friction_state"]["cables"].size(), 29u);
+  EXPECT_EQ(load["cables"][0]["friction"], "stick");
+  EXPECT_EQ(load["stability"]["control"], "hold");
+  EXPECT_GT(load["X_WT"]["position_m"][1].get<double>(), 0.01);  // pushed along +Y by > 10 mm
+  EXPECT_LE(load["friction_state"]["largest_friction_excess_n"].get<double>(), 1e-9);
+  const auto back = run_in_process("statics forward --friction stick --state '" + loaded + "' --json");
+  ASSERT_EQ(back.exit_code, 0) << back.output;
+  const auto b = nlohmann::json::parse(back.output);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(b["X_WT"]["position_m"][i].get<double>(), inv["X_WT"]["position_m"][i].get<double>(), 1e-6);
+  // Without --state: the inverse of the configuration, pulled: the same start as the file's.
+  const auto fresh = nlohmann::json::parse(run_in_process("statics forward --friction stick --tool-force-n 0,0.2,0 --json").output);
+  EXPECT_NEAR(fresh["X_WT"]["position_m"][1].get<double>(), load["X_WT"]["position_m"][1].get<double>(), 1e-9);
+  // The table says what the state holds.
+  EXPECT_THAT(run_in_process("statics forward --friction stick --state '" + loaded + "'").output,
+              ::testing::HasSubstr("Friction state: 1780 holes"));
+}
+
 // A solve that converges sliding reports friction at its whole sliding limit, with or without
 // --accept-sticking (which changes only what a fold of the sliding model answers).
 TEST(Cli, StaticsReportsItsFrictionFraction) {

@@ -6,6 +6,7 @@
 #include "slender/model/robot_model.hpp"
 #include "slender/statics/solvers.hpp"
 #include "slender/statics/statics_types.hpp"
+#include "slender/statics/stick_slip.hpp"
 
 namespace slender::io {
 
@@ -13,6 +14,11 @@ namespace slender::io {
 /// "release,s1+=pull,s11c0=none" where a bare word sets the default (pull when absent) and
 /// name=direction entries set single cables. @throws InvalidArgument naming the bad entry.
 std::vector<statics::FrictionDirection> parse_friction_directions(const model::RobotModel& model, const std::string& text);
+
+/// Parses --friction of a hold (`statics forward`): as parse_friction_directions(), and "stick" for
+/// the per-hole stick–slip (stick_slip.hpp), e.g. "stick,s11c0=none"; a stick cable's direction is
+/// Pulling (how a start without a friction state slid). @throws InvalidArgument naming the bad entry.
+statics::HoldFriction parse_hold_friction(const model::RobotModel& model, const std::string& text);
 
 /// Parses --hold: "displacement" or "tension" for every cable, or a list such as
 /// "s1+=displacement,s3-=tension" where a bare word sets the default (`fallback` when absent).

@@ -14,12 +14,16 @@ namespace slender::io {
 ///  "cables": [{"name","section","tension_n","displacement_m","length_change_m","stretch_m","friction"}],
 ///  "sections": [{"section","theta_rad","phi_rad","joint_min_rad","joint_max_rad","joints_at_interlock"}],
 ///  "joint_angles_rad": [...], "contact_moments_nm": [...], "X_WT": {...}, "slack_cables": [...]}
+/// A hold's result (stick_slip.hpp) also has "friction_state" (io/friction_state.hpp); `stick`
+/// (one per cable, or null) names its stick cables' friction "stick".
 nlohmann::json statics_to_json(const model::RobotModel& model, const statics::StaticsResult& result,
-                               const std::vector<statics::FrictionDirection>& directions);
+                               const std::vector<statics::FrictionDirection>& directions,
+                               const std::vector<bool>* stick = nullptr);
 
 /// A human summary: status line, per-cable table, per-section table, tool pose.
 std::string statics_to_text(const model::RobotModel& model, const statics::StaticsResult& result,
-                            const std::vector<statics::FrictionDirection>& directions);
+                            const std::vector<statics::FrictionDirection>& directions,
+                            const std::vector<bool>* stick = nullptr);
 
 /// friction_reversals() as JSON (schema slender.statics-reversal/1), a table, and a bar chart of
 /// the tool's displacement per reversed cable.

@@ -34,4 +34,14 @@ double tension_ratio(const model::FrictionDescription& friction, const Eigen::Ve
 double tension_ratio(const model::FrictionDescription& friction, const Eigen::Vector2d& beta_in,
                      const Eigen::Vector2d& beta_out, FrictionDirection direction, Eigen::Vector4d& gradient);
 
+/// The most friction a hole can hold: μ(ψ)·|F_N|, F_N = T_out·h(β_out) + T_in·h(β_in) the cable's
+/// net force on the disk in its plane (the hole's axis is the disk normal), for tensions T_in of the
+/// piece before the hole and T_out of the piece after it [N]. At slip |T_out − T_in| equals it (the
+/// relation tension_ratio() solves); while the hole sticks |T_out − T_in| is below it (model-notes §7).
+/// @param gradient when given: ∂/∂β_in (2), ∂/∂β_out (2), ∂/∂T_in, ∂/∂T_out; where F_N = 0 (a
+///        straight pass) the symmetric derivative, 0.
+double hole_friction_limit(const model::FrictionDescription& friction, const Eigen::Vector2d& beta_in,
+                           const Eigen::Vector2d& beta_out, double tension_in, double tension_out,
+                           Eigen::Matrix<double, 6, 1>* gradient = nullptr);
+
 }  // namespace slender::statics

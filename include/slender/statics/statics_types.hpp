@@ -19,6 +19,20 @@ enum class FrictionDirection {
 
 const char* to_string(FrictionDirection direction);
 
+/// Where a cable's material is along its holes: the friction state of a hold (stick_slip.hpp).
+/// With the joint angles it gives every piece's tension, T = max(0, EA·(1 − M/L)) for unstretched
+/// length M and current length L, and so the friction each hole holds.
+struct CableFrictionState {
+  /// Unstretched length of the cable outside the arm (motor to base disk), then of each piece from
+  /// the base to the anchor [m].
+  VectorX rest_lengths;
+  /// How far the cable slid through each hole (base disk first) in the increment that led here,
+  /// + towards the anchor [m]; 0 where the hole stuck.
+  VectorX slips;
+};
+/// One entry per cable, in the robot file's order; empty: no state (a result of the sliding solves).
+using FrictionState = std::vector<CableFrictionState>;
+
 /// A straight guide the arm slides in (a borescope port). Its wall is a unilateral contact: a disk
 /// centre inside the channel (0 ≤ axial position ≤ length + mouth_taper) that is more than free_radius off the
 /// axis is pushed back towards it by a stiff spring, f = −k·h(ρ − free_radius)·e_ρ with
@@ -210,6 +224,9 @@ struct StaticsResult {
   /// The fraction of its sliding limit μ(ψ)·F_N that friction takes at every hole: 1 sliding (the
   /// model of the notes); below 1 the holes hold the arm short of sliding (Options::accept_sticking).
   double friction_fraction = 1.0;
+  /// (solve_hold, stick_slip.hpp) where every cable's material is along its holes after the hold:
+  /// the start of the next increment. Empty for the sliding solves (sliding_state() gives theirs).
+  FrictionState friction_state;
   /// Every disk resting on a Load::walls wall at the solution: which wall, disk (1…, 0 the base),
   /// the contact force λ ≥ 0 [N], the gap g (0 to the tolerance) [m] and the force on the disk in W [N].
   struct WallContact {

@@ -10,10 +10,13 @@
 #include "slender/statics/generalized_forces.hpp"
 #include "slender/statics/solvers.hpp"
 #include "slender/statics/statics_types.hpp"
+#include "statics/detail/stick_slip.hpp"
 
 namespace slender::statics::detail {
 
-enum class Mode { Inverse, Tension, Displacement };
+// Hold: the motors at displacements and the cables' holes stick or slip (stick_slip.hpp); every
+// tension is eliminated per cable, so q alone is unknown, as under tension control.
+enum class Mode { Inverse, Tension, Displacement, Hold };
 
 // Where a coordinate is: free, or resting on its lower or upper limit.
 enum class Limit : int { Lower = -1, Free = 0, Upper = 1 };
@@ -49,6 +52,8 @@ struct Problem {
   // continuation have failed: the pseudo-time steps are slow (each a Newton system), and where
   // the cheaper fallbacks find the equilibrium they find it sooner.
   bool pseudo_time = false;
+  // Hold: the stick cables and the friction state the increment starts from.
+  const HoldProblem* hold = nullptr;
 };
 
 struct State {
@@ -74,6 +79,7 @@ struct Evaluation {
   VectorX gaps;                  // every wall candidate's gap [m] (+inf where its wall does not hold it)
   std::vector<int> contacts;     // the candidates in contact (λ solved for, g = 0 a row)
   MatrixX gap_gradients;         // ∂g/∂q of each contact (contacts × coordinates)
+  HoldEvaluation hold;           // Hold: each stick cable's holes
 };
 
 // The semismooth Newton system on the current active set (primal-dual active set for the
@@ -215,6 +221,20 @@ bool levenberg_marquardt(const System& sys, int nq, ReducedSystem& r, double max
   }
   return false;
 }
+
+// ---- Holds (stick_slip.cpp)
+
+// Hold: the tensions in force at q (each stick cable's holes solved, each sliding cable a spring),
+// e.slack, and the cables' generalized forces added to e.Q. A cable whose holes cannot be solved
+// makes e.Q NaN (a step that leads there is rejected).
+void evaluate_hold_values(const Problem& p, const VectorX& q, Evaluation& e);
+
+// Hold: the cables' part of ∂Q/∂q with the tensions eliminated (each stick cable's slips by the
+// implicit function theorem on its stick/slip set), added to e.dQ_dq.
+void add_hold_jacobian(const Problem& p, Evaluation& e);
+
+// Hold: the result's displacements (the given ones), stretches and friction state.
+void finish_hold(const Problem& p, const Evaluation& e, StaticsResult& r);
 
 // ---- One solve (engine.cpp)
 
