@@ -23,6 +23,7 @@ struct LoopOptions {
   double gain = control::ControllerOptions{}.gain;
   double posture_gain = control::ControllerOptions{}.posture_gain;
   double tension_floor = control::ControllerOptions{}.tension_floor;
+  std::string plant = "flip";  ///< flip | stick: the simulated arm's friction (control::PlantOptions::stick_slip)
 };
 
 void add_loop_options(CLI::App& app, LoopOptions& o, int default_cycles) {
@@ -55,6 +56,12 @@ void add_loop_options(CLI::App& app, LoopOptions& o, int default_cycles) {
                  "Keep every corrected section's cables at or above this share of their pretension (0: off)")
       ->check(in_range(0.0, 10.0))
       ->capture_default_str();
+  app.add_option("--plant", o.plant,
+                 "The simulated arm's friction: flip (a cable's whole friction reverses after a stick phase when its "
+                 "motor turns back) or stick (every hole sticks until its friction reaches mu*F_N, per move: "
+                 "statics forward --friction stick; slower)")
+      ->check(CLI::IsMember({"flip", "stick"}))
+      ->capture_default_str();
 }
 
 control::ClosedLoopOptions loop_options(const model::RobotModel& model, const LoopOptions& o) {
@@ -64,6 +71,7 @@ control::ClosedLoopOptions loop_options(const model::RobotModel& model, const Lo
   c.controller.gain = o.gain;
   c.controller.posture_gain = o.posture_gain;
   c.controller.tension_floor = o.tension_floor;
+  c.plant.stick_slip = o.plant == "stick";
   if (o.correct == "all") c.controller.sections = control::every_section(model);
   c.controller.markers = o.measure == "section-ends" ? control::section_end_markers(model)
                          : o.measure == "tip"        ? control::tip_markers(model)

@@ -8,6 +8,7 @@
 
 #include "slender/core/error.hpp"
 #include "slender/statics/reversal.hpp"
+#include "slender/statics/stick_slip.hpp"
 
 namespace slender::control {
 
@@ -34,10 +35,26 @@ ArmPlant::ArmPlant(const model::RobotModel& model, statics::StaticsResult start,
   motors_ = state_.displacements;
   cables_.assign(model_.cable_count(), CableState{});
   for (int k = 0; k < model_.cable_count(); ++k) cables_[k].extreme = motors_[k];
+  if (options_.stick_slip) {
+    // The start slid as its directions say: each hole at its limit, the way its cable slid.
+    state_.friction_state = statics::sliding_state(model_, state_, directions_);
+    last_slip_.resize(model_.cable_count());
+    for (int k = 0; k < model_.cable_count(); ++k) {
+      const signed char way = directions_[k] == statics::FrictionDirection::Pulling     ? -1
+                              : directions_[k] == statics::FrictionDirection::Releasing ? 1
+                                                                                        : 0;
+      last_slip_[k].assign(model_.cables()[k].pieces.size(), way);
+    }
+  }
 }
 
 int ArmPlant::stuck_cables() const {
   int n = 0;
+  if (options_.stick_slip) {
+    // Every hole of the cable held in the last move.
+    for (const auto& cable : state_.friction_state) n += cable.slips.isZero(0.0);
+    return n;
+  }
   for (const CableState& c : cables_) n += c.stuck;
   return n;
 }
@@ -64,6 +81,12 @@ bool ArmPlant::settle(const statics::StaticsResult& from, const statics::Load& f
                       const statics::Load& load, const std::vector<statics::FrictionDirection>& directions, int depth,
                       statics::StaticsResult& out) {
   ++solves_;
+  if (options_.stick_slip) {
+    out = statics::solve_hold(model_, to, load, statics::stick_all(model_, directions), from, options_.statics, &workspace_);
+    if (out.is_converged()) return true;
+    if (depth >= options_.max_bisections) return false;
+    return settle_in_halves(from, from_load, to, load, directions, depth, out);
+  }
   out = statics::solve_forward_displacement(model_, to, load, directions, from, options_.statics, &workspace_);
   if (out.is_converged()) return true;
   // Where a disk comes onto a wall the force has a kink at the contact's onset, and Newton from the
@@ -82,6 +105,12 @@ bool ArmPlant::settle(const statics::StaticsResult& from, const statics::Load& f
   out = statics::solve_forward_displacement(model_, to, load, directions, from, careful, &workspace_);
   if (out.is_converged()) return true;
   if (depth >= options_.max_bisections) return false;
+  return settle_in_halves(from, from_load, to, load, directions, depth, out);
+}
+
+bool ArmPlant::settle_in_halves(const statics::StaticsResult& from, const statics::Load& from_load, const VectorX& to,
+                                const statics::Load& load, const std::vector<statics::FrictionDirection>& directions,
+                                int depth, statics::StaticsResult& out) {
   // The arm moves continuously with its motors and the feed: reach the midpoint of both first (a
   // wall's mouth that moves with the feed can sweep over a disk), then go on from there.
   const VectorX mid = 0.5 * (from.displacements + to);
@@ -99,6 +128,7 @@ MoveStatus ArmPlant::move_to(const VectorX& displacements, const statics::Load& 
     throw InvalidArgument(fmt::format("plant: {} displacements for {} cables", displacements.size(),
                                       model_.cable_count()));
   if (!displacements.allFinite()) throw InvalidArgument("plant: a displacement is not finite");
+  if (options_.stick_slip) return move_holding(displacements, load);
   std::vector<statics::FrictionDirection> directions = directions_;
   std::vector<CableState> cables = cables_;
   VectorX seen = displacements;  // what the arm sees of each cable
@@ -143,6 +173,30 @@ MoveStatus ArmPlant::move_to(const VectorX& displacements, const statics::Load& 
   cables_ = std::move(cables);
   directions_ = std::move(directions);
   reversals_ += flips;
+  message_.clear();
+  return MoveStatus::Settled;
+}
+
+MoveStatus ArmPlant::move_holding(const VectorX& displacements, const statics::Load& load) {
+  statics::StaticsResult next;
+  if (!settle(state_, has_load_ ? last_load_ : load, displacements, load, directions_, 0, next)) {
+    message_ = "the arm found no equilibrium at the commanded displacements: " + next.message;
+    return MoveStatus::NoEquilibrium;
+  }
+  // Friction events: holes that slip the other way from their last slip.
+  for (int k = 0; k < model_.cable_count(); ++k) {
+    const VectorX& slips = next.friction_state[k].slips;
+    for (int i = 0; i < slips.size(); ++i) {
+      const signed char way = slips[i] > 0 ? 1 : slips[i] < 0 ? -1 : 0;
+      if (way == 0) continue;
+      if (last_slip_[k][i] != 0 && way != last_slip_[k][i]) ++reversals_;
+      last_slip_[k][i] = way;
+    }
+  }
+  state_ = std::move(next);
+  last_load_ = load;
+  has_load_ = true;
+  motors_ = displacements;
   message_.clear();
   return MoveStatus::Settled;
 }

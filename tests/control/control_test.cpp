@@ -1,7 +1,9 @@
 // The simulated arm in closed loop: the plant's friction state, the controller, the loops.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "slender/control/arm_plant.hpp"
 #include "slender/control/closed_loop.hpp"
@@ -17,6 +19,7 @@
 #include "slender/statics/friction.hpp"
 #include "slender/statics/reversal.hpp"
 #include "slender/statics/solvers.hpp"
+#include "slender/statics/stick_slip.hpp"
 #include "test_support.hpp"
 
 namespace slender::control {
@@ -132,6 +135,39 @@ TEST(ArmPlant, PastItsStickTravelACableSlidesTheOtherWayFromWhereTheArmWas) {
   EXPECT_LT(after_stick, 3.0 * instant_jump);
   EXPECT_GT(plant.state().tensions[k], 0.0);
   EXPECT_LT(plant.state().tensions[k], inverse.tensions[k]);  // paid out: friction now holds against the motor
+}
+
+// The per-hole plant (issue 14): the same turn of s11c1's motor as above, past the old stick
+// travel. No whole-cable flip: the holes give one by one, each slipping back from the way it
+// last slipped (friction events), and the arm moves with the motor, little and without a jump.
+TEST(ArmPlant, WithStickSlipAMotorTurningBackReleasesItsHolesOneByOne) {
+  const auto inverse = cc_inverse(pulling());
+  const int k = cable_index("s11c1");
+  const double travel = statics::reversal_travel(robot(), inverse.joint_angles, inverse.tensions, k, FrictionDirection::Pulling);
+  PlantOptions options;
+  options.stick_slip = true;
+  ArmPlant plant(robot(), inverse, pulling(), options);
+  const auto tool = [&] { return plant.state().X_WT.translation(); };
+  const Vector3 start = inverse.X_WT.translation();
+  VectorX u = inverse.displacements;
+  u[k] -= 0.5 * travel;
+  ASSERT_EQ(plant.move_to(u, tool_load()), MoveStatus::Settled) << plant.message();
+  const double half = (tool() - start).norm();
+  const int events_half = plant.reversals();
+  u[k] = inverse.displacements[k] - 1.05 * travel;
+  ASSERT_EQ(plant.move_to(u, tool_load()), MoveStatus::Settled) << plant.message();
+  const double past = (tool() - start).norm();
+  EXPECT_GT(events_half, 0);
+  EXPECT_GT(plant.reversals(), events_half);
+  EXPECT_LT(past, 1e-3);
+  EXPECT_LT(half, past);
+  EXPECT_EQ(plant.directions()[k], FrictionDirection::Pulling);  // no flip: the holes hold the state
+  // No hole holds more than its limit.
+  for (const auto& h : statics::hole_friction(robot(), plant.state().joint_angles, plant.state().friction_state, k))
+    EXPECT_LE(std::abs(h.force), h.limit + 1e-9);
+  std::cout << fmt::format("[ plant ] s11c1 paid out 0.5 and 1.05 × its stick travel ({:.1f} µm): tool {:.3f} / {:.3f} mm, "
+                           "{} / {} friction events\n",
+                           1e6 * travel, 1e3 * half, 1e3 * past, events_half, plant.reversals());
 }
 
 TEST(ArmPlant, TheStickTravelIsTheStretchBetweenTheTwoTensionProfilesWithTheSameAnchorTension) {

@@ -23,6 +23,12 @@
 /// does not converge is tried again from the last joint angles alone and with short Newton steps
 /// (the kink of a wall contact's onset stalls a full step), then made in halves of the motors'
 /// move and of the load's (a channel's entry moves with the feed).
+///
+/// With PlantOptions::stick_slip (issue 14) the plant has no whole-cable flips and no stick phase:
+/// every move is an increment of a hold (statics::solve_hold), each hole sticking until its
+/// friction reaches μ(ψ)·F_N and then slipping, from the friction state the last move left
+/// (the start's sliding state at first). reversals() then counts friction events: a hole that
+/// slips the other way from the way it last slipped.
 #include <string>
 #include <vector>
 
@@ -37,6 +43,8 @@ struct PlantOptions {
   double reversal_threshold = 1e-6;
   /// A move whose equilibrium is not reached from the last one is split in halves, this deep.
   int max_bisections = 4;
+  /// Per-hole stick–slip (statics::solve_hold) instead of whole-cable friction flips.
+  bool stick_slip = false;
   /// Defaults: stability not checked (a plant is solved at every control cycle); an equilibrium
   /// to 1e-5 N·m (a tip joint's backbone turns 0.1 mrad under it, its disks move by microns),
   /// where the solver's own default chases round-off where disks come onto a wall or an interlock.
@@ -76,7 +84,8 @@ class ArmPlant {
   /// Cables stuck in a turn now.
   int stuck_cables() const;
   const std::vector<statics::FrictionDirection>& directions() const { return directions_; }
-  /// Friction reversals since the start (a cable that slides the other way after a turn counts once).
+  /// Friction reversals since the start (a cable that slides the other way after a turn counts once;
+  /// with stick_slip, a hole that slips the other way from its last slip).
   int reversals() const { return reversals_; }
   /// Forward solves since the start, bisections included.
   int solves() const { return solves_; }
@@ -96,6 +105,8 @@ class ArmPlant {
     double travel = 0.0;      ///< (stuck) how far back it must go before the cable slides [m]
   };
   std::vector<CableState> cables_;
+  /// (stick_slip) per cable, per hole: the way it last slipped (+1 towards the anchor, −1, 0 never).
+  std::vector<std::vector<signed char>> last_slip_;
   std::vector<statics::FrictionDirection> directions_;
   PlantOptions options_;
   statics::Workspace workspace_;
@@ -107,6 +118,11 @@ class ArmPlant {
   bool has_load_ = false;
   bool settle(const statics::StaticsResult& from, const statics::Load& from_load, const VectorX& to, const statics::Load& load,
               const std::vector<statics::FrictionDirection>& directions, int depth, statics::StaticsResult& out);
+  bool settle_in_halves(const statics::StaticsResult& from, const statics::Load& from_load, const VectorX& to,
+                        const statics::Load& load, const std::vector<statics::FrictionDirection>& directions, int depth,
+                        statics::StaticsResult& out);
+  /// (stick_slip) a move as a hold's increment.
+  MoveStatus move_holding(const VectorX& displacements, const statics::Load& load);
 };
 
 }  // namespace slender::control
