@@ -83,7 +83,12 @@ bool ArmPlant::settle(const statics::StaticsResult& from, const statics::Load& f
   ++solves_;
   if (options_.stick_slip) {
     out = statics::solve_hold(model_, to, load, statics::stick_all(model_, directions), from, options_.statics, &workspace_);
-    if (out.is_converged()) return true;
+    // An equilibrium past the rated loads from one that was within them is no step of the arm's
+    // (the hold's fallbacks can find a jammed one: every antagonist at kilonewtons, step 83 of the
+    // 90 mm insertion); halves of the move instead.
+    if (out.status == statics::Status::Converged ||
+        (out.is_converged() && from.status == statics::Status::RatedLoadExceeded))
+      return true;
     if (depth >= options_.max_bisections) return false;
     return settle_in_halves(from, from_load, to, load, directions, depth, out);
   }

@@ -109,11 +109,19 @@ void evaluate_cable_slips(const CableGeometry& g, const VectorX& rest, double ma
   };
   set_piece(0, material - material_of_pieces(rest) - s[0], g.outside_length);
   for (int p = 0; p < n; ++p) set_piece(p + 1, rest[p + 1] + s[p] - (p + 1 < n ? s[p + 1] : 0.0), g.lengths[p]);
-  const Eigen::Vector2d straight = Eigen::Vector2d::Zero();
   for (int i = 0; i < n; ++i) {
     const double t_in = out.tensions[i], t_out = out.tensions[i + 1];
     auto& grad = out.limit_gradient[i];
-    const double cap = hole_friction_limit(*g.friction, i == 0 ? straight : g.betas[i - 1], g.betas[i], t_in, t_out, &grad);
+    // μ·|T_out·A − T_in·B|, as hole_friction_limit has it, with its derivatives in the tensions.
+    const Eigen::Vector2d normal = t_out * g.lean_out[i] - t_in * g.lean_in[i];
+    const double n2 = normal.squaredNorm();
+    const double norm = n2 > 1e-300 ? std::sqrt(n2) : 0.0;
+    const double cap = g.mu[i] * norm;
+    grad.setZero();
+    if (norm > 0.0) {
+      grad[4] = -g.mu[i] * normal.dot(g.lean_in[i]) / norm;
+      grad[5] = g.mu[i] * normal.dot(g.lean_out[i]) / norm;
+    }
     const double r = t_out - t_in;
     const double z = r + g.kappa[i] * s[i];
     auto& J = out.jacobian;
@@ -184,10 +192,8 @@ bool solve_cable_slips(const CableGeometry& g, const VectorX& rest, double mater
   return false;
 }
 
-namespace {
-
 // Each stick cable's geometry at the evaluation's joint angles.
-void set_geometry(const model::RobotModel& model, const VectorX& q, const ConfigurationTerms& terms, int k,
+void cable_geometry(const model::RobotModel& model, const VectorX& q, const ConfigurationTerms& terms, int k,
                   CableGeometry& g) {
   const model::Cable& cable = model.cables()[k];
   const int n = static_cast<int>(cable.pieces.size());
@@ -203,9 +209,17 @@ void set_geometry(const model::RobotModel& model, const VectorX& q, const Config
     g.betas[p] = kinematics::bend_vector(model.joints()[j], q);
     g.kappa[p] = cable.axial_stiffness / cable.pieces[p].rest_length;
   }
+  g.mu.resize(n);
+  g.lean_out.resize(n);
+  g.lean_in.resize(n);
+  for (int p = 0; p < n; ++p) {
+    const Eigen::Vector2d beta_in = p == 0 ? Eigen::Vector2d::Zero() : g.betas[p - 1];
+    g.lean_out[p] = piece_lean(g.betas[p]);
+    g.lean_in[p] = -piece_lean(beta_in);
+    g.mu[p] = model.friction().mu(turn_angle(beta_in, g.betas[p]));
+  }
 }
 
-}  // namespace
 
 void evaluate_hold_values(const Problem& p, const VectorX& q, Evaluation& e) {
   const auto& model = p.model;
@@ -228,7 +242,7 @@ void evaluate_hold_values(const Problem& p, const VectorX& q, Evaluation& e) {
       any_sliding = true;
       continue;
     }
-    set_geometry(model, q, e.terms, k, h.geometry[k]);
+    cable_geometry(model, q, e.terms, k, h.geometry[k]);
     CableSlips& c = h.cables[k];
     const double material = cable_material(model.cables()[k], p.given[k]);
     if (!solve_cable_slips(h.geometry[k], hold.start[k].rest_lengths, material, c)) h.solved = false;
@@ -258,8 +272,13 @@ void add_hold_jacobian(const Problem& p, Evaluation& e) {
       continue;
     }
     const model::Cable& cable = model.cables()[k];
-    const CableSlips& c = h.cables[k];
+    CableSlips& c = h.cables[k];
     const int n = static_cast<int>(cable.pieces.size());
+    // The limits' derivatives in β too, where a hole slips (its row depends on them).
+    for (int i = 0; i < n; ++i)
+      if (c.branch[i] != 0)
+        hole_friction_limit(model.friction(), i == 0 ? Eigen::Vector2d::Zero() : h.geometry[k].betas[i - 1],
+                            h.geometry[k].betas[i], c.tensions[i], c.tensions[i + 1], &c.limit_gradient[i]);
     // At fixed tensions: each piece's own second derivatives.
     for (int pc = 0; pc < n; ++pc) {
       const model::Joint& j = model.joints()[cable.pieces[pc].joint];
@@ -518,7 +537,7 @@ bool slide_cable(const model::RobotModel& model, const VectorX& q, const Frictio
   ConfigurationTerms terms;
   evaluate_terms(model, q, {}, direction_mask(uniform_directions(model, FrictionDirection::None)), false, terms);
   CableGeometry g;
-  set_geometry(model, q, terms, cable, g);
+  cable_geometry(model, q, terms, cable, g);
   CableSlips c;
   const double material = cable_material(model.cables()[cable], displacement);
   const bool ok = solve_cable_slips(g, state[cable].rest_lengths, material, c);

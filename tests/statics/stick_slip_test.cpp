@@ -214,18 +214,7 @@ TEST(StickSlip, PerCableEliminationEqualsTheDenseSolve) {
       const auto& cable = model.cables()[k];
       const int holes = offset[k + 1] - offset[k];
       detail::CableGeometry g;
-      g.friction = &model.friction();
-      g.axial_stiffness = cable.axial_stiffness;
-      g.outside_length = cable.outside_length;
-      g.lengths.resize(holes);
-      g.kappa.resize(holes);
-      g.betas.resize(holes);
-      for (int p = 0; p < holes; ++p) {
-        const int j = cable.pieces[p].joint;
-        g.lengths[p] = terms.piece_lengths(k, j);
-        g.betas[p] = kinematics::bend_vector(model.joints()[j], q);
-        g.kappa[p] = cable.axial_stiffness / cable.pieces[p].rest_length;
-      }
+      detail::cable_geometry(model, q, terms, k, g);
       detail::CableSlips slips;
       detail::evaluate_cable_slips(g, start[k].rest_lengths, detail::cable_material(cable, inverse.displacements[k]),
                                    x.segment(offset[k], holes), slips);

@@ -28,7 +28,9 @@
 /// every move is an increment of a hold (statics::solve_hold), each hole sticking until its
 /// friction reaches μ(ψ)·F_N and then slipping, from the friction state the last move left
 /// (the start's sliding state at first). reversals() then counts friction events: a hole that
-/// slips the other way from the way it last slipped.
+/// slips the other way from the way it last slipped. A move whose hold ends past the rated loads
+/// from an arm within them is made in halves (the hold's fallbacks can land on a jammed
+/// equilibrium).
 #include <string>
 #include <vector>
 

@@ -5,6 +5,7 @@
 
 #include "slender/core/types.hpp"
 #include "slender/model/robot_model.hpp"
+#include "slender/statics/generalized_forces.hpp"
 #include "slender/statics/statics_types.hpp"
 
 namespace slender::statics::detail {
@@ -27,7 +28,15 @@ struct CableGeometry {
   VectorX lengths;               // each piece's current length, from the base [m]
   std::vector<Eigen::Vector2d> betas;  // bend vector of each joint the cable crosses
   VectorX kappa;                 // per hole: the stiffness of the piece after it, EA/ℓ_rest [N/m]
+  // Per hole, what its limit μ(ψ)·|T_out·A − T_in·B| takes from the geometry alone (friction.hpp:
+  // A = h(β_out), B = −h(β_in)), so that the holes' iterations need no derivative of it in β.
+  VectorX mu;
+  std::vector<Eigen::Vector2d> lean_out, lean_in;  // A, B
 };
+
+// Cable k's geometry at joint angles q, from configuration terms evaluated there.
+void cable_geometry(const model::RobotModel& model, const VectorX& q, const ConfigurationTerms& terms, int k,
+                    CableGeometry& g);
 
 // The holes of one cable solved: slips, tensions, the stick/slip set and its Jacobian.
 struct CableSlips {
@@ -38,7 +47,9 @@ struct CableSlips {
   VectorX jacobian_dT_dM;  // as dT_dM, a slack piece's faint (kSlackSlope) for the holes' Jacobian
   VectorX residual;     // per hole [N]
   std::vector<signed char> branch;  // per hole: +1 slipping towards the anchor, −1 back, 0 stuck
-  std::vector<Eigen::Matrix<double, 6, 1>> limit_gradient;  // per hole, of μF_N (friction.hpp)
+  // Per hole, ∂(μF_N)/∂(β_in, β_out, T_in, T_out) (friction.hpp); the β part only where
+  // add_hold_jacobian has asked for it (slipping holes), the T part always.
+  std::vector<Eigen::Matrix<double, 6, 1>> limit_gradient;
   Tridiagonal jacobian; // ∂residual/∂slips, factored at the solution
   VectorX step, trial;
   bool solved = false;
