@@ -49,6 +49,7 @@ SAMPLES = [
                        "--hold", "s1+=tension", "--json"], {0}, False),
     ("forward-stick", ["statics", "forward", "--friction", "stick", "--tool-force-n", "0,0.2,0", "--json"], {0}, False),
     ("reversal", ["statics", "reversal", "--shape", "cc", "--json"], {0}, False),
+    ("reversal-held", ["statics", "reversal", "--shape", "cc", "--held", "--json"], {0}, True),
     ("stiffness", ["stiffness", "--json"], {0}, False),
     ("friction", ["experiment", "friction", "--out", "{out}", "--json"], {0}, False),
     ("section", ["experiment", "section", "--out", "{out}", "--json"], {0}, False),

@@ -30,6 +30,7 @@ struct StaticsOptions {
   std::string state;  ///< forward --friction stick: the result whose friction state the hold starts from
   int max_iterations = statics::Options{}.max_iterations;
   bool accept_sticking = false;  ///< statics::Options::accept_sticking
+  bool held = false;             ///< reversal: also each cable's turn on the held arm with stick–slip
 };
 
 statics::Options solver_options(const StaticsOptions& o, std::ostream& err) {
@@ -138,9 +139,10 @@ int statics_reversal(const StaticsOptions& o, std::ostream& out, std::ostream& e
   statics::Options options;
   options.max_iterations = o.max_iterations;
   options.stability = statics::StabilityCheck::None;
-  err << fmt::format("slender: {} inverse solves (the base, each cable reversed, all reversed)\n",
-                     model.cable_count() + 2);
-  const auto report = statics::friction_reversals(model, configuration, resolve_load(model, o.load, err), directions, options);
+  err << fmt::format("slender: {} inverse solves (the base, each cable reversed, all reversed){}\n",
+                     model.cable_count() + 2, o.held ? fmt::format(" and {} hold solves", model.cable_count()) : "");
+  const auto report =
+      statics::friction_reversals(model, configuration, resolve_load(model, o.load, err), directions, options, o.held);
   if (o.robot.json)
     write_json(out, io::reversal_to_json(model, report, directions));
   else
@@ -206,6 +208,9 @@ void register_statics_command(CLI::App& app, Action& action) {
   add_common(*reversal, *rev);
   add_configuration_options(*reversal, rev->configuration);
   reversal->add_option("--plot", rev->plot, "Also write a bar chart of the tool's displacement per cable (SVG)");
+  reversal->add_flag("--held", rev->held,
+                     "Also turn each cable's motor back past its stick travel on the held arm, every hole sticking or "
+                     "slipping (statics forward --friction stick): the tool's motion and the holes that slip back");
   on_chosen(*reversal, action, rev, statics_reversal);
 }
 

@@ -132,6 +132,14 @@ nlohmann::json reversal_entry(const model::RobotModel& model, const statics::Rev
     return e;
   }
   if (r.cable >= 0) e["tension_after_n"] = r.tension_after;
+  if (r.held.computed) {
+    e["held"] = {{"status", statics::to_string(r.held.status)}, {"converged", r.held.is_converged()},
+                 {"travel_m", r.held.travel}, {"holes", r.held.holes}};
+    if (r.held.is_converged()) {
+      e["held"]["tool_displacement_m"] = r.held.tool_displacement;
+      e["held"]["holes_reversed"] = r.held.holes_reversed;
+    }
+  }
   e["tool_displacement_m"] = r.tool_displacement;
   e["tool_rotation_rad"] = r.tool_rotation;
   e["largest_disk_displacement_m"] = r.largest_disk_displacement;
@@ -178,6 +186,19 @@ std::string reversal_to_text(const model::RobotModel& model, const statics::Reve
   for (const auto& r : report.cables) row(model.cables()[r.cable].name, statics::to_string(directions[r.cable]), r);
   row("(all)", "", report.all);
   out += table.render();
+  if (!report.cables.empty() && report.cables.front().held.computed) {
+    TextTable held({"cable", "motor back mm", "tool moves mm", "holes slipped back"});
+    for (const auto& r : report.cables) {
+      const auto& h = r.held;
+      held.add_row({model.cables()[r.cable].name, fixed(units::m_to_mm(h.travel), 4),
+                    h.is_converged() ? fixed(units::m_to_mm(h.tool_displacement), 3) : statics::to_string(h.status),
+                    h.is_converged() ? fmt::format("{}/{}", h.holes_reversed, h.holes) : ""});
+    }
+    out += fmt::format("\nThe held arm, friction that can stick: each cable's motor turned back by {} × its stick travel, "
+                       "the other motors fixed\n",
+                       statics::kHeldTurnFactor);
+    out += held.render();
+  }
   if (const int k = report.largest(); k >= 0)
     out += fmt::format("\nLargest single reversal: {} moves the tool {:.3f} mm; every cable reversed at once: {}\n",
                        model.cables()[report.cables[k].cable].name,

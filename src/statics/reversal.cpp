@@ -8,6 +8,7 @@
 #include "slender/core/error.hpp"
 #include "slender/statics/generalized_forces.hpp"
 #include "slender/statics/solvers.hpp"
+#include "slender/statics/stick_slip.hpp"
 
 namespace slender::statics {
 
@@ -58,6 +59,29 @@ void compare(const model::RobotModel& model, const kinematics::KinematicsResult&
   }
 }
 
+// Cable k's motor turned back past its stick travel on the held arm, every hole sticking or
+// slipping: how far the tool goes and how many of its holes give.
+HeldTurn held_turn(const model::RobotModel& model, const StaticsResult& base, const Load& load,
+                   const std::vector<FrictionDirection>& directions, int k, const Options& options,
+                   Workspace& workspace) {
+  HeldTurn h;
+  h.computed = true;
+  // Pulled in, the motor turns back by paying out (u falls); paid out, by pulling in.
+  const double back = directions[k] == FrictionDirection::Pulling ? -1.0 : 1.0;
+  h.travel = kHeldTurnFactor * reversal_travel(model, base.joint_angles, base.tensions, k, directions[k]);
+  VectorX u = base.displacements;
+  u[k] += back * h.travel;
+  const StaticsResult turned = solve_hold(model, u, load, stick_all(model, directions), base, options, &workspace);
+  h.status = turned.status;
+  if (!turned.is_converged()) return h;
+  h.tool_displacement = (turned.X_WT.translation() - base.X_WT.translation()).norm();
+  // Paid out (back < 0), the cable slides back towards the anchor: s > 0.
+  const VectorX& slips = turned.friction_state[k].slips;
+  h.holes = static_cast<int>(slips.size());
+  for (int i = 0; i < slips.size(); ++i) h.holes_reversed += -back * slips[i] > 0.0;
+  return h;
+}
+
 }  // namespace
 
 int ReversalReport::largest() const {
@@ -70,7 +94,7 @@ int ReversalReport::largest() const {
 
 ReversalReport friction_reversals(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,
                                   const Load& load, const std::vector<FrictionDirection>& directions,
-                                  const Options& options) {
+                                  const Options& options, bool held) {
   ReversalReport report;
   Workspace workspace;
   report.base = solve_inverse(model, configuration, load, directions, options, nullptr, &workspace);
@@ -87,6 +111,7 @@ ReversalReport friction_reversals(const model::RobotModel& model, const kinemati
     r.tension_before = report.base.tensions[k];
     r.tension_after = solved.is_converged() ? solved.tensions[k] : 0.0;
     compare(model, base, solved, r);
+    if (held) r.held = held_turn(model, report.base, load, directions, k, options, workspace);
   }
   std::vector<FrictionDirection> all = directions;
   for (auto& d : all) d = reversed(d);

@@ -13,6 +13,7 @@
 #include "slender/kinematics/forward_kinematics.hpp"
 #include "slender/statics/friction.hpp"
 #include "slender/statics/generalized_forces.hpp"
+#include "slender/statics/reversal.hpp"
 #include "statics/detail/engine.hpp"
 #include "statics_test_support.hpp"
 
@@ -318,6 +319,32 @@ TEST(StickSlipHold, WithoutFrictionAHeldArmReturns) {
   const HoldRun run = hold_cycle(model, stick_all(model, uniform_directions(model, FrictionDirection::Pulling)));
   ASSERT_EQ(run.steps.size(), 6u);
   EXPECT_LT(run.residual, 1e-9);
+}
+
+// statics reversal --held: a cable's motor turned back past its whole-cable stick travel on the
+// held arm gives its holes back one by one; the tool moves continuously, the other motors fixed.
+TEST(StickSlip, AHeldTurnPastTheStickTravelSlipsTheCablesHolesBack) {
+  const auto model = two_sections();
+  const auto directions = uniform_directions(model, FrictionDirection::Pulling);
+  kinematics::SectionConfiguration c(2);
+  c[0].theta = deg_to_rad(20);
+  c[1].theta = deg_to_rad(8);
+  const ReversalReport report = friction_reversals(model, c, {}, directions, {}, true);
+  ASSERT_TRUE(report.base.is_converged()) << report.base.brief_report();
+  ASSERT_EQ(report.cables.size(), 4u);
+  for (const auto& r : report.cables) {
+    const auto& name = model.cables()[r.cable].name;
+    ASSERT_TRUE(r.held.computed) << name;
+    ASSERT_TRUE(r.held.is_converged()) << name;
+    EXPECT_NEAR(r.held.travel,
+                kHeldTurnFactor * reversal_travel(model, report.base.joint_angles, report.base.tensions, r.cable,
+                                                  FrictionDirection::Pulling),
+                1e-15)
+        << name;
+    EXPECT_EQ(r.held.holes, static_cast<int>(model.cables()[r.cable].pieces.size())) << name;
+    EXPECT_GT(r.held.holes_reversed, 0) << name;
+    EXPECT_LE(r.held.holes_reversed, r.held.holes) << name;
+  }
 }
 
 TEST(StickSlip, BadInputsAreRefusedWithMessages) {

@@ -33,6 +33,21 @@ FrictionDirection reversed(FrictionDirection direction);
 double reversal_travel(const model::RobotModel& model, const VectorX& q, const VectorX& tensions, int cable,
                        FrictionDirection from);
 
+/// One cable's turn on the held arm, with friction that can stick (stick_slip.hpp): from the base
+/// solve's sliding state, every motor fixed but this cable's, turned back by kHeldTurnFactor × its
+/// reversal_travel (past the whole-cable model's stick phase); how far the tool moves and how many
+/// of the cable's holes slip back.
+struct HeldTurn {
+  bool computed = false;
+  Status status = Status::Converged;
+  double travel = 0.0;             ///< how far the motor turned back [m]
+  double tool_displacement = 0.0;  ///< |Δp| of the tool frame's origin [m]
+  int holes = 0;                   ///< the cable's holes
+  int holes_reversed = 0;          ///< of them, slipping the other way from the base's sliding
+  bool is_converged() const { return status == Status::Converged || status == Status::RatedLoadExceeded; }
+};
+inline constexpr double kHeldTurnFactor = 1.05;
+
 /// The effect of one reversal against the base solve.
 struct Reversal {
   int cable = -1;  ///< the cable reversed; −1: every cable
@@ -44,6 +59,7 @@ struct Reversal {
   double tool_rotation = 0.0;      ///< angle between the tool frames [rad]
   double largest_disk_displacement = 0.0;  ///< [m]
   int largest_disk = 0;                    ///< where (disk index, 0 the base)
+  HeldTurn held;                           ///< (friction_reversals with `held`) the held arm's turn
   bool is_converged() const { return status == Status::Converged || status == Status::RatedLoadExceeded; }
 };
 
@@ -55,9 +71,10 @@ struct ReversalReport {
   int largest() const;
 };
 
+/// @param held also each cable's HeldTurn (a hold solve per cable: about 0.4 s each at C-c).
 /// @throws InvalidArgument for a bad configuration, load or directions (as solve_inverse).
 ReversalReport friction_reversals(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,
                                   const Load& load, const std::vector<FrictionDirection>& directions,
-                                  const Options& options = {});
+                                  const Options& options = {}, bool held = false);
 
 }  // namespace slender::statics
