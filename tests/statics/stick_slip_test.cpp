@@ -115,9 +115,10 @@ struct HoldFixture {
   const model::RobotModel& model;
   detail::HoldProblem hold;
   detail::Problem problem;
-  HoldFixture(const model::RobotModel& m, const VectorX& u, const Load& load, const FrictionState& start)
+  HoldFixture(const model::RobotModel& m, const VectorX& u, const Load& load, const FrictionState& start,
+              std::vector<bool> stick = {})
       : model(m),
-        hold{std::vector<bool>(m.cable_count(), true), start},
+        hold{stick.empty() ? std::vector<bool>(m.cable_count(), true) : stick, start},
         problem{detail::Mode::Hold, m, load, uniform_directions(m, FrictionDirection::Pulling),
                 direction_mask(uniform_directions(m, FrictionDirection::Pulling)), u, {}, {}} {
     problem.hold = &hold;
@@ -142,7 +143,12 @@ model::RobotModel two_sections() {
   });
 }
 
-TEST(StickSlip, TheEliminatedJacobianMatchesCentralDifferences) {
+// Every cable on stick–slip, and the antagonists (s1−, s2−) left sliding as the sliding model has
+// them (`--friction pull,s1+=stick,s2+=stick`): their springs eliminated in the same solve.
+class EliminatedJacobian : public ::testing::TestWithParam<bool> {};
+INSTANTIATE_TEST_SUITE_P(StickSlip, EliminatedJacobian, ::testing::Values(false, true));
+
+TEST_P(EliminatedJacobian, MatchesCentralDifferences) {
   const auto model = two_sections();
   const auto directions = uniform_directions(model, FrictionDirection::Pulling);
   kinematics::SectionConfiguration c(2);
@@ -152,7 +158,10 @@ TEST(StickSlip, TheEliminatedJacobianMatchesCentralDifferences) {
   ASSERT_TRUE(inverse.is_converged()) << inverse.brief_report();
   Load load;
   load.tool_force_W = Vector3(0.0, 0.3, -0.2);
-  const HoldFixture f(model, inverse.displacements, load, sliding_state(model, inverse, directions));
+  std::vector<bool> stick(model.cable_count(), true);
+  if (GetParam())
+    for (int k = 0; k < model.cable_count(); ++k) stick[k] = model.cables()[k].name.back() == '+';
+  const HoldFixture f(model, inverse.displacements, load, sliding_state(model, inverse, directions), stick);
   // Away from the start, where some holes stick and some slip.
   VectorX q = inverse.joint_angles;
   for (int i = 0; i < q.size(); ++i) q[i] += 3e-6 * std::sin(1.0 + i);
@@ -160,7 +169,8 @@ TEST(StickSlip, TheEliminatedJacobianMatchesCentralDifferences) {
   f.evaluate(q, e, true);
   int stuck = 0, slipping = 0;
   for (int k = 0; k < model.cable_count(); ++k)
-    for (auto b : e.hold.cables[k].branch) (b == 0 ? stuck : slipping)++;
+    if (stick[k])
+      for (auto b : e.hold.cables[k].branch) (b == 0 ? stuck : slipping)++;
   EXPECT_GT(stuck, 0);
   EXPECT_GT(slipping, 0);
   // A piece is stiff (EA/ℓ ≈ 9e6 N/m): 1e-8 rad on a 5.7 mm lever is 0.5 mN of tension, enough
@@ -179,6 +189,32 @@ TEST(StickSlip, TheEliminatedJacobianMatchesCentralDifferences) {
     largest = std::max(largest, fd.lpNorm<Eigen::Infinity>());
   }
   EXPECT_GT(largest, 10.0);  // the cables' stiffness is in it [N·m/rad]
+}
+
+// A mixed hold: a sliding cable's pieces keep its direction's tension ratios (every hole at its
+// limit), its stick partner's holes hold what they can.
+TEST(StickSlip, ACableLeftSlidingKeepsItsSlidingRatiosInAHold) {
+  const auto model = two_sections();
+  const auto directions = uniform_directions(model, FrictionDirection::Pulling);
+  kinematics::SectionConfiguration c(2);
+  c[0].theta = deg_to_rad(20);
+  c[1].theta = deg_to_rad(8);
+  const StaticsResult inverse = solve_inverse(model, c, {}, directions);
+  ASSERT_TRUE(inverse.is_converged()) << inverse.brief_report();
+  HoldFriction friction = stick_all(model, directions);
+  const int sliding = model.find_cable("s1-");
+  friction.stick[sliding] = false;
+  Load load;
+  load.tool_force_W = Vector3(0.0, -0.2, 0.0);
+  const StaticsResult hold = solve_hold(model, inverse.displacements, load, friction, inverse);
+  ASSERT_TRUE(hold.is_converged()) << hold.brief_report();
+  for (const auto& h : hole_friction(model, hold.joint_angles, hold.friction_state, sliding))
+    EXPECT_NEAR(h.force, -h.limit, 1e-9);  // pulled: less tension towards the anchor, at the limit
+  for (int k = 0; k < model.cable_count(); ++k)
+    for (const auto& h : hole_friction(model, hold.joint_angles, hold.friction_state, k))
+      EXPECT_LE(std::abs(h.force), h.limit + 1e-9) << model.cables()[k].name;
+  // The sliding cable is the displacement-controlled spring: its stretch is u + ΔL.
+  EXPECT_NEAR(hold.stretches[sliding], inverse.displacements[sliding] + hold.length_changes[sliding], 1e-15);
 }
 
 // The same hold solved with every slip an unknown beside the joint angles, in one dense Newton
