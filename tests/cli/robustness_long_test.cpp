@@ -88,6 +88,18 @@ TEST(RobustnessLong, TheHeavyRetractionWithThePortsWallPasses203mm) {
   EXPECT_GE(plan["restarted_steps"].get<int>(), 1);
 }
 
+// With the port's rim walls every 150 g retraction stalled at 680–684 mm, where a disk comes back
+// into the bore from below: the bore held it with its whole gap as soon as any part of it was
+// in, already through the wall. Held on its part inside (statics/walls.hpp) it completes.
+TEST(RobustnessLong, TheHeavyRetractionWithTheRimWallPasses680mm) {
+  const auto r = run_cli("navigate --retract --port-contact --port-wall rim --payload-g 150 --step-mm 5 --json --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto plan = nlohmann::json::parse(r.output)["retraction"];
+  EXPECT_TRUE(plan["complete"].get<bool>());
+  EXPECT_GT(plan["port_wall"]["steps_pushed"].get<int>(), 0);
+  EXPECT_GE(plan["least_loaded_clearance"]["clearance_m"].get<double>(), 0.0);
+}
+
 TEST(RobustnessLong, TheRetractionWithThePortsWallPasses660mm) {
   expect_no_solver_failure("navigate --retract --port-contact");
 }

@@ -191,15 +191,21 @@ TEST_P(EliminatedJacobian, MatchesCentralDifferences) {
   EXPECT_GT(largest, 10.0);  // the cables' stiffness is in it [N·m/rad]
 }
 
+// The two-section robot bent by 20° and 8°, by the inverse with the given friction directions:
+// the start of the holds below.
+StaticsResult bent_inverse(const model::RobotModel& model, const std::vector<FrictionDirection>& directions) {
+  kinematics::SectionConfiguration c(2);
+  c[0].theta = deg_to_rad(20);
+  c[1].theta = deg_to_rad(8);
+  return solve_inverse(model, c, {}, directions);
+}
+
 // A mixed hold: a sliding cable's pieces keep its direction's tension ratios (every hole at its
 // limit), its stick partner's holes hold what they can.
 TEST(StickSlip, ACableLeftSlidingKeepsItsSlidingRatiosInAHold) {
   const auto model = two_sections();
   const auto directions = uniform_directions(model, FrictionDirection::Pulling);
-  kinematics::SectionConfiguration c(2);
-  c[0].theta = deg_to_rad(20);
-  c[1].theta = deg_to_rad(8);
-  const StaticsResult inverse = solve_inverse(model, c, {}, directions);
+  const StaticsResult inverse = bent_inverse(model, directions);
   ASSERT_TRUE(inverse.is_converged()) << inverse.brief_report();
   HoldFriction friction = stick_all(model, directions);
   const int sliding = model.find_cable("s1-");
@@ -222,10 +228,7 @@ TEST(StickSlip, ACableLeftSlidingKeepsItsSlidingRatiosInAHold) {
 TEST(StickSlip, PerCableEliminationEqualsTheDenseSolve) {
   const auto model = two_sections();
   const auto directions = uniform_directions(model, FrictionDirection::Pulling);
-  kinematics::SectionConfiguration c(2);
-  c[0].theta = deg_to_rad(20);
-  c[1].theta = deg_to_rad(8);
-  const StaticsResult inverse = solve_inverse(model, c, {}, directions);
+  const StaticsResult inverse = bent_inverse(model, directions);
   ASSERT_TRUE(inverse.is_converged()) << inverse.brief_report();
   Load load;
   load.tool_force_W = Vector3(0.0, -0.2, 0.0);
