@@ -100,8 +100,10 @@ TEST(RobustnessLong, TheHeavyRetractionWithTheRimWallPasses680mm) {
   EXPECT_GE(plan["least_loaded_clearance"]["clearance_m"].get<double>(), 0.0);
 }
 
+// The penalty wall's regression (the rim walls' full 1 mm retraction, 2 min here, is in the
+// robustness matrix; their heavy retraction above).
 TEST(RobustnessLong, TheRetractionWithThePortsWallPasses660mm) {
-  expect_no_solver_failure("navigate --retract --port-contact");
+  expect_no_solver_failure("navigate --retract --port-contact --port-wall penalty");
 }
 
 TEST(RobustnessLong, ABareArmAndAHeavyToolInsert) {
