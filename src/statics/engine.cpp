@@ -85,7 +85,10 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   };
   auto residual_of = [&](const System& sy) {
     double r = 0;
-    for (int c : sy.free_coordinates) r = std::max(r, std::abs(sy.F[c]));
+    for (int c : sy.free_coordinates) {
+      if (std::isnan(sy.F[c])) return std::numeric_limits<double>::infinity();  // never read as converged
+      r = std::max(r, std::abs(sy.F[c]));
+    }
     return r;
   };
   const int constraint_end = nq + static_cast<int>(p.rows.size());

@@ -235,7 +235,11 @@ void build_jacobian(const Problem& p, const State& s, const Evaluation& e, Syste
 
 double max_abs(const VectorX& v, int from, int to) {
   double m = 0;
-  for (int i = from; i < to; ++i) m = std::max(m, std::abs(v[i]));
+  for (int i = from; i < to; ++i) {
+    // A NaN row is no row met: std::max would pass it over and read it as converged.
+    if (std::isnan(v[i])) return std::numeric_limits<double>::infinity();
+    m = std::max(m, std::abs(v[i]));
+  }
   return m;
 }
 

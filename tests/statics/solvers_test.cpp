@@ -16,9 +16,20 @@
 #include "slender/statics/friction.hpp"
 #include "slender/statics/reversal.hpp"
 #include "statics_test_support.hpp"
+#include "statics/detail/engine.hpp"
 
 namespace slender::statics {
 namespace {
+
+// The engine's convergence test reads rows by their largest magnitude: a NaN row is the worst
+// possible, not one std::max passes over (which would read a NaN residual as converged).
+TEST(Engine, ANanRowIsNeverMet) {
+  VectorX F(4);
+  F << 1e-14, std::nan(""), -2e-14, 0.0;
+  EXPECT_TRUE(std::isinf(detail::max_abs(F, 0, 4)));
+  EXPECT_EQ(detail::max_abs(F, 2, 4), 2e-14);
+  EXPECT_EQ(detail::max_abs(F, 0, 1), 1e-14);
+}
 
 using kinematics::SectionConfiguration;
 using test::default_robot;
