@@ -26,7 +26,7 @@ std::filesystem::path temp_path(const std::string& name) {
 }
 
 TEST(CliExport, CheckUrdfAcceptsTheExportOfEveryShippedRobot) {
-  for (const std::string robot : {std::string(), "--robot '" + std::string(SLENDER_SOURCE_DIR) + "/robots/tdcr-two-segment.yaml'"}) {
+  for (const std::string& robot : {std::string(), "--robot '" + std::string(SLENDER_SOURCE_DIR) + "/robots/tdcr-two-segment.yaml'"}) {
     const auto path = temp_path("slender.urdf");
     const auto r = run_in_process("export urdf " + robot + " --out '" + path.string() + "'", true);
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -72,9 +72,9 @@ TEST(CliExport, FramesAreFksFramesColumnByColumn) {
   }
   ASSERT_EQ(rows.size(), fk["X_WD"].size() + 1) << "every disk and the tool";
   auto expect_frame = [](const std::vector<double>& row, const nlohmann::json& X) {
-    for (int r = 0; r < 3; ++r) {
-      EXPECT_NEAR(row[12 + r], X["position_m"][r].get<double>(), 1e-12);
-      for (int c = 0; c < 3; ++c) EXPECT_NEAR(row[4 * c + r], X["rotation"][r][c].get<double>(), 1e-12);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(row[12 + i], X["position_m"][i].get<double>(), 1e-12);
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(row[4 * c + i], X["rotation"][i][c].get<double>(), 1e-12);
     }
     EXPECT_EQ(row[3], 0.0);
     EXPECT_EQ(row[15], 1.0);
