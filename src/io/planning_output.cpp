@@ -81,6 +81,16 @@ nlohmann::json plan_summary_to_json(const model::RobotModel& model, const planni
       j["port_wall"] = {{"peak_force_n", s.peak_wall_force.value}, {"step", s.peak_wall_force.step},
                         {"feed_m", plan.steps[s.peak_wall_force.step].feed}, {"disk", s.peak_wall_force.disk},
                         {"steps_pushed", s.wall_steps}};
+    if (s.unrested_steps > 0)
+      j["unrested"] = {{"steps", s.unrested_steps}, {"first_step", s.first_unrested.step},
+                       {"feed_m", plan.steps[s.first_unrested.step].feed}, {"why", s.first_unrested.why}};
+    if (!s.wall_peaks.empty()) {
+      j["walls"] = nlohmann::json::array();
+      for (const auto& w : s.wall_peaks)
+        j["walls"].push_back({{"surface", w.surface}, {"peak_force_n", w.force.value}, {"step", w.force.step},
+                              {"feed_m", plan.steps[w.force.step].feed}, {"disk", w.force.disk},
+                              {"steps_pushed", w.steps}});
+    }
   }
   // Which shape the plan followed (docs/planning.md, "the shape planned on").
   j["followed_shape"] = s.loaded_steps + s.predicted_steps > 0 ? "loaded" : "even split";
@@ -152,9 +162,12 @@ std::string plan_steps_csv(const model::RobotModel& model, const planning::Inser
       out += fmt::format(",{:.5f}", rad_to_deg(st.configuration[s].theta));
       if (model.sections()[s].dof == 2) out += fmt::format(",{:.4f}", rad_to_deg(st.configuration[s].phi));
     }
-    out += fmt::format(",{:.4f},{},{},{:.4f},{},{},{}", m_to_mm(st.max_deviation), st.deviation_disk,
-                       st.deviation_section + 1, m_to_mm(st.clearance.distance), st.clearance.disk,
-                       st.clearance.section + 1, st.has_statics ? 1 : 0);
+    // A step the planner stopped at before measuring it: empty clearance fields.
+    const bool measured = !st.clearance.surface.empty();
+    out += fmt::format(",{:.4f},{},{},{},{},{},{}", m_to_mm(st.max_deviation), st.deviation_disk,
+                       st.deviation_section + 1, measured ? fmt::format("{:.4f}", m_to_mm(st.clearance.distance)) : "",
+                       measured ? std::to_string(st.clearance.disk) : "",
+                       measured ? std::to_string(st.clearance.section + 1) : "", st.has_statics ? 1 : 0);
     // A step without statics has no tensions: empty fields, not nan.
     for (int k = 0; k < model.cable_count(); ++k) out += st.has_statics ? fmt::format(",{:.4f}", st.tensions[k]) : ",";
     for (int k = 0; k < model.cable_count(); ++k)
@@ -238,8 +251,17 @@ std::string plan_summary_text(const model::RobotModel& model, const planning::In
                        m_to_mm(plan.steps[d.step].feed), d.disk);
     const auto& wall = s.peak_wall_force;
     if (s.wall_steps > 0)
-      out += fmt::format("  port wall push   {:8.2f} N at step {} (feed {:.1f} mm), disk {}; it pushes on {} steps\n",
+      out += fmt::format("  walls push       {:8.2f} N at step {} (feed {:.1f} mm), disk {}; they push on {} steps\n",
                          wall.value, wall.step, m_to_mm(plan.steps[wall.step].feed), wall.disk, s.wall_steps);
+    if (s.unrested_steps > 0)
+      out += fmt::format("  not rested       on {} steps the loaded arm reached a combustor wall and its hold on it did "
+                         "not converge (measured in the wall); first step {} (feed {:.1f} mm), {}\n",
+                         s.unrested_steps, s.first_unrested.step, m_to_mm(plan.steps[s.first_unrested.step].feed),
+                         s.first_unrested.why.substr(0, 160));
+    for (const auto& peak : s.wall_peaks)
+      out += fmt::format("    {:<14} {:8.2f} N at step {} (feed {:.1f} mm), disk {}; on {} steps\n", peak.surface,
+                         peak.force.value, peak.force.step, m_to_mm(plan.steps[peak.force.step].feed), peak.force.disk,
+                         peak.steps);
   }
   if (s.sticking_steps > 0)
     out += fmt::format("  friction held    {:8.1f} % of its sliding limit at step {} (feed {:.1f} mm); short of "
@@ -422,7 +444,8 @@ std::string plan_steps_table(const planning::InsertionResult& plan, double every
     next = travelled + units::mm_to_m(every_mm);
     t.add_row({std::to_string(st.index), fixed(units::m_to_mm(st.feed), 1), fixed(units::m_to_mm(st.max_deviation), 3),
                fmt::format("disk {} (s{})", st.deviation_disk, st.deviation_section + 1),
-               fixed(units::m_to_mm(st.clearance.distance), 3), st.clearance.surface,
+               // A step the planner stopped at before measuring it has no clearance.
+               st.clearance.surface.empty() ? "-" : fixed(units::m_to_mm(st.clearance.distance), 3), st.clearance.surface,
                st.has_statics ? fixed(st.tensions.maxCoeff(), 1) : "-"});
   }
   return t.render();

@@ -13,6 +13,7 @@
 #include "slender/kinematics/cable_kinematics.hpp"
 #include "slender/kinematics/forward_kinematics.hpp"
 #include "slender/statics/solvers.hpp"
+#include "slender/statics/walls.hpp"
 
 namespace slender::planning {
 
@@ -31,6 +32,49 @@ constexpr double kPortContactAllowance = 0.0002;
 /// disks tilt in the port; and a contact converges to |g| ≤ 1e-9 m. So a disk resting on it is
 /// measured clear, not a few tenths of a micrometre into the wall.
 constexpr double kPortWallAllowance = 0.00001;
+
+/// The combustor's walls as the statics holds them (walls in, either port model), in the carriage's
+/// frame F at `feed`: the outer liner (the disks stay inside it, but for those in the port's hole
+/// through it), the inner liner (outside it) and the two axial walls, each kPortWallAllowance
+/// inside the surface the checker measures. The checker also measures the backbone between two
+/// disks as a capsule of the disks' radius on their chord; against the convex inner liner that
+/// chord dips below the disks' arc by up to ℓ²/(8·R_i) (12 µm for a 6.875 mm segment at 514 mm),
+/// so the inner liner stands that much further out.
+std::vector<statics::Wall> combustor_walls(const Scene& scene, const FeedMount& mount, double feed,
+                                           double longest_segment, double disk_radius) {
+  const Combustor& cb = scene.combustor;
+  const Port& port = scene.port;
+  const Vector3 axis_point_F = mount.to_F(cb.axis_point_W, feed);
+  std::vector<statics::Wall> walls;
+  statics::Wall outer;
+  outer.name = "outer liner";
+  outer.shape = statics::WallShape::InsideCylinder;
+  outer.point_W = axis_point_F;
+  outer.direction_W = cb.axis_direction_W;
+  outer.radius = cb.outer_radius() - kPortWallAllowance;
+  // A disk with its centre within the port's radius plus its own of the port's axis is in the
+  // hole's footprint (the bore, the mouth's ring and the checker's in-channel points hold it).
+  outer.hole_point_W = mount.to_F(port.entry_W, feed);
+  outer.hole_direction_W = port.direction_W;
+  outer.hole_radius = 0.5 * port.diameter + disk_radius;
+  walls.push_back(outer);
+  statics::Wall inner = outer;
+  inner.name = "inner liner";
+  inner.shape = statics::WallShape::OutsideCylinder;
+  inner.radius = cb.inner_radius() + kPortWallAllowance + longest_segment * longest_segment / (8 * cb.inner_radius());
+  inner.hole_radius = 0.0;
+  walls.push_back(inner);
+  for (const int side : {1, -1}) {
+    statics::Wall axial;
+    axial.name = side > 0 ? "front axial wall" : "rear axial wall";
+    axial.shape = statics::WallShape::Plane;
+    // The normal points into the free side: from the front wall (+axis) back towards the axis point.
+    axial.direction_W = -side * cb.axis_direction_W;
+    axial.point_W = axis_point_F + side * (0.5 * cb.axial_depth - kPortWallAllowance) * cb.axis_direction_W;
+    walls.push_back(axial);
+  }
+  return walls;
+}
 
 std::string mm(double m) { return fmt::format("{:.1f} mm", units::m_to_mm(m)); }
 
@@ -149,6 +193,11 @@ statics::Load InsertionPlanner::step_load(double feed) const {
   mouth.point_W = bore.point_W + bore_length * port.direction_W;
   load.walls.push_back(mouth);
   return load;
+}
+
+std::vector<statics::Wall> InsertionPlanner::scene_walls(double feed) const {
+  if (!options_.port_contact) return {};
+  return combustor_walls(scene_, mount(), feed, follower_.longest_segment(), 0.5 * model().outer_diameter());
 }
 
 std::optional<statics::StaticsResult> InsertionPlanner::statics_continuation(
@@ -297,9 +346,26 @@ std::vector<statics::FrictionDirection> directions_from_rate(const VectorX& du,
   return d;
 }
 
-/// Statics of one step; returns false and fills the result's status on failure.
+/// The first wall of `walls` that a disk of the arm at joint angles q reaches into (its gap below
+/// zero), or nothing.
+const statics::Wall* first_wall_reached(const model::RobotModel& model, const std::vector<statics::Wall>& walls,
+                                        const VectorX& q) {
+  if (walls.empty()) return nullptr;
+  const auto X_WD = kinematics::forward(model, q).X_WD;
+  for (const statics::Wall& wall : walls)
+    for (int d = 1; d < static_cast<int>(X_WD.size()); ++d) {
+      const double r = statics::disk_radius(model, d), h = statics::disk_half_thickness(model, d);
+      if (statics::wall_holds(wall, r, h, X_WD[d]) && statics::disk_gap(wall, r, h, X_WD[d]) < 0) return &wall;
+    }
+  return nullptr;
+}
+
+/// Statics of one step; returns false and fills the result's status on failure. `load` has the
+/// port's walls (the inverse holds the planned configuration against them); `scene_walls` are the
+/// combustor's, which the arm rests on where the inverse's loaded arm reaches into them.
 bool solve_step_statics(const model::RobotModel& model, const statics::Options& options, const statics::Load& load,
-                        InsertionStep& step, const InsertionStep* previous, const statics::StaticsResult* warm,
+                        const std::vector<statics::Wall>& scene_walls, InsertionStep& step,
+                        const InsertionStep* previous, const statics::StaticsResult* warm,
                         statics::StaticsResult& out, InsertionResult& result, const std::string& where,
                         statics::Workspace& workspace, const InsertionPlanner::StaticsFallback& fallback) {
   // One solve from `start`: the last step's solution, or this step's with other directions (the
@@ -404,6 +470,38 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
       }
     }
   }
+  // The combustor's walls. The inverse holds the planned configuration, which a liner cannot
+  // change: held with it, a contact and the section sums fix the same motion twice (the Newton
+  // system is singular: docs/statics.md). The real arm's motors are at the inverse's
+  // displacements; where its loaded arm reaches into a wall, they press the arm onto it, and the
+  // arm rests there: the displacement hold with every wall, from the inverse's answer.
+  if (out.is_converged()) {
+    if (const statics::Wall* reached = first_wall_reached(model, scene_walls, out.joint_angles)) {
+      statics::Load with_scene = load;
+      with_scene.walls.insert(with_scene.walls.end(), scene_walls.begin(), scene_walls.end());
+      statics::StaticsResult resting =
+          statics::solve_forward_displacement(model, out.displacements, with_scene, dirs, out, options, &workspace);
+      if (!resting.is_converged()) {
+        // Where the displacement hold does not converge (a known limit: docs/planning.md), the
+        // inverse with the combustor's walls too, from the last step's answer, may: the planned
+        // configuration held on the wall, with friction held short of sliding where it must be.
+        statics::Options held_options = options;
+        held_options.accept_sticking = true;
+        statics::StaticsResult held = statics::solve_inverse(model, step.configuration, with_scene, dirs, held_options,
+                                                             warm ? warm : &out, &workspace);
+        if (held.is_converged()) resting = std::move(held);
+      }
+      if (resting.is_converged()) {
+        // The planner's loaded-shape model keeps the inverse's sensitivity of the free arm.
+        if (resting.sum_sensitivity.size() == 0) resting.sum_sensitivity = out.sum_sensitivity;
+        out = std::move(resting);
+      } else {
+        // Not found (a known limit: docs/planning.md): the step keeps the inverse's loaded arm,
+        // which the clearance check then reports in the wall, and says why.
+        step.unrested = reached->name + ": " + resting.message;
+      }
+    }
+  }
   if (out.status == statics::Status::RatedLoadExceeded || out.status == statics::Status::Infeasible) {
     result.status = PlanStatus::RatedLoadExceeded;
     result.message = fmt::format("{}: {}", where, out.message);
@@ -428,12 +526,23 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
   step.statics_iterations = out.iterations;
   step.friction_fraction = out.friction_fraction;
   step.wall_force = 0.0;
-  // A channel's pushes and every rim or ring contact's force (the engine reports both there).
-  for (const auto& w : out.wall_forces)
-    if (w.force_W.norm() > step.wall_force) {
-      step.wall_force = w.force_W.norm();
-      step.wall_force_disk = w.disk;
+  step.wall_pushes.clear();
+  auto push = [&](const std::string& surface, double force, int disk) {
+    if (!(force > 0.0)) return;
+    if (force > step.wall_force) {
+      step.wall_force = force;
+      step.wall_force_disk = disk;
     }
+    auto it = std::find_if(step.wall_pushes.begin(), step.wall_pushes.end(),
+                           [&](const InsertionStep::WallPush& w) { return w.surface == surface; });
+    if (it == step.wall_pushes.end()) step.wall_pushes.push_back({surface, force, disk});
+    else if (force > it->force) *it = {surface, force, disk};
+  };
+  // The rim and ring contacts by their walls' names; a penalty channel's pushes (in wall_forces,
+  // which has every contact too, unnamed) are the port wall's.
+  for (const auto& c : out.wall_contacts) push(c.wall_name, c.force_W.norm(), c.disk);
+  if (out.wall_contacts.empty())
+    for (const auto& w : out.wall_forces) push("port wall", w.force_W.norm(), w.disk);
   return true;
 }
 
@@ -476,7 +585,7 @@ InsertionResult InsertionPlanner::insert() const {
     if (options_.with_statics && (k % options_.statics_every == 0 || k == count - 1)) {
       const InsertionStep* previous = last_solved >= 0 ? &result.steps[last_solved] : nullptr;
       auto solve_at = [&](InsertionStep& st, statics::StaticsResult& out, InsertionResult& into) {
-        return solve_step_statics(model(), options_.statics, step_load(st.feed), st, previous,
+        return solve_step_statics(model(), options_.statics, step_load(st.feed), scene_walls(st.feed), st, previous,
                                   previous ? &warm : nullptr, out, into, step_label(st), workspace,
                                   walk_from(previous, warm, st, workspace));
       };
@@ -564,7 +673,8 @@ InsertionResult InsertionPlanner::retract(const InsertionResult& insertion) cons
                                       &workspace);
       } else {
         const InsertionStep& previous = result.steps[last_solved];
-        const bool ok = solve_step_statics(model(), options_.statics, step_load(step.feed), step, &previous, &warm,
+        const bool ok = solve_step_statics(model(), options_.statics, step_load(step.feed), scene_walls(step.feed), step,
+                                           &previous, &warm,
                                            solved, result, step_label(step) + " of the retraction", workspace,
                                            walk_from(&previous, warm, step, workspace));
         if (!ok) {
@@ -621,8 +731,16 @@ PlanSummary summarize(const model::RobotModel& model, const InsertionResult& res
     if (!s.least_loaded_clearance || st.loaded_clearance.distance < s.least_loaded_clearance->value.distance)
       s.least_loaded_clearance = Extreme<Clearance>{st.loaded_clearance, st.index, st.loaded_clearance.disk};
     s.loaded_collision_steps += st.loaded_clearance.distance < 0;
+    if (!st.unrested.empty() && s.unrested_steps++ == 0) s.first_unrested = {st.index, st.unrested};
     s.wall_steps += st.wall_force > 0.0;
     if (st.wall_force > s.peak_wall_force.value) s.peak_wall_force = {st.wall_force, st.index, st.wall_force_disk};
+    for (const auto& w : st.wall_pushes) {
+      auto it = std::find_if(s.wall_peaks.begin(), s.wall_peaks.end(),
+                             [&](const PlanSummary::WallPeak& p) { return p.surface == w.surface; });
+      if (it == s.wall_peaks.end()) it = s.wall_peaks.insert(s.wall_peaks.end(), {w.surface, {}, 0});
+      ++it->steps;
+      if (w.force > it->force.value) it->force = {w.force, st.index, w.disk};
+    }
     if (st.loaded_deviation > s.worst_loaded_deviation.value)
       s.worst_loaded_deviation = {st.loaded_deviation, st.index, st.loaded_deviation_disk};
     for (int k = 0; k < model.cable_count(); ++k) {

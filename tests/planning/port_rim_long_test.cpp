@@ -1,9 +1,11 @@
 // The port's wall as rigid walls in the planned statics (PortWall::Rim, `--port-wall rim`): the
 // bore on the disks' rims and the mouth's edge as a ring on the backbone (docs/planning.md). A
 // `long` test: it plans 230 mm twice and solves every third step again (13 s in Release, 157 s
-// under the sanitizers).
+// under the sanitizers). And the combustor's walls: the loaded arm of a C on the liner's mid-line
+// rests on the inner liner.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -67,6 +69,45 @@ TEST(PlanningStatics, ThePortsRimWallAndMouthHoldTheLoadedArmClearWithForcesThat
   EXPECT_GT(mouth, 0) << "the mouth's edge carries its backbone";
   ASSERT_EQ(rim.steps.size(), penalty.steps.size());
   EXPECT_EQ(rim.steps.back().numbers, penalty.steps.back().numbers);
+}
+
+TEST(PlanningStatics, ALoadedArmPlannedIntoTheInnerLinerRestsOnIt) {
+  // The C on the liner's mid-line (no offset for the tool's sag): from about 233 mm of feed the
+  // inverse's loaded tip (the planned configuration held) hangs into the inner liner. The planner
+  // rests it there: the displacement hold at the inverse's displacements with the combustor's
+  // walls. Every statics step's loaded arm is clear, and the inner liner carries it.
+  // (A re-solve of such a step from its own joint angles and tensions, without the contacts'
+  // multipliers, stalls: the engine's known limit, docs/statics.md.)
+  Scene s = scene();
+  s.c_path.offset = 0.0;
+  const SceneDistanceChecker checker(s, robot());
+  const Path path = path_from_scene(s, robot().total_length());
+  InsertionOptions o;
+  // To 240 mm: further on, the rest does not converge at every step (docs/planning.md, known limit).
+  o.final_feed = 0.240;
+  o.port_contact = true;
+  const InsertionPlanner planner(robot(), s, path, checker, o);
+  const auto walls = planner.scene_walls(0.1);
+  ASSERT_EQ(walls.size(), 4u);
+  EXPECT_EQ(walls[0].name, "outer liner");
+  EXPECT_EQ(walls[1].name, "inner liner");
+  const auto plan = planner.insert();
+  ASSERT_TRUE(plan.is_complete()) << plan.message;
+  int rested = 0;
+  for (const auto& st : plan.steps) {
+    if (!st.has_statics) continue;
+    EXPECT_GE(st.loaded_clearance.distance, 0.0) << "feed " << st.feed << ", " << st.loaded_clearance.surface;
+    EXPECT_TRUE(st.unrested.empty()) << "feed " << st.feed << ": " << st.unrested;
+    const bool on_liner = std::any_of(st.wall_pushes.begin(), st.wall_pushes.end(),
+                                      [](const auto& w) { return w.surface == "inner liner"; });
+    if (!on_liner) continue;
+    ++rested;
+    // It rests on it: the checker (rim samples and capsules, not the gap functions) measures the
+    // loaded arm within a few hundredths of a millimetre of a wall.
+    EXPECT_LT(st.loaded_clearance.distance, 5e-5) << "feed " << st.feed << ", " << st.loaded_clearance.surface;
+    for (const auto& w : st.wall_pushes) EXPECT_TRUE(std::isfinite(w.force) && w.force > 0) << w.surface;
+  }
+  EXPECT_GE(rested, 1) << "the inner liner carries the loaded tip";
 }
 
 }  // namespace

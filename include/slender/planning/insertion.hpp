@@ -115,9 +115,22 @@ struct InsertionStep {
   double loaded_deviation = 0.0;   ///< the loaded arm's largest disk distance from the path [m]
   int loaded_deviation_disk = 0;   ///< where
   int shape_rounds = 0;  ///< extra follow + statics rounds this step took (follow_loaded_shape)
-  /// (port_contact) the largest push of the port's wall on one disk [N], and which disk.
+  /// (port_contact) the largest push of any wall — the port's or the combustor's — on one disk
+  /// [N], and which disk.
   double wall_force = 0.0;
   int wall_force_disk = 0;
+  /// (port_contact) the largest push of each wall that pushes at this step, by the wall's name
+  /// ("port wall", "port mouth", "inner liner", …; the penalty channel is "port wall").
+  struct WallPush {
+    std::string surface;
+    double force = 0.0;  ///< [N]
+    int disk = 0;
+  };
+  std::vector<WallPush> wall_pushes;
+  /// (port_contact) Where the inverse's loaded arm reached into a combustor wall and the
+  /// displacement hold that rests it there did not converge: the wall and the solver's message
+  /// (the step keeps the inverse's arm, in the wall). Empty otherwise.
+  std::string unrested;
   std::vector<statics::FrictionDirection> directions;
   int statics_iterations = 0;
   /// The statics found no equilibrium with the friction directions of this step's displacement rates,
@@ -166,9 +179,23 @@ struct PlanSummary {
   int loaded_collision_steps = 0;  ///< steps whose loaded arm is below zero clearance
   Extreme<double> worst_loaded_deviation;  ///< the loaded arm's worst deviation over the statics steps [m]
   int loaded_steps = 0, predicted_steps = 0;  ///< steps measured on the statics' shape / predicted
-  /// (port_contact) the largest push of the port's wall on one disk over the plan [N], and where.
+  /// (port_contact) the largest push of any wall on one disk over the plan [N], and where.
   Extreme<double> peak_wall_force;
-  int wall_steps = 0;  ///< steps at which the wall pushes
+  int wall_steps = 0;  ///< steps at which a wall pushes
+  /// The same per wall, in the order they first push.
+  struct WallPeak {
+    std::string surface;
+    Extreme<double> force;  ///< [N]
+    int steps = 0;
+  };
+  std::vector<WallPeak> wall_peaks;
+  /// Steps whose loaded arm could not be rested on the combustor's wall it reached
+  /// (InsertionStep::unrested), and the first of them.
+  int unrested_steps = 0;
+  struct Unrested {
+    int step = 0;
+    std::string why;
+  } first_unrested;
   int shape_rounds = 0;                       ///< extra follow + statics rounds over the plan
   int sticking_steps = 0;                     ///< steps whose holes hold short of sliding
   double least_friction_fraction = 1.0;       ///< over them
@@ -247,6 +274,10 @@ class InsertionPlanner {
   /// The statics' load at a feed, in the carriage's frame F (FeedMount): the tool's payload, and the
   /// port's wall (port_contact).
   statics::Load step_load(double feed) const;
+  /// The combustor's walls at a feed (walls in, InsertionOptions::port_contact; none without): the
+  /// outer and inner liners and the axial walls, in F, on which the loaded arm rests where the
+  /// inverse's arm reaches into them (docs/planning.md).
+  std::vector<statics::Wall> scene_walls(double feed) const;
   const InsertionOptions& options() const { return options_; }
   /// Arc length of every disk from the base, ℓ_i (0 the base disk) [m].
   const std::vector<double>& disk_arcs() const { return follower_.disk_arcs(); }
