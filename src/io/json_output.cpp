@@ -7,6 +7,7 @@
 
 #include "io/detail/robot_schema.hpp"
 #include "slender/core/error.hpp"
+#include "slender/io/robot_output.hpp"
 #include "slender/kinematics/configuration.hpp"
 
 namespace slender::io {
@@ -212,6 +213,7 @@ nlohmann::json robot_to_json(const model::RobotModel& model) {
                       {"outside_length_m", c.outside_length}, {"pieces", pieces}});
   }
   j["cables"] = cables;
+  j["layout_stiffness"] = layout_stiffness_to_json(model);
   j["description"] = description_to_json(d);
   return j;
 }

@@ -7,6 +7,7 @@
 #include "slender/core/units.hpp"
 #include "slender/io/json_output.hpp"
 #include "slender/io/text_table.hpp"
+#include "slender/statics/layout_stiffness.hpp"
 
 namespace slender::io {
 
@@ -25,7 +26,73 @@ std::string mm3(const Vector3& p) {
   return fmt::format("[{}, {}, {}]", fixed(p.x() * 1e3, 3), fixed(p.y() * 1e3, 3), fixed(p.z() * 1e3, 3));
 }
 
+// "+y" / "−x": where a bend about `axis` goes, + for a positive bend.
+std::string towards(statics::BendingAxis axis, bool positive) {
+  return std::string(positive ? "+" : "−") + (axis == statics::BendingAxis::X ? "y" : "x");
+}
+
+// Whether both directions hold alike (a symmetric pair of holes), to within rounding.
+bool is_symmetric(const statics::AxisHold& h) {
+  return std::abs(h.own_positive - h.own_negative) <= 1e-9 * std::max(h.own_positive, h.own_negative);
+}
+
 }  // namespace
+
+std::string layout_stiffness_to_text(const model::RobotModel& model) {
+  const statics::LayoutStiffness layout = statics::layout_stiffness(model);
+  TextTable t({"section", "axis", "joints", "own cables", "least lever [mm]", "K+ own [N·m/rad]", "K− own [N·m/rad]",
+               "K+ all [N·m/rad]", "K− all [N·m/rad]"});
+  for (const statics::AxisHold& h : layout.axes) {
+    int own = 0;
+    for (const auto& c : h.levers) own += c.own ? 1 : 0;
+    t.add_row({std::to_string(h.section + 1), statics::to_string(h.axis), std::to_string(h.joint_count),
+               std::to_string(own), fixed(units::m_to_mm(h.min_own_lever), 3), fixed(h.own_positive, 4),
+               fixed(h.own_negative, 4), fixed(h.crossing_positive, 4), fixed(h.crossing_negative, 4)});
+  }
+  std::string text =
+      "Hole layout: the cables' bending stiffness of each section about its pivot line, Σ EA/ℓ·d² at the straight\n"
+      "arm (model-notes §7). K+ holds a bend towards +y (axis x) or +x (axis y): the cables that lengthen then;\n"
+      "own: the cables anchored in the section (all that hold it against its neighbour), all: every cable crossing it\n" +
+      t.render();
+  if (layout.weakest >= 0) {
+    const statics::AxisHold& w = layout.axes[layout.weakest];
+    const std::string way = is_symmetric(w) ? "either way" : "towards " + towards(w.axis, layout.weakest_positive);
+    text += fmt::format("Weakest: section {} about {}, bending {}: {} N·m/rad from its own cables (least lever {} mm)\n",
+                        w.section + 1, statics::to_string(w.axis), way, fixed(w.own_weakest(), 4),
+                        fixed(units::m_to_mm(w.min_own_lever), 3));
+  }
+  return text;
+}
+
+nlohmann::json layout_stiffness_to_json(const model::RobotModel& model) {
+  const statics::LayoutStiffness layout = statics::layout_stiffness(model);
+  nlohmann::json j;
+  j["definition"] =
+      "per section and pivot axis, K = sum of EA/l*d^2 over the cables that lengthen when the section bends towards + "
+      "(positive) or - (negative); own: cables anchored in the section, crossing: every cable crossing it";
+  nlohmann::json axes = nlohmann::json::array();
+  for (const statics::AxisHold& h : layout.axes) {
+    nlohmann::json cables = nlohmann::json::array();
+    for (const auto& c : h.levers)
+      cables.push_back({{"name", model.cables()[c.cable].name}, {"own", c.own}, {"lever_m", c.lever},
+                        {"axial_stiffness_n_per_m", c.axial_stiffness}});
+    axes.push_back({{"section", h.section + 1}, {"axis", statics::to_string(h.axis)}, {"joint_count", h.joint_count},
+                    {"own_positive_nm_per_rad", h.own_positive}, {"own_negative_nm_per_rad", h.own_negative},
+                    {"crossing_positive_nm_per_rad", h.crossing_positive},
+                    {"crossing_negative_nm_per_rad", h.crossing_negative}, {"min_own_lever_m", h.min_own_lever},
+                    {"cables", cables}});
+  }
+  j["sections"] = axes;
+  if (layout.weakest >= 0) {
+    const statics::AxisHold& w = layout.axes[layout.weakest];
+    j["weakest"] = {{"section", w.section + 1}, {"axis", statics::to_string(w.axis)},
+                    {"direction", is_symmetric(w) ? "both" : layout.weakest_positive ? "positive" : "negative"},
+                    {"stiffness_nm_per_rad", w.own_weakest()}, {"min_own_lever_m", w.min_own_lever}};
+  } else {
+    j["weakest"] = nullptr;
+  }
+  return j;
+}
 
 std::string robot_to_text(const model::RobotModel& model) {
   const auto& d = model.description();
@@ -70,7 +137,7 @@ std::string robot_to_text(const model::RobotModel& model) {
   text += pose_line("Base X_WB", model.X_WB()) + pose_line("Tool X_LT", model.X_LT());
   text += fmt::format("Tool mass {:.1f} g, gravity [{}, {}, {}] m/s²\n", units::kg_to_g(d.tool_mass), d.gravity_W.x(),
                       d.gravity_W.y(), d.gravity_W.z());
-  return text;
+  return text + "\n" + layout_stiffness_to_text(model);
 }
 
 std::string fk_to_text(const model::RobotModel& model, const kinematics::KinematicsResult& kin, bool tool_only) {

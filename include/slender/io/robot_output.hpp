@@ -12,8 +12,19 @@
 namespace slender::io {
 
 /// The resolved robot in SI: a summary line, every joint, every cable (the hole in the cable's
-/// own section; the JSON lists it at every gap), friction, base, tool and gravity.
+/// own section; the JSON lists it at every gap), friction, base, tool and gravity, then the hole
+/// layout's stiffness (layout_stiffness_to_text).
 std::string robot_to_text(const model::RobotModel& model);
+
+/// The hole layout's figure of merit (statics::layout_stiffness, model-notes §7): a table of every
+/// section's cable bending stiffness per pivot axis and direction, and the weakest; the tail of
+/// robot_to_text.
+std::string layout_stiffness_to_text(const model::RobotModel& model);
+/// The same as JSON, robot_to_json's "layout_stiffness": definition, sections (per section and axis:
+/// own_/crossing_ positive/negative_nm_per_rad, min_own_lever_m, every crossing cable's lever_m and
+/// axial_stiffness_n_per_m) and weakest (its direction "positive", "negative" or "both" for a
+/// symmetric pair).
+nlohmann::json layout_stiffness_to_json(const model::RobotModel& model);
 
 /// The tool pose of `kin`, and every disk frame unless
 /// `tool_only`: the tool's position, rotation and z axis, then a table of the disk frames.
