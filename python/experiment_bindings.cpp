@@ -68,8 +68,8 @@ calibration::FrictionFit fit_friction(const VectorX& cable_angle, const VectorX&
   return calibration::fit_friction(dataset, options);
 }
 
-io::ExperimentRig rig(const std::optional<std::string>& robot, bool file_base, const std::string& out_dir) {
-  return {robot ? *robot : std::string(), file_base, out_dir};
+io::ExperimentRig rig(const std::optional<std::string>& robot, const std::string& rig_name, const std::string& out_dir) {
+  return {robot ? *robot : std::string(), io::parse_rig(rig_name), out_dir};
 }
 
 std::string grams_list(const std::vector<double>& masses_kg) {
@@ -85,11 +85,12 @@ ExperimentReport friction_experiment(const std::optional<std::string>& data, con
                                      const std::optional<std::string>& write_robot, const std::string& out_dir) {
   io::FrictionExperiment e{data ? *data : std::string(), write_robot ? *write_robot : std::string()};
   py::gil_scoped_release release;
-  return io::run_friction_experiment(rig(robot, false, out_dir), e);
+  return io::run_friction_experiment(rig(robot, "vertical", out_dir), e);
 }
 
 ExperimentReport section_experiment(const std::optional<std::string>& measured, const std::optional<int>& steps,
-                                    double payload_kg, const std::optional<std::string>& robot, bool file_base,
+                                    double payload_kg, const std::optional<std::string>& robot,
+                                    const std::string& rig_name,
                                     const std::string& out_dir) {
   check_non_negative(payload_kg, "payload_kg", "kg");
   io::SectionExperiment e;
@@ -100,11 +101,12 @@ ExperimentReport section_experiment(const std::optional<std::string>& measured, 
   }
   e.payload_g = units::kg_to_g(payload_kg);
   py::gil_scoped_release release;
-  return io::run_section_experiment(rig(robot, file_base, out_dir), e);
+  return io::run_section_experiment(rig(robot, rig_name, out_dir), e);
 }
 
 ExperimentReport cc_experiment(const std::optional<std::string>& measured, double radius, double payload_kg,
-                               const std::optional<std::string>& robot, bool file_base, const std::string& out_dir) {
+                               const std::optional<std::string>& robot, const std::string& rig_name,
+                               const std::string& out_dir) {
   check_non_negative(payload_kg, "payload_kg", "kg");
   check_positive(radius, "radius", "m");
   io::CcExperiment e;
@@ -112,12 +114,12 @@ ExperimentReport cc_experiment(const std::optional<std::string>& measured, doubl
   e.radius_mm = units::m_to_mm(radius);
   e.payload_g = units::kg_to_g(payload_kg);
   py::gil_scoped_release release;
-  return io::run_cc_experiment(rig(robot, file_base, out_dir), e);
+  return io::run_cc_experiment(rig(robot, rig_name, out_dir), e);
 }
 
 ExperimentReport stiffness_experiment(const std::optional<std::string>& measured, double radius,
                                       const std::optional<std::vector<double>>& payloads_kg,
-                                      const std::optional<std::string>& robot, bool file_base,
+                                      const std::optional<std::string>& robot, const std::string& rig_name,
                                       const std::string& out_dir) {
   check_positive(radius, "radius", "m");
   io::StiffnessExperiment e;
@@ -125,12 +127,12 @@ ExperimentReport stiffness_experiment(const std::optional<std::string>& measured
   e.radius_mm = units::m_to_mm(radius);
   if (payloads_kg) e.payloads_g = grams_list(*payloads_kg);
   py::gil_scoped_release release;
-  return io::run_stiffness_experiment(rig(robot, file_base, out_dir), e);
+  return io::run_stiffness_experiment(rig(robot, rig_name, out_dir), e);
 }
 
 ExperimentReport fit(const std::vector<std::string>& measured, const std::string& params, double radius,
                      int max_iterations, const std::optional<std::string>& write_robot,
-                     const std::optional<std::string>& robot, bool file_base) {
+                     const std::optional<std::string>& robot, const std::string& rig_name) {
   check_positive(radius, "radius", "m");
   io::FitExperiment e;
   e.measured = measured;
@@ -139,7 +141,7 @@ ExperimentReport fit(const std::vector<std::string>& measured, const std::string
   e.max_iterations = max_iterations;
   if (write_robot) e.write_robot = *write_robot;
   py::gil_scoped_release release;
-  return io::run_fit_experiment(rig(robot, file_base, ""), e);
+  return io::run_fit_experiment(rig(robot, rig_name, ""), e);
 }
 
 }  // namespace
@@ -212,8 +214,8 @@ void bind_experiments(py::module_& m) {
       });
 
   constexpr const char* kRig =
-      "robot: a robot file (None: the default robot); file_base: keep the robot file's base pose instead of the\n"
-      "test rig's; out_dir: where the report says its plots go (write them with report.write_plots(dir)).\n"
+      "robot: a robot file (None: the default robot); rig: how the test rig holds it, 'vertical' (bending plane\n"
+      "vertical), 'horizontal' (bending plane horizontal, gravity across it) or 'file' (the robot file's base); out_dir: where the report says its plots go (write them with report.write_plots(dir)).\n"
       "Raises slender.ParseError / InvalidArgument for a bad file or value; a failed solve is report.ok False.";
   m.def("experiment_friction", &friction_experiment, py::arg("data") = py::none(), py::kw_only(),
         py::arg("robot") = py::none(), py::arg("write_robot") = py::none(), py::arg("out_dir") = "out/experiments",
@@ -222,7 +224,7 @@ void bind_experiments(py::module_& m) {
          kRig).c_str());
   m.def("experiment_section", &section_experiment, py::arg("measured") = py::none(), py::kw_only(),
         py::arg("steps") = py::none(), py::arg("payload_kg") = units::g_to_kg(paper::kSectionTestPayloadG),
-        py::arg("robot") = py::none(), py::arg("file_base") = false, py::arg("out_dir") = "out/experiments",
+        py::arg("robot") = py::none(), py::arg("rig") = "vertical", py::arg("out_dir") = "out/experiments",
         (std::string("Test ii as `slender experiment section`: one body section bent 0°→90° in `steps` equal steps\n"
                      "(None: 9, or the measured file's), unloaded and with payload_kg on its end disk; measured: a\n"
                      "test-ii CSV to compare with.\n") +
@@ -230,13 +232,13 @@ void bind_experiments(py::module_& m) {
   m.def("experiment_cc", &cc_experiment, py::arg("measured") = py::none(), py::kw_only(),
         py::arg("radius") = calibration::CcTestOptions{}.radius,
         py::arg("payload_kg") = calibration::CcTestOptions{}.payload_mass, py::arg("robot") = py::none(),
-        py::arg("file_base") = false, py::arg("out_dir") = "out/experiments",
+        py::arg("rig") = "vertical", py::arg("out_dir") = "out/experiments",
         (std::string("Test iii as `slender experiment cc`: the C-c shape of radius [m] and straight, with payload_kg\n"
                      "on the tool; measured: a test-iii CSV.\n") +
          kRig).c_str());
   m.def("experiment_stiffness", &stiffness_experiment, py::arg("measured") = py::none(), py::kw_only(),
         py::arg("radius") = calibration::StiffnessTestOptions{}.cc_radius, py::arg("payloads_kg") = py::none(),
-        py::arg("robot") = py::none(), py::arg("file_base") = false, py::arg("out_dir") = "out/experiments",
+        py::arg("robot") = py::none(), py::arg("rig") = "vertical", py::arg("out_dir") = "out/experiments",
         (std::string("Test iv as `slender experiment stiffness`: tool deflection per payload [kg] (None: 0, 45.4,\n"
                      "90.8, 136.2 g), straight and C-c of radius [m], motors holding displacements and tensions;\n"
                      "measured: a test-iv CSV.\n") +
@@ -244,7 +246,7 @@ void bind_experiments(py::module_& m) {
   m.def("fit", &fit, py::arg("measured"), py::kw_only(), py::arg("params") = "cable_EA,mu,E_backbone",
         py::arg("radius") = calibration::CcTestOptions{}.radius,
         py::arg("max_iterations") = calibration::ParameterFitOptions{}.max_iterations,
-        py::arg("write_robot") = py::none(), py::arg("robot") = py::none(), py::arg("file_base") = false,
+        py::arg("write_robot") = py::none(), py::arg("robot") = py::none(), py::arg("rig") = "vertical",
         "`slender fit`: least-squares scales of robot parameters (params: cable_EA, mu, E_backbone, disk_mass)\n"
         "from test-ii, -iii, -iv CSV files (told apart by their columns); radius [m] of the C of tests iii and iv;\n"
         "write_robot: the fitted robot when the fit succeeds. The report's json is `slender fit --json`'s.");

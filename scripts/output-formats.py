@@ -47,6 +47,8 @@ SAMPLES = [
     ("forward-tension", ["statics", "forward", "--tensions-n", TENSIONS_6N, "--json"], {0}, False),
     # A continuous backbone that twists: its joint vectors come with their coordinates' names.
     ("robot-tdcr", ["robot", "show", "--robot", TDCR, "--json"], {0}, False),
+    ("robot-compact", ["robot", "show", "--robot", str(ROOT / "robots" / "aeroengine-16dof-compact.yaml"), "--json"],
+     {0}, False),
     ("fk-tdcr", ["fk", "--robot", TDCR, "--sections-deg", "30:90,20:330", "--json"], {0}, False),
     ("forward-tdcr", ["statics", "forward", "--robot", TDCR, "--friction", "none", "--tensions-n", "2,0,0,0,1,0",
                       "--tool-force-n", "0.05,0,0", "--json"], {0}, False),
@@ -57,6 +59,7 @@ SAMPLES = [
     ("reversal", ["statics", "reversal", "--shape", "cc", "--json"], {0}, False),
     ("reversal-held", ["statics", "reversal", "--shape", "cc", "--held", "--json"], {0}, True),
     ("stiffness", ["stiffness", "--json"], {0}, False),
+    ("stiffness-horizontal", ["stiffness", "--rig", "horizontal", "--json"], {0}, False),
     ("friction", ["experiment", "friction", "--out", "{out}", "--json"], {0}, False),
     ("section", ["experiment", "section", "--out", "{out}", "--json"], {0}, False),
     ("cc", ["experiment", "cc", "--out", "{out}", "--json"], {0}, False),
@@ -112,6 +115,7 @@ TITLES = {  # schema → what writes it
 }
 
 UNITS = [  # key suffix → what its numbers are
+    ("_nm_per_rad", "newton metres per radian"), ("_n_per_m", "newtons per metre"),
     ("_mm_s", "millimetres per second"), ("_m_s2", "metres per second squared"), ("_mm", "millimetres"),
     ("_m", "metres"), ("_rad", "radians"), ("_deg", "degrees"), ("_nm", "newton metres"), ("_n", "newtons"),
     ("_kg", "kilograms"), ("_g", "grams"), ("_s", "seconds"), ("_hz", "hertz"), ("_pct", "per cent"),

@@ -109,6 +109,22 @@ void add_robot_options(CLI::App& app, RobotOptions& options) {
   app.add_flag("--json", options.json, "Write JSON to stdout instead of a table");
 }
 
+void add_rig_option(CLI::App& app, std::string& rig) {
+  app.add_option("--rig", rig,
+                 "How the test rig holds the robot: vertical (base axis horizontal along world +Y, bending plane "
+                 "vertical, bending upwards), horizontal (the same axis, bending plane horizontal, gravity across it) "
+                 "or file (the robot file's base pose)")
+      ->check(CLI::IsMember({"vertical", "horizontal", "file"}))
+      ->capture_default_str();
+  // Refused rather than kept as an alias: one way to say it, and a script that says --file-base learns
+  // the new name instead of silently depending on an old one.
+  app.add_flag_callback(
+         "--file-base",
+         [] { throw CLI::ValidationError("--file-base", "replaced by --rig file (the robot file's base pose)"); },
+         "Replaced by --rig file")
+      ->group("");
+}
+
 model::RobotModel load_model(const RobotOptions& options) {
   return io::load_robot(options.robot_path.empty() ? io::default_robot_path() : options.robot_path);
 }

@@ -61,6 +61,10 @@ struct RobotOptions {
 void add_robot_options(CLI::App& app, RobotOptions& options);
 model::RobotModel load_model(const RobotOptions& options);
 
+/// --rig vertical|horizontal|file, the pose the validation rig holds the robot in (model-notes §5,
+/// §7), into `rig` (a name io::parse_rig takes). The old --file-base is refused, naming --rig file.
+void add_rig_option(CLI::App& app, std::string& rig);
+
 /// A configuration as the user gives it.
 struct ConfigurationOptions {
   std::string sections_deg;

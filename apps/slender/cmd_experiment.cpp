@@ -19,10 +19,7 @@ void add_common_options(CLI::App& cmd, CommonOptions& options, bool base_option)
   add_robot_options(cmd, options.robot);
   cmd.add_option("--out", options.out_dir, "Directory for the experiment's plots (created if missing)")
       ->capture_default_str();
-  if (base_option)
-    cmd.add_flag("--file-base", options.file_base,
-                 "Keep the robot file's base pose instead of the test rig's (base axis horizontal along world +Y, "
-                 "bending plane vertical, bending upwards)");
+  if (base_option) add_rig_option(cmd, options.rig_name);
 }
 
 void say_written(const Report& report, std::ostream& err) {

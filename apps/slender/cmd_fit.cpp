@@ -41,7 +41,7 @@ void register_fit_command(CLI::App& app, Action& action) {
   cmd->add_option("--max-iterations", o->experiment.max_iterations, "Levenberg–Marquardt step limit")
       ->check(in_range(1, 1000))
       ->capture_default_str();
-  cmd->add_flag("--file-base", o->common.file_base, "Keep the robot file's base pose instead of the test rig's");
+  add_rig_option(*cmd, o->common.rig_name);
   on_chosen(*cmd, action, o, run_fit);
 }
 

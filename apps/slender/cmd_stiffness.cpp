@@ -4,6 +4,7 @@
 #include "cli.hpp"
 #include "slender/core/units.hpp"
 #include "slender/io/configuration_input.hpp"
+#include "slender/io/experiment_run.hpp"
 #include "slender/io/stiffness_output.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "slender/model/mounting.hpp"
@@ -20,12 +21,13 @@ struct StiffnessOptions {
   std::string payloads_g = io::stiffness_test_payloads_text();
   std::string hold = "displacement";
   std::string friction = "pull";
-  bool file_base = false;
+  std::string rig = "vertical";
 };
 
 int stiffness(const StiffnessOptions& o, std::ostream& out, std::ostream& err) {
   const auto file_model = load_model(o.robot);
-  const auto model = o.file_base ? file_model : model::remount(file_model, model::test_rig_base());
+  const model::Rig rig = io::parse_rig(o.rig, "--rig");
+  const auto model = model::remount(file_model, model::rig_base(rig, file_model.description().base));
   const auto configuration = o.shape == "cc" ? kinematics::cc_configuration(model, units::mm_to_m(o.cc_radius_mm))
                                              : kinematics::straight_configuration(model);
   const auto payloads = io::parse_payloads_g(o.payloads_g);
@@ -34,7 +36,7 @@ int stiffness(const StiffnessOptions& o, std::ostream& out, std::ostream& err) {
   const auto directions = resolve_friction(model, lo);
   const io::StiffnessSweepSetting setting{o.shape, o.friction,
                                           o.hold == "tension" ? statics::Hold::Tension : statics::Hold::Displacement,
-                                          o.file_base};
+                                          rig};
   err << fmt::format("slender: {} shape, motors holding {}, {} payloads\n", o.shape, statics::to_string(setting.hold),
                      payloads.size());
   const auto sweep = statics::stiffness_sweep(model, configuration, payloads, setting.hold, directions);
@@ -61,8 +63,7 @@ void register_stiffness_command(CLI::App& app, Action& action) {
   cmd->add_option("--hold", o->hold, "What the motors hold: displacement or tension")
       ->check(CLI::IsMember({"displacement", "tension"}));
   cmd->add_option("--friction", o->friction, "Friction direction while the shape was set (see statics)");
-  cmd->add_flag("--file-base", o->file_base,
-                "Keep the robot file's base pose instead of the test rig's (base horizontal, bending plane vertical)");
+  add_rig_option(*cmd, o->rig);
   on_chosen(*cmd, action, o, stiffness);
 }
 

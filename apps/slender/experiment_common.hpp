@@ -21,13 +21,13 @@ namespace fs = std::filesystem;
 /// What one experiment produced (io/experiment_report.hpp makes it).
 using Report = io::ExperimentReport;
 
-/// Options every experiment takes: --robot, --json, --out (and --file-base where a base pose matters).
+/// Options every experiment takes: --robot, --json, --out (and --rig where a base pose matters).
 struct CommonOptions {
   RobotOptions robot;
   std::string out_dir = "out/experiments";
-  bool file_base = false;
+  std::string rig_name = "vertical";
   /// Where the experiment runs, as the library takes it.
-  io::ExperimentRig rig() const { return {robot.robot_path, file_base, out_dir}; }
+  io::ExperimentRig rig() const { return {robot.robot_path, io::parse_rig(rig_name, "--rig"), out_dir}; }
 };
 void add_common_options(CLI::App& cmd, CommonOptions& options, bool base_option);
 

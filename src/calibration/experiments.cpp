@@ -77,17 +77,23 @@ std::vector<Isometry3> disk_frames(const model::RobotModel& model, const VectorX
 
 }  // namespace
 
+PlanarPoint bending_plane_vector(const model::RobotModel& model, const Vector3& v_W) {
+  // The plane's axes are the base's: z (its axis) and y (the way a positive bend goes). On the
+  // vertical rig they are world +Y and +Z, as they always were; on the horizontal rig +Y and +X.
+  const Matrix3& R_WB = model.X_WB().linear();
+  return {R_WB.col(2).dot(v_W), R_WB.col(1).dot(v_W)};
+}
+
 PlanarPoint to_bending_plane(const model::RobotModel& model, const Vector3& p_W) {
-  const Vector3 d = p_W - model.X_WB().translation();
-  return {d.y(), d.z()};
+  return bending_plane_vector(model, p_W - model.X_WB().translation());
 }
 
 PlanarFrame planar_frame(const model::RobotModel& model, const Isometry3& X_WD) {
   PlanarFrame f;
   f.position = to_bending_plane(model, X_WD.translation());
-  const Vector3 z = X_WD.linear().col(2), y = X_WD.linear().col(1);
-  f.heading = std::atan2(z.z(), z.y());
-  const PlanarPoint n(y.y(), y.z());
+  const PlanarPoint z = bending_plane_vector(model, X_WD.linear().col(2));
+  const PlanarPoint n = bending_plane_vector(model, X_WD.linear().col(1));
+  f.heading = std::atan2(z.y(), z.x());
   f.normal = n.norm() > 1e-9 ? PlanarPoint(n.normalized()) : PlanarPoint(-std::sin(f.heading), std::cos(f.heading));
   return f;
 }
@@ -517,7 +523,8 @@ StiffnessPrediction predict_stiffness_test(const model::RobotModel& model, const
         out.payload_mass = point.payload_mass;
         const Vector3 d = r.X_WT.translation() - p0;
         out.deflection = d.norm();
-        out.displacement = PlanarPoint(d.y(), d.z());
+        out.displacement = bending_plane_vector(model, d);
+        out.across = model.X_WB().linear().col(0).dot(d);
         out.max_tension = r.tensions.maxCoeff();
         out.stable = r.stability_checked ? r.stable : true;
         out.start = point.start;

@@ -376,8 +376,33 @@ std::string value_text(const model::RobotDescription& robot, calibration::FitPar
 
 }  // namespace
 
-std::string base_text(bool file_base) {
-  return file_base ? "the robot file's base" : "test-rig base (model-notes §5: base axis along world +Y, bending up)";
+std::string base_text(model::Rig rig) {
+  switch (rig) {
+    case model::Rig::Vertical: return "test-rig base (model-notes §5: base axis along world +Y, bending up)";
+    case model::Rig::Horizontal:
+      return "horizontal test-rig base (model-notes §7: base axis along world +Y, bending plane horizontal, bending "
+             "towards world +X, gravity across the plane)";
+    case model::Rig::File: return "the robot file's base";
+  }
+  return "";
+}
+
+std::string base_json(model::Rig rig) {
+  switch (rig) {
+    case model::Rig::Vertical: return "test rig";
+    case model::Rig::Horizontal: return "horizontal test rig";
+    case model::Rig::File: return "robot file";
+  }
+  return "";
+}
+
+std::string plane_text(model::Rig rig) {
+  switch (rig) {
+    case model::Rig::Vertical: return "y along the base axis, z up";
+    case model::Rig::Horizontal: return "y along the base axis, z towards the bend (world +X, horizontal)";
+    case model::Rig::File: return "y along the base axis, z towards the bend (the base's +y)";
+  }
+  return "";
 }
 
 std::string mm_text(double metres, int decimals) { return fixed(units::m_to_mm(metres), decimals); }
@@ -513,10 +538,10 @@ ExperimentReport section_report(const ExperimentSetting& setting, const model::R
   out << fmt::format("Test ii, one body section (paper Sec. IV.B): section 1 of {} at {:g} mm ({} joints, {} disks), "
                      "cable {} only, friction pull; {}\n",
                      setting.robot_name, units::m_to_mm(sec.length), sec.joint_count, sec.joint_count + 1, o.cable,
-                     base_text(setting.file_base));
+                     base_text(setting.rig));
   out << fmt::format("Bent from 0° to {:g}° in {} steps by the inverse statics, payload on the end disk. Positions: "
-                     "y along the base axis, z up, from the base disk centre [mm].\n",
-                     units::rad_to_deg(o.final_bend), o.steps);
+                     "{}, from the base disk centre [mm].\n",
+                     units::rad_to_deg(o.final_bend), o.steps, plane_text(setting.rig));
 
   nlohmann::json& j = report.json;
   j["schema"] = "slender.experiment.section/1";
@@ -526,7 +551,8 @@ ExperimentReport section_report(const ExperimentSetting& setting, const model::R
   j["disks"] = sec.joint_count + 1;
   j["cable"] = o.cable;
   j["friction"] = "pull";
-  j["base"] = setting.file_base ? "robot file" : "test rig";
+  j["base"] = base_json(setting.rig);
+  j["rig"] = model::to_string(setting.rig);
   j["steps"] = o.steps;
   j["final_bend_deg"] = units::rad_to_deg(o.final_bend);
   j["ok"] = p.is_predicted();
@@ -658,15 +684,16 @@ ExperimentReport cc_report(const ExperimentSetting& setting, const model::RobotM
   out << fmt::format("Test iii, C-c shape (paper Sec. IV.B): {}, section 1 at +90° (c), sections 2–{} along a C of "
                      "radius {:g} mm (about {:.3f}° per section, towards −y); inverse statics, friction pull, payload {:g} "
                      "g; {}\n",
-                     setting.robot_name, sections, radius_mm, degrees, payload_g, base_text(setting.file_base));
-  out << "Section frames: 0 = base disk, i = distal disk of section i; y along the base axis, z up, from the base disk "
-         "centre [mm]; heading = direction of the frame's z axis.\n";
+                     setting.robot_name, sections, radius_mm, degrees, payload_g, base_text(setting.rig));
+  out << "Section frames: 0 = base disk, i = distal disk of section i; " << plane_text(setting.rig)
+      << ", from the base disk centre [mm]; heading = direction of the frame's z axis.\n";
   nlohmann::json& j = report.json;
   j["schema"] = "slender.experiment.cc/1";
   j["robot"] = setting.robot_path;
   j["radius_commanded_mm"] = radius_mm;
   j["payload_g"] = payload_g;
-  j["base"] = setting.file_base ? "robot file" : "test rig";
+  j["base"] = base_json(setting.rig);
+  j["rig"] = model::to_string(setting.rig);
   j["ok"] = p.is_predicted();
   j["message"] = p.message;
   if (!p.is_predicted()) {
@@ -763,12 +790,13 @@ ExperimentReport stiffness_report(const ExperimentSetting& setting, double radiu
   out << fmt::format("Test iv, stiffness (paper Sec. IV.C): {}, straight and C-c (radius {:g} mm); the shape set "
                      "unloaded by the inverse statics (friction pull), then each payload hung on the tool while the "
                      "motors hold their displacements or their tensions; {}\n",
-                     setting.robot_name, radius_mm, base_text(setting.file_base));
+                     setting.robot_name, radius_mm, base_text(setting.rig));
   nlohmann::json& j = report.json;
   j["schema"] = "slender.experiment.stiffness/1";
   j["robot"] = setting.robot_path;
   j["cc_radius_mm"] = radius_mm;
-  j["base"] = setting.file_base ? "robot file" : "test rig";
+  j["base"] = base_json(setting.rig);
+  j["rig"] = model::to_string(setting.rig);
   j["payloads_g"] = nlohmann::json::array();
   for (double m : o.payload_masses) j["payloads_g"].push_back(units::kg_to_g(m));
   j["ok"] = p.is_predicted();
@@ -813,8 +841,8 @@ ExperimentReport stiffness_report(const ExperimentSetting& setting, double radiu
   j["curves"] = nlohmann::json::array();
   for (const auto& c : p.curves) {
     out << fmt::format("\n{} (largest tension unloaded {:.2f} N)\n", curve_label(c), c.unloaded_max_tension);
-    TextTable d({"payload [g]", "deflection [mm]", "Δy [mm]", "Δz [mm]", "max tension [N]", "stable", "start",
-                     "slack cables"});
+    TextTable d({"payload [g]", "deflection [mm]", "Δy [mm]", "Δz [mm]", "Δx across [mm]", "max tension [N]",
+                 "stable", "start", "slack cables"});
     nlohmann::json jc;
     jc["shape"] = calibration::to_string(c.shape);
     jc["hold"] = statics::to_string(c.hold);
@@ -822,12 +850,13 @@ ExperimentReport stiffness_report(const ExperimentSetting& setting, double radiu
     jc["points"] = nlohmann::json::array();
     for (const auto& pt : c.points) {
       d.add_row({grams_text(pt.payload_mass), mm_text(pt.deflection, 3), mm_text(pt.displacement.x(), 3),
-                 mm_text(pt.displacement.y(), 3), fixed(pt.max_tension, 2), pt.stable ? "yes" : "NO", pt.start,
+                 mm_text(pt.displacement.y(), 3), mm_text(pt.across, 3), fixed(pt.max_tension, 2), pt.stable ? "yes" : "NO", pt.start,
                  join(pt.slack_cables)});
       jc["points"].push_back({{"payload_g", units::kg_to_g(pt.payload_mass)},
                               {"deflection_mm", units::m_to_mm(pt.deflection)},
                               {"dy_mm", units::m_to_mm(pt.displacement.x())},
                               {"dz_mm", units::m_to_mm(pt.displacement.y())},
+                              {"dx_mm", units::m_to_mm(pt.across)},
                               {"max_tension_n", pt.max_tension},
                               {"stable", pt.stable},
                               {"start", pt.start},
@@ -959,11 +988,11 @@ nlohmann::json experiments_to_json(const std::vector<ExperimentReport>& reports,
   return j;
 }
 
-ExperimentReport fit_report(const std::string& robot_path, const model::RobotDescription& robot, bool file_base,
+ExperimentReport fit_report(const std::string& robot_path, const model::RobotDescription& robot, model::Rig rig,
                             const std::vector<FitFile>& files, const calibration::ParameterFit& fit) {
   std::ostringstream text;
   text << fmt::format("Parameter fit (Levenberg–Marquardt, central-difference Jacobian) of {} to {} file{}; {}\n",
-                      robot.name, files.size(), files.size() > 1 ? "s" : "", base_text(file_base));
+                      robot.name, files.size(), files.size() > 1 ? "s" : "", base_text(rig));
   nlohmann::json files_json = nlohmann::json::array();
   for (const auto& f : files) {
     const char* what = f.kind == MeasurementKind::Section ? "test ii, {} disk centres"
@@ -976,6 +1005,8 @@ ExperimentReport fit_report(const std::string& robot_path, const model::RobotDes
   nlohmann::json j;
   j["schema"] = "slender.fit/1";
   j["robot"] = robot_path;
+  j["base"] = base_json(rig);
+  j["rig"] = model::to_string(rig);
   j["files"] = files_json;
   j["ok"] = fit.is_fitted();
   j["message"] = fit.message;

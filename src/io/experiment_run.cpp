@@ -31,15 +31,21 @@ model::RobotDescription load_experiment_robot(const std::string& robot_path, std
   return load_robot_description(p);
 }
 
-model::PoseDescription rig_base(bool file_base, const model::RobotDescription& robot) {
-  return file_base ? robot.base : model::test_rig_base();
+model::PoseDescription rig_base(model::Rig rig, const model::RobotDescription& robot) {
+  return model::rig_base(rig, robot.base);
+}
+
+model::Rig parse_rig(const std::string& name, const std::string& what) {
+  for (const model::Rig rig : {model::Rig::Vertical, model::Rig::Horizontal, model::Rig::File})
+    if (name == model::to_string(rig)) return rig;
+  throw InvalidArgument(fmt::format("{}: '{}' is not a rig: vertical, horizontal or file", what, name));
 }
 
 namespace {
 
 ExperimentSetting setting_of(const ExperimentRig& rig, const model::RobotDescription& robot,
                              const std::string& robot_path) {
-  return {robot.name, robot_path, rig.file_base, rig.out_dir};
+  return {robot.name, robot_path, rig.rig, rig.out_dir};
 }
 
 // Writes a robot file that must load back; returns its line for the report's `written`.
@@ -51,12 +57,12 @@ std::string write_robot(const model::RobotDescription& robot, const std::string&
 }
 
 // The command that remakes a synthetic file: "slender experiment " + `test` (the test and its own
-// flags), then --file-base, --write-synthetic, the noise (--noise-deg with `heading_noise`), --seed
+// flags), then --rig, --write-synthetic, the noise (--noise-deg with `heading_noise`), --seed
 // and --perturb as given.
 std::string synthetic_command(const std::string& test, const ExperimentRig& rig, const SyntheticOptions& options,
                               bool heading_noise) {
-  return fmt::format("slender experiment {}{} --write-synthetic {} --noise-mm {:g}{} --seed {}{}", test,
-                     rig.file_base ? " --file-base" : "", fs::path(options.file).filename().string(),
+  return fmt::format("slender experiment {} --rig {} --write-synthetic {} --noise-mm {:g}{} --seed {}{}", test,
+                     model::to_string(rig.rig), fs::path(options.file).filename().string(),
                      options.noise_mm, heading_noise ? fmt::format(" --noise-deg {:g}", options.noise_deg) : "",
                      options.seed, options.perturb.empty() ? "" : " --perturb " + options.perturb);
 }
@@ -211,7 +217,7 @@ ExperimentReport run_section_experiment(const ExperimentRig& rig, const SectionE
     if (!e.steps_given) o.steps = std::max(1, calibration::measured_steps(*measured));
   }
   if (e.steps_given) o.steps = e.steps;
-  const auto base = rig_base(rig.file_base, robot);
+  const auto base = rig_base(rig.rig, robot);
   if (!e.synthetic.file.empty()) return section_synthetic(rig, e, robot, robot_path, o, base);
   const auto model = model::RobotModel::compile(calibration::section_test_robot(robot, o, base));
   const auto p = calibration::predict_section_test(model, o);
@@ -227,7 +233,7 @@ ExperimentReport run_cc_experiment(const ExperimentRig& rig, const CcExperiment&
   calibration::CcTestOptions o;
   o.radius = units::mm_to_m(e.radius_mm);
   o.payload_mass = units::g_to_kg(e.payload_g);
-  robot.base = rig_base(rig.file_base, robot);
+  robot.base = rig_base(rig.rig, robot);
   if (!e.synthetic.file.empty()) return cc_synthetic(rig, e, robot, robot_path, o);
   std::optional<calibration::CcMeasurement> measured;
   if (!e.measured.empty()) measured = load_cc_csv(e.measured);
@@ -245,7 +251,7 @@ ExperimentReport run_stiffness_experiment(const ExperimentRig& rig, const Stiffn
   calibration::StiffnessTestOptions o;
   o.cc_radius = units::mm_to_m(e.radius_mm);
   o.payload_masses = parse_payloads_g(e.payloads_g);
-  robot.base = rig_base(rig.file_base, robot);
+  robot.base = rig_base(rig.rig, robot);
   if (!e.synthetic.file.empty()) return stiffness_synthetic(rig, e, robot, robot_path, o);
   std::optional<calibration::StiffnessMeasurement> measured;
   if (!e.measured.empty()) measured = load_stiffness_csv(e.measured);
@@ -282,7 +288,7 @@ ExperimentReport run_fit_experiment(const ExperimentRig& rig, const FitExperimen
   const auto parameters = calibration::parse_fit_parameters(e.params);
   if (e.measured.empty()) throw InvalidArgument("--measured: give at least one measurement file");
   calibration::FitMeasurements data;
-  data.base = rig_base(rig.file_base, robot);
+  data.base = rig_base(rig.rig, robot);
   data.cc_options.radius = units::mm_to_m(e.radius_mm);
   data.stiffness_options.cc_radius = units::mm_to_m(e.radius_mm);
   const std::vector<FitFile> files = load_fit_measurements(e.measured, data);
@@ -290,7 +296,7 @@ ExperimentReport run_fit_experiment(const ExperimentRig& rig, const FitExperimen
   options.max_iterations = e.max_iterations;
   options.progress = e.progress;
   const auto fit = calibration::fit_parameters(robot, parameters, data, options);
-  auto report = fit_report(robot_path, robot, rig.file_base, files, fit);
+  auto report = fit_report(robot_path, robot, rig.rig, files, fit);
   if (fit.is_fitted() && !e.write_robot.empty()) {
     report.written.push_back(
         write_robot(fit.fitted, e.write_robot, robot_path + " with the identifiable fitted parameters"));

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "slender/core/units.hpp"
+#include "slender/io/experiment_report.hpp"
 #include "slender/io/json_output.hpp"
 #include "slender/io/text_table.hpp"
 
@@ -24,12 +25,13 @@ std::string stiffness_sweep_text(const StiffnessSweepSetting& s, const statics::
     return r.is_converged() && !r.stable ? status + ", unstable" : status;
   };
   std::string out;
-  out += fmt::format("Tool deflection, {} shape, motors holding {} ({}), friction {}\n", s.shape,
-                     statics::to_string(s.hold), s.file_base ? "robot file's base" : "test-rig base", s.friction);
-  TextTable t({"payload [g]", "deflection [mm]", "ΔY [mm]", "ΔZ [mm]", "max tension [N]", "start", "status"});
+  out += fmt::format("Tool deflection, {} shape, motors holding {}, friction {}; {}\n", s.shape,
+                     statics::to_string(s.hold), s.friction, base_text(s.rig));
+  TextTable t({"payload [g]", "deflection [mm]", "ΔX [mm]", "ΔY [mm]", "ΔZ [mm]", "max tension [N]", "start", "status"});
   for (const auto& p : sweep.points)
     t.add_row({fixed(units::kg_to_g(p.payload_mass), 1), fixed(units::m_to_mm(p.deflection), 3),
-               fixed(units::m_to_mm(p.displacement_W.y()), 3), fixed(units::m_to_mm(p.displacement_W.z()), 3),
+               fixed(units::m_to_mm(p.displacement_W.x()), 3), fixed(units::m_to_mm(p.displacement_W.y()), 3),
+               fixed(units::m_to_mm(p.displacement_W.z()), 3),
                fixed(p.max_tension, 2), p.start, status_text(p.result)});
   out += t.render();
   if (!is_all_stable(sweep))
@@ -47,7 +49,8 @@ nlohmann::json stiffness_sweep_to_json(const model::RobotModel& model, const Sti
   j["robot"] = model.description().name;
   j["shape"] = s.shape;
   j["hold"] = statics::to_string(s.hold);
-  j["base"] = s.file_base ? "robot file" : "test rig (model-notes §5)";
+  j["base"] = base_json(s.rig);
+  j["rig"] = model::to_string(s.rig);
   j["ok"] = sweep.is_complete();
   j["message"] = sweep.message;
   j["all_stable"] = all_stable;

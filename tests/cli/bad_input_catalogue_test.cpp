@@ -284,6 +284,13 @@ std::vector<Case> catalogue() {
                2, "--radius-mm: inf", {}});
   c.push_back({"FitIterationsHuge", "fit --measured " + std::string(SLENDER_SOURCE_DIR) + "/data/cc-test-iii-synthetic.csv --max-iterations 5000",
                2, "--max-iterations", {}});
+  // --rig (issue 16): an unknown pose, and the --file-base it replaced.
+  c.push_back({"ExperimentRigUnknown", "experiment stiffness --rig sideways --out {d}/o", 2, "--rig: sideways", {}});
+  c.push_back({"StiffnessRigUnknown", "stiffness --rig upright", 2, "--rig: upright", {}});
+  c.push_back({"FitRigUnknown", "fit --measured " + std::string(SLENDER_SOURCE_DIR) + "/data/cc-test-iii-synthetic.csv --rig tilted",
+               2, "--rig: tilted", {}});
+  c.push_back({"ExperimentFileBaseReplaced", "experiment cc --file-base --out {d}/o", 2, "replaced by --rig file", {}});
+  c.push_back({"StiffnessFileBaseReplaced", "stiffness --file-base", 2, "replaced by --rig file", {}});
   c.push_back({"ExportUrdfSamplesZero", "export urdf --samples 0", 2, "--samples", {}});
   // --- slender view: refused before it serves
   c.push_back({"ViewRemoteHost", "view --listen 0.0.0.0:8024", 2, "--allow-remote", {}});

@@ -1,4 +1,5 @@
 // The CLI: help, tables, JSON (in process) and the exit codes 0 (done), 1 (answer is no), 2 (malformed), end to end.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -210,6 +211,43 @@ TEST(Cli, RobotShowJsonHasTheStableSchema) {
   EXPECT_EQ(j["cables"].size(), 29u);
   EXPECT_EQ(j["cables"][28]["pieces"].size(), 110u);
   EXPECT_TRUE(j["cables"][0]["pieces"][0].contains("hole_xy_m"));
+  // The hole layout's figure of merit (model-notes §7): section 9's pair at ±162° is the weakest.
+  const auto& layout = j["layout_stiffness"];
+  EXPECT_EQ(layout["sections"].size(), 16u);
+  EXPECT_EQ(layout["weakest"]["section"], 9);
+  EXPECT_EQ(layout["weakest"]["axis"], "x");
+  EXPECT_EQ(layout["weakest"]["direction"], "both");
+  EXPECT_NEAR(layout["weakest"]["min_own_lever_m"].get<double>(), 1.7614e-3, 1e-7);
+}
+
+TEST(Cli, RobotShowComparesTheCompactLayout) {
+  const auto table = run_in_process("robot show");
+  EXPECT_THAT(table.output, HasSubstr("Hole layout"));
+  EXPECT_THAT(table.output, HasSubstr("Weakest: section 9 about x, bending either way"));
+  const auto compact = nlohmann::json::parse(
+      run_in_process("robot show --json --robot " + test::source_path("robots/aeroengine-16dof-compact.yaml")).output);
+  const auto paper = nlohmann::json::parse(run_in_process("robot show --json").output);
+  EXPECT_GT(compact["layout_stiffness"]["weakest"]["stiffness_nm_per_rad"].get<double>(),
+            2.0 * paper["layout_stiffness"]["weakest"]["stiffness_nm_per_rad"].get<double>());
+  EXPECT_EQ(run_in_process("check --robot " + test::source_path("robots/aeroengine-16dof-compact.yaml")).exit_code, 0);
+}
+
+// --rig (issue 16): the horizontal rig turns the bending plane to the horizontal, so gravity is across
+// it; the vertical rig is the default.
+TEST(Cli, StiffnessTakesTheRigPose) {
+  const auto vertical = nlohmann::json::parse(run_in_process("stiffness --payloads-g 0,45.4 --json").output);
+  const auto same = nlohmann::json::parse(run_in_process("stiffness --rig vertical --payloads-g 0,45.4 --json").output);
+  EXPECT_EQ(vertical["rig"], "vertical");
+  EXPECT_EQ(vertical["points"][1]["deflection_m"], same["points"][1]["deflection_m"]);
+  const auto horizontal = nlohmann::json::parse(run_in_process("stiffness --rig horizontal --payloads-g 0,45.4 --json").output);
+  ASSERT_TRUE(horizontal["ok"].get<bool>()) << horizontal["message"];
+  EXPECT_EQ(horizontal["rig"], "horizontal");
+  // The payload pulls along world −Z, across the horizontal bending plane: the tool moves down.
+  const auto& d = horizontal["points"][1]["displacement_W_m"];
+  EXPECT_LT(d[2].get<double>(), 0.0);
+  EXPECT_GT(std::abs(d[2].get<double>()), 10.0 * std::abs(d[0].get<double>()));
+  const auto file = nlohmann::json::parse(run_in_process("stiffness --rig file --payloads-g 0,45.4 --json").output);
+  EXPECT_EQ(file["base"], "robot file");
 }
 
 }  // namespace

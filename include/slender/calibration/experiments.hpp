@@ -2,10 +2,13 @@
 /// The paper's validation tests ii–iv (Sec. IV.B–C) as model predictions, and the arithmetic
 /// that compares them with a measurement (model-notes §5; docs/experiments.md).
 ///
-/// Every position is in the rig's bending plane: the world's Y–Z plane, relative to the base disk
-/// centre (for the test-rig base of model::test_rig_base(), y runs along the base axis,
-/// horizontally, and z upwards). A frame's heading is the direction of its z axis (the backbone's
-/// tangent) in that plane, from +Y towards +Z; its normal is its y axis projected on the plane.
+/// Every position is in the rig's bending plane, relative to the base disk centre: y along the
+/// base's z axis (the base axis) and z along the base's y axis (the way a positive bend goes). On
+/// the vertical test rig (model::test_rig_base()) they are world +Y, horizontal, and world +Z,
+/// upwards; on the horizontal rig world +Y and world +X, both horizontal (gravity, along −Z, is
+/// across the plane and an offset along it is not a planar coordinate). A frame's heading is the
+/// direction of its z axis (the backbone's tangent) in that plane, from +y towards +z; its normal is
+/// its y axis projected on the plane.
 ///
 /// - Test ii, one body section: a one-section robot (section 1 of a robot, 54 mm, one cable) is
 ///   bent from 0° to 90° in equal steps by the inverse statics, with and without a payload on its
@@ -52,18 +55,20 @@
 
 namespace slender::calibration {
 
-/// A point in the rig's bending plane: (Y, Z) relative to the base disk centre [m].
+/// A point in the rig's bending plane: (y, z) relative to the base disk centre [m].
 using PlanarPoint = Eigen::Vector2d;
 
 /// A frame in the bending plane.
 struct PlanarFrame {
   PlanarPoint position = PlanarPoint::Zero();  ///< origin [m]
-  double heading = 0.0;                        ///< direction of the z axis from +Y towards +Z [rad]
+  double heading = 0.0;                        ///< direction of the z axis from +y towards +z [rad]
   PlanarPoint normal = PlanarPoint(0.0, 1.0);  ///< unit y axis in the plane
 };
 
-/// p_W as a point of the bending plane of `model`'s base.
+/// p_W as a point of the bending plane of `model`'s base, relative to the base disk centre.
 PlanarPoint to_bending_plane(const model::RobotModel& model, const Vector3& p_W);
+/// A direction (or a difference of points) v_W in that plane.
+PlanarPoint bending_plane_vector(const model::RobotModel& model, const Vector3& v_W);
 /// X_WD as a frame of the bending plane.
 PlanarFrame planar_frame(const model::RobotModel& model, const Isometry3& X_WD);
 
@@ -305,7 +310,8 @@ struct StiffnessTestOptions {
 struct StiffnessPoint {
   double payload_mass = 0.0;  ///< [kg]
   double deflection = 0.0;    ///< |Δp_WT| [m]
-  PlanarPoint displacement = PlanarPoint::Zero();  ///< Δp_WT in the bending plane [m]
+  PlanarPoint displacement = PlanarPoint::Zero();  ///< Δp_WT in the bending plane (y, z) [m]
+  double across = 0.0;        ///< Δp_WT across the plane, along the base's x axis [m] (the horizontal rig's sag)
   double max_tension = 0.0;   ///< [N]
   bool stable = false;
   std::string start;          ///< where the solve that gave it started: "unloaded", "previous", "straight"

@@ -15,6 +15,7 @@
 #include "slender/calibration/parameter_fit.hpp"
 #include "slender/io/experiment_csv.hpp"
 #include "slender/io/friction_csv.hpp"
+#include "slender/model/mounting.hpp"
 #include "slender/model/robot_model.hpp"
 
 namespace slender::io {
@@ -49,12 +50,16 @@ ExperimentReport failed_report(const std::string& name, const std::string& title
 struct ExperimentSetting {
   std::string robot_name;
   std::string robot_path;  ///< the robot file's path
-  bool file_base = false;  ///< the robot file's base pose instead of the test rig's (model-notes §5)
+  model::Rig rig = model::Rig::Vertical;  ///< the rig's pose, or the robot file's base (model-notes §5, §7)
   std::string out_dir;     ///< the directory the plots go to, for the report's "Plots:" line
 };
 
-/// "the robot file's base" or the test rig's, for a report's first line.
-std::string base_text(bool file_base);
+/// The rig's pose in words, for a report's first line ("the robot file's base" for Rig::File).
+std::string base_text(model::Rig rig);
+/// The rig's pose as the JSON's "base" names it: "test rig", "horizontal test rig" or "robot file".
+std::string base_json(model::Rig rig);
+/// What a position's y and z are in the rig's bending plane, for the reports' tables.
+std::string plane_text(model::Rig rig);
 /// "0.123" [mm] from metres with `decimals`, for tables.
 std::string mm_text(double metres, int decimals = 3);
 std::string percent_text(double value, int decimals = 2);
@@ -116,7 +121,7 @@ struct FitFile {
 /// `slender fit`'s report (name "fit"): the files, each parameter's scale, standard error and
 /// identifiability, the residuals and the correlations; ok and message are the fit's. Its JSON's
 /// "robot_written" is null: the caller names the file it writes the fitted robot to.
-ExperimentReport fit_report(const std::string& robot_path, const model::RobotDescription& robot, bool file_base,
+ExperimentReport fit_report(const std::string& robot_path, const model::RobotDescription& robot, model::Rig rig,
                             const std::vector<FitFile>& files, const calibration::ParameterFit& fit);
 
 }  // namespace slender::io

@@ -18,6 +18,7 @@
 #include "slender/core/units.hpp"
 #include "slender/io/configuration_input.hpp"
 #include "slender/io/experiment_report.hpp"
+#include "slender/model/mounting.hpp"
 #include "slender/model/robot_description.hpp"
 
 namespace slender::io {
@@ -25,7 +26,7 @@ namespace slender::io {
 /// Where an experiment runs: the robot and the rig it is mounted on.
 struct ExperimentRig {
   std::string robot_path;  ///< the robot file; empty: the default robot (default_robot_path())
-  bool file_base = false;  ///< keep the robot file's base pose instead of the test rig's (model-notes §5)
+  model::Rig rig = model::Rig::Vertical;  ///< the rig's pose, or the robot file's base (model-notes §5, §7)
   std::string out_dir;     ///< where the plots go, as the report names it (they are written by write_plots())
 };
 
@@ -34,8 +35,11 @@ std::string experiment_robot_path(const std::string& robot_path);
 /// The robot file's description (`robot_path`; empty: the default robot); `path` gets the file read.
 /// @throws ParseError / InvalidArgument for a file that cannot be read.
 model::RobotDescription load_experiment_robot(const std::string& robot_path, std::string* path = nullptr);
-/// The base of the rigs: model-notes §5's test rig, or the robot file's with `file_base`.
-model::PoseDescription rig_base(bool file_base, const model::RobotDescription& robot);
+/// The base of `rig` for `robot` (model::rig_base with the robot file's base).
+model::PoseDescription rig_base(model::Rig rig, const model::RobotDescription& robot);
+/// The rig named "vertical", "horizontal" or "file" (model::to_string's names).
+/// @throws InvalidArgument naming `what` (e.g. "--rig") and the names it takes.
+model::Rig parse_rig(const std::string& name, const std::string& what = "rig");
 
 /// A SYNTHETIC measurement file instead of the experiment: the model's data of the perturbed robot,
 /// with Gaussian noise from a seeded generator; the file's comments say how it was made.

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "slender/model/mounting.hpp"
 #include "slender/model/robot_model.hpp"
 #include "slender/statics/stiffness.hpp"
 
@@ -15,7 +16,7 @@ struct StiffnessSweepSetting {
   std::string shape;     ///< "straight" or "cc"
   std::string friction;  ///< as given ("pull", ...)
   statics::Hold hold = statics::Hold::Displacement;
-  bool file_base = false;  ///< the robot file's base instead of the test rig's
+  model::Rig rig = model::Rig::Vertical;  ///< the rig's pose, or the robot file's base
 };
 
 /// Whether every converged point is a stable equilibrium.
