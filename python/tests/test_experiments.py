@@ -97,6 +97,16 @@ def test_stiffness_payloads_in_kg(cli, tmp_path):
         slender.experiment_stiffness(payloads_kg=[-1.0])
 
 
+def test_rig_as_the_cli_takes_it(cli, tmp_path):
+    # --rig horizontal: the bending plane horizontal, gravity across it (issue 16).
+    doc = cli.json("experiment", "stiffness", "--rig", "horizontal", "--payloads-g", "0,90.8", "--out", str(tmp_path))
+    report = slender.experiment_stiffness(payloads_kg=[0.0, 0.0908], rig="horizontal", out_dir=str(tmp_path))
+    assert report.json["rig"] == "horizontal"
+    assert_same_document(without_plots(report.json), without_plots(doc))
+    with pytest.raises(slender.InvalidArgument, match="'sideways' is not a rig"):
+        slender.experiment_section(rig="sideways")
+
+
 def test_parameter_fit_equals_cli(cli):
     files = [os.path.join(DATA, "section-test-ii-synthetic.csv")]
     doc = cli.json("fit", "--measured", ",".join(files), "--params", "cable_EA")
