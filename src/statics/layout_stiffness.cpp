@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "slender/statics/generalized_forces.hpp"
 
@@ -54,7 +55,7 @@ LayoutStiffness layout_stiffness(const model::RobotModel& model) {
       hold.section = s;
       hold.axis = axis;
       hold.joint_count = static_cast<int>(coordinates.size());
-      double min_lever = INFINITY;
+      double min_lever = std::numeric_limits<double>::infinity();
       for (int k = 0; k < model.cable_count(); ++k) {
         double sum = 0.0;
         for (const int c : coordinates) sum += terms.J_L(k, c);
@@ -74,7 +75,7 @@ LayoutStiffness layout_stiffness(const model::RobotModel& model) {
       out.axes.push_back(std::move(hold));
     }
   }
-  double weakest = INFINITY;
+  double weakest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < static_cast<int>(out.axes.size()); ++i) {
     const AxisHold& h = out.axes[i];
     for (const bool positive : {true, false}) {
