@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# The paper's test iv against the model (issue 16, model-notes §7): the tool's deflection of the
+# straight and the C-c arm at 45.4 / 90.8 / 136.2 g (motors holding their displacements), and the
+# unloaded straight arm's sag, for each rig pose × hole layout, beside the paper's bounds
+# (< 8 mm up to 90.8 g; < 20 mm straight and < 32 mm C-c at 136.2 g). Writes the table between the
+# markers of docs/validation.md (or prints it with --print).
+#
+# Usage: scripts/validation-table.sh [build-dir] [--print]
+# About a minute on two cores. The pivot land (a hypothesis of notes §7) is not in the model yet:
+# every row is "land off".
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+mode=${2:-write}
+cli="$build/apps/slender/slender"
+[ -x "$cli" ] || { echo "no $cli: build the slender_cli target first" >&2; exit 2; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+for rig in vertical horizontal; do
+  for layout in default compact; do
+    robot=robots/aeroengine-16dof.yaml
+    [ "$layout" = compact ] && robot=robots/aeroengine-16dof-compact.yaml
+    for shape in straight cc; do
+      # Exit 1 (a point unstable or not converged) still writes its document: the table says so.
+      "$cli" stiffness --rig "$rig" --robot "$robot" --shape "$shape" --payloads-g 0,45.4,90.8,136.2 --json \
+        >"$work/$rig-$layout-$shape.json" 2>"$work/$rig-$layout-$shape.err" || [ $? -eq 1 ]
+    done
+  done
+done
+
+table=$(/usr/bin/python3 - "$work" <<'EOF'
+import json, math, pathlib, sys
+work = pathlib.Path(sys.argv[1])
+bounds = {"straight": (8, 8, 20), "cc": (8, 8, 32)}
+rows = ["| rig | layout | land | shape | 45.4 g | 90.8 g | 136.2 g | unloaded sag | meets the paper |",
+        "|---|---|---|---|---|---|---|---|---|"]
+for rig in ("vertical", "horizontal"):
+    for layout in ("default", "compact"):
+        for shape in ("straight", "cc"):
+            doc = json.loads((work / f"{rig}-{layout}-{shape}.json").read_text())
+            points = {round(p["payload_kg"] * 1000, 1): p for p in doc["points"]}
+            cells, meets = [], True
+            for payload, bound in zip((45.4, 90.8, 136.2), bounds[shape]):
+                p = points[payload]
+                d = p["deflection_m"] * 1000
+                note = "" if p["status"] == "converged" and p["stable"] else f" ({p['status']}{'' if p['stable'] else ', unstable'})"
+                meets = meets and d < bound
+                cells.append(f"{d:.1f} ({d / bound:.1f}×){note}")
+            # The tool's distance from the base axis (world Y through the base disk's centre).
+            x, _, z = doc["unloaded_tool_W"]["position_m"]
+            sag = f"{math.hypot(x, z) * 1000:.1f}" if shape == "straight" else "-"
+            rows.append(f"| {rig} | {layout} | off | {'C-c' if shape == 'cc' else shape} | " + " | ".join(cells) +
+                        f" | {sag} | {'yes' if meets else 'no'} |")
+print("\n".join(rows))
+EOF
+)
+header="Tool deflection [mm] (and its ratio to the paper's bound: < 8 mm up to 90.8 g, < 20 mm straight
+and < 32 mm C-c at 136.2 g), motors holding their displacements, friction as the shape was set
+(pull); unloaded sag: the unloaded straight arm's tool from the base axis [mm]. Made by
+\`scripts/validation-table.sh\` ($(git rev-parse --short HEAD 2>/dev/null || echo '?'))."
+if [ "$mode" = --print ]; then
+  printf '%s\n\n%s\n' "$header" "$table"
+  exit 0
+fi
+doc=docs/validation.md
+grep -q '^<!-- validation-table begin -->$' "$doc" || { echo "$doc has no validation-table markers" >&2; exit 2; }
+/usr/bin/python3 - "$doc" "$header" "$table" <<'EOF'
+import sys
+path, header, table = sys.argv[1:4]
+text = open(path).read()
+begin, end = "<!-- validation-table begin -->", "<!-- validation-table end -->"
+a, b = text.index(begin) + len(begin), text.index(end)
+open(path, "w").write(text[:a] + "\n" + header + "\n\n" + table + "\n" + text[b:])
+EOF
+echo "wrote the table into $doc"
