@@ -48,7 +48,7 @@ void Tridiagonal::resize(int n) {
   diag.setZero(n);
   upper.setZero(n);
   factor_upper.setZero(n);
-  pivot.setZero(n);
+  inverse_pivot.setZero(n);
 }
 
 bool Tridiagonal::factor() {
@@ -58,16 +58,37 @@ bool Tridiagonal::factor() {
   for (int i = 0; i < n; ++i) {
     const double m = diag[i] - (i > 0 ? lower[i] * factor_upper[i - 1] : 0.0);
     if (!(std::abs(m) > 1e-14 * scale) || !std::isfinite(m)) return false;
-    pivot[i] = m;
-    factor_upper[i] = i + 1 < n ? upper[i] / m : 0.0;
+    // Its reciprocal: the solves multiply (a division in each row of the serial sweeps costs
+    // several times a product, and the eliminated Jacobian makes one solve per coordinate).
+    inverse_pivot[i] = 1.0 / m;
+    factor_upper[i] = i + 1 < n ? upper[i] * inverse_pivot[i] : 0.0;
   }
   return true;
 }
 
 void Tridiagonal::solve(Eigen::Ref<VectorX> rhs) const {
   const int n = static_cast<int>(diag.size());
-  for (int i = 0; i < n; ++i) rhs[i] = (rhs[i] - (i > 0 ? lower[i] * rhs[i - 1] : 0.0)) / pivot[i];
+  for (int i = 0; i < n; ++i) rhs[i] = (rhs[i] - (i > 0 ? lower[i] * rhs[i - 1] : 0.0)) * inverse_pivot[i];
   for (int i = n - 2; i >= 0; --i) rhs[i] -= factor_upper[i] * rhs[i + 1];
+}
+
+void Tridiagonal::solve_local(Eigen::Ref<VectorX> rhs, int first, int& lo, int& hi) const {
+  const int n = static_cast<int>(diag.size());
+  // Forward: rows before `first` stay zero; past first + 1 the sweep carries a value only while
+  // each row couples to the one before.
+  hi = first;
+  for (int i = first; i < n; ++i) {
+    if (i > first + 1 && lower[i] == 0.0) break;
+    rhs[i] = (rhs[i] - (i > first ? lower[i] * rhs[i - 1] : 0.0)) * inverse_pivot[i];
+    hi = i + 1;
+  }
+  // Back: a row whose factor_upper is zero (upper = 0) takes nothing from the row after it.
+  lo = first;
+  for (int i = hi - 2; i >= 0; --i) {
+    if (i < first && factor_upper[i] == 0.0) break;
+    rhs[i] -= factor_upper[i] * rhs[i + 1];
+    lo = std::min(lo, i);
+  }
 }
 
 double cable_material(const model::Cable& cable, double displacement) {
@@ -294,14 +315,13 @@ void add_hold_jacobian(const Problem& p, Evaluation& e) {
     // Through the tensions: per coordinate d of a joint the cable crosses, ∂R/∂q_d (rows of the
     // holes beside that joint's piece), the slips' response X = −J⁻¹·∂R/∂q_d, and so each piece's
     // dT/dq_d = ∂T/∂L·∂L/∂q_d + ∂T/∂M·(X_g − X_{g+1}).
-    column.resize(n);
+    column.setZero(n);
     for (int pd = 0; pd < n; ++pd) {
       const model::Joint& jd = model.joints()[cable.pieces[pd].joint];
       for (int kd = 0; kd < jd.dof; ++kd) {
         const int d = jd.coordinate + kd;
         const double dL = e.terms.J_L(k, d);
         const Eigen::Vector2d db = kinematics::bend_direction(jd, kd);
-        column.setZero();
         // Hole pd: its T_out is this piece, its β_out this joint's.
         auto dR = [&](int i, double dT_in, double dT_out, const Eigen::Vector2d& dbeta_in, const Eigen::Vector2d& dbeta_out) {
           const int b = c.branch[i];
@@ -313,14 +333,19 @@ void add_hold_jacobian(const Problem& p, Evaluation& e) {
         const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
         column[pd] = -dR(pd, 0.0, c.dT_dL[pd + 1] * dL, zero, db);
         if (pd + 1 < n) column[pd + 1] = -dR(pd + 1, c.dT_dL[pd + 1] * dL, 0.0, db, zero);
-        c.jacobian.solve(column);
-        for (int pc = 0; pc < n; ++pc) {
+        // The slips respond only along the run of slipping holes around pd: a stuck hole's row
+        // is −κ·s alone, its X zero, and it decouples the rows beside it.
+        int lo = pd, hi = pd;
+        c.jacobian.solve_local(column, pd, lo, hi);
+        // Pieces lo − 1 … hi − 1 see X_g − X_{g+1} ≠ 0, piece pd (lo ≤ pd < hi) its length too.
+        for (int pc = std::max(0, lo - 1); pc < hi; ++pc) {
           double dT = c.dT_dM[pc + 1] * (column[pc] - (pc + 1 < n ? column[pc + 1] : 0.0));
           if (pc == pd) dT += c.dT_dL[pc + 1] * dL;
           if (dT == 0.0) continue;
           const model::Joint& jc = model.joints()[cable.pieces[pc].joint];
           for (int cc = jc.coordinate; cc < jc.coordinate + jc.dof; ++cc) e.dQ_dq(cc, d) -= e.terms.J_L(k, cc) * dT;
         }
+        column.segment(lo, hi - lo).setZero();
       }
     }
   }

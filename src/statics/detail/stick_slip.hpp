@@ -14,10 +14,15 @@ namespace slender::statics::detail {
 // dominant to O(μ), each slip row weighing the two pieces beside it, so no pivoting).
 struct Tridiagonal {
   VectorX lower, diag, upper;  // lower[0] and upper[n−1] unused
-  VectorX factor_upper, pivot;
+  VectorX factor_upper, inverse_pivot;
   void resize(int n);
   bool factor();                 // false when a pivot vanishes
   void solve(Eigen::Ref<VectorX> rhs) const;  // after factor()
+  // The solve of a right-hand side that is zero but in rows first and first + 1, into `rhs`, zero
+  // outside [lo, hi): the rows between which it is not zero are returned. A row that couples to
+  // neither neighbour (a stuck hole's: lower = upper = 0) ends the solution's reach, so a cable
+  // whose holes mostly stick costs a few rows per coordinate, not the cable's length.
+  void solve_local(Eigen::Ref<VectorX> rhs, int first, int& lo, int& hi) const;
 };
 
 // One cable's pieces at fixed joint angles: what its holes' equations need.
