@@ -266,7 +266,12 @@ void evaluate_hold_values(const Problem& p, const VectorX& q, Evaluation& e) {
     cable_geometry(model, q, e.terms, k, h.geometry[k]);
     CableSlips& c = h.cables[k];
     const double material = cable_material(model.cables()[k], p.given[k]);
-    if (!solve_cable_slips(h.geometry[k], hold.start[k].rest_lengths, material, c)) h.solved = false;
+    if (!solve_cable_slips(h.geometry[k], hold.start[k].rest_lengths, material, c)) {
+      // From where it started (predict_hold_slips) the holes' Newton can run into a stretch of
+      // slack pieces it cannot leave: again from no slip at all.
+      c.slips.setZero(static_cast<Eigen::Index>(model.cables()[k].pieces.size()));
+      if (!solve_cable_slips(h.geometry[k], hold.start[k].rest_lengths, material, c)) h.solved = false;
+    }
     e.tensions[k] = c.tensions[0];
     e.slack[k] = c.tensions[0] <= 0.0;
     const auto& pieces = model.cables()[k].pieces;
