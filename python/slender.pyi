@@ -159,6 +159,7 @@ class StaticsResult:
     control_mode: str
     sum_sensitivity: FloatArray  # (coordinate_count, dof)
     summary: Summary
+    friction_state: list[CableFrictionState]  # a hold's; empty for the sliding solves
     def brief_report(self) -> str: ...
     def full_report(self) -> str: ...
 
@@ -179,6 +180,15 @@ def forward_displacement(robot: Robot, displacements: ArrayLike, *, q_start: Opt
                          tool_force_W: Optional[ArrayLike] = None, tool_moment_W: Optional[ArrayLike] = None,
                          friction: str = "pull", options: Optional[Options] = None,
                          workspace: Optional[Workspace] = None) -> StaticsResult: ...
+
+class CableFrictionState:
+    rest_lengths: FloatArray  # (pieces + 1,) [m]: outside the arm, then each piece from the base
+    slips: FloatArray  # (pieces,) [m], + towards the anchor
+
+def hold(robot: Robot, start: StaticsResult, *, displacements: Optional[ArrayLike] = None, payload_kg: float = 0.0,
+         tool_force_W: Optional[ArrayLike] = None, tool_moment_W: Optional[ArrayLike] = None,
+         friction: str = "stick", options: Optional[Options] = None,
+         workspace: Optional[Workspace] = None) -> StaticsResult: ...
 
 class DeflectionPoint:
     payload_mass: float  # [kg]

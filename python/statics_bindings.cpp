@@ -11,6 +11,7 @@
 #include "slender/io/statics_input.hpp"
 #include "slender/statics/reversal.hpp"
 #include "slender/statics/solvers.hpp"
+#include "slender/statics/stick_slip.hpp"
 #include "slender/statics/stiffness.hpp"
 
 namespace slender::python {
@@ -101,6 +102,20 @@ StaticsResult forward_mixed(const Robot& robot, const std::string& hold, const s
   if (start_result)
     return statics::solve_forward(model, mixed, c.load, c.directions, *start_result, c.options, workspace);
   return statics::solve_forward(model, mixed, c.load, c.directions, start, c.options, workspace);
+}
+
+// The CLI's `statics forward --friction stick --state`: one increment of a hold from `start`.
+StaticsResult hold(const Robot& robot, const StaticsResult& start, const std::optional<VectorX>& displacements,
+                   double payload_kg, const std::optional<Vector3>& tool_force_W,
+                   const std::optional<Vector3>& tool_moment_W, const std::string& friction,
+                   const std::optional<statics::Options>& options, statics::Workspace* workspace) {
+  const auto& model = robot.get();
+  const auto laws = io::parse_hold_friction(model, friction);
+  const Conditions c = conditions(robot, payload_kg, tool_force_W, tool_moment_W, "pull", options);
+  if (!start.is_converged()) throw InvalidArgument("hold: the start is not an equilibrium (" + start.brief_report() + ")");
+  const VectorX u = displacements ? *displacements : start.displacements;
+  py::gil_scoped_release release;
+  return statics::solve_hold(model, u, c.load, laws, start, c.options, workspace);
 }
 
 statics::ReversalReport friction_reversals(const Robot& robot, const std::optional<MatrixX>& sections,
@@ -242,9 +257,21 @@ void bind_result(py::module_& m) {
       .def_readonly("sum_sensitivity", &StaticsResult::sum_sensitivity,
                     "(inverse, Options.sum_sensitivity) ∂q/∂(section sums), shape (coordinate_count, dof)")
       .def_readonly("summary", &StaticsResult::summary)
+      .def_readonly("friction_state", &StaticsResult::friction_state,
+                    "(a hold, slender.hold) per cable where its material is along its holes; empty for the sliding "
+                    "solves")
       .def("brief_report", &StaticsResult::brief_report, "One line: status, iterations, residual, stability")
       .def("full_report", &StaticsResult::full_report, "Several lines: how it was reached and the contacts")
       .def("__repr__", [](const StaticsResult& r) { return "<slender.StaticsResult " + r.brief_report() + ">"; });
+
+  py::class_<statics::CableFrictionState>(m, "CableFrictionState",
+                                          "One cable's friction state in a hold (docs/statics.md, \"Friction that "
+                                          "can stick\")")
+      .def_readonly("rest_lengths", &statics::CableFrictionState::rest_lengths,
+                    "Unstretched length outside the arm, then of each piece from the base [m], shape (pieces + 1,)")
+      .def_readonly("slips", &statics::CableFrictionState::slips,
+                    "How far the cable slid through each hole (base disk first) in the increment that led here, + "
+                    "towards the anchor [m]; 0 where the hole stuck");
 
   py::class_<statics::Workspace>(m, "Workspace",
                                  "Buffers a solve reuses: pass the same one to every solve of a loop so that a warm "
@@ -332,6 +359,15 @@ void bind_statics(py::module_& m) {
         (std::string("Forward statics under displacement control: motor displacements [m] (+ pulling in), shape\n"
                      "(cable_count,), plus the load → q and the tensions, from q_start [rad] (default straight) or\n"
                      "from a previous StaticsResult `start`.\n") +
+         kLoadDoc).c_str());
+  m.def("hold", &hold, py::arg("robot"), py::arg("start"), py::kw_only(), py::arg("displacements") = py::none(),
+        py::arg("payload_kg") = 0.0, py::arg("tool_force_W") = py::none(), py::arg("tool_moment_W") = py::none(),
+        py::arg("friction") = "stick", py::arg("options") = py::none(), py::arg("workspace") = py::none(),
+        (std::string("One increment of a hold with friction that can stick (the CLI's `statics forward --friction stick\n"
+                     "--state`): the motors at displacements [m] (+ pulling in, shape (cable_count,); default the\n"
+                     "start's) under the load, from `start` — a previous hold's result (its friction_state) or an\n"
+                     "inverse answer (every hole at its sliding limit, pulled). friction: 'stick' or a list such as\n"
+                     "'stick,s1+=pull' (a cable not on stick slides as the sliding model has it).\n") +
          kLoadDoc).c_str());
   m.def("forward_mixed", &forward_mixed, py::arg("robot"), py::arg("hold"), py::kw_only(),
         py::arg("displacements") = py::none(), py::arg("tensions") = py::none(), py::arg("q_start") = py::none(),

@@ -237,3 +237,32 @@ def test_stiffness_and_reversal_members(robot, cli, cc_q):
         assert r.tension_before == pytest.approx(d["tension_before_n"], abs=TOL)
         assert r.largest_disk_displacement == pytest.approx(d["largest_disk_displacement_m"], abs=TOL)
         assert r.largest_disk == d["largest_disk"]
+
+
+def test_hold_equals_cli_and_keeps_its_state(robot, cli, cc_q):
+    # From the inverse of the C-c shape, unloaded and pulled (the CLI's start without --state),
+    # 15 g added with the motors fixed, then taken off: the holes keep some of it.
+    start = slender.inverse(robot, q=cc_q)
+    loaded = slender.hold(robot, start, payload_kg=15 * 1e-3)  # as the CLI reads --payload-g 15
+    assert loaded.converged and loaded.summary.warm_start
+    np.testing.assert_array_equal(loaded.displacements, start.displacements)
+    doc = cli.json("statics", "forward", "--shape", "cc", "--friction", "stick", "--payload-g", "15")
+    assert loaded.iterations == doc["iterations"]
+    np.testing.assert_allclose(loaded.joint_angles, doc["joint_angles_rad"], rtol=0, atol=TOL)
+    np.testing.assert_allclose(loaded.tensions, [c["tension_n"] for c in doc["cables"]], rtol=0, atol=TOL)
+    state = loaded.friction_state
+    assert len(state) == len(robot.cable_names)
+    for cable, d in zip(state, doc["friction_state"]["cables"]):
+        assert cable.rest_lengths.shape == (cable.slips.shape[0] + 1,)
+        np.testing.assert_allclose(cable.rest_lengths, d["rest_lengths_m"], rtol=0, atol=TOL)
+        np.testing.assert_allclose(cable.slips, d["slips_m"], rtol=0, atol=TOL)
+    assert any(np.any(c.slips != 0) for c in state) and any(np.any(c.slips == 0) for c in state)
+    unloaded = slender.hold(robot, loaded)
+    assert unloaded.converged
+    assert np.linalg.norm(unloaded.X_WT[:3, 3] - start.X_WT[:3, 3]) >= 1e-5  # it does not return
+    # A cable left sliding slips nowhere of its own; a bad law refused with the CLI's words.
+    mixed = slender.hold(robot, start, payload_kg=0.01, friction="stick,s1+=pull")
+    assert mixed.converged and np.all(mixed.friction_state[robot.cable_names.index("s1+")].slips == 0)
+    assert slender.inverse(robot, q=cc_q).friction_state == []
+    with pytest.raises(slender.InvalidArgument, match="is not pull, release, none or stick"):
+        slender.hold(robot, start, friction="glue")
