@@ -266,8 +266,6 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
         trial.tensions[sys.unknown_cables[u]] = s.tensions[sys.unknown_cables[u]] + scale * step[nq + u];
       trial.lambda = s.lambda;
       for (int a = 0; a < sys.contacts; ++a) trial.lambda[e.contacts[a]] = s.lambda[e.contacts[a]] + scale * step[nq + nc + a];
-      // A hold's holes at the trial start from the state's slips moved along the step.
-      if (p.mode == Mode::Hold) predict_hold_slips(p, e, trial.q - s.q, et);
       prepare(trial, et, st);
       return merit(st);
     };

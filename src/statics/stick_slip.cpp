@@ -266,12 +266,7 @@ void evaluate_hold_values(const Problem& p, const VectorX& q, Evaluation& e) {
     cable_geometry(model, q, e.terms, k, h.geometry[k]);
     CableSlips& c = h.cables[k];
     const double material = cable_material(model.cables()[k], p.given[k]);
-    if (!solve_cable_slips(h.geometry[k], hold.start[k].rest_lengths, material, c)) {
-      // From where it started (predict_hold_slips) the holes' Newton can run into a stretch of
-      // slack pieces it cannot leave: again from no slip at all.
-      c.slips.setZero(static_cast<Eigen::Index>(model.cables()[k].pieces.size()));
-      if (!solve_cable_slips(h.geometry[k], hold.start[k].rest_lengths, material, c)) h.solved = false;
-    }
+    if (!solve_cable_slips(h.geometry[k], hold.start[k].rest_lengths, material, c)) h.solved = false;
     e.tensions[k] = c.tensions[0];
     e.slack[k] = c.tensions[0] <= 0.0;
     const auto& pieces = model.cables()[k].pieces;
@@ -321,10 +316,6 @@ void add_hold_jacobian(const Problem& p, Evaluation& e) {
     // holes beside that joint's piece), the slips' response X = −J⁻¹·∂R/∂q_d, and so each piece's
     // dT/dq_d = ∂T/∂L·∂L/∂q_d + ∂T/∂M·(X_g − X_{g+1}).
     column.setZero(n);
-    c.crossed_coordinates.clear();
-    c.crossed_piece.clear();
-    c.dR_here.resize(2 * n);
-    c.dR_next.resize(2 * n);
     for (int pd = 0; pd < n; ++pd) {
       const model::Joint& jd = model.joints()[cable.pieces[pd].joint];
       for (int kd = 0; kd < jd.dof; ++kd) {
@@ -342,11 +333,6 @@ void add_hold_jacobian(const Problem& p, Evaluation& e) {
         const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
         column[pd] = -dR(pd, 0.0, c.dT_dL[pd + 1] * dL, zero, db);
         if (pd + 1 < n) column[pd + 1] = -dR(pd + 1, c.dT_dL[pd + 1] * dL, 0.0, db, zero);
-        const int t = static_cast<int>(c.crossed_coordinates.size());
-        c.crossed_coordinates.push_back(d);
-        c.crossed_piece.push_back(pd);
-        c.dR_here[t] = column[pd];
-        c.dR_next[t] = pd + 1 < n ? column[pd + 1] : 0.0;
         // The slips respond only along the run of slipping holes around pd: a stuck hole's row
         // is −κ·s alone, its X zero, and it decouples the rows beside it.
         int lo = pd, hi = pd;
@@ -374,26 +360,6 @@ void add_hold_jacobian(const Problem& p, Evaluation& e) {
     stretch_compliance_gradient(model, e.terms, k, p.directions[k], e.gradient);
     const VectorX dT = (e.terms.J_L.row(k).transpose() - h.sliding_tensions[k] * e.gradient) / e.compliance[k];
     e.dQ_dq.noalias() += e.dQ_dT.col(k) * dT.transpose();
-  }
-}
-
-void predict_hold_slips(const Problem& p, const Evaluation& e, const VectorX& dq, Evaluation& trial) {
-  const int m = p.model.cable_count();
-  trial.hold.cables.resize(m);
-  for (int k = 0; k < m; ++k) {
-    if (!p.hold->stick[k] || k >= static_cast<int>(e.hold.cables.size())) continue;
-    const CableSlips& c = e.hold.cables[k];
-    VectorX& next = trial.hold.cables[k].slips;
-    const int n = static_cast<int>(c.slips.size());
-    next.setZero(n);
-    for (size_t t = 0; t < c.crossed_coordinates.size(); ++t) {
-      const double step = dq[c.crossed_coordinates[t]];
-      const int pd = c.crossed_piece[t];
-      next[pd] += c.dR_here[t] * step;
-      if (pd + 1 < n) next[pd + 1] += c.dR_next[t] * step;
-    }
-    c.jacobian.solve(next);
-    next += c.slips;
   }
 }
 

@@ -233,12 +233,6 @@ void evaluate_hold_values(const Problem& p, const VectorX& q, Evaluation& e);
 // implicit function theorem on its stick/slip set), added to e.dQ_dq.
 void add_hold_jacobian(const Problem& p, Evaluation& e);
 
-// Hold: where a trial's holes start, a step dq of the joint angles from the state whose linearised
-// evaluation is e: each stick cable's slips there plus their linear response −D⁻¹·∂R/∂q·dq, into
-// `trial` (its holes' solve then starts a Newton step or two from its answer, not from wherever
-// that buffer's last trial, perhaps rejected far off, left them).
-void predict_hold_slips(const Problem& p, const Evaluation& e, const VectorX& dq, Evaluation& trial);
-
 // Hold: the result's displacements (the given ones), stretches and friction state.
 void finish_hold(const Problem& p, const Evaluation& e, StaticsResult& r);
 

@@ -57,11 +57,6 @@ struct CableSlips {
   std::vector<Eigen::Matrix<double, 6, 1>> limit_gradient;
   Tridiagonal jacobian; // ∂residual/∂slips, factored at the solution
   VectorX step, trial;
-  // From add_hold_jacobian: per coordinate the cable crosses (its joint's piece), −∂R/∂q_d in
-  // the two holes beside that piece — the slips' linear response to a step of q, where the next
-  // trial's holes start (predict_hold_slips).
-  std::vector<int> crossed_coordinates, crossed_piece;
-  VectorX dR_here, dR_next;
   bool solved = false;
 };
 
