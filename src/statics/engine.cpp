@@ -266,6 +266,10 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
         trial.tensions[sys.unknown_cables[u]] = s.tensions[sys.unknown_cables[u]] + scale * step[nq + u];
       trial.lambda = s.lambda;
       for (int a = 0; a < sys.contacts; ++a) trial.lambda[e.contacts[a]] = s.lambda[e.contacts[a]] + scale * step[nq + nc + a];
+      // A hold's holes at the trial start from the state's slips, not from whatever trial (or
+      // earlier solve, with a caller's workspace) that buffer last held: the path does not depend
+      // on the workspace.
+      if (p.mode == Mode::Hold) start_holes_from(e, et);
       prepare(trial, et, st);
       return merit(st);
     };

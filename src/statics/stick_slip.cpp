@@ -363,6 +363,11 @@ void add_hold_jacobian(const Problem& p, Evaluation& e) {
   }
 }
 
+void start_holes_from(const Evaluation& from, Evaluation& trial) {
+  trial.hold.cables.resize(from.hold.cables.size());
+  for (size_t k = 0; k < from.hold.cables.size(); ++k) trial.hold.cables[k].slips = from.hold.cables[k].slips;
+}
+
 void finish_hold(const Problem& p, const Evaluation& e, StaticsResult& r) {
   const auto& model = p.model;
   const int m = model.cable_count();

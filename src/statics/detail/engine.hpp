@@ -233,6 +233,9 @@ void evaluate_hold_values(const Problem& p, const VectorX& q, Evaluation& e);
 // implicit function theorem on its stick/slip set), added to e.dQ_dq.
 void add_hold_jacobian(const Problem& p, Evaluation& e);
 
+// Hold: each stick cable's holes of `trial` to start their solve from the slips of `from`.
+void start_holes_from(const Evaluation& from, Evaluation& trial);
+
 // Hold: the result's displacements (the given ones), stretches and friction state.
 void finish_hold(const Problem& p, const Evaluation& e, StaticsResult& r);
 
