@@ -201,6 +201,11 @@ def keep_descriptions(new, old):
     for k in ("title", "description", "$comment"):
         if k in old and k not in new:
             new[k] = old[k]
+    # A hand-written description that says more than the unit the draft infers ("metres: how far
+    # the tool moved") is kept.
+    if isinstance(old.get("description"), str) and isinstance(new.get("description"), str) and \
+            old["description"].startswith(new["description"] + ":"):
+        new["description"] = old["description"]
     for k in ("properties",):
         for name, sub in new.get(k, {}).items():
             keep_descriptions(sub, old.get(k, {}).get(name))
