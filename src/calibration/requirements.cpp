@@ -33,6 +33,25 @@ void check_payload(const model::RobotModel& model, const Requirements& q, Requir
     if (T[k] / model.cables()[k].rated_load > T[c.worst_cable] / model.cables()[c.worst_cable].rated_load)
       c.worst_cable = k;
   c.payload_passes = c.payload.status == statics::Status::Converged;
+  // The slack margin: the same shape set unloaded, then the tool hung on it with the motors held.
+  const auto pulling = statics::uniform_directions(model, statics::FrictionDirection::Pulling);
+  const auto unloaded = statics::solve_inverse(model, cc, statics::Load{}, pulling, options);
+  if (!unloaded.is_converged()) {
+    c.slack.message = "the unloaded C-c inverse: " + unloaded.brief_report();
+    return;
+  }
+  const auto held = statics::solve_forward_displacement(model, unloaded.displacements, load, pulling, unloaded, options);
+  if (!held.is_converged()) {
+    c.slack.message = "the tool hung with the motors held: " + held.brief_report();
+    return;
+  }
+  c.slack.solved = true;
+  int least = 0;
+  for (int k = 1; k < model.cable_count(); ++k)
+    if (held.tensions[k] < held.tensions[least]) least = k;
+  c.slack.least_tension = held.tensions[least];
+  c.slack.least_cable = model.cables()[least].name;
+  c.slack.slack_cables = held.slack_cables;
 }
 
 }  // namespace

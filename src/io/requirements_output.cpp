@@ -77,6 +77,20 @@ std::string payload_actual(const model::RobotModel& model, const calibration::Re
                      100.0 * (1.0 - T / cable.rated_load));
 }
 
+// The slack margin's line (reported, not a requirement).
+std::string slack_text(const calibration::Requirements& q, const calibration::RequirementsCheck& c) {
+  const auto& m = c.slack;
+  const std::string what = fmt::format("Slack margin (C-c set unloaded, {:g} g hung with the motors held): ",
+                                       units::kg_to_g(q.payload_mass));
+  if (!c.shape_error.empty()) return "";
+  if (!m.solved) return what + "not solved: " + m.message + "\n";
+  std::string slack;
+  for (size_t i = 0; i < m.slack_cables.size(); ++i) slack += (i ? ", " : "") + m.slack_cables[i];
+  return what + fmt::format("least tension {:.2f} N ({}); {}\n", m.least_tension, m.least_cable,
+                            m.slack_cables.empty() ? "no cable slack"
+                                                   : fmt::format("{} slack: {} (model-notes §7)", m.slack_cables.size(), slack));
+}
+
 std::vector<Requirement> rows(const model::RobotModel& model, const calibration::Requirements& q,
                               const calibration::RequirementsCheck& c) {
   using units::m_to_mm;
@@ -131,6 +145,7 @@ std::string requirements_text(const model::RobotModel& model, const calibration:
   out << t1.render();
   out << fmt::format("\nTotal: {} DoF, {} cables, diameter-to-length {:.4f}. {}\n", model.dof(), model.cable_count(),
                      diameter / length, all_pass ? "All evaluated requirements pass." : "A requirement FAILS.");
+  out << slack_text(requirements, check);
   return out.str();
 }
 
@@ -155,6 +170,17 @@ nlohmann::json requirements_to_json(const model::RobotModel& model, const calibr
   }
   j["dof"] = model.dof();
   j["cables"] = model.cable_count();
+  if (check.shape_error.empty()) {
+    const auto& m = check.slack;
+    j["slack_margin"] = {{"solved", m.solved}, {"payload_kg", requirements.payload_mass}};
+    if (m.solved) {
+      j["slack_margin"]["least_tension_n"] = m.least_tension;
+      j["slack_margin"]["least_cable"] = m.least_cable;
+      j["slack_margin"]["slack_cables"] = m.slack_cables;
+    } else {
+      j["slack_margin"]["message"] = m.message;
+    }
+  }
   return j;
 }
 

@@ -3,6 +3,7 @@
 /// length, diameter and sections, and the tool held at the tip in the C-c shape (model-notes §5),
 /// as mounted in the robot file, within every cable's rated load. `slender check` prints it.
 #include <string>
+#include <vector>
 
 #include "slender/core/paper.hpp"
 #include "slender/model/robot_model.hpp"
@@ -34,6 +35,17 @@ struct RequirementsCheck {
   std::string shape_error;
   statics::StaticsResult payload;
   int worst_cable = -1;            ///< -1 when the statics did not converge
+  /// The slack margin (issue 16, model-notes §7: the paper's motors keep every cable taut): the
+  /// C-c shape set unloaded (the inverse, friction pulling), then the payload hung on the tool with
+  /// the motors holding their displacements, as in test iv. The least tension there, its cable,
+  /// and every cable slack. Reported, not a requirement: the default robot's antagonists go slack.
+  struct SlackMargin {
+    bool solved = false;        ///< both solves converged (else `message` says which did not)
+    std::string message;
+    double least_tension = 0;   ///< [N]
+    std::string least_cable;
+    std::vector<std::string> slack_cables;
+  } slack;
   bool length_passes = false, diameter_passes = false, section_length_passes = false, sections_pass = false,
        ratio_passes = false, inner_to_outer_passes = false, payload_passes = false;
   bool passed() const {
