@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # The paper's test iv against the model (issue 16, model-notes §7): the tool's deflection of the
 # straight and the C-c arm at 45.4 / 90.8 / 136.2 g (motors holding their displacements), and the
-# unloaded straight arm's sag, for each rig pose × hole layout, beside the paper's bounds
+# unloaded straight arm's sag, for each rig pose × hole layout × rods (over the pitch, or over their
+# free length with NiTi's plateau: notes §7), beside the paper's bounds
 # (< 8 mm up to 90.8 g; < 20 mm straight and < 32 mm C-c at 136.2 g). Writes the table between the
 # markers of docs/validation.md (or prints it with --print).
 #
 # Usage: scripts/validation-table.sh [build-dir] [--print]
-# About a minute on two cores. The pivot land (a hypothesis of notes §7) is not in the model yet:
-# every row is "land off".
+# About two minutes on two cores. The pivot land (a hypothesis of notes §7) is not in the model
+# yet: every row is "land off".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -17,14 +18,27 @@ cli="$build/apps/slender/slender"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
+# The rods of notes §7 on a robot file: each stage's backbone given its free length (the pitch less
+# the 3 mm disk: body 3.875 mm, tip 2.5 mm; the body stage's backbone line comes first) and NiTi's
+# plateau (450 MPa).
+with_rods() {
+  awk '/material: NiTi}/ { n++; sub(/material: NiTi}/, "material: NiTi, free_length_mm: " (n == 1 ? "3.875" : "2.5") ", plateau_stress_mpa: 450}") } { print }' "$1"
+}
+for layout in default compact; do
+  robot=robots/aeroengine-16dof.yaml
+  [ "$layout" = compact ] && robot=robots/aeroengine-16dof-compact.yaml
+  cp "$robot" "$work/$layout-pitch.yaml"
+  with_rods "$robot" >"$work/$layout-free.yaml"
+  [ "$(grep -c free_length_mm "$work/$layout-free.yaml")" = 2 ] || { echo "$robot: not two backbone lines" >&2; exit 2; }
+done
 for rig in vertical horizontal; do
   for layout in default compact; do
-    robot=robots/aeroengine-16dof.yaml
-    [ "$layout" = compact ] && robot=robots/aeroengine-16dof-compact.yaml
-    for shape in straight cc; do
-      # Exit 1 (a point unstable or not converged) still writes its document: the table says so.
-      "$cli" stiffness --rig "$rig" --robot "$robot" --shape "$shape" --payloads-g 0,45.4,90.8,136.2 --json \
-        >"$work/$rig-$layout-$shape.json" 2>"$work/$rig-$layout-$shape.err" || [ $? -eq 1 ]
+    for rods in pitch free; do
+      for shape in straight cc; do
+        # Exit 1 (a point unstable or not converged) still writes its document: the table says so.
+        "$cli" stiffness --rig "$rig" --robot "$work/$layout-$rods.yaml" --shape "$shape" --payloads-g 0,45.4,90.8,136.2 \
+          --json >"$work/$rig-$layout-$rods-$shape.json" 2>"$work/$rig-$layout-$rods-$shape.err" || [ $? -eq 1 ]
+      done
     done
   done
 done
@@ -33,12 +47,13 @@ table=$(/usr/bin/python3 - "$work" <<'EOF'
 import json, math, pathlib, sys
 work = pathlib.Path(sys.argv[1])
 bounds = {"straight": (8, 8, 20), "cc": (8, 8, 32)}
-rows = ["| rig | layout | land | shape | 45.4 g | 90.8 g | 136.2 g | unloaded sag | meets the paper |",
-        "|---|---|---|---|---|---|---|---|---|"]
+rows = ["| rig | layout | rods | land | shape | 45.4 g | 90.8 g | 136.2 g | unloaded sag | meets the paper |",
+        "|---|---|---|---|---|---|---|---|---|---|"]
 for rig in ("vertical", "horizontal"):
-    for layout in ("default", "compact"):
+  for layout in ("default", "compact"):
+    for rods in ("pitch", "free"):
         for shape in ("straight", "cc"):
-            doc = json.loads((work / f"{rig}-{layout}-{shape}.json").read_text())
+            doc = json.loads((work / f"{rig}-{layout}-{rods}-{shape}.json").read_text())
             points = {round(p["payload_kg"] * 1000, 1): p for p in doc["points"]}
             cells, meets = [], True
             for payload, bound in zip((45.4, 90.8, 136.2), bounds[shape]):
@@ -50,14 +65,16 @@ for rig in ("vertical", "horizontal"):
             # The tool's distance from the base axis (world Y through the base disk's centre).
             x, _, z = doc["unloaded_tool_W"]["position_m"]
             sag = f"{math.hypot(x, z) * 1000:.1f}" if shape == "straight" else "-"
-            rows.append(f"| {rig} | {layout} | off | {'C-c' if shape == 'cc' else shape} | " + " | ".join(cells) +
+            rods_text = "over the pitch" if rods == "pitch" else "free length, plateau"
+            rows.append(f"| {rig} | {layout} | {rods_text} | off | {'C-c' if shape == 'cc' else shape} | " + " | ".join(cells) +
                         f" | {sag} | {'yes' if meets else 'no'} |")
 print("\n".join(rows))
 EOF
 )
 header="Tool deflection [mm] (and its ratio to the paper's bound: < 8 mm up to 90.8 g, < 20 mm straight
 and < 32 mm C-c at 136.2 g), motors holding their displacements, friction as the shape was set
-(pull); unloaded sag: the unloaded straight arm's tool from the base axis [mm]. Made by
+(pull); rods over the pitch (the default robot) or over their free length (pitch − 3 mm) with
+NiTi's 450 MPa plateau; unloaded sag: the unloaded straight arm's tool from the base axis [mm]. Made by
 \`scripts/validation-table.sh\` ($(git rev-parse --short HEAD 2>/dev/null || echo '?'))."
 if [ "$mode" = --print ]; then
   printf '%s\n\n%s\n' "$header" "$table"

@@ -135,6 +135,9 @@ void validate_section(const SectionDescription& s, int i) {
     // ν of an isotropic material lies in (−1, 0.5); G follows from it unless given.
     if (!std::isfinite(b.poisson_ratio) || b.poisson_ratio <= -1.0 || b.poisson_ratio >= 0.5)
       fail(p + ".backbone.poisson_ratio", fmt::format("must lie in (−1, 0.5), got {}", b.poisson_ratio));
+    if (b.free_length != 0.0 || b.plateau_stress != 0.0)
+      fail(p + ".backbone", "free_length_mm and plateau_stress_mpa belong to the rods between pivot disks: a "
+                            "continuous backbone bends over its whole length");
     if (b.shear_modulus != 0.0) {
       require_positive(b.shear_modulus, p + ".backbone.shear_modulus_gpa", "GPa");
       if (b.poisson_ratio != kDefaultPoissonRatio)
@@ -146,6 +149,13 @@ void validate_section(const SectionDescription& s, int i) {
       fail(p + ".backbone", "poisson_ratio, shear_modulus_gpa and torsion belong to continuous backbones: "
                             "bevelled and twin-pivot joints are torsion-rigid (their rod pairs resist it)");
   }
+  if (b.free_length < 0.0 || !std::isfinite(b.free_length))
+    fail(p + ".backbone.free_length_mm", "must be positive (0: the pitch)");
+  if (b.plateau_stress < 0.0 || !std::isfinite(b.plateau_stress))
+    fail(p + ".backbone.plateau_stress_mpa", "must be positive (0: linear rods)");
+  if (b.free_length > s.length / s.joint_count + 1e-12)
+    fail(p + ".backbone.free_length_mm", fmt::format("the rods' free length must not exceed the pitch, {} mm",
+                                                    units::m_to_mm(s.length / s.joint_count)));
   if (b.rod_count == 2 && b.rod_offset + b.rod_diameter / 2 > s.disk.outer_diameter / 2)
     fail(p + ".backbone.rod_offset_mm", "the rods lie outside the disk");
   if (b.rod_count == 2 && b.rod_offset - b.rod_diameter / 2 < s.disk.inner_diameter / 2)
@@ -277,7 +287,11 @@ RobotModel RobotModel::compile(const RobotDescription& d) {
       j.coordinate = coordinate;
       coordinate += j.dof;
       j.segment_length = pitch;
-      j.stiffness = sd.backbone.youngs_modulus * inertia / pitch;
+      // The rods bend over their free length (model-notes §7; the pitch when not given).
+      const double free_length = sd.backbone.free_length > 0.0 ? sd.backbone.free_length : pitch;
+      j.stiffness = sd.backbone.youngs_modulus * inertia / free_length;
+      if (sd.backbone.plateau_stress > 0.0)
+        j.moment_limit = sd.backbone.rod_count * sd.backbone.plateau_stress * std::pow(sd.backbone.rod_diameter, 3) / 6.0;
       // A round rod's polar moment is twice its bending moment: G·J/Δℓ = G·2I/Δℓ.
       if (j.twists) j.torsional_stiffness = shear_modulus(sd.backbone) * 2.0 * inertia / pitch;
       m.has_twist_ = m.has_twist_ || j.twists;

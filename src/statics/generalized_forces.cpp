@@ -179,7 +179,7 @@ void evaluate_passive(const model::RobotModel& model, const VectorX& q, const Lo
     for (int k = 0; k < j.dof; ++k) {
       const int c = j.coordinate + k;
       t.Q_passive[c] =
-          d.F[ji].dot(v.col(c)) + w.col(c).dot(d.N[ji] - o.cross(d.F[ji])) + M.dot(w.col(c)) - j.stiffness_of(k) * q[c];
+          d.F[ji].dot(v.col(c)) + w.col(c).dot(d.N[ji] - o.cross(d.F[ji])) + M.dot(w.col(c)) - j.elastic_moment(k, q[c]);
     }
   }
 }
@@ -234,7 +234,7 @@ void evaluate_passive_derivatives(const model::RobotModel& model, const VectorX&
         const Matrix3& R_WP = X_WD[ji].linear();
         const Vector3 v_ab = R_WP * P_ab, w_ab = R_WP * Omega_ab;
         double h = F[ji].dot(v_ab) + ((skew(w_ab) + skew(w.col(c)) * skew(w.col(d))) * S_rho[ji]).trace() + M.dot(w_ab);
-        if (c == d) h -= j.stiffness_of(c - first);
+        if (c == d) h -= j.elastic_slope(c - first, q[c]);
         t.dQ_passive(c, d) = h;
       }
     }

@@ -82,6 +82,51 @@ TEST(GeneralizedForces, JacobiansMatchFiniteDifferencesOnTheDefaultRobot) {
   for (int trial = 0; trial < 2; ++trial) expect_jacobians_match(default_robot(), random_inside(default_robot(), rng), load);
 }
 
+/// The default robot with NiTi rods over their free length (the pitch less the disk's thickness)
+/// and on their plateau (σ_p = 450 MPa): model-notes §7.
+model::RobotModel rods_robot() {
+  return test::variant([](model::RobotDescription& d) {
+    for (auto& s : d.sections) {
+      s.backbone.free_length = s.length / s.joint_count - s.disk.thickness;
+      s.backbone.plateau_stress = 450e6;
+    }
+  });
+}
+
+TEST(RodLaw, SlopeAtZeroIsNEIOverTheFreeLengthAndTheMomentSaturatesAtNMp) {
+  const auto model = rods_robot();
+  for (const model::Joint& j : model.joints()) {
+    const auto& b = model.description().sections[j.section].backbone;
+    const auto& sd = model.description().sections[j.section];
+    const double I1 = units::kPi * std::pow(b.rod_diameter, 4) / 64, Mp = b.plateau_stress * std::pow(b.rod_diameter, 3) / 6;
+    const double free_length = sd.length / sd.joint_count - sd.disk.thickness;
+    EXPECT_NEAR(j.elastic_slope(0, 0.0), b.rod_count * b.youngs_modulus * I1 / free_length, 1e-12);
+    EXPECT_NEAR(j.moment_limit, b.rod_count * Mp, 1e-15);
+    // Far on the plateau (5 rad: a check of the law, not a pose) the moment is n·M_p, odd in θ; near 0 it is K·θ to second order.
+    EXPECT_NEAR(j.elastic_moment(0, 5.0), b.rod_count * Mp, 1e-6 * b.rod_count * Mp);
+    EXPECT_NEAR(j.elastic_moment(0, -5.0), -b.rod_count * Mp, 1e-6 * b.rod_count * Mp);
+    EXPECT_NEAR(j.elastic_moment(0, 1e-5), j.stiffness * 1e-5, 1e-12 * j.stiffness);
+    // Its slope is its derivative.
+    for (double x : {-0.2, -0.02, 0.0, 0.01, 0.15}) {
+      const double h = 1e-6;
+      EXPECT_NEAR(j.elastic_slope(0, x), (j.elastic_moment(0, x + h) - j.elastic_moment(0, x - h)) / (2 * h),
+                  1e-7 * j.stiffness);
+    }
+  }
+  // Without the keys the law is the linear one over the pitch (notes §3).
+  const model::Joint& linear = default_robot().joints()[0];
+  EXPECT_FALSE(std::isfinite(linear.moment_limit));
+  EXPECT_DOUBLE_EQ(linear.elastic_moment(0, 0.3), linear.stiffness * 0.3);
+  EXPECT_NEAR(model.joints()[0].stiffness / linear.stiffness, 6.875 / 3.875, 1e-9) << "the body: 6.875 mm pitch, 3 mm disks";
+}
+
+TEST(GeneralizedForces, JacobiansMatchFiniteDifferencesWithRodsOnTheirPlateau) {
+  std::mt19937 rng(7);
+  Load load;
+  load.payload_mass = 0.125;
+  for (int trial = 0; trial < 2; ++trial) expect_jacobians_match(rods_robot(), random_inside(rods_robot(), rng), load);
+}
+
 /// A channel along the base's axis, narrow enough that bent disks press on its wall.
 Channel base_channel(const model::RobotModel& model, double length, double free_radius) {
   Channel c;

@@ -45,6 +45,12 @@ struct BackboneDescription {
   double poisson_ratio = kDefaultPoissonRatio;
   double shear_modulus = 0.0;   ///< G [Pa]; 0: from E and ν (continuous backbones only)
   Torsion torsion = Torsion::Free;  ///< continuous backbones only; bevelled and twin-pivot joints are rigid
+  /// Bevelled and twin-pivot joints only (model-notes §7): the rods bend over this free length
+  /// between two disks, not over the pitch [m]; 0: the pitch (the model of notes §3).
+  double free_length = 0.0;
+  /// Bevelled and twin-pivot joints only: NiTi's plateau stress σ_p [Pa]. Each rod's moment
+  /// saturates at M_p = σ_p·d³/6: per joint M(θ) = n·M_p·tanh(E·I₁·θ/(ℓ_f·M_p)); 0: linear, K·θ.
+  double plateau_stress = 0.0;
 };
 
 /// G of a backbone: shear_modulus when given, else E/(2(1 + ν)) [Pa].

@@ -3,6 +3,7 @@
 /// solver takes it by const reference. It owns the joint table (one row per joint, in
 /// order from the base), the section table, and each cable's routing through every gap
 /// it crosses with the lever and face slope there (model-notes §1–2).
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -52,7 +53,7 @@ struct Joint {
   int coordinate = 0;         ///< index of its first coordinate in the joint vector q
   int dof = 1;                ///< 1, 2 (bending only) or 3 (bending and twist) coordinates
   double segment_length = 0;  ///< Δℓ [m]
-  double stiffness = 0;       ///< E·I/Δℓ per bending coordinate [N·m/rad]
+  double stiffness = 0;       ///< E·I/ℓ_f per bending coordinate at 0 [N·m/rad] (ℓ_f the rods' free length)
   double lower = 0, upper = 0;  ///< limits of each bending coordinate [rad] (±inf without limits)
   bool twists = false;        ///< a continuous joint whose torsion is free: its coordinate 2 is the twist ψ
   double torsional_stiffness = 0;  ///< G·J/Δℓ of the twist [N·m/rad] (twists only)
@@ -62,6 +63,19 @@ struct Joint {
   /// Stiffness, limits and kind of the joint's k-th coordinate: the twist has G·J/Δℓ and no limits
   /// (an elastic backbone has no torsion stop; a few degrees is what loads give it).
   double stiffness_of(int k) const { return is_twist(k) ? torsional_stiffness : stiffness; }
+  /// The rods' largest moment per bending coordinate, n·M_p (+inf: linear rods) [N·m].
+  double moment_limit = std::numeric_limits<double>::infinity();
+  /// The elastic moment of coordinate k at angle x: K·x, or on NiTi's plateau
+  /// n·M_p·tanh(K·x/(n·M_p)) (model-notes §7) [N·m]; and its slope dM/dx [N·m/rad].
+  double elastic_moment(int k, double x) const {
+    if (is_twist(k) || !std::isfinite(moment_limit)) return stiffness_of(k) * x;
+    return moment_limit * std::tanh(stiffness * x / moment_limit);
+  }
+  double elastic_slope(int k, double x) const {
+    if (is_twist(k) || !std::isfinite(moment_limit)) return stiffness_of(k);
+    const double t = std::tanh(stiffness * x / moment_limit);
+    return stiffness * (1.0 - t * t);
+  }
   double lower_of(int k) const { return is_twist(k) ? -std::numeric_limits<double>::infinity() : lower; }
   double upper_of(int k) const { return is_twist(k) ? std::numeric_limits<double>::infinity() : upper; }
   CoordinateKind coordinate_kind(int k) const {

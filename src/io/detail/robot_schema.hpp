@@ -139,6 +139,12 @@ void visit_backbone(A& a, model::BackboneDescription& b, bool continuous) {
                     "ν of the rod (continuous backbones): G = E/(2(1 + ν)) for the twist's stiffness G·J/Δℓ");
   a.optional_number("shear_modulus_gpa", continuous, b.shear_modulus, 0.0, kGpa, kModulus,
                     "G of the rod instead of poisson_ratio (continuous backbones)");
+  a.optional_number("free_length_mm", !continuous, b.free_length, 0.0, kMm, kLength,
+                    "length over which each rod bends between two disks (bevelled and twin-pivot joints; notes §7: "
+                    "the pitch less the disk's thickness); absent: the pitch");
+  a.optional_number("plateau_stress_mpa", !continuous, b.plateau_stress, 0.0, kMpa, kModulus,
+                    "NiTi's plateau stress σ_p: each rod's moment saturates at σ_p·d³/6 (bevelled and twin-pivot "
+                    "joints; notes §7: about 450 MPa); absent: linear rods");
   a.optional_choice("torsion", continuous, b.torsion, model::Torsion::Free, kTorsions,
                     "free: each continuous joint twists (a third coordinate ψ); rigid: no twist coordinate "
                     "(bevelled and twin-pivot joints are always rigid)");
