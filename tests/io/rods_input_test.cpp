@@ -1,12 +1,13 @@
 // The robot-file keys of the rods between pivot disks (issue 16, model-notes §7): their free length
 // and NiTi's plateau stress; what they set, their round trip and every bad value's message.
+#include <cmath>
 #include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "robot_text_support.hpp"
 #include "slender/io/robot_file.hpp"
-#include "test_support.hpp"
 
 namespace slender::io {
 namespace {
@@ -14,25 +15,12 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-/// The paper robot's file with its body stage's backbone line given `extra` keys.
+/// The paper robot's file with its body stage's backbone line (the first) given `extra` keys.
 std::string with_body_backbone_keys(const std::string& extra) {
-  std::string text = test::read_file(test::source_path("robots/aeroengine-16dof.yaml"));
-  const std::string from = "material: NiTi}";
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos);
-  text.replace(at, from.size(), "material: NiTi" + extra + "}");
-  return text;
+  return test_text::with_backbone_keys("robots/aeroengine-16dof.yaml", extra);
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    (void)parse_robot(text, "bad.yaml");
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "the file parsed";
-  return "";
-}
+using test_text::error_of;
 
 TEST(RodsRobotFile, FreeLengthAndPlateauSetTheJointsLaw) {
   const auto robot = parse_robot(with_body_backbone_keys(", free_length_mm: 3.875, plateau_stress_mpa: 450"), "r.yaml");
@@ -76,12 +64,7 @@ TEST(RodsRobotFileErrors, AFreeLengthLongerThanThePitchIsRefused) {
 }
 
 TEST(RodsRobotFileErrors, TheKeysOnAContinuousBackboneAreRefused) {
-  std::string text = test::read_file(test::source_path("robots/tdcr-two-segment.yaml"));
-  const std::string from = "material: NiTi}";
-  const auto at = text.find(from);
-  ASSERT_NE(at, std::string::npos);
-  text.replace(at, from.size(), "material: NiTi, free_length_mm: 1}");
-  const std::string e = error_of(text);
+  const std::string e = error_of(test_text::with_backbone_keys("robots/tdcr-two-segment.yaml", ", free_length_mm: 1"));
   EXPECT_THAT(e, HasSubstr("free_length_mm"));
 }
 

@@ -9,6 +9,7 @@
 #include "slender/core/error.hpp"
 #include "slender/io/configuration_input.hpp"
 #include "slender/io/json_output.hpp"
+#include "robot_text_support.hpp"
 #include "slender/io/robot_file.hpp"
 #include "test_support.hpp"
 
@@ -25,23 +26,10 @@ const std::string& tdcr_text() {
 
 /// The TDCR file with its backbone line's closing brace replaced by `extra` + "}".
 std::string with_backbone_keys(const std::string& extra) {
-  std::string text = tdcr_text();
-  const std::string from = "material: NiTi}";
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos);
-  text.replace(at, from.size(), "material: NiTi" + extra + "}");
-  return text;
+  return test_text::with_backbone_keys("robots/tdcr-two-segment.yaml", extra);
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    (void)parse_robot(text, "bad.yaml");
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "the file parsed";
-  return "";
-}
+using test_text::error_of;
 
 TEST(TwistRobotFile, PoissonRatioDefaultsTo03AndSetsG) {
   const auto d = parse_robot_description(tdcr_text(), "tdcr.yaml");
