@@ -110,7 +110,9 @@ target_include_directories(io_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 # Every JSON and CSV the CLI writes, read as other programs read them (issue 26): each JSON
 # against its docs/schemas file, each CSV through Python's csv module without options. Debian's
 # interpreter, which has python3-jsonschema (scripts/install-deps.sh), not the first python3 on PATH.
-if(TARGET slender_cli)
+# Not under the sanitizers: the formats are the Release build's, and a minute of ASan'd CLI runs
+# would check no memory the CLI's own tests do not.
+if(TARGET slender_cli AND NOT SLENDER_SANITIZE)
   find_program(SLENDER_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
   add_test(NAME OutputFormats.EveryJsonMatchesItsSchemaAndEveryCsvReadsPlainly
            COMMAND ${SLENDER_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/output-formats.py --slender $<TARGET_FILE:slender_cli>)

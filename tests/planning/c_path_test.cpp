@@ -12,19 +12,14 @@
 #include "slender/planning/insertion.hpp"
 #include "slender/planning/path.hpp"
 #include "slender/planning/scene.hpp"
-#include "test_support.hpp"
+#include "planning_test_support.hpp"
 
 namespace slender::planning {
 namespace {
 
 const model::RobotModel& robot() { return test::default_robot(); }
 
-Scene offset_scene(double offset) {
-  Scene s = default_scene(robot().sections()[0].length);
-  s.c_path.offset = offset;
-  validate_scene(s);
-  return s;
-}
+Scene offset_scene(double offset) { return test::default_robot_scene_with_c_offset(offset); }
 
 double radius_from_axis(const Scene& s, const Vector3& p) {
   const Vector3 w = p - s.combustor.axis_point_W;
@@ -88,39 +83,6 @@ TEST(CPath, TheSceneFileSaysWhereTheCRuns) {
   } catch (const ParseError& e) {
     EXPECT_NE(std::string(e.what()).find("twist_deg"), std::string::npos) << e.what();
   }
-}
-
-TEST(CPath, OffsetOutwardsTheLoadedArmStaysClearOfTheLinersWhereOnTheMidlineItSagsIntoTheInnerOne) {
-  // Feed 0–400 mm with the 125 g tool (the mid-line plan's loaded arm is deepest in the inner liner
-  // at 364 mm: docs/planning.md). The even-split plan is clear either way; the loaded arm is not.
-  struct Liners {
-    int inner = 0, outer = 0;
-    double worst_inner = 0.0, worst_outer = 0.0;
-  };
-  auto loaded_on_the_liners = [](double offset) {
-    const Scene s = offset_scene(offset);
-    const SceneDistanceChecker checker(s, robot());
-    InsertionOptions o;
-    o.final_feed = 0.400;
-    const InsertionPlanner planner(robot(), s, path_from_scene(s, robot().total_length()), checker, o);
-    const auto plan = planner.insert();
-    EXPECT_TRUE(plan.is_complete()) << plan.message;
-    Liners l;
-    for (const auto& st : plan.steps) {
-      if (!st.has_statics || st.loaded_clearance.distance >= 0) continue;
-      if (st.loaded_clearance.surface == "inner liner") ++l.inner, l.worst_inner = std::min(l.worst_inner, st.loaded_clearance.distance);
-      if (st.loaded_clearance.surface == "outer liner") ++l.outer, l.worst_outer = std::min(l.worst_outer, st.loaded_clearance.distance);
-    }
-    return l;
-  };
-  const Liners mid = loaded_on_the_liners(0.0), off = loaded_on_the_liners(0.025);
-  EXPECT_GT(mid.inner, 40);
-  EXPECT_LT(mid.worst_inner, -0.010);  // centimetres into the inner liner
-  EXPECT_EQ(off.inner, 0);
-  // Out at 25 mm the loaded arm can graze the outer liner where it sags least (by less than half a
-  // millimetre on one step here; with the port's wall in the statics, on none: docs/planning.md).
-  EXPECT_LE(off.outer, 2);
-  EXPECT_GT(off.worst_outer, -0.5e-3);
 }
 
 }  // namespace

@@ -245,7 +245,9 @@ TEST(PlanningStatics, InsertionAndRetractionTensionsDifferAsFrictionSays) {
     ASSERT_NEAR(a.feed, b.feed, 1e-12);
     for (int c = 0; c < robot().cable_count(); ++c) {
       const double pre = robot().cables()[c].pretension;
-      if (a.tensions[c] < pre + 1.0 || b.tensions[c] < pre + 1.0) continue;  // spare cables sit at pretension
+      // Spare cables sit at pretension; within 2 N of it the two ways' friction is a few mN, below
+      // what the cable's share of the redistributed load moves it by.
+      if (a.tensions[c] < pre + 2.0 || b.tensions[c] < pre + 2.0) continue;
       if (a.directions[c] == statics::FrictionDirection::Pulling && b.directions[c] == statics::FrictionDirection::Releasing) {
         // Pulled in, friction takes tension off on the way to the anchor: the motor pulls harder.
         EXPECT_GT(a.tensions[c], b.tensions[c]) << robot().cables()[c].name << " at feed " << a.feed;
@@ -316,43 +318,6 @@ TEST(PlanningStatics, FollowingTheLoadedShapeBringsTheLoadedArmCloserToThePath) 
   const auto summary = summarize(loaded.model(), b);
   EXPECT_EQ(summary.loaded_steps, static_cast<int>(b.steps.size()));
   EXPECT_EQ(summary.loaded_collision_steps, 0);
-}
-
-TEST(PlanningStatics, ThePortWallCarriesTheLoadedArmThatWouldOtherwisePassThroughIt) {
-  // The penalty wall (PortWall::Penalty). Into the C (feed 185–230 mm) the loaded arm of the even plan presses sideways on the port:
-  // without the wall in the statics it is reported a fraction of a millimetre inside the wall;
-  // with it, it is held clear (the wall pushes from 0.2 mm inside the measured clearance). At
-  // 226–228 mm the warm solve stalls where a disk comes onto the wall, and the planner walks to the
-  // equilibrium from the step before (InsertionPlanner::statics_continuation).
-  const Scene s = scene();
-  const SceneDistanceChecker checker(s, robot());
-  InsertionOptions o;
-  o.final_feed = 0.230;
-  const Path path = path_from_scene(s, robot().total_length());
-  const auto open = InsertionPlanner(robot(), s, path, checker, o).insert();
-  o.port_contact = true;
-  o.port_wall = PortWall::Penalty;  // the rim walls: port_rim_long_test.cpp
-  const auto walled = InsertionPlanner(robot(), s, path, checker, o).insert();
-  ASSERT_TRUE(open.is_complete()) << open.message;
-  ASSERT_TRUE(walled.is_complete()) << walled.message;
-  int through = 0;
-  for (const auto& st : open.steps)
-    if (st.loaded_clearance.distance < 0) {
-      ++through;
-      EXPECT_EQ(st.loaded_clearance.surface, "port wall") << "feed " << st.feed;
-    }
-  EXPECT_GT(through, 0) << "the test needs steps whose loaded arm passes through the wall";
-  for (const auto& st : walled.steps) EXPECT_GE(st.loaded_clearance.distance, 0.0) << "feed " << st.feed;
-  const auto summary = summarize(robot(), walled);
-  EXPECT_GT(summary.wall_steps, 0);
-  EXPECT_GT(summary.peak_wall_force.value, 0.0);
-  EXPECT_LT(summary.peak_wall_force.value, 20.0) << "within the allowance, so the disks stay clear";
-  EXPECT_EQ(summarize(robot(), open).wall_steps, 0);
-  // The plans are the same: the wall changes the loaded arm, not the even split followed.
-  ASSERT_EQ(open.steps.size(), walled.steps.size());
-  EXPECT_EQ(open.steps.back().numbers, walled.steps.back().numbers);
-  o.with_statics = false;
-  EXPECT_THROW(InsertionPlanner(robot(), s, path, checker, o), InvalidArgument);
 }
 
 TEST(PlanningStatics, FollowingTheLoadedShapeNeedsTheStatics) {

@@ -12,4 +12,12 @@ inline planning::Scene default_robot_scene() {
   return s;
 }
 
+/// The default scene with its C offset `offset` [m] outwards from the liner's mid-line.
+inline planning::Scene default_robot_scene_with_c_offset(double offset) {
+  planning::Scene s = planning::default_scene(default_robot().sections()[0].length);
+  s.c_path.offset = offset;
+  planning::validate_scene(s);
+  return s;
+}
+
 }  // namespace slender::test

@@ -1,14 +1,15 @@
 // The port's wall as rigid walls in the planned statics (PortWall::Rim, `--port-wall rim`): the
 // bore on the disks' rims and the mouth's edge as a ring on the backbone (docs/planning.md). A
 // `long` test: it plans 230 mm twice and solves every third step again (13 s in Release, 157 s
-// under the sanitizers). And the combustor's walls: the loaded arm of a C on the liner's mid-line
-// rests on the inner liner.
+// under the sanitizers). The penalty wall against no wall (a minute under the sanitizers). And the
+// combustor's walls: the loaded arm of a C on the liner's mid-line rests on the inner liner.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "slender/core/error.hpp"
 #include "slender/planning/distance.hpp"
 #include "slender/planning/insertion.hpp"
 #include "slender/planning/path.hpp"
@@ -108,6 +109,43 @@ TEST(PlanningStatics, ALoadedArmPlannedIntoTheInnerLinerRestsOnIt) {
     for (const auto& w : st.wall_pushes) EXPECT_TRUE(std::isfinite(w.force) && w.force > 0) << w.surface;
   }
   EXPECT_GE(rested, 1) << "the inner liner carries the loaded tip";
+}
+
+TEST(PlanningStatics, ThePortWallCarriesTheLoadedArmThatWouldOtherwisePassThroughIt) {
+  // The penalty wall (PortWall::Penalty). Into the C (feed 185–230 mm) the loaded arm of the even plan presses sideways on the port:
+  // without the wall in the statics it is reported a fraction of a millimetre inside the wall;
+  // with it, it is held clear (the wall pushes from 0.2 mm inside the measured clearance). At
+  // 226–228 mm the warm solve stalls where a disk comes onto the wall, and the planner walks to the
+  // equilibrium from the step before (InsertionPlanner::statics_continuation).
+  const Scene s = scene();
+  const SceneDistanceChecker checker(s, robot());
+  InsertionOptions o;
+  o.final_feed = 0.230;
+  const Path path = path_from_scene(s, robot().total_length());
+  const auto open = InsertionPlanner(robot(), s, path, checker, o).insert();
+  o.port_contact = true;
+  o.port_wall = PortWall::Penalty;  // the rim walls: port_rim_long_test.cpp
+  const auto walled = InsertionPlanner(robot(), s, path, checker, o).insert();
+  ASSERT_TRUE(open.is_complete()) << open.message;
+  ASSERT_TRUE(walled.is_complete()) << walled.message;
+  int through = 0;
+  for (const auto& st : open.steps)
+    if (st.loaded_clearance.distance < 0) {
+      ++through;
+      EXPECT_EQ(st.loaded_clearance.surface, "port wall") << "feed " << st.feed;
+    }
+  EXPECT_GT(through, 0) << "the test needs steps whose loaded arm passes through the wall";
+  for (const auto& st : walled.steps) EXPECT_GE(st.loaded_clearance.distance, 0.0) << "feed " << st.feed;
+  const auto summary = summarize(robot(), walled);
+  EXPECT_GT(summary.wall_steps, 0);
+  EXPECT_GT(summary.peak_wall_force.value, 0.0);
+  EXPECT_LT(summary.peak_wall_force.value, 20.0) << "within the allowance, so the disks stay clear";
+  EXPECT_EQ(summarize(robot(), open).wall_steps, 0);
+  // The plans are the same: the wall changes the loaded arm, not the even split followed.
+  ASSERT_EQ(open.steps.size(), walled.steps.size());
+  EXPECT_EQ(open.steps.back().numbers, walled.steps.back().numbers);
+  o.with_statics = false;
+  EXPECT_THROW(InsertionPlanner(robot(), s, path, checker, o), InvalidArgument);
 }
 
 }  // namespace
