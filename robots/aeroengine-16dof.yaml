@@ -33,7 +33,7 @@ stages:
     joints: 8
     disk: {outer_diameter_mm: 12.7, inner_diameter_mm: 6.5, thickness_mm: 3.0, mass_g: 1.764625}  # 141.17 g / 80
     interlock_deg: {positive: 11.25, negative: 1.25}   # bevels II and I
-    backbone: {youngs_modulus_gpa: 58, rod_diameter_mm: 0.6, rod_count: 2, rod_offset_mm: 3.7, material: NiTi}
+    backbone: {youngs_modulus_gpa: 58, rod_diameter_mm: 0.6, rod_count: 2, rod_offset_mm: 3.7, material: NiTi}  # the rods bend over pitch − disk = 3.875 mm (notes §7)
     cable: {diameter_mm: 0.90, effective_modulus_gpa: 100, breaking_load_n: 560, rated_load_n: 185,
             pretension_n: 5, outside_length_mm: 300}
   tip:
@@ -42,7 +42,7 @@ stages:
     joints: 10
     disk: {outer_diameter_mm: 12.7, inner_diameter_mm: 6.5, thickness_mm: 3.0, mass_g: 1.733}  # 51.99 g / 30
     interlock_deg: {positive: 18, negative: 18}       # bevel III
-    backbone: {youngs_modulus_gpa: 58, rod_diameter_mm: 0.6, rod_count: 2, rod_offset_mm: 3.7, material: NiTi}
+    backbone: {youngs_modulus_gpa: 58, rod_diameter_mm: 0.6, rod_count: 2, rod_offset_mm: 3.7, material: NiTi}  # the rods bend over pitch − disk = 2.5 mm (notes §7)
     cable: {diameter_mm: 0.75, effective_modulus_gpa: 100, breaking_load_n: 400, rated_load_n: 130,
             pretension_n: 5, outside_length_mm: 300}
 

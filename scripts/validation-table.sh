@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The paper's test iv against the model (issue 16, model-notes §7): the tool's deflection of the
 # straight and the C-c arm at 45.4 / 90.8 / 136.2 g (motors holding their displacements), and the
-# unloaded straight arm's sag, for each rig pose × hole layout × rods (over the pitch, or over their
-# free length with NiTi's plateau: notes §7), beside the paper's bounds
+# unloaded straight arm's sag, for each rig pose × hole layout × rods (linear over the pitch, linear
+# over their free length: the default, or over it on NiTi's plateau: notes §7), beside the paper's bounds
 # (< 8 mm up to 90.8 g; < 20 mm straight and < 32 mm C-c at 136.2 g). Writes the table between the
 # markers of docs/validation.md (or prints it with --print).
 #
@@ -18,22 +18,24 @@ cli="$build/apps/slender/slender"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# The rods of notes §7 on a robot file: each stage's backbone given its free length (the pitch less
-# the 3 mm disk: body 3.875 mm, tip 2.5 mm; the body stage's backbone line comes first) and NiTi's
-# plateau (450 MPa).
-with_rods() {
-  awk '/material: NiTi}/ { n++; sub(/material: NiTi}/, "material: NiTi, free_length_mm: " (n == 1 ? "3.875" : "2.5") ", plateau_stress_mpa: 450}") } { print }' "$1"
+# The rods on a robot file, each stage's backbone line (the body's first) given `keys`:
+#   pitch    linear over the pitch (body 6.875 mm, tip 5.5 mm): the default robot before issue 16;
+#   free     the robot file as it is: linear over the pitch less the 3 mm disk (the default);
+#   plateau  over that free length, on NiTi's 450 MPa plateau (notes §7).
+with_backbone_keys() {  # FILE BODY-KEYS TIP-KEYS
+  awk -v body="$2" -v tip="$3" '/material: NiTi}/ { n++; sub(/material: NiTi}/, "material: NiTi" (n == 1 ? body : tip) "}") } { print }' "$1"
 }
 for layout in default compact; do
   robot=robots/aeroengine-16dof.yaml
   [ "$layout" = compact ] && robot=robots/aeroengine-16dof-compact.yaml
-  cp "$robot" "$work/$layout-pitch.yaml"
-  with_rods "$robot" >"$work/$layout-free.yaml"
-  [ "$(grep -c free_length_mm "$work/$layout-free.yaml")" = 2 ] || { echo "$robot: not two backbone lines" >&2; exit 2; }
+  cp "$robot" "$work/$layout-free.yaml"
+  with_backbone_keys "$robot" ", free_length_mm: 6.875" ", free_length_mm: 5.5" >"$work/$layout-pitch.yaml"
+  with_backbone_keys "$robot" ", plateau_stress_mpa: 450" ", plateau_stress_mpa: 450" >"$work/$layout-plateau.yaml"
+  [ "$(grep -c free_length_mm "$work/$layout-pitch.yaml")" = 2 ] || { echo "$robot: not two backbone lines" >&2; exit 2; }
 done
 for rig in vertical horizontal; do
   for layout in default compact; do
-    for rods in pitch free; do
+    for rods in pitch free plateau; do
       for shape in straight cc; do
         # Exit 1 (a point unstable or not converged) still writes its document: the table says so.
         "$cli" stiffness --rig "$rig" --robot "$work/$layout-$rods.yaml" --shape "$shape" --payloads-g 0,45.4,90.8,136.2 \
@@ -51,7 +53,7 @@ rows = ["| rig | layout | rods | land | shape | 45.4 g | 90.8 g | 136.2 g | unlo
         "|---|---|---|---|---|---|---|---|---|---|"]
 for rig in ("vertical", "horizontal"):
   for layout in ("default", "compact"):
-    for rods in ("pitch", "free"):
+    for rods in ("pitch", "free", "plateau"):
         for shape in ("straight", "cc"):
             doc = json.loads((work / f"{rig}-{layout}-{rods}-{shape}.json").read_text())
             points = {round(p["payload_kg"] * 1000, 1): p for p in doc["points"]}
@@ -65,7 +67,7 @@ for rig in ("vertical", "horizontal"):
             # The tool's distance from the base axis (world Y through the base disk's centre).
             x, _, z = doc["unloaded_tool_W"]["position_m"]
             sag = f"{math.hypot(x, z) * 1000:.1f}" if shape == "straight" else "-"
-            rods_text = "over the pitch" if rods == "pitch" else "free length, plateau"
+            rods_text = {"pitch": "over the pitch", "free": "free length", "plateau": "free length, plateau"}[rods]
             rows.append(f"| {rig} | {layout} | {rods_text} | off | {'C-c' if shape == 'cc' else shape} | " + " | ".join(cells) +
                         f" | {sag} | {'yes' if meets else 'no'} |")
 print("\n".join(rows))
@@ -73,8 +75,9 @@ EOF
 )
 header="Tool deflection [mm] (and its ratio to the paper's bound: < 8 mm up to 90.8 g, < 20 mm straight
 and < 32 mm C-c at 136.2 g), motors holding their displacements, friction as the shape was set
-(pull); rods over the pitch (the default robot) or over their free length (pitch − 3 mm) with
-NiTi's 450 MPa plateau; unloaded sag: the unloaded straight arm's tool from the base axis [mm]. Made by
+(pull), each cable kept at or above half its pretension (the default tension floor); rods linear
+over the pitch (the model before issue 16), linear over their free length (pitch − 3 mm: the
+default robot) or over it on NiTi's 450 MPa plateau; unloaded sag: the unloaded straight arm's tool from the base axis [mm]. Made by
 \`scripts/validation-table.sh\` ($(git rev-parse --short HEAD 2>/dev/null || echo '?'))."
 if [ "$mode" = --print ]; then
   printf '%s\n\n%s\n' "$header" "$table"

@@ -19,6 +19,18 @@ inline const model::RobotModel& default_robot() {
   return model;
 }
 
+/// The default robot with its rods linear over the pitch, the model before issue 16: for the
+/// tests of a solver's fallbacks whose hard case it was (its softer redistribution mode stalls
+/// where the default robot's rods over their free length do not).
+inline const model::RobotModel& robot_with_rods_over_the_pitch() {
+  static const model::RobotModel model = [] {
+    auto d = io::load_robot_description(source_path("robots/aeroengine-16dof.yaml"));
+    for (auto& s : d.sections) s.backbone.free_length = s.length / s.joint_count;
+    return model::RobotModel::compile(d);
+  }();
+  return model;
+}
+
 inline const model::RobotModel& tdcr_robot() {
   static const model::RobotModel model = io::load_robot(source_path("robots/tdcr-two-segment.yaml"));
   return model;

@@ -109,6 +109,14 @@ void add_robot_options(CLI::App& app, RobotOptions& options) {
   app.add_flag("--json", options.json, "Write JSON to stdout instead of a table");
 }
 
+void add_tension_floor_option(CLI::App& app, double& tension_floor) {
+  app.add_option("--tension-floor", tension_floor,
+                 "Motors holding displacement keep each cable at or above this share of its pretension (a cable "
+                 "that would drop below is held there on tension, by its load cell); 0: cables may go slack")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+}
+
 void add_rig_option(CLI::App& app, std::string& rig) {
   app.add_option("--rig", rig,
                  "How the test rig holds the robot: vertical (base axis horizontal along world +Y, bending plane "

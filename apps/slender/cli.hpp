@@ -64,6 +64,9 @@ model::RobotModel load_model(const RobotOptions& options);
 /// --rig vertical|horizontal|file, the pose the validation rig holds the robot in (model-notes §5,
 /// §7), into `rig` (a name io::parse_rig takes). The old --file-base is refused, naming --rig file.
 void add_rig_option(CLI::App& app, std::string& rig);
+/// --tension-floor SHARE: the displacement hold's motors keep each cable at or above this share of
+/// its pretension (statics::solve_forward_taut); 0: cables may go slack.
+void add_tension_floor_option(CLI::App& app, double& tension_floor);
 
 /// A configuration as the user gives it.
 struct ConfigurationOptions {

@@ -17,6 +17,7 @@ void register_stiffness(CLI::App& experiment, Action& action) {
       ->check(positive())
       ->capture_default_str();
   cmd->add_option("--payloads-g", o->experiment.payloads_g, "Payloads on the tool [g], comma-separated")->capture_default_str();
+  add_tension_floor_option(*cmd, o->experiment.tension_floor);
   add_synthetic_options(*cmd, o->experiment.synthetic, false);
   cmd->callback([&action, o] {
     action = experiment_action(o, io::run_stiffness_experiment);

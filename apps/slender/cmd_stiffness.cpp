@@ -22,6 +22,7 @@ struct StiffnessOptions {
   std::string hold = "displacement";
   std::string friction = "pull";
   std::string rig = "vertical";
+  double tension_floor = statics::kDefaultTensionFloor;
 };
 
 int stiffness(const StiffnessOptions& o, std::ostream& out, std::ostream& err) {
@@ -36,10 +37,11 @@ int stiffness(const StiffnessOptions& o, std::ostream& out, std::ostream& err) {
   const auto directions = resolve_friction(model, lo);
   const io::StiffnessSweepSetting setting{o.shape, o.friction,
                                           o.hold == "tension" ? statics::Hold::Tension : statics::Hold::Displacement,
-                                          rig};
+                                          rig, o.tension_floor};
   err << fmt::format("slender: {} shape, motors holding {}, {} payloads\n", o.shape, statics::to_string(setting.hold),
                      payloads.size());
-  const auto sweep = statics::stiffness_sweep(model, configuration, payloads, setting.hold, directions);
+  const auto sweep =
+      statics::stiffness_sweep(model, configuration, payloads, setting.hold, directions, {}, o.tension_floor);
   if (o.robot.json) write_json(out, io::stiffness_sweep_to_json(model, setting, sweep));
   else out << io::stiffness_sweep_text(setting, sweep);
   if (!sweep.is_complete()) {
@@ -64,6 +66,7 @@ void register_stiffness_command(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"displacement", "tension"}));
   cmd->add_option("--friction", o->friction, "Friction direction while the shape was set (see statics)");
   add_rig_option(*cmd, o->rig);
+  add_tension_floor_option(*cmd, o->tension_floor);
   on_chosen(*cmd, action, o, stiffness);
 }
 

@@ -497,7 +497,8 @@ StiffnessPrediction predict_stiffness_test(const model::RobotModel& model, const
                                                       : kinematics::straight_configuration(model);
     for (statics::Hold hold : options.holds) {
       const auto sweep =
-          statics::stiffness_sweep(model, configuration, options.payload_masses, hold, directions, options.solver);
+          statics::stiffness_sweep(model, configuration, options.payload_masses, hold, directions, options.solver,
+                                   options.tension_floor);
       const std::string curve_name = fmt::format("test iv, {} shape, {} hold", shape == TestShape::Cc ? "C-c" : "straight",
                                                  statics::to_string(hold));
       if (sweep.unloaded.status != statics::Status::Converged) {
@@ -529,6 +530,7 @@ StiffnessPrediction predict_stiffness_test(const model::RobotModel& model, const
         out.stable = r.stability_checked ? r.stable : true;
         out.start = point.start;
         out.slack_cables = r.slack_cables;
+        for (int k : point.floored) out.floored_cables.push_back(model.cables()[k].name);
         curve.points.push_back(std::move(out));
       }
       p.curves.push_back(std::move(curve));

@@ -842,7 +842,7 @@ ExperimentReport stiffness_report(const ExperimentSetting& setting, double radiu
   for (const auto& c : p.curves) {
     out << fmt::format("\n{} (largest tension unloaded {:.2f} N)\n", curve_label(c), c.unloaded_max_tension);
     TextTable d({"payload [g]", "deflection [mm]", "Δy [mm]", "Δz [mm]", "Δx across [mm]", "max tension [N]",
-                 "stable", "start", "slack cables"});
+                 "stable", "start", "slack cables", "held at floor"});
     nlohmann::json jc;
     jc["shape"] = calibration::to_string(c.shape);
     jc["hold"] = statics::to_string(c.hold);
@@ -851,7 +851,7 @@ ExperimentReport stiffness_report(const ExperimentSetting& setting, double radiu
     for (const auto& pt : c.points) {
       d.add_row({grams_text(pt.payload_mass), mm_text(pt.deflection, 3), mm_text(pt.displacement.x(), 3),
                  mm_text(pt.displacement.y(), 3), mm_text(pt.across, 3), fixed(pt.max_tension, 2), pt.stable ? "yes" : "NO", pt.start,
-                 join(pt.slack_cables)});
+                 join(pt.slack_cables), join(pt.floored_cables)});
       jc["points"].push_back({{"payload_g", units::kg_to_g(pt.payload_mass)},
                               {"deflection_mm", units::m_to_mm(pt.deflection)},
                               {"dy_mm", units::m_to_mm(pt.displacement.x())},
@@ -860,7 +860,8 @@ ExperimentReport stiffness_report(const ExperimentSetting& setting, double radiu
                               {"max_tension_n", pt.max_tension},
                               {"stable", pt.stable},
                               {"start", pt.start},
-                              {"slack_cables", pt.slack_cables}});
+                              {"slack_cables", pt.slack_cables},
+                              {"floored_cables", pt.floored_cables}});
     }
     out << d.render();
     j["curves"].push_back(jc);

@@ -251,6 +251,7 @@ ExperimentReport run_stiffness_experiment(const ExperimentRig& rig, const Stiffn
   calibration::StiffnessTestOptions o;
   o.cc_radius = units::mm_to_m(e.radius_mm);
   o.payload_masses = parse_payloads_g(e.payloads_g);
+  o.tension_floor = e.tension_floor;
   robot.base = rig_base(rig.rig, robot);
   if (!e.synthetic.file.empty()) return stiffness_synthetic(rig, e, robot, robot_path, o);
   std::optional<calibration::StiffnessMeasurement> measured;

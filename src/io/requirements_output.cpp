@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "slender/core/units.hpp"
+#include "slender/statics/solvers.hpp"
 #include "slender/io/text_table.hpp"
 
 namespace slender::io {
@@ -86,9 +87,19 @@ std::string slack_text(const calibration::Requirements& q, const calibration::Re
   if (!m.solved) return what + "not solved: " + m.message + "\n";
   std::string slack;
   for (size_t i = 0; i < m.slack_cables.size(); ++i) slack += (i ? ", " : "") + m.slack_cables[i];
-  return what + fmt::format("least tension {:.2f} N ({}); {}\n", m.least_tension, m.least_cable,
-                            m.slack_cables.empty() ? "no cable slack"
-                                                   : fmt::format("{} slack: {} (model-notes §7)", m.slack_cables.size(), slack));
+  std::string text = what + fmt::format("least tension {:.2f} N ({}); {}\n", m.least_tension, m.least_cable,
+                                        m.slack_cables.empty()
+                                            ? "no cable slack"
+                                            : fmt::format("{} slack: {} (model-notes §7)", m.slack_cables.size(), slack));
+  if (!m.taut_solved) return text + "  with the motors' tension floor (test iv's hold): not solved\n";
+  std::string floored;
+  for (size_t i = 0; i < m.floored_cables.size(); ++i) floored += (i ? ", " : "") + m.floored_cables[i];
+  return text + fmt::format("  with the motors keeping every cable at or above {:g} × its pretension (test iv's hold): "
+                            "{}, {}\n",
+                            statics::kDefaultTensionFloor,
+                            m.taut_slack_cables.empty() ? "none slack" : fmt::format("{} slack", m.taut_slack_cables.size()),
+                            m.floored_cables.empty() ? "none held at its floor"
+                                                     : fmt::format("{} held at it: {}", m.floored_cables.size(), floored));
 }
 
 std::vector<Requirement> rows(const model::RobotModel& model, const calibration::Requirements& q,
@@ -177,6 +188,9 @@ nlohmann::json requirements_to_json(const model::RobotModel& model, const calibr
       j["slack_margin"]["least_tension_n"] = m.least_tension;
       j["slack_margin"]["least_cable"] = m.least_cable;
       j["slack_margin"]["slack_cables"] = m.slack_cables;
+      j["slack_margin"]["taut_solved"] = m.taut_solved;
+      j["slack_margin"]["floored_cables"] = m.floored_cables;
+      j["slack_margin"]["taut_slack_cables"] = m.taut_slack_cables;
     } else {
       j["slack_margin"]["message"] = m.message;
     }

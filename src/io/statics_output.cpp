@@ -10,6 +10,7 @@
 #include "io/detail/svg_plot.hpp"
 #include "slender/io/text_table.hpp"
 #include "slender/kinematics/configuration.hpp"
+#include "slender/statics/rod_strain.hpp"
 
 namespace slender::io {
 
@@ -32,6 +33,33 @@ SectionSummary summarise(const model::RobotModel& model, const statics::StaticsR
   return out;
 }
 }  // namespace
+
+namespace {
+std::string joint_name(const model::RobotModel& model, int joint) {
+  const auto& j = model.joints()[joint];
+  return fmt::format("joint {} of section {}", j.index_in_section + 1, j.section + 1);
+}
+}  // namespace
+
+nlohmann::json rod_strain_to_json(const model::RobotModel& model, const statics::RodStrain& s) {
+  nlohmann::json j = {{"peak", s.strain}, {"limit", s.limit}, {"over_limit", s.over_limit}};
+  if (s.joint >= 0) {
+    j["joint"] = s.joint + 1;
+    j["section"] = model.joints()[s.joint].section + 1;
+  }
+  if (s.over_limit_joint >= 0) j["first_joint_over_limit"] = s.over_limit_joint + 1;
+  return j;
+}
+
+std::string rod_strain_line(const model::RobotModel& model, const statics::RodStrain& s) {
+  if (s.joint < 0) return "Peak rod strain: no joints";
+  std::string line = fmt::format("Peak rod strain: {:.2f} % at {} (recoverable: {:.1f} %)", 100.0 * s.strain,
+                                 joint_name(model, s.joint), 100.0 * s.limit);
+  if (s.over_limit)
+    line += fmt::format("; OVER the rods' recoverable strain at {} (backbone.strain_limit_pct)",
+                        joint_name(model, s.over_limit_joint));
+  return line;
+}
 
 namespace {
 std::string friction_word(const std::vector<statics::FrictionDirection>& directions, const std::vector<bool>* stick,
@@ -71,6 +99,7 @@ nlohmann::json statics_to_json(const model::RobotModel& model, const statics::St
   }
   j["joint_angles_rad"] = vector_to_json(r.joint_angles);
   add_coordinate_names(j, model);
+  j["rod_strain"] = rod_strain_to_json(model, statics::peak_rod_strain(model, r.joint_angles));
   j["contact_moments_nm"] = vector_to_json(r.contact_moments);
   j["X_WT"] = transform_to_json(r.X_WT);
   j["slack_cables"] = r.slack_cables;
@@ -113,6 +142,7 @@ std::string statics_to_text(const model::RobotModel& model, const statics::Stati
   const Vector3 z = r.X_WT.linear().col(2);
   out += fmt::format("Tool in W: position [{}, {}, {}] mm, z axis [{:.4f}, {:.4f}, {:.4f}]\n", fixed(p.x(), 3),
                      fixed(p.y(), 3), fixed(p.z(), 3), z.x() + 0.0, z.y() + 0.0, z.z() + 0.0);
+  out += rod_strain_line(model, statics::peak_rod_strain(model, r.joint_angles)) + "\n";
   if (!r.friction_state.empty()) {
     const auto f = friction_state_to_json(model, r.joint_angles, r.friction_state);
     out += fmt::format("Friction state: {} holes, {} slipped in this increment, {} at their limit μF_N; the most "

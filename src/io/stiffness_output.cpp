@@ -16,6 +16,20 @@ bool is_all_stable(const statics::StiffnessSweep& sweep) {
                      [](const auto& p) { return !p.result.is_converged() || p.result.stable; });
 }
 
+namespace {
+double floor_share(const StiffnessSweepSetting& s) { return s.hold == statics::Hold::Displacement ? s.tension_floor : 0.0; }
+std::string floor_text(const StiffnessSweepSetting& s) {
+  if (s.hold != statics::Hold::Displacement) return "";
+  return s.tension_floor > 0.0 ? fmt::format(" (each cable kept at or above {:g} × its pretension)", s.tension_floor)
+                               : " (cables may go slack)";
+}
+std::vector<std::string> cable_names(const model::RobotModel& model, const std::vector<int>& cables) {
+  std::vector<std::string> names;
+  for (int k : cables) names.push_back(model.cables()[k].name);
+  return names;
+}
+}  // namespace
+
 std::string stiffness_sweep_text(const StiffnessSweepSetting& s, const statics::StiffnessSweep& sweep) {
   // An unstable equilibrium is a result, not a deflection the arm would show: the smallest
   // disturbance takes it elsewhere (under a tension hold the C-c shape is one). Marked, never
@@ -25,14 +39,16 @@ std::string stiffness_sweep_text(const StiffnessSweepSetting& s, const statics::
     return r.is_converged() && !r.stable ? status + ", unstable" : status;
   };
   std::string out;
-  out += fmt::format("Tool deflection, {} shape, motors holding {}, friction {}; {}\n", s.shape,
-                     statics::to_string(s.hold), s.friction, base_text(s.rig));
-  TextTable t({"payload [g]", "deflection [mm]", "ΔX [mm]", "ΔY [mm]", "ΔZ [mm]", "max tension [N]", "start", "status"});
+  out += fmt::format("Tool deflection, {} shape, motors holding {}{}, friction {}; {}\n", s.shape,
+                     statics::to_string(s.hold), floor_text(s), s.friction, base_text(s.rig));
+  TextTable t({"payload [g]", "deflection [mm]", "ΔX [mm]", "ΔY [mm]", "ΔZ [mm]", "max tension [N]", "start", "status",
+               "slack", "held at floor"});
   for (const auto& p : sweep.points)
     t.add_row({fixed(units::kg_to_g(p.payload_mass), 1), fixed(units::m_to_mm(p.deflection), 3),
                fixed(units::m_to_mm(p.displacement_W.x()), 3), fixed(units::m_to_mm(p.displacement_W.y()), 3),
                fixed(units::m_to_mm(p.displacement_W.z()), 3),
-               fixed(p.max_tension, 2), p.start, status_text(p.result)});
+               fixed(p.max_tension, 2), p.start, status_text(p.result), std::to_string(p.result.slack_cables.size()),
+               std::to_string(p.floored.size())});
   out += t.render();
   if (!is_all_stable(sweep))
     out += "Unstable: the stiffness at those equilibria is not positive definite, so the arm does not stay "
@@ -49,6 +65,7 @@ nlohmann::json stiffness_sweep_to_json(const model::RobotModel& model, const Sti
   j["robot"] = model.description().name;
   j["shape"] = s.shape;
   j["hold"] = statics::to_string(s.hold);
+  j["tension_floor"] = floor_share(s);
   j["base"] = base_json(s.rig);
   j["rig"] = model::to_string(s.rig);
   j["ok"] = sweep.is_complete();
@@ -59,7 +76,8 @@ nlohmann::json stiffness_sweep_to_json(const model::RobotModel& model, const Sti
     j["points"].push_back({{"payload_kg", p.payload_mass}, {"deflection_m", p.deflection},
                            {"displacement_W_m", {p.displacement_W.x(), p.displacement_W.y(), p.displacement_W.z()}},
                            {"max_tension_n", p.max_tension}, {"status", statics::to_string(p.result.status)},
-                           {"stable", p.result.stable}, {"start", p.start}});
+                           {"stable", p.result.stable}, {"start", p.start}, {"slack_cables", p.result.slack_cables},
+                           {"floored_cables", cable_names(model, p.floored)}});
   return j;
 }
 

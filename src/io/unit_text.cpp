@@ -175,7 +175,7 @@ std::string with_unit(const std::string& value, const Unit& unit) {
 }
 
 /// Unit suffixes of the schema's keys (compound ones first).
-constexpr std::string_view kKeyUnitSuffixes[] = {"m_s2", "mm", "deg", "gpa", "g", "n"};
+constexpr std::string_view kKeyUnitSuffixes[] = {"m_s2", "mm", "deg", "gpa", "mpa", "pct", "g", "n"};
 
 /// Words that look like a unit, to tell a wrong unit suffix from a misspelled key.
 bool is_unit_word(std::string word) {
@@ -204,8 +204,9 @@ namespace slender::io::detail {
 
 std::string si_key(const std::string& key) {
   const auto [name, suffix] = split_unit(key);
-  for (const Unit* unit : {&kMm, &kDeg, &kGram, &kGpa, &kNewton, &kAcceleration})
-    if (suffix == unit->suffix) return name + "_" + unit->si_suffix;
+  // A percentage is a plain fraction in SI ("strain_limit_pct" → "strain_limit").
+  for (const Unit* unit : {&kMm, &kDeg, &kGram, &kGpa, &kMpa, &kPercent, &kNewton, &kAcceleration})
+    if (suffix == unit->suffix) return *unit->si_suffix ? name + "_" + unit->si_suffix : name;
   return key;
 }
 

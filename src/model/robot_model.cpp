@@ -44,6 +44,12 @@ double shear_modulus(const BackboneDescription& b) {
   return b.shear_modulus > 0.0 ? b.shear_modulus : b.youngs_modulus / (2.0 * (1.0 + b.poisson_ratio));
 }
 
+double rod_free_length(const SectionDescription& s) {
+  const double pitch = s.length / s.joint_count;
+  if (s.joint_kind == JointKind::Continuous) return pitch;
+  return s.backbone.free_length > 0.0 ? s.backbone.free_length : pitch - s.disk.thickness;
+}
+
 double bevel_rest_gap(double lever, double face_slope) { return 2.0 * std::abs(lever) * std::tan(face_slope); }
 
 namespace {
@@ -150,12 +156,16 @@ void validate_section(const SectionDescription& s, int i) {
                             "bevelled and twin-pivot joints are torsion-rigid (their rod pairs resist it)");
   }
   if (b.free_length < 0.0 || !std::isfinite(b.free_length))
-    fail(p + ".backbone.free_length_mm", "must be positive (0: the pitch)");
+    fail(p + ".backbone.free_length_mm", "must be positive (not given: the pitch less the disk's thickness)");
   if (b.plateau_stress < 0.0 || !std::isfinite(b.plateau_stress))
-    fail(p + ".backbone.plateau_stress_mpa", "must be positive (0: linear rods)");
-  if (b.free_length > s.length / s.joint_count + 1e-12)
-    fail(p + ".backbone.free_length_mm", fmt::format("the rods' free length must not exceed the pitch, {} mm",
-                                                    units::m_to_mm(s.length / s.joint_count)));
+    fail(p + ".backbone.plateau_stress_mpa", "must be positive (not given: linear rods)");
+  if (!(b.strain_limit > 0.0 && b.strain_limit <= kMaxRodStrainLimit))
+    fail(p + ".backbone.strain_limit_pct",
+         fmt::format("must lie in (0, {}] %: no backbone rod recovers from more, got {} %", 100.0 * kMaxRodStrainLimit,
+                     100.0 * b.strain_limit));
+  if (b.free_length > pitch + 1e-12)
+    fail(p + ".backbone.free_length_mm",
+         fmt::format("the rods' free length must not exceed the pitch, {} mm", units::m_to_mm(pitch)));
   if (b.rod_count == 2 && b.rod_offset + b.rod_diameter / 2 > s.disk.outer_diameter / 2)
     fail(p + ".backbone.rod_offset_mm", "the rods lie outside the disk");
   if (b.rod_count == 2 && b.rod_offset - b.rod_diameter / 2 < s.disk.inner_diameter / 2)
@@ -287,9 +297,10 @@ RobotModel RobotModel::compile(const RobotDescription& d) {
       j.coordinate = coordinate;
       coordinate += j.dof;
       j.segment_length = pitch;
-      // The rods bend over their free length (model-notes §7; the pitch when not given).
-      const double free_length = sd.backbone.free_length > 0.0 ? sd.backbone.free_length : pitch;
+      const double free_length = rod_free_length(sd);
       j.stiffness = sd.backbone.youngs_modulus * inertia / free_length;
+      j.rod_strain_per_rad = sd.backbone.rod_diameter / (2.0 * free_length);
+      j.rod_strain_limit = sd.backbone.strain_limit;
       if (sd.backbone.plateau_stress > 0.0)
         j.moment_limit = sd.backbone.rod_count * sd.backbone.plateau_stress * std::pow(sd.backbone.rod_diameter, 3) / 6.0;
       // A round rod's polar moment is twice its bending moment: G·J/Δℓ = G·2I/Δℓ.

@@ -261,4 +261,36 @@ StaticsResult solve_forward_displacement(const model::RobotModel& model, const V
                               &start.wall_multipliers, options, workspace);
 }
 
+StaticsResult solve_forward_taut(const model::RobotModel& model, const VectorX& displacements, const Load& load,
+                                 const std::vector<FrictionDirection>& directions, const StaticsResult& start,
+                                 double floor_share, const Options& options, std::vector<int>* floored) {
+  if (!(floor_share >= 0.0 && floor_share <= 1.0))
+    throw InvalidArgument(fmt::format("tension floor: the share of each cable's pretension must lie in [0, 1], got {}",
+                                      floor_share));
+  const int m = model.cable_count();
+  MixedHold hold;
+  hold.cables.assign(m, CableHold::Displacement);
+  hold.displacements = displacements;
+  hold.tensions = VectorX::Zero(m);
+  StaticsResult r = solve_forward_displacement(model, displacements, load, directions, start, options);
+  if (floored) floored->clear();
+  // A load cell reads to a fraction of a newton; below its floor by less than this is on it.
+  constexpr double kFloorTolerance = 1e-6;  // [N]
+  for (int round = 0; round < m && r.is_converged() && floor_share > 0.0; ++round) {
+    bool moved = false;
+    for (int k = 0; k < m; ++k) {
+      const double floor = floor_share * model.cables()[k].pretension;
+      if (hold.cables[k] == CableHold::Displacement && r.tensions[k] < floor - kFloorTolerance) {
+        hold.cables[k] = CableHold::Tension;
+        hold.tensions[k] = floor;
+        if (floored) floored->push_back(k);
+        moved = true;
+      }
+    }
+    if (!moved) break;
+    r = solve_forward(model, hold, load, directions, r, options);
+  }
+  return r;
+}
+
 }  // namespace slender::statics

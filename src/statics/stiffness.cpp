@@ -11,7 +11,8 @@ const char* to_string(Hold hold) { return hold == Hold::Displacement ? "displace
 
 StiffnessSweep stiffness_sweep(const model::RobotModel& model, const kinematics::SectionConfiguration& shape,
                                const std::vector<double>& payload_masses, Hold hold,
-                               const std::vector<FrictionDirection>& directions, const Options& options) {
+                               const std::vector<FrictionDirection>& directions, const Options& options,
+                               double tension_floor) {
   for (double m : payload_masses)
     if (!(m >= 0)) throw InvalidArgument(fmt::format("payload must be zero or positive, got {} kg", m));
   StiffnessSweep sweep;
@@ -34,14 +35,21 @@ StiffnessSweep stiffness_sweep(const model::RobotModel& model, const kinematics:
   for (double m : payload_masses) {
     Load load;
     load.payload_mass = m;
-    const auto solve_from = [&](const VectorX& q_start) {
-      return hold == Hold::Displacement
-                 ? solve_forward_displacement(model, sweep.unloaded.displacements, load, directions, q_start, options)
-                 : solve_forward_tension(model, sweep.unloaded.tensions, load, directions, q_start, options);
-    };
     DeflectionPoint point;
     point.payload_mass = m;
+    std::vector<int> floored;
+    const auto solve_from = [&](const VectorX& q_start) {
+      if (hold == Hold::Tension)
+        return solve_forward_tension(model, sweep.unloaded.tensions, load, directions, q_start, options);
+      if (tension_floor == 0.0)
+        return solve_forward_displacement(model, sweep.unloaded.displacements, load, directions, q_start, options);
+      StaticsResult start = sweep.unloaded;  // its tensions, at the start's joint angles
+      start.joint_angles = q_start;
+      return solve_forward_taut(model, sweep.unloaded.displacements, load, directions, start, tension_floor, options,
+                                &floored);
+    };
     point.result = solve_from(sweep.unloaded.joint_angles);
+    point.floored = floored;
     // A loaded point the unloaded start does not solve well is solved again from the previous
     // payload's shape, then from the straight arm: the first good result wins, else the first
     // converged one. The unloaded point is the reference, as solved.
@@ -51,6 +59,7 @@ StiffnessSweep stiffness_sweep(const model::RobotModel& model, const kinematics:
       if (good(again) || (!converged(point.result) && converged(again))) {
         point.result = std::move(again);
         point.start = name;
+        point.floored = floored;
       }
     };
     if (m > kUnloadedPayload) {

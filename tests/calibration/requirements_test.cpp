@@ -16,8 +16,9 @@ TEST(SlackMargin, TheDefaultRobotsAntagonistsGoSlackUnderTheToolAsTheNotesMeasur
   const auto& model = test::default_robot();
   const auto c = check_requirements(model);
   ASSERT_TRUE(c.slack.solved) << c.slack.message;
-  // Eleven cables, as model-notes §7 counts in test iv at 5 N pretension: the body's antagonists.
-  EXPECT_EQ(c.slack.slack_cables.size(), 11u);
+  // Model-notes §7 counts eleven in test iv at 5 N pretension with the rods over the pitch; over
+  // their free length (the default since issue 16) the last body section's antagonist joins them.
+  EXPECT_EQ(c.slack.slack_cables.size(), 12u);
   EXPECT_NE(std::find(c.slack.slack_cables.begin(), c.slack.slack_cables.end(), "s3-"), c.slack.slack_cables.end());
   EXPECT_EQ(c.slack.least_tension, 0.0) << "a slack cable carries nothing (one-sided)";
   // The same solves by hand: the margin is the held solve's least tension, its cable the slack one.
@@ -32,6 +33,13 @@ TEST(SlackMargin, TheDefaultRobotsAntagonistsGoSlackUnderTheToolAsTheNotesMeasur
   ASSERT_TRUE(held.is_converged());
   EXPECT_EQ(held.slack_cables, c.slack.slack_cables);
   EXPECT_DOUBLE_EQ(held.tensions.minCoeff(), c.slack.least_tension);
+  // With the motors keeping every cable at or above its pretension none is slack: each that was
+  // is held at its floor.
+  ASSERT_TRUE(c.slack.taut_solved);
+  EXPECT_TRUE(c.slack.taut_slack_cables.empty());
+  for (const auto& name : c.slack.slack_cables)
+    EXPECT_NE(std::find(c.slack.floored_cables.begin(), c.slack.floored_cables.end(), name), c.slack.floored_cables.end())
+        << name;
 }
 
 TEST(SlackMargin, WithoutTheToolNoCableGoesSlack) {

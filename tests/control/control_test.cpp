@@ -313,8 +313,9 @@ TEST_F(ClosedLoopInsertion, TheLoopBringsTheToolCloserToThePlanThanTheFeedforwar
   // Into the c-turn: the tool leaves the port at about 55 mm of feed and sags below the plan; the
   // sections still in the port are not corrected, and the last section soon rests on its
   // interlock, so the loop has little to work with there (docs/control.md) — but what it does
-  // must help, and it must not put the arm into the port wall.
-  const auto p = planner(0.090);
+  // must help, and it must not put the arm into the port wall. To 120 mm: with the rods over their
+  // free length the tool sags less than the loop's tolerance before 90 mm.
+  const auto p = planner(0.120);
   const auto plan = p->insert();
   ASSERT_TRUE(plan.is_complete()) << plan.message;
   ClosedLoopOptions feedforward = all_sections();

@@ -94,7 +94,7 @@ TEST(RobotFile, DefaultRobotJointValues) {
   EXPECT_EQ(body.kind, model::JointKind::Bevelled);
   EXPECT_NEAR(body.segment_length, 6.875e-3, 1e-15);
   const double inertia = 2.0 * units::kPi * std::pow(0.6e-3, 4) / 64.0;
-  const double stiffness = 58e9 * inertia / 6.875e-3;
+  const double stiffness = 58e9 * inertia / (6.875e-3 - 3e-3);  // over the pitch less the disk
   EXPECT_NEAR(body.stiffness, stiffness, 1e-12 * stiffness);
   EXPECT_NEAR(body.upper, units::deg_to_rad(11.25), 1e-15);
   EXPECT_NEAR(body.lower, -units::deg_to_rad(1.25), 1e-15);

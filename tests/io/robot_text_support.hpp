@@ -10,14 +10,14 @@
 
 namespace slender::io::test_text {
 
-/// The shipped robot file `file` (under the source tree) with its first backbone line's closing
-/// "material: NiTi}" given `extra` keys before the brace.
+/// The shipped robot file `file` (under the source tree) with its first backbone map given
+/// `extra` keys before its closing brace.
 inline std::string with_backbone_keys(const std::string& file, const std::string& extra) {
   std::string text = test::read_file(test::source_path(file));
-  const std::string from = "material: NiTi}";
-  const auto at = text.find(from);
+  const auto map = text.find("backbone: {");
+  const auto at = map == std::string::npos ? map : text.find('}', map);
   EXPECT_NE(at, std::string::npos) << file;
-  if (at != std::string::npos) text.replace(at, from.size(), "material: NiTi" + extra + "}");
+  if (at != std::string::npos) text.insert(at, extra);
   return text;
 }
 

@@ -115,9 +115,9 @@ TEST(ReachPatch, TheCentreOfTheDefaultPatchIsReachedAndHeldUnderLoad) {
   EXPECT_LE(r.position_error, 0.5e-3);
   EXPECT_LE(r.angle_error, units::deg_to_rad(1.0));
   EXPECT_NEAR((r.p_nozzle_W - goal_of(t)).norm(), r.position_error, 1e-9);
-  // The statics' joint split moves the nozzle centimetres from the even split of the same
-  // configuration: judging the even split would be judging another arm.
-  EXPECT_GT(r.statics_offset, 5e-3);
+  // The statics' joint split moves the nozzle millimetres from the even split of the same
+  // configuration (3.5 mm; 5–18 mm over the patch): judging the even split would be judging another arm.
+  EXPECT_GT(r.statics_offset, 2e-3);
   expect_loaded_pose_on_goal(r, t);
 }
 
@@ -151,9 +151,9 @@ TEST(ReachPatch, ATargetAcrossTheEngineIsOutOfReachWithItsNearestPoseAndDistance
 }
 
 TEST(ReachPatch, CoverageOfTheDefaultPatchIsWhatTheDocsState) {
-  // docs/planning.md: 18 of 25 with the scene file's C offset 25 mm outwards — the three columns
+  // docs/planning.md: 16 of 25 with the scene file's C offset 25 mm outwards — the three columns
   // 40, 30 and 20 mm of arc back from above the tool in every axial row, the one 10 mm back in the
-  // three middle rows; the one above the tool needs a last tip section past its interlock.
+  // middle row; the one above the tool needs a last tip section past its interlock.
   const auto targets = patch(0.040, 5, site().scene.repair_patch.circumferential_offset);
   ASSERT_EQ(targets.size(), 25u);
   std::vector<ReachResult> results;
@@ -165,26 +165,31 @@ TEST(ReachPatch, CoverageOfTheDefaultPatchIsWhatTheDocsState) {
     results.push_back(site().solver->solve(targets[i], near));
     reached += results.back().is_success();
     const int row = static_cast<int>(i / 5), column = static_cast<int>(i % 5);
-    EXPECT_EQ(results.back().is_success(), column <= 2 || (column == 3 && row >= 1 && row <= 3))
+    EXPECT_EQ(results.back().is_success(), column <= 2 || (column == 3 && row == 2))
         << "axial row " << row << ", column " << column << ": " << results.back().message;
   }
-  EXPECT_EQ(reached, 18);
+  EXPECT_EQ(reached, 16);
   expect_loaded_pose_on_goal(results[6], targets[6]);
-  expect_loaded_pose_on_goal(results[18], targets[18]);
+  expect_loaded_pose_on_goal(results[13], targets[13]);
 }
 
 TEST(ReachPatch, MoreStartsReachWhatTheFirstAloneDoesNot) {
-  // 30 mm back along the liner, 20 mm off-centre axially: the C start finds no loaded pose.
-  auto t = patch(0.0, 1, -0.030).front();
-  t.point_W -= 0.020 * site().scene.combustor.axis_direction_W;
+  // Somewhere on the default patch the C start alone finds no loaded pose where more starts do (it
+  // moved with the model: 30 mm back and 20 mm off-centre axially with the rods over the pitch).
   ReachOptions one;
   one.max_starts = 1;
   const ReachSolver single(*site().planner, site().full.feed, site().full.configuration, site().scene.tool, one);
-  EXPECT_FALSE(single.solve(t).is_success());
-  const ReachResult r = site().solver->solve(t);
-  ASSERT_TRUE(r.is_success()) << r.message;
-  EXPECT_GT(r.starts, 1);
-  expect_loaded_pose_on_goal(r, t);
+  bool found = false;
+  for (const auto& t : patch(0.040, 5, site().scene.repair_patch.circumferential_offset)) {
+    if (single.solve(t).is_success()) continue;
+    const ReachResult r = site().solver->solve(t);
+    if (!r.is_success()) continue;
+    EXPECT_GT(r.starts, 1);
+    expect_loaded_pose_on_goal(r, t);
+    found = true;
+    break;
+  }
+  EXPECT_TRUE(found) << "no patch target the first start misses and the others reach";
 }
 
 TEST(ReachPatch, WithoutItsClearanceTermTheSearchReachesTheBackColumnThroughTheInnerLiner) {

@@ -113,8 +113,8 @@ TEST(RodLaw, SlopeAtZeroIsNEIOverTheFreeLengthAndTheMomentSaturatesAtNMp) {
                   1e-7 * j.stiffness);
     }
   }
-  // Without the keys the law is the linear one over the pitch (notes §3).
-  const model::Joint& linear = default_robot().joints()[0];
+  // Linear over the pitch (notes §3, the robot before issue 16).
+  const model::Joint& linear = test::robot_with_rods_over_the_pitch().joints()[0];
   EXPECT_FALSE(std::isfinite(linear.moment_limit));
   EXPECT_DOUBLE_EQ(linear.elastic_moment(0, 0.3), linear.stiffness * 0.3);
   EXPECT_NEAR(model.joints()[0].stiffness / linear.stiffness, 6.875 / 3.875, 1e-9) << "the body: 6.875 mm pitch, 3 mm disks";

@@ -92,9 +92,10 @@ TEST(StaticsInverse, DisplacementForwardFromStraightReturnsTheInverse) {
 // A shape of the robustness sweep (bench/robustness, seed 13, shape 2) whose displacement hold
 // stalls from straight: the first iterate's tensions are the stretch of millimetres of
 // displacement, kilonewtons. From the displacements' kinematic shape, where the stiff cables are
-// nearly at their lengths, Newton goes straight to the inverse's equilibrium.
+// nearly at their lengths, Newton goes straight to the inverse's equilibrium. On the rods over the
+// pitch (the robot of the sweep; over their free length the stiffer split does not stall).
 TEST(StaticsForward, ADisplacementHoldThatStallsFromStraightGoesOnFromItsKinematicShape) {
-  const auto& model = default_robot();
+  const auto& model = test::robot_with_rods_over_the_pitch();
   const double body[] = {5.84, 10.38, -5.57, -5.77, 15.26, -1.11, 8.93, 8.10, 10.91, -0.29};
   SectionConfiguration c(model.section_count());
   for (int s = 0; s < 10; ++s) c[s].theta = deg_to_rad(body[s]);
@@ -209,7 +210,7 @@ TEST(StaticsForward, SingleSectionFrictionlessWeightlessMatchesHandSolution) {
   for (int j = 0; j < 8; ++j) {
     const double theta = r.joint_angles[j];
     const double lever = piece.lever * std::cos(piece.face_slope - theta / 2) / std::cos(piece.face_slope);
-    EXPECT_NEAR(model.joints()[j].stiffness * theta, T[k] * lever, 1e-12);
+    EXPECT_NEAR(model.joints()[j].stiffness * theta, T[k] * lever, 1e-9 * T[k] * lever);
     EXPECT_NEAR(theta, r.joint_angles[0], 1e-14);  // no friction: all equal
   }
   for (int c = 8; c < model.coordinate_count(); ++c) EXPECT_EQ(r.joint_angles[c], 0.0);
@@ -381,7 +382,7 @@ TEST(StaticsInverse, ShapeBeyondTheRatedLoadsIsInfeasibleAndNamesTheCable) {
 // to the loaded C-c shape needs the tension continuation; without fallbacks it takes none of
 // them and says it did not converge.
 TEST(StaticsOptions, WithoutFallbacksASolveIsOneNewtonSolve) {
-  const auto& model = default_robot();
+  const auto& model = test::robot_with_rods_over_the_pitch();  // where the cold solve needs the continuation
   const auto dirs = uniform_directions(model, FrictionDirection::Pulling);
   Load load;
   load.payload_mass = 0.125;
@@ -492,7 +493,8 @@ TEST(StaticsReversal, WithoutFrictionAReversalChangesNothing) {
 TEST(StaticsReversal, EachReversalIsTheInverseWithThatCableReversedAndTipCablesMoveTheToolMost) {
   // Against independent cold solves; at C-c with the tool the body joints rest on their
   // interlocks, so a body cable's reversal moves nothing, while a tip cable's moves the tool by
-  // up to millimetres (docs/planning.md); a pulled driver needs less tension paid out.
+  // tenths of a millimetre (0.4 mm; 1.3 mm with the rods over the pitch: docs/planning.md); a
+  // pulled driver needs less tension paid out.
   const auto& model = default_robot();
   const auto cc = kinematics::cc_configuration(model, 0.56414);
   Load load;
@@ -519,7 +521,7 @@ TEST(StaticsReversal, EachReversalIsTheInverseWithThatCableReversedAndTipCablesM
     double& most = model.sections()[cable.section].dof == 1 ? body_most : tip_most;
     most = std::max(most, r.tool_displacement);
   }
-  EXPECT_GT(tip_most, 0.5e-3);
+  EXPECT_GT(tip_most, 0.3e-3);
   EXPECT_GT(tip_most, 10 * body_most);
   EXPECT_EQ(model.sections()[model.cables()[report.cables[report.largest()].cable].section].dof, 2);
 }

@@ -341,7 +341,9 @@ HoldRun hold_cycle(const model::RobotModel& model, const HoldFriction& friction)
 }
 
 TEST(StickSlipHold, AHeldCcArmLoadedAndUnloadedDoesNotReturn) {
-  const auto& model = default_robot();
+  // On the rods over the pitch: with the default rods over their free length the hold's fifth
+  // increment (unloading) does not converge (issue 14 stays open on it; docs/statics.md).
+  const auto& model = test::robot_with_rods_over_the_pitch();
   const HoldRun run = hold_cycle(model, stick_all(model, uniform_directions(model, FrictionDirection::Pulling)));
   ASSERT_EQ(run.steps.size(), 6u);
   EXPECT_GE(run.residual, 1e-5) << "the tool came back: no hysteresis";

@@ -302,6 +302,10 @@ struct StiffnessTestOptions {
   std::vector<TestShape> shapes{TestShape::Straight, TestShape::Cc};
   std::vector<statics::Hold> holds{statics::Hold::Displacement, statics::Hold::Tension};
   statics::FrictionDirection friction = statics::FrictionDirection::Pulling;
+  /// The displacement hold's motors keep every cable at or above this share of its pretension
+  /// (issue 16: the paper's motors keep every cable taut; statics::solve_forward_taut); 0: a cable
+  /// may go slack.
+  double tension_floor = statics::kDefaultTensionFloor;
   statics::Options solver;
   /// @throws InvalidArgument for a negative payload, a non-positive radius, no shape or hold.
   void validate() const;
@@ -316,6 +320,8 @@ struct StiffnessPoint {
   bool stable = false;
   std::string start;          ///< where the solve that gave it started: "unloaded", "previous", "straight"
   std::vector<std::string> slack_cables;
+  /// (displacement hold with its tension floor) the cables held at their pretension there.
+  std::vector<std::string> floored_cables;
 };
 
 struct StiffnessCurve {

@@ -38,13 +38,18 @@ struct RequirementsCheck {
   /// The slack margin (issue 16, model-notes §7: the paper's motors keep every cable taut): the
   /// C-c shape set unloaded (the inverse, friction pulling), then the payload hung on the tool with
   /// the motors holding their displacements, as in test iv. The least tension there, its cable,
-  /// and every cable slack. Reported, not a requirement: the default robot's antagonists go slack.
+  /// and every cable slack. Reported, not a requirement: the default robot's antagonists go slack
+  /// unless the motors keep them taut (test iv's default hold, statics::solve_forward_taut), which
+  /// then holds them at their pretension (`floored_cables`).
   struct SlackMargin {
     bool solved = false;        ///< both solves converged (else `message` says which did not)
     std::string message;
     double least_tension = 0;   ///< [N]
     std::string least_cable;
     std::vector<std::string> slack_cables;
+    bool taut_solved = false;   ///< the same with the motors' tension floor converged
+    std::vector<std::string> floored_cables;  ///< held at their pretension by the floor
+    std::vector<std::string> taut_slack_cables;  ///< slack even so (a floor of zero)
   } slack;
   bool length_passes = false, diameter_passes = false, section_length_passes = false, sections_pass = false,
        ratio_passes = false, inner_to_outer_passes = false, payload_passes = false;

@@ -84,6 +84,8 @@ struct StiffnessExperiment {
   std::string measured;  ///< measured deflections (test-iv CSV); empty: none
   double radius_mm = units::m_to_mm(calibration::StiffnessTestOptions{}.cc_radius);  ///< of the C-c shape [mm]
   std::string payloads_g = stiffness_test_payloads_text();  ///< payloads on the tool [g], comma-separated
+  /// The displacement hold's tension floor, a share of each cable's pretension (StiffnessTestOptions).
+  double tension_floor = statics::kDefaultTensionFloor;
   SyntheticOptions synthetic;
 };
 ExperimentReport run_stiffness_experiment(const ExperimentRig& rig, const StiffnessExperiment& experiment);

@@ -17,6 +17,8 @@ struct StiffnessSweepSetting {
   std::string friction;  ///< as given ("pull", ...)
   statics::Hold hold = statics::Hold::Displacement;
   model::Rig rig = model::Rig::Vertical;  ///< the rig's pose, or the robot file's base
+  /// (displacement hold) the share of each cable's pretension its motor keeps it at or above; 0: none.
+  double tension_floor = statics::kDefaultTensionFloor;
 };
 
 /// Whether every converged point is a stable equilibrium.

@@ -33,6 +33,10 @@ enum class Torsion {
 
 /// The default Poisson ratio of a backbone rod (NiTi and spring steel are near 0.3).
 inline constexpr double kDefaultPoissonRatio = 0.3;
+/// The default recoverable strain of a backbone rod: NiTi's superelastic ~6 % (model-notes §7),
+/// and the most a file may claim (no backbone material recovers from more than about 10 %).
+inline constexpr double kDefaultRodStrainLimit = 0.06;
+inline constexpr double kMaxRodStrainLimit = 0.10;
 
 /// Backbone rods through a joint [SI].
 struct BackboneDescription {
@@ -46,11 +50,15 @@ struct BackboneDescription {
   double shear_modulus = 0.0;   ///< G [Pa]; 0: from E and ν (continuous backbones only)
   Torsion torsion = Torsion::Free;  ///< continuous backbones only; bevelled and twin-pivot joints are rigid
   /// Bevelled and twin-pivot joints only (model-notes §7): the rods bend over this free length
-  /// between two disks, not over the pitch [m]; 0: the pitch (the model of notes §3).
+  /// between two disks, not over the pitch [m]; 0 (not given): the pitch less the disk's thickness,
+  /// since a rod held in a rigid disk bends only in the gap.
   double free_length = 0.0;
   /// Bevelled and twin-pivot joints only: NiTi's plateau stress σ_p [Pa]. Each rod's moment
   /// saturates at M_p = σ_p·d³/6: per joint M(θ) = n·M_p·tanh(E·I₁·θ/(ℓ_f·M_p)); 0: linear, K·θ.
   double plateau_stress = 0.0;
+  /// The rods' recoverable bending strain [-]: a solution whose peak rod strain exceeds it is
+  /// flagged (statics::peak_rod_strain); NiTi recovers about 6 %.
+  double strain_limit = kDefaultRodStrainLimit;
 };
 
 /// G of a backbone: shear_modulus when given, else E/(2(1 + ν)) [Pa].
@@ -80,6 +88,11 @@ struct SectionDescription {
   bool has_limits = true;
   BackboneDescription backbone;
 };
+
+/// The length over which a section's rods bend in one joint [m]: the free length given, else the
+/// pitch less the disk's thickness (bevelled and twin-pivot joints), or the pitch (a continuous
+/// backbone, which bends along its whole length).
+double rod_free_length(const SectionDescription& section);
 
 /// A cable's hole through a disk, in the disk frame [SI].
 struct HoleDescription {

@@ -63,6 +63,10 @@ struct Joint {
   /// Stiffness, limits and kind of the joint's k-th coordinate: the twist has G·J/Δℓ and no limits
   /// (an elastic backbone has no torsion stop; a few degrees is what loads give it).
   double stiffness_of(int k) const { return is_twist(k) ? torsional_stiffness : stiffness; }
+  /// The rods' outer-fibre bending strain per radian of the joint's bend, d/(2·ℓ_f) (d/(2·Δℓ) for
+  /// a continuous backbone) [1/rad], and the strain they recover from [-] (model-notes §7).
+  double rod_strain_per_rad = 0;
+  double rod_strain_limit = 0;
   /// The rods' largest moment per bending coordinate, n·M_p (+inf: linear rods) [N·m].
   double moment_limit = std::numeric_limits<double>::infinity();
   /// The elastic moment of coordinate k at angle x: K·x, or on NiTi's plateau

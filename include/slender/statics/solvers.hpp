@@ -96,4 +96,24 @@ StaticsResult solve_forward(const model::RobotModel& model, const MixedHold& hol
                             const std::vector<FrictionDirection>& directions, const StaticsResult& start,
                             const Options& options = {}, Workspace* workspace = nullptr);
 
+/// The share of its pretension below which a taut hold's motor holds a cable on tension (the
+/// shape controller's load-cell floor is the same share: ControllerOptions::tension_floor).
+inline constexpr double kDefaultTensionFloor = 0.5;
+
+/// A displacement hold whose motors keep every cable taut (issue 16, model-notes §7: the paper's
+/// motors keep every cable from going slack; each has a load cell): a motor holds its displacement
+/// while its cable's tension stays at or above its floor, `floor_share` × the cable's pretension; a
+/// cable that would drop below it is held at it instead, on tension (its motor takes in what the
+/// floor needs). Solved as the displacement hold from `start`, then, while some cable on
+/// displacement is below its floor, as the mixed hold with those cables moved onto tension, each
+/// round warm from the last (at most one round per cable; a cable once floored stays on its floor).
+/// A share of 0 is the plain displacement hold (cables may go slack). `floored`, when given,
+/// receives the cables held at their floor (indices, in order). The result's control_mode is
+/// "mixed" when a floor acted.
+/// @throws InvalidArgument for a share outside [0, 1].
+StaticsResult solve_forward_taut(const model::RobotModel& model, const VectorX& displacements, const Load& load,
+                                 const std::vector<FrictionDirection>& directions, const StaticsResult& start,
+                                 double floor_share = kDefaultTensionFloor, const Options& options = {},
+                                 std::vector<int>* floored = nullptr);
+
 }  // namespace slender::statics

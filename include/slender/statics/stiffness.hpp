@@ -15,6 +15,7 @@
 
 #include "slender/kinematics/configuration.hpp"
 #include "slender/model/robot_model.hpp"
+#include "slender/statics/solvers.hpp"
 #include "slender/statics/statics_types.hpp"
 
 namespace slender::statics {
@@ -28,6 +29,8 @@ struct DeflectionPoint {
   Vector3 displacement_W = Vector3::Zero();  ///< p_WT(payload) − p_WT(0), in W [m]
   double max_tension = 0;      ///< [N]
   StaticsResult result;        ///< the loaded solve
+  /// (displacement hold with its tension floor) the cables their motors held at their pretension.
+  std::vector<int> floored;
   std::string start = "unloaded";  ///< where that solve started: "unloaded", "previous" or "straight"
 };
 
@@ -49,9 +52,13 @@ struct StiffnessSweep {
   bool is_complete() const { return status == SweepStatus::Complete; }
 };
 
+/// `tension_floor` (displacement hold): the motors keep every cable at or above this share of its
+/// pretension (solve_forward_taut; the default: no cable goes slack); 0: a cable may go slack, as
+/// a motor without a load cell's guard lets it.
 /// @throws InvalidArgument for a negative payload or a configuration beyond an interlock.
 StiffnessSweep stiffness_sweep(const model::RobotModel& model, const kinematics::SectionConfiguration& shape,
                                const std::vector<double>& payload_masses, Hold hold,
-                               const std::vector<FrictionDirection>& directions, const Options& options = {});
+                               const std::vector<FrictionDirection>& directions, const Options& options = {},
+                               double tension_floor = kDefaultTensionFloor);
 
 }  // namespace slender::statics

@@ -56,6 +56,7 @@ inline constexpr Range kAxialStiffness = {0.0, 1e8, true, false};             //
 inline constexpr Range kLoad = {0.0, 1e5, true, false};                       ///< (0, 100 kN]
 inline constexpr Range kPretension = Range::closed_open(0.0, 1e5);            ///< [0, 100 kN), < rated (compile)
 inline constexpr Range kGravity = Range::symmetric(100.0);                    ///< [m/s²]
+inline constexpr Range kStrainLimit = {0.0, model::kMaxRodStrainLimit, true, false};  ///< (0, 10 %]
 inline constexpr Range kPoissonRatio = Range::open(-1.0, 0.5);                ///< isotropic materials
 /// Only a guard against overflow: compile() holds μ(ψ) itself in [0, 10] over the turns a cable can
 /// make, which bounds the coefficients far tighter, and in rad as well as in degrees (so that a file
@@ -141,10 +142,13 @@ void visit_backbone(A& a, model::BackboneDescription& b, bool continuous) {
                     "G of the rod instead of poisson_ratio (continuous backbones)");
   a.optional_number("free_length_mm", !continuous, b.free_length, 0.0, kMm, kLength,
                     "length over which each rod bends between two disks (bevelled and twin-pivot joints; notes §7: "
-                    "the pitch less the disk's thickness); absent: the pitch");
+                    "the pitch less the disk's thickness); absent: the pitch less the disk's thickness");
   a.optional_number("plateau_stress_mpa", !continuous, b.plateau_stress, 0.0, kMpa, kModulus,
                     "NiTi's plateau stress σ_p: each rod's moment saturates at σ_p·d³/6 (bevelled and twin-pivot "
                     "joints; notes §7: about 450 MPa); absent: linear rods");
+  a.optional_number("strain_limit_pct", true, b.strain_limit, model::kDefaultRodStrainLimit, kPercent, kStrainLimit,
+                    "the rods' recoverable bending strain: a solution whose peak rod strain exceeds it is flagged "
+                    "(NiTi: about 6 %)");
   a.optional_choice("torsion", continuous, b.torsion, model::Torsion::Free, kTorsions,
                     "free: each continuous joint twists (a third coordinate ψ); rigid: no twist coordinate "
                     "(bevelled and twin-pivot joints are always rigid)");

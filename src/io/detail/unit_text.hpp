@@ -31,6 +31,7 @@ inline constexpr Unit kDeg{"°", "deg", "rad", Scale::Degree, 0};
 inline constexpr Unit kGram{"g", "g", "kg", Scale::Decimal, -3};
 inline constexpr Unit kGpa{"GPa", "gpa", "pa", Scale::Decimal, 9};
 inline constexpr Unit kMpa{"MPa", "mpa", "pa", Scale::Decimal, 6};
+inline constexpr Unit kPercent{"%", "pct", "", Scale::Decimal, -2};
 inline constexpr Unit kNewton{"N", "n", "n", Scale::None, 0};
 inline constexpr Unit kAcceleration{"m/s²", "m_s2", "m_s2", Scale::None, 0};
 
