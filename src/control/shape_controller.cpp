@@ -40,6 +40,17 @@ std::vector<Marker> section_end_markers(const model::RobotModel& model) {
 
 std::vector<Marker> tip_markers(const model::RobotModel& model) { return {{model.joint_count(), 0.0}}; }
 
+VectorX cable_compliances(const model::RobotModel& model) {
+  VectorX compliance(model.cable_count());
+  for (int k = 0; k < model.cable_count(); ++k) {
+    const model::Cable& c = model.cables()[k];
+    double length = c.outside_length;
+    for (const model::CablePiece& piece : c.pieces) length += piece.rest_length;
+    compliance[k] = length / c.axial_stiffness;
+  }
+  return compliance;
+}
+
 std::vector<int> every_section(const model::RobotModel& model) {
   std::vector<int> sections;
   for (int s = 0; s < model.section_count(); ++s) sections.push_back(s);
@@ -88,13 +99,7 @@ ShapeController::ShapeController(const model::RobotModel& model, ControllerOptio
   }
   correction_ = VectorX::Zero(model_.dof());
   common_pull_ = VectorX::Zero(model_.cable_count());
-  compliance_.resize(model_.cable_count());
-  for (int k = 0; k < model_.cable_count(); ++k) {
-    const model::Cable& c = model_.cables()[k];
-    double length = c.outside_length;
-    for (const model::CablePiece& piece : c.pieces) length += piece.rest_length;
-    compliance_[k] = length / c.axial_stiffness;
-  }
+  compliance_ = cable_compliances(model_);
   for (const int s : sections) {
     std::vector<int> cables;
     for (int k = 0; k < model_.cable_count(); ++k)
@@ -170,6 +175,53 @@ MatrixX ShapeController::marker_jacobian(const VectorX& q) const {
   return J;
 }
 
+bool ShapeController::clamp_into_box(VectorX& x) const {
+  bool cut = false;
+  for (const int k : numbers_) {
+    const double v = std::clamp(x[k], split_.lower[k], split_.upper[k]);
+    cut |= v != x[k];
+    x[k] = v;
+  }
+  return cut;
+}
+
+Eigen::VectorXd ShapeController::correction_step(const MatrixX& J, const Eigen::VectorXd& e, const VectorX& x,
+                                                 const VectorX& correction, const std::vector<bool>& movable) const {
+  const int n = static_cast<int>(numbers_.size());
+  // A number on its bound that the step would push further out is held there and the step
+  // solved for the others (else the box cuts the step and the rest of it no longer fits e).
+  Eigen::VectorXd c(n);
+  for (int a = 0; a < n; ++a) c[a] = correction[numbers_[a]];
+  Eigen::VectorXd dx;
+  std::vector<bool> held(n, false);
+  if (!movable.empty())
+    for (int a = 0; a < n; ++a) held[a] = !movable[split_.section[numbers_[a]]];
+  for (int pass = 0; pass <= n; ++pass) {  // until no more number is newly held
+    Eigen::MatrixXd Jf = J;
+    for (int a = 0; a < n; ++a)
+      if (held[a]) Jf.col(a).setZero();
+    Eigen::MatrixXd A = Jf.transpose() * Jf;
+    A.diagonal().array() += options_.damping * options_.damping;
+    const Eigen::MatrixXd J_pinv = A.ldlt().solve(Jf.transpose());  // n × 3m
+    Eigen::MatrixXd null_space = Eigen::MatrixXd::Identity(n, n) - J_pinv * Jf;
+    for (int a = 0; a < n; ++a)
+      if (held[a]) null_space.row(a).setZero();
+    dx = options_.gain * (J_pinv * e) - options_.posture_gain * (null_space * c);
+    bool more = false;
+    for (int a = 0; a < n; ++a) {
+      const int k = numbers_[a];
+      const bool out = (x[k] >= split_.upper[k] && dx[a] > 0) || (x[k] <= split_.lower[k] && dx[a] < 0);
+      if (out && !held[a]) held[a] = more = true;
+    }
+    if (!more) break;
+  }
+  for (int a = 0; a < n; ++a)
+    if (held[a]) dx[a] = 0.0;
+  const double largest = dx.size() > 0 ? dx.cwiseAbs().maxCoeff() : 0.0;
+  if (largest > options_.max_step) dx *= options_.max_step / largest;
+  return dx;
+}
+
 TrackingResult ShapeController::track(ArmPlant& plant, const VectorX& x_ref, const VectorX& u_ff,
                                       const statics::Load& load, const std::vector<Vector3>& targets_in,
                                       const MoveObserver& on_move, const std::vector<bool>& movable) {
@@ -186,18 +238,9 @@ TrackingResult ShapeController::track(ArmPlant& plant, const VectorX& x_ref, con
     throw InvalidArgument("controller: the commanded configuration numbers are not finite or do not fit the robot");
 
   TrackingResult r;
-  const int m = static_cast<int>(markers_.size()), n = static_cast<int>(numbers_.size());
+  const int m = static_cast<int>(markers_.size());
   kinematics::KinematicsResult kin;
   Eigen::VectorXd e(3 * m);
-  auto clamp_into_box = [&](VectorX& x) {
-    bool cut = false;
-    for (const int k : numbers_) {
-      const double v = std::clamp(x[k], split_.lower[k], split_.upper[k]);
-      cut |= v != x[k];
-      x[k] = v;
-    }
-    return cut;
-  };
   VectorX x = x_ref + correction_;
   r.saturated = clamp_into_box(x);
   const VectorX base = u_ff + kinematics::cable_length_changes(model_, split_.joints(x_ref));
@@ -234,39 +277,8 @@ TrackingResult ShapeController::track(ArmPlant& plant, const VectorX& x_ref, con
     }
     if (cycle + 1 == options_.max_cycles) break;
     if (close) continue;  // only the tension floor's pull to make
-    const Eigen::MatrixXd J = marker_jacobian(q);
-    // A number on its bound that the step would push further out is held there and the step
-    // solved for the others (else the box cuts the step and the rest of it no longer fits e).
-    Eigen::VectorXd c(n);
-    for (int a = 0; a < n; ++a) c[a] = correction_[numbers_[a]];
-    Eigen::VectorXd dx;
-    std::vector<bool> held(n, false);
-    if (!movable.empty())
-      for (int a = 0; a < n; ++a) held[a] = !movable[split_.section[numbers_[a]]];
-    for (int pass = 0; pass <= n; ++pass) {  // until no more number is newly held
-      Eigen::MatrixXd Jf = J;
-      for (int a = 0; a < n; ++a)
-        if (held[a]) Jf.col(a).setZero();
-      Eigen::MatrixXd A = Jf.transpose() * Jf;
-      A.diagonal().array() += options_.damping * options_.damping;
-      const Eigen::MatrixXd J_pinv = A.ldlt().solve(Jf.transpose());  // n × 3m
-      Eigen::MatrixXd null_space = Eigen::MatrixXd::Identity(n, n) - J_pinv * Jf;
-      for (int a = 0; a < n; ++a)
-        if (held[a]) null_space.row(a).setZero();
-      dx = options_.gain * (J_pinv * e) - options_.posture_gain * (null_space * c);
-      bool more = false;
-      for (int a = 0; a < n; ++a) {
-        const int k = numbers_[a];
-        const bool out = (x[k] >= split_.upper[k] && dx[a] > 0) || (x[k] <= split_.lower[k] && dx[a] < 0);
-        if (out && !held[a]) held[a] = more = true;
-      }
-      if (!more) break;
-    }
-    for (int a = 0; a < n; ++a)
-      if (held[a]) dx[a] = 0.0;
-    const double largest = dx.cwiseAbs().maxCoeff();
-    if (largest > options_.max_step) dx *= options_.max_step / largest;
-    for (int a = 0; a < n; ++a) x[numbers_[a]] += dx[a];
+    const Eigen::VectorXd dx = correction_step(marker_jacobian(q), e, x, correction_, movable);
+    for (int a = 0; a < static_cast<int>(numbers_.size()); ++a) x[numbers_[a]] += dx[a];
     r.saturated |= clamp_into_box(x);
   }
   if (r.status == TrackingStatus::NotMet)

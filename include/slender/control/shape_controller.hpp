@@ -52,6 +52,9 @@ std::vector<Marker> section_end_markers(const model::RobotModel& model);
 /// The tip alone: the centre of the last disk.
 std::vector<Marker> tip_markers(const model::RobotModel& model);
 
+/// Per cable: its stretch per newton, straight, inside and outside the arm (length/EA) [m/N].
+VectorX cable_compliances(const model::RobotModel& model);
+
 /// Every section, 0-based, for ControllerOptions::sections (the default corrects the tip sections only).
 std::vector<int> every_section(const model::RobotModel& model);
 
@@ -122,6 +125,19 @@ class ShapeController {
   /// ∂(marker positions)/∂(corrected numbers) at joint angles q through the even split
   /// (3·markers × corrected numbers, in corrected_numbers() order) [m/rad].
   MatrixX marker_jacobian(const VectorX& q) const;
+
+  /// One damped-least-squares step of the correction (see the header), per corrected number in
+  /// corrected_numbers() order [rad]: for marker errors e (targets − measured, 3 per marker) [m]
+  /// with J = marker_jacobian(), at the commanded numbers x whose accumulated correction is
+  /// `correction` (both per configuration number). A number on its box that the step would push
+  /// further out, or one of a section not `movable` (empty: all movable), is held and the step
+  /// solved for the others; the step is scaled so that no number moves more than max_step.
+  Eigen::VectorXd correction_step(const MatrixX& J, const Eigen::VectorXd& e, const VectorX& x,
+                                  const VectorX& correction, const std::vector<bool>& movable = {}) const;
+  /// Puts the corrected numbers of x back into their interlock box; true when one was cut.
+  bool clamp_into_box(VectorX& x) const;
+  /// The even split of the configuration numbers onto the joints.
+  const kinematics::EvenSplitMap& split() const { return split_; }
 
   /// The accumulated correction of every number (zero for those not corrected) [rad].
   const VectorX& correction() const { return correction_; }

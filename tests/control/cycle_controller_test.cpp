@@ -1,0 +1,206 @@
+// The per-cycle controller against fake packs with known linear dynamics: the designed decay
+// rates, no allocation inside update(), the same outputs from the same inputs.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include "slender/control/cycle_controller.hpp"
+#include "slender/control/shape_controller.hpp"
+#include "slender/core/error.hpp"
+#include "slender/kinematics/configuration.hpp"
+#include "test_support.hpp"
+
+// GCC pairs the replaced operators' malloc and free across inlining and warns; they do match.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
+// Every allocation of this test binary is counted (the controller's update() must make none).
+namespace {
+std::atomic<long> g_allocations{0};
+}
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace slender::control {
+namespace {
+
+const model::RobotModel& robot() { return test::default_robot(); }
+
+/// The reference of a shape with every cable at `tension` and at displacement `u`.
+void fill_reference(ControlInput& in, double u, double tension) {
+  in.reference.numbers = kinematics::configuration_numbers(robot(), kinematics::cc_configuration(robot(), 0.564));
+  in.reference.displacements.setConstant(u);
+  in.reference.tensions.setConstant(tension);
+}
+
+CycleControllerOptions position_only() {
+  CycleControllerOptions o;
+  o.spare_margin = 0.0;  // every cable on position
+  o.position_deadband = 0.0;  // the loop's law alone, down to round-off
+  return o;
+}
+
+// An ideal drive (the commanded speed at once, u' = v) under v = k_p·(u_ref − u): the error falls
+// by (1 − k_p·T) per cycle.
+TEST(CycleController, APositionErrorDecaysAtTheDesignedRateOnAnIntegratingDrive) {
+  CycleController controller(robot(), position_only());
+  ControlInput in = controller.make_input();
+  ControlOutput out = controller.make_output();
+  const double e0 = 50e-6;  // within the speed limit: k_p·e0 = 10 mm/s
+  fill_reference(in, 0.010, 20.0);
+  in.encoders.setConstant(0.010 - e0);
+  in.load_cells.setConstant(20.0);
+  controller.reset(in);
+  const double T = controller.options().period, rate = 1.0 - controller.options().position_gain * T;
+  for (int cycle = 0; cycle < 40; ++cycle) {
+    ASSERT_EQ(controller.update(in, out), StepStatus::Working);
+    for (int k = 0; k < robot().cable_count(); ++k) {
+      ASSERT_EQ(out.commands[k].mode, CommandMode::Position);
+      in.encoders[k] += T * out.commands[k].velocity;
+    }
+    const double expected = e0 * std::pow(rate, cycle + 1);
+    for (int k = 0; k < robot().cable_count(); ++k) ASSERT_NEAR(0.010 - in.encoders[k], expected, 1e-12) << cycle;
+  }
+}
+
+// A spare cable on tension against a cable of stiffness EA/L (T = T0 + EA/L·(u − u0)): the tension
+// error falls by (1 − T/τ_T) per cycle.
+TEST(CycleController, ASpareCablesTensionErrorDecaysAtTheDesignedRate) {
+  CycleControllerOptions o;
+  o.spare_margin = 1.02;     // spares on tension
+  o.tension_deadband = 0.0;  // the loop's law alone
+  CycleController controller(robot(), o);
+  ControlInput in = controller.make_input();
+  ControlOutput out = controller.make_output();
+  fill_reference(in, 0.0, 30.0);
+  // Per section, its first cable held at its pretension: the spare.
+  std::vector<int> spares;
+  for (int s = 0; s < robot().section_count(); ++s)
+    for (int k = 0; k < robot().cable_count(); ++k)
+      if (robot().cables()[k].section == s) {
+        in.reference.tensions[k] = robot().cables()[k].pretension;
+        spares.push_back(k);
+        break;
+      }
+  in.encoders.setZero();
+  in.load_cells = in.reference.tensions;
+  for (const int k : spares) in.load_cells[k] -= 1.0;  // each spare 1 N low
+  controller.reset(in);
+  const VectorX stiffness = cable_compliances(robot()).cwiseInverse();
+  const double T = controller.options().period, rate = 1.0 - T / controller.options().tension_time_constant;
+  for (int cycle = 0; cycle < 60; ++cycle) {
+    ASSERT_EQ(controller.update(in, out), StepStatus::Working);
+    for (const int k : spares) {
+      ASSERT_EQ(out.commands[k].mode, CommandMode::Tension);
+      in.load_cells[k] += stiffness[k] * T * out.commands[k].velocity;
+      ASSERT_NEAR(in.reference.tensions[k] - in.load_cells[k], std::pow(rate, cycle + 1), 1e-9) << cycle;
+    }
+  }
+  EXPECT_EQ(static_cast<int>(spares.size()), robot().section_count());
+}
+
+TEST(CycleController, UpdateMakesNoAllocation) {
+  CycleController controller(robot(), CycleControllerOptions{});
+  ControlInput in = controller.make_input();
+  ControlOutput out = controller.make_output();
+  fill_reference(in, 0.001, 5.0);
+  in.load_cells.setConstant(5.0);
+  controller.reset(in);
+  // A slow step between (it may allocate): its δu is then blended in by update().
+  in.markers.valid = true;
+  for (size_t i = 0; i < in.markers.p_BM.size(); ++i) in.markers.p_BM[i] = controller.targets()[i] + Vector3(0, 0, -2e-3);
+  (void)controller.slow_step(in);
+  const long before = g_allocations.load();
+  for (int cycle = 0; cycle < 1000; ++cycle) {
+    in.encoders.array() += 1e-7;
+    in.reference.displacements.array() += 1e-7;
+    (void)controller.update(in, out);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  // The counter does count: a vector's allocation is seen.
+  const long counted = g_allocations.load();
+  std::vector<double>* probe = new std::vector<double>(100);
+  EXPECT_GE(g_allocations.load() - counted, 2);
+  delete probe;
+  EXPECT_TRUE(controller.correction().cwiseAbs().maxCoeff() > 0.0);
+}
+
+// The same inputs, slow steps at the same cycles: the same commands, bit for bit.
+TEST(CycleController, TheSameInputsGiveTheSameCommands) {
+  auto run = [](std::vector<std::vector<double>>& velocities) {
+    CycleController controller(robot(), CycleControllerOptions{});
+    ControlInput in = controller.make_input();
+    ControlOutput out = controller.make_output();
+    fill_reference(in, 0.0, 10.0);
+    in.load_cells.setConstant(10.0);
+    controller.reset(in);
+    in.markers.valid = true;
+    for (int cycle = 0; cycle < 300; ++cycle) {
+      // A fake arm: the markers sag by less as the correction grows.
+      const double sag = 3e-3 * std::exp(-cycle / 100.0);
+      for (size_t i = 0; i < in.markers.p_BM.size(); ++i) in.markers.p_BM[i] = controller.targets()[i] + Vector3(0, 0, -sag);
+      if (controller.is_slow_cycle(cycle)) (void)controller.slow_step(in);
+      (void)controller.update(in, out);
+      std::vector<double> v;
+      for (const MotorCommand& c : out.commands) {
+        v.push_back(c.velocity);
+        in.encoders[&c - out.commands.data()] += 1e-3 * c.velocity;
+      }
+      velocities.push_back(v);
+    }
+  };
+  std::vector<std::vector<double>> a, b;
+  run(a);
+  run(b);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a, b);
+  double moved = 0;
+  for (const auto& row : a)
+    for (const double v : row) moved = std::max(moved, std::abs(v));
+  EXPECT_GT(moved, 0.0);  // the slow loop did act
+}
+
+TEST(CycleController, BadInputIsAStatusNotAThrow) {
+  CycleController controller(robot(), CycleControllerOptions{});
+  ControlInput in = controller.make_input();
+  ControlOutput out = controller.make_output();
+  fill_reference(in, 0.0, 10.0);
+  controller.reset(in);
+  in.encoders[3] = std::nan("");
+  EXPECT_EQ(controller.update(in, out), StepStatus::InvalidInput);
+  for (const MotorCommand& c : out.commands) EXPECT_EQ(c.velocity, 0.0);
+  in.encoders[3] = 0.0;
+  in.reference.numbers[0] = 10.0;  // beyond its interlock
+  EXPECT_EQ(controller.update(in, out), StepStatus::InvalidInput);
+  EXPECT_EQ(controller.diagnostics().invalid_inputs, 2);
+  EXPECT_THROW(controller.reset(in), InvalidArgument);
+}
+
+TEST(CycleController, RefusesAPeriodBelowFiftyMicroseconds) {
+  CycleControllerOptions o;
+  o.period = 0.0;
+  EXPECT_THROW(CycleController(robot(), o), InvalidArgument);
+  o.period = 49e-6;
+  EXPECT_THROW(CycleController(robot(), o), InvalidArgument);
+  o.period = 50e-6;
+  EXPECT_NO_THROW(CycleController(robot(), o));
+}
+
+}  // namespace
+}  // namespace slender::control
