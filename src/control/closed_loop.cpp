@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "slender/control/reference.hpp"
 #include "slender/core/error.hpp"
 #include "slender/core/units.hpp"
 
@@ -42,11 +43,7 @@ ClosedLoopResult run_closed_loop(const planning::InsertionPlanner& planner, cons
   while (plan.steps[begin].feed < options.from_feed - 1e-9) ++begin;
   // The arm starts at rest in the first step's equilibrium, solved on its own motor displacements.
   const planning::InsertionStep& first = plan.steps[begin];
-  statics::StaticsResult start;
-  start.joint_angles = first.statics_joint_angles;
-  start.tensions = first.tensions;
-  start = statics::solve_forward_displacement(model, first.displacements, planner.step_load(first.feed),
-                                              first.directions, start, options.plant.statics);
+  const statics::StaticsResult start = at_rest(planner, first, options.plant.statics);
   ClosedLoopResult result;
   result.markers = controller.markers();
   if (!start.is_converged()) {

@@ -1,0 +1,130 @@
+#include "slender/control/reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "slender/core/error.hpp"
+#include "slender/kinematics/configuration.hpp"
+#include "slender/statics/solvers.hpp"
+
+namespace slender::control {
+
+HoldReference::HoldReference(const model::RobotModel& model, VectorX numbers, VectorX displacements, VectorX tensions,
+                             statics::Load load, std::int64_t cycles)
+    : load_(std::move(load)), cycles_(cycles) {
+  if (numbers.size() != model.dof() || displacements.size() != model.cable_count() ||
+      tensions.size() != model.cable_count())
+    throw InvalidArgument("hold reference: the numbers, displacements or tensions do not fit the robot");
+  if (cycles < 1) throw InvalidArgument(fmt::format("hold reference: {} cycles", cycles));
+  reference_.numbers = std::move(numbers);
+  reference_.displacements = std::move(displacements);
+  reference_.tensions = std::move(tensions);
+  reference_.movable.assign(model.section_count(), true);
+}
+
+void HoldReference::reference(std::int64_t, ControlReference& reference) const {
+  reference.numbers = reference_.numbers;
+  reference.displacements = reference_.displacements;
+  reference.tensions = reference_.tensions;
+  std::copy(reference_.movable.begin(), reference_.movable.end(), reference.movable.begin());
+  reference.feed = 0.0;
+}
+
+statics::StaticsResult at_rest(const planning::InsertionPlanner& planner, const planning::InsertionStep& step,
+                               const statics::Options& options) {
+  statics::StaticsResult start;
+  start.joint_angles = step.statics_joint_angles;
+  start.tensions = step.tensions;
+  return statics::solve_forward_displacement(planner.model(), step.displacements, planner.step_load(step.feed),
+                                             step.directions, start, options);
+}
+
+PlanReference::PlanReference(const planning::InsertionPlanner& planner, const planning::InsertionResult& plan,
+                             PlayDirection direction, std::int64_t cycles_per_step, std::int64_t hold_cycles,
+                             double from_feed)
+    : planner_(planner), plan_(plan), direction_(direction), cycles_per_step_(cycles_per_step), hold_cycles_(hold_cycles) {
+  if (cycles_per_step < 1) throw InvalidArgument(fmt::format("plan reference: {} cycles per step", cycles_per_step));
+  if (hold_cycles < 0) throw InvalidArgument(fmt::format("plan reference: {} hold cycles", hold_cycles));
+  // A plan that stopped early may end in a step whose statics failed: it is played up to there.
+  size_t playable = plan.steps.size();
+  if (playable > 0 && !plan.is_complete() && !plan.steps.back().has_statics) --playable;
+  if (playable == 0) throw InvalidArgument("plan reference: the plan has no step with statics");
+  for (size_t i = 0; i < playable; ++i)
+    if (!plan.steps[i].has_statics)
+      throw InvalidArgument(fmt::format("plan reference: plan step {} (feed {:.1f} mm) has no statics; the loop needs "
+                                        "the feedforward of every step",
+                                        plan.steps[i].index, plan.steps[i].feed * 1e3));
+  std::vector<int> steps;
+  for (size_t i = 0; i < playable; ++i)
+    if (plan.steps[i].feed >= from_feed - 1e-9) steps.push_back(static_cast<int>(i));
+  if (steps.empty())
+    throw InvalidArgument(fmt::format("plan reference: the start feed {:.1f} mm is past the plan's end ({:.1f} mm)",
+                                      from_feed * 1e3, plan.steps[playable - 1].feed * 1e3));
+  if (direction == PlayDirection::Retract) std::reverse(steps.begin(), steps.end());
+  order_ = std::move(steps);
+  cycles_ = static_cast<std::int64_t>(order_.size() - 1) * cycles_per_step_ + hold_cycles_ + 1;
+  const planning::Path& path = planner.path();
+  port_arc_ = (planner.scene().port.inner_end_W() - path.point(0.0)).dot(path.tangent(0.0));
+  tool_arc_ = planner.disk_arcs().back();
+  const model::RobotModel& model = planner.model();
+  section_end_arc_.resize(model.section_count());
+  for (int s = 0; s < model.section_count(); ++s) {
+    const model::Section& section = model.sections()[s];
+    section_end_arc_[s] = planner.disk_arcs()[section.first_joint + section.joint_count];
+  }
+}
+
+const planning::InsertionStep& PlanReference::first_step() const { return plan_.steps[order_.front()]; }
+
+void PlanReference::locate(std::int64_t cycle, int& segment, double& t) const {
+  const std::int64_t last = static_cast<std::int64_t>(order_.size()) - 1;
+  const std::int64_t played = std::clamp<std::int64_t>(cycle, 0, last * cycles_per_step_);
+  segment = static_cast<int>(std::min<std::int64_t>(played / cycles_per_step_, std::max<std::int64_t>(last - 1, 0)));
+  t = last == 0 ? 0.0 : static_cast<double>(played - segment * cycles_per_step_) / static_cast<double>(cycles_per_step_);
+}
+
+double PlanReference::feed(std::int64_t cycle) const {
+  int s;
+  double t;
+  locate(cycle, s, t);
+  const double a = plan_.steps[order_[s]].feed;
+  const double b = order_.size() > 1 ? plan_.steps[order_[s + 1]].feed : a;
+  return a + t * (b - a);
+}
+
+void PlanReference::reference(std::int64_t cycle, ControlReference& reference) const {
+  int s;
+  double t;
+  locate(cycle, s, t);
+  const planning::InsertionStep& a = plan_.steps[order_[s]];
+  const planning::InsertionStep& b = order_.size() > 1 ? plan_.steps[order_[s + 1]] : a;
+  // Written element by element: the reference is assigned every cycle without allocating.
+  for (int k = 0; k < reference.numbers.size(); ++k) reference.numbers[k] = a.numbers[k] + t * (b.numbers[k] - a.numbers[k]);
+  for (int k = 0; k < reference.displacements.size(); ++k) {
+    reference.displacements[k] = a.displacements[k] + t * (b.displacements[k] - a.displacements[k]);
+    reference.tensions[k] = a.tensions[k] + t * (b.tensions[k] - a.tensions[k]);
+  }
+  reference.feed = a.feed + t * (b.feed - a.feed);
+  for (size_t sec = 0; sec < reference.movable.size(); ++sec)
+    reference.movable[sec] = reference.feed + section_end_arc_[sec] >= port_arc_;
+}
+
+statics::Load PlanReference::load(std::int64_t cycle) const { return planner_.step_load(feed(cycle)); }
+
+bool PlanReference::is_judged(std::int64_t cycle) const { return feed(cycle) + tool_arc_ >= port_arc_; }
+
+const char* PlanReference::stretch(std::int64_t cycle) const {
+  if (cycle > static_cast<std::int64_t>(order_.size() - 1) * cycles_per_step_)
+    return direction_ == PlayDirection::Insert ? "work site" : "out";
+  const double sigma = feed(cycle) + tool_arc_;
+  if (sigma < port_arc_) return "port";
+  const planning::Path& path = planner_.path();
+  const std::string& name = path.pieces()[path.piece_at(sigma)].name;
+  if (name == "c-turn") return "c-turn";
+  if (name == "mid-line C") return "C";
+  return "port";
+}
+
+}  // namespace slender::control
