@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "control_cycle.hpp"
 #include "planning_support.hpp"
 #include "slender/control/closed_loop.hpp"
 #include "slender/io/control_output.hpp"
@@ -24,10 +25,19 @@ struct LoopOptions {
   double posture_gain = control::ControllerOptions{}.posture_gain;
   double tension_floor = control::ControllerOptions{}.tension_floor;
   std::string plant = "flip";  ///< flip | stick: the simulated arm's friction (control::PlantOptions::stick_slip)
+  std::string loop = "settled";  ///< settled (ShapeController::track) | cycle (CycleController on the simulated pack)
+  CycleFlags cycle;
 };
 
-void add_loop_options(CLI::App& app, LoopOptions& o, int default_cycles) {
+void add_loop_options(CLI::App& app, LoopOptions& o, int default_cycles, bool play) {
   o.cycles = default_cycles;
+  app.add_option("--loop", o.loop,
+                 "settled: every correction waits for the arm to settle (a statics solve per cycle); cycle: the per-cycle "
+                 "controller at a fixed period against the simulated motor pack (encoders, load cells, motor dynamics), "
+                 "the correction in a slower loop (docs/control.md)")
+      ->check(CLI::IsMember({"settled", "cycle"}))
+      ->capture_default_str();
+  add_cycle_flags(app, o.cycle, play);
   app.add_option("--measure", o.measure,
                  "What the loop measures: tool (a tracked tool: the last disk's centre and a point 50 mm ahead on "
                  "its axis), tip (the last disk's centre) or section-ends (the last disk of every tip section, a "
@@ -39,13 +49,17 @@ void add_loop_options(CLI::App& app, LoopOptions& o, int default_cycles) {
                  "then has to be made up by the tip)")
       ->check(CLI::IsMember({"all", "tip"}))
       ->capture_default_str();
-  app.add_option("--cycles", o.cycles, "Plant moves per command, the feedforward move included")
+  app.add_option("--cycles", o.cycles,
+                 "settled: plant moves per command, the feedforward move included; cycle: slow-loop updates per plan step "
+                 "(insert: a step lasts cycles × --slow-every periods, which sets the feed speed) or in the whole hold")
       ->check(in_range(1, 1000))
       ->capture_default_str();
-  app.add_option("--tolerance-mm", o.tolerance_mm, "A command is met when every measured disk is this close [mm]")
+  app.add_option("--tolerance-mm", o.tolerance_mm,
+                 "settled: a command is met when every measured disk is this close [mm]; cycle: the slow loop's dead band "
+                 "(no correction while every marker is this close) and the hold's criterion at its end")
       ->check(positive())
       ->capture_default_str();
-  app.add_option("--gain", o.gain, "Share of the least-squares correction applied per cycle (0…1]")
+  app.add_option("--gain", o.gain, "Share of the least-squares correction applied per cycle (settled) or per slow-loop update (cycle) (0…1]")
       ->check(in_range(1e-6, 1.0))
       ->capture_default_str();
   app.add_option("--posture-gain", o.posture_gain,
@@ -53,7 +67,8 @@ void add_loop_options(CLI::App& app, LoopOptions& o, int default_cycles) {
       ->check(in_range(0.0, 1.0))
       ->capture_default_str();
   app.add_option("--tension-floor", o.tension_floor,
-                 "Keep every corrected section's cables at or above this share of their pretension (0: off)")
+                 "(settled) Keep every corrected section's cables at or above this share of their pretension (0: off); "
+                 "the cycle loop holds each section's spare cable on its load cell instead")
       ->check(in_range(0.0, 10.0))
       ->capture_default_str();
   app.add_option("--plant", o.plant,
@@ -85,6 +100,7 @@ struct HoldOptions {
   LoadOptions load;
   LoopOptions loop;
   std::string plot;
+  std::string out_dir;  ///< (--loop cycle) the cycle log, its sidecar, the report, the plot
 };
 
 int control_hold(const HoldOptions& o, std::ostream& out, std::ostream& err) {
@@ -94,6 +110,13 @@ int control_hold(const HoldOptions& o, std::ostream& out, std::ostream& err) {
       configuration.shape.empty())
     configuration.shape = "cc";
   const VectorX q = resolve_configuration(model, configuration);
+  if (o.loop.loop == "cycle") {
+    LoopOptions loop = o.loop;
+    loop.cycle.out_dir = o.out_dir;
+    return control_hold_cycle(model, kinematics::sections_from_joints(model, q), resolve_load(model, o.load, err),
+                              resolve_friction(model, o.load), loop_options(model, o.loop), o.loop.cycles, loop.cycle,
+                              o.robot.json, out, err);
+  }
   const auto hold = control::hold_shape(model, kinematics::sections_from_joints(model, q), resolve_load(model, o.load, err),
                                         resolve_friction(model, o.load), loop_options(model, o.loop));
   if (o.robot.json)
@@ -116,6 +139,7 @@ struct InsertOptions {
   bool keep_c_offset = false;
   std::string out_dir;
   double table_every_mm = 50.0;
+  bool retract = false;  ///< control retract: the plan played back from its end (per-cycle loop)
 };
 
 int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& err) {
@@ -134,6 +158,17 @@ int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& e
   const planning::InsertionResult plan = s->planner->insert();
   const planning::PlanSummary open_loop = planning::summarize(model, plan);
   auto options = loop_options(model, o.loop);
+  if (o.retract && o.loop.loop != "cycle")
+    throw InvalidArgument("--loop settled: control retract runs the per-cycle controller only (--loop cycle)");
+  if (o.loop.loop == "cycle" || o.retract) {
+    if (!plan.is_complete()) err << "slender: the plan stopped early, the loop plays it to there: " << plan.message << "\n";
+    LoopOptions loop = o.loop;
+    loop.cycle.out_dir = o.out_dir;
+    const int code = control_play_cycle(*s->planner, plan, o.retract ? control::PlayDirection::Retract : control::PlayDirection::Insert,
+                                        units::mm_to_m(o.from_feed_mm), options, o.loop.cycles, loop.cycle, o.planning.robot.json,
+                                        out, err);
+    return plan.is_complete() ? code : kExitAnswerNo;
+  }
   options.from_feed = units::mm_to_m(o.from_feed_mm);
   options.progress = [&err](int step, int count) {
     if (step % 100 == 0 && step > 0 && step < count) err << fmt::format("slender: closed loop, step {} of {}\n", step, count);
@@ -177,8 +212,11 @@ void register_control_command(CLI::App& app, Action& action) {
   add_robot_options(*hold, h->robot);
   add_configuration_options(*hold, h->configuration);
   add_load_options(*hold, h->load);
-  add_loop_options(*hold, h->loop, 30);
-  hold->add_option("--plot", h->plot, "Write the error against the control cycle as SVG here");
+  add_loop_options(*hold, h->loop, 30, false);
+  hold->add_option("--plot", h->plot, "Write the error against the control cycle as SVG here (--loop settled)");
+  hold->add_option("--out", h->out_dir,
+                   "(--loop cycle) Write the cycle log (cycle-log.csv, its sidecar cycle-log.json), the report "
+                   "(control-cycle.json) and the tool's error against time (tool-error.svg) here");
   on_chosen(*hold, action, h, control_hold);
 
   auto i = std::make_shared<InsertOptions>();
@@ -187,7 +225,7 @@ void register_control_command(CLI::App& app, Action& action) {
                 "feedforward corrected from the measured disks; exit 1 on a collision, a rated load exceeded or an arm "
                 "that finds no equilibrium (the steps up to there are still written)");
   add_planning_options(*insert, i->planning, PlanningFlags::ClosedLoop);
-  add_loop_options(*insert, i->loop, control::ControllerOptions{}.max_cycles);
+  add_loop_options(*insert, i->loop, control::ControllerOptions{}.max_cycles, true);
   insert->add_option("--from-feed-mm", i->from_feed_mm,
                      "Start the loop at this feed [mm], the arm at rest in the plan's open-loop equilibrium there (the "
                      "plan is still made from 0)")
@@ -195,10 +233,30 @@ void register_control_command(CLI::App& app, Action& action) {
   insert->add_flag("--keep-c-offset", i->keep_c_offset,
                    "Plan on the scene's C offset (c_path) rather than on the liner mid-line; the loop then holds the "
                    "arm on the offset C");
-  insert->add_option("--out", i->out_dir, "Write the closed loop's steps CSV, summary JSON and SVG plots here");
+  insert->add_option("--out", i->out_dir,
+                     "Write the closed loop's steps CSV, summary JSON and SVG plots here (--loop settled); the cycle log, "
+                     "its sidecar, the report and the plot (--loop cycle)");
   insert->add_option("--table-every-mm", i->table_every_mm, "Rows of the step table every this many mm")
       ->check(positive());
   on_chosen(*insert, action, i, control_insert);
+
+  auto r = std::make_shared<InsertOptions>();
+  r->retract = true;
+  r->loop.loop = "cycle";
+  auto* retract = control->add_subcommand(
+      "retract", "Plan the insertion (as navigate) and play it backward from full insertion (or --to-feed-mm) to the port "
+                 "with the per-cycle controller on the simulated motor pack, then hold; exit 1 when the tool leaves the "
+                 "plan by more than --tool-limit-mm past the port, a cable goes over its rated load or slack, or the arm "
+                 "finds no equilibrium");
+  add_planning_options(*retract, r->planning, PlanningFlags::ClosedLoop);
+  add_loop_options(*retract, r->loop, control::ControllerOptions{}.max_cycles, true);
+  retract->add_option("--from-feed-mm", r->from_feed_mm, "Play back to this feed [mm] (the plan is still made from 0)")
+      ->check(non_negative());
+  retract->add_flag("--keep-c-offset", r->keep_c_offset, "Plan on the scene's C offset (c_path) rather than on the liner mid-line");
+  retract->add_option("--out", r->out_dir, "Write the cycle log, its sidecar, the report and the plot here");
+  on_chosen(*retract, action, r, control_insert);
+
+  register_control_replay(*control, action);
 }
 
 }  // namespace slender::cli

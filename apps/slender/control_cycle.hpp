@@ -1,0 +1,48 @@
+#pragma once
+// The per-cycle controller's side of `slender control` (cmd_control_cycle.cpp): the flags every
+// per-cycle run takes, the hold and the insertion played forward or back, the replay of a log.
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+#include "cli.hpp"
+#include "planning_support.hpp"
+#include "slender/control/closed_loop.hpp"
+#include "slender/control/reference.hpp"
+
+namespace slender::cli {
+
+/// The per-cycle run's settings as the user gives them.
+struct CycleFlags {
+  double period_us = control::CycleControllerOptions{}.period * 1e6;
+  int slow_every = control::CycleControllerOptions{}.slow_every;
+  double max_speed_mm_s = control::CycleControllerOptions{}.max_speed * 1e3;
+  double tool_limit_mm = 2.0;  ///< the mission's criterion: the tool this close to the plan's at every solve
+  double hold_s = 2.0;         ///< insert/retract: the hold at the end of the play [s]
+  int log_every = 1;           ///< a row of the cycle log every this many cycles
+  std::uint64_t seed = 1;
+  double marker_noise_mm = 0.0;
+  std::string spares = "position";  ///< tension | position: how each section's spare cable is commanded
+  std::string out_dir;
+};
+void add_cycle_flags(CLI::App& app, CycleFlags& flags, bool play);
+
+/// The controller's options from the loop's (shape correction) and the cycle flags.
+control::CycleControllerOptions cycle_options(const control::ClosedLoopOptions& loop, const CycleFlags& flags);
+
+/// `control hold --loop cycle`: the shape held for `slow_updates` slow-loop updates.
+int control_hold_cycle(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,
+                       const statics::Load& load, const std::vector<statics::FrictionDirection>& directions,
+                       const control::ClosedLoopOptions& loop, int slow_updates, const CycleFlags& flags, bool json,
+                       std::ostream& out, std::ostream& err);
+
+/// `control insert --loop cycle` and `control retract`: the plan played at `slow_updates` slow
+/// updates per step, then held.
+int control_play_cycle(const planning::InsertionPlanner& planner, const planning::InsertionResult& plan,
+                       control::PlayDirection direction, double from_feed, const control::ClosedLoopOptions& loop,
+                       int slow_updates, const CycleFlags& flags, bool json, std::ostream& out, std::ostream& err);
+
+/// Registers `control replay LOG` under `control`.
+void register_control_replay(CLI::App& control, Action& action);
+
+}  // namespace slender::cli
