@@ -73,6 +73,10 @@ SAMPLES = [
     ("patch", ["reach", "--patch", "--json"], {0}, True),
     ("hold", ["control", "hold", "--shape", "cc", "--json"], {0}, False),
     ("insert", ["control", "insert", "--to-feed-mm", "30", "--out", "{out}/loop", "--json"], {0}, False),
+    ("hold-cycle", ["control", "hold", "--loop", "cycle", "--out", "{out}/cycle", "--json"], {0}, False),
+    ("replay", ["control", "replay", "{work}/hold-cycle/cycle/cycle-log.csv", "--json"], {0}, False),
+    ("insert-cycle", ["control", "insert", "--loop", "cycle", "--to-feed-mm", "20", "--log-every", "50", "--out",
+                      "{out}/cycle", "--json"], {0}, False),
     ("mission-partial", ["mission", "--to-feed-mm", "80", "--out", "{out}/mission", "--json"], {1}, False),
     ("mission", ["mission", "--out", "{out}/mission", "--json"], {0}, True),
     ("urdf-report", ["export", "urdf", "--report", "--json"], {0}, False),
@@ -107,6 +111,9 @@ TITLES = {  # schema → what writes it
     "slender.mission/1": "slender mission --json and out/mission/summary.json",
     "slender.control-hold/1": "slender control hold --json",
     "slender.control-insert/1": "slender control insert --json and --out DIR/closed-loop.json",
+    "slender.control-cycle/1": "slender control hold|insert --loop cycle, control retract --json and --out DIR/control-cycle.json: the per-cycle controller's run",
+    "slender.cycle-log/1": "control hold|insert --loop cycle, control retract --out DIR/cycle-log.json: the cycle log's sidecar (controller options, slow-loop updates)",
+    "slender.control-replay/1": "slender control replay LOG --json: the controller re-run on a cycle log's inputs",
     "slender.closed-loop-steps/1": "control insert --out DIR/closed-loop-steps.json: the loop's steps as a plan's (slender view --plan plays it)",
     "slender.export-urdf-report/1": "slender export urdf --report --json: hinge chain against the arc step",
     "slender.export-frames/1": "slender export frames --json: disk frames, n×16",
@@ -115,7 +122,7 @@ TITLES = {  # schema → what writes it
 }
 
 UNITS = [  # key suffix → what its numbers are
-    ("_nm_per_rad", "newton metres per radian"), ("_n_per_m", "newtons per metre"),
+    ("_m_per_s", "metres per second"), ("_per_s", "per second"), ("_nm_per_rad", "newton metres per radian"), ("_n_per_m", "newtons per metre"),
     ("_mm_s", "millimetres per second"), ("_m_s2", "metres per second squared"), ("_mm", "millimetres"),
     ("_m", "metres"), ("_rad", "radians"), ("_deg", "degrees"), ("_nm", "newton metres"), ("_n", "newtons"),
     ("_kg", "kilograms"), ("_g", "grams"), ("_s", "seconds"), ("_hz", "hertz"), ("_pct", "per cent"),

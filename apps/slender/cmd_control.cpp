@@ -26,6 +26,7 @@ struct LoopOptions {
   double tension_floor = control::ControllerOptions{}.tension_floor;
   std::string plant = "flip";  ///< flip | stick: the simulated arm's friction (control::PlantOptions::stick_slip)
   std::string loop = "settled";  ///< settled (ShapeController::track) | cycle (CycleController on the simulated pack)
+  CLI::Option* tension_floor_option = nullptr;  ///< whether --tension-floor was given (cycle: off unless it was)
   CycleFlags cycle;
 };
 
@@ -66,9 +67,10 @@ void add_loop_options(CLI::App& app, LoopOptions& o, int default_cycles, bool pl
                  "Share of the correction's part the measurement does not need, taken back per cycle (0…1)")
       ->check(in_range(0.0, 1.0))
       ->capture_default_str();
-  app.add_option("--tension-floor", o.tension_floor,
-                 "(settled) Keep every corrected section's cables at or above this share of their pretension (0: off); "
-                 "the cycle loop holds each section's spare cable on its load cell instead")
+  o.tension_floor_option = app.add_option("--tension-floor", o.tension_floor,
+                 "Keep every corrected section's cables at or above this share of their pretension, on the load cells "
+                 "(0: off); cycle: at every slow-loop update, and off unless given (its pulls add up along an insertion "
+                 "and raise the tensions: docs/control.md)")
       ->check(in_range(0.0, 10.0))
       ->capture_default_str();
   app.add_option("--plant", o.plant,
@@ -87,6 +89,7 @@ control::ClosedLoopOptions loop_options(const model::RobotModel& model, const Lo
   c.controller.posture_gain = o.posture_gain;
   c.controller.tension_floor = o.tension_floor;
   c.plant.stick_slip = o.plant == "stick";
+  if (o.loop == "cycle" && o.tension_floor_option && o.tension_floor_option->count() == 0) c.controller.tension_floor = 0.0;
   if (o.correct == "all") c.controller.sections = control::every_section(model);
   c.controller.markers = o.measure == "section-ends" ? control::section_end_markers(model)
                          : o.measure == "tip"        ? control::tip_markers(model)

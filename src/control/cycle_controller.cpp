@@ -127,6 +127,7 @@ void CycleController::reset(const ControlInput& first) {
     throw InvalidArgument("controller: the first input does not fit the robot, is not finite, or its reference is "
                           "beyond an interlock");
   correction_.setZero();
+  shape_.reset();
   delta_from_.setZero();
   delta_to_.setZero();
   pending_delta_.setZero();
@@ -174,9 +175,12 @@ SlowStepResult CycleController::slow_step(const ControlInput& in) {
     }
   }
   correction_ = x - x_ref;
+  // The tension floor on the load cells: a corrected section whose cable went below it has all
+  // its cables pulled in together (ShapeController's guard; its pulls add up over a run).
+  r.tension_guarded = shape_.guard_tensions(in.load_cells);
   // A cable whose path through the arm grows by ΔL must be paid out by as much (u + pulls in).
   pending_delta_ = kinematics::cable_length_changes(model_, shape_.split().joints(x_ref)) -
-                   kinematics::cable_length_changes(model_, shape_.split().joints(x));
+                   kinematics::cable_length_changes(model_, shape_.split().joints(x)) + shape_.common_pull();
   pending_start_ = r.starts_at;
   return r;
 }

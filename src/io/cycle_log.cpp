@@ -61,6 +61,7 @@ void CycleLogWriter::write(const sim::CycleRecord& r) {
                            {"starts_at", r.slow->starts_at},
                            {"corrected", r.slow->corrected},
                            {"saturated", r.slow->saturated},
+                           {"tension_guarded", r.slow->tension_guarded},
                            {"error_m", r.slow->error},
                            {"error_marker", r.slow->error_marker + 1}});
   if (out.cycle % every_ != 0) return;
@@ -98,7 +99,7 @@ nlohmann::json cycle_options_to_json(const control::CycleControllerOptions& o) {
           {"ramp_cycles", o.ramp_cycles},
           {"position_gain_per_s", o.position_gain},
           {"tension_time_constant_s", o.tension_time_constant},
-          {"max_speed_m_s", o.max_speed},
+          {"max_speed_m_per_s", o.max_speed},
           {"spare_margin", o.spare_margin},
           {"position_deadband_m", o.position_deadband},
           {"tension_deadband_n", o.tension_deadband},
@@ -107,6 +108,7 @@ nlohmann::json cycle_options_to_json(const control::CycleControllerOptions& o) {
           {"posture_gain", o.shape.posture_gain},
           {"tolerance_m", o.shape.tolerance},
           {"max_step_rad", o.shape.max_step},
+          {"tension_floor", o.shape.tension_floor},
           {"sections", o.shape.sections},
           {"markers", markers}};
 }
@@ -127,7 +129,7 @@ control::CycleControllerOptions cycle_options_from_json(const nlohmann::json& j,
   get("ramp_cycles", o.ramp_cycles);
   get("position_gain_per_s", o.position_gain);
   get("tension_time_constant_s", o.tension_time_constant);
-  get("max_speed_m_s", o.max_speed);
+  get("max_speed_m_per_s", o.max_speed);
   get("spare_margin", o.spare_margin);
   get("position_deadband_m", o.position_deadband);
   get("tension_deadband_n", o.tension_deadband);
@@ -136,6 +138,7 @@ control::CycleControllerOptions cycle_options_from_json(const nlohmann::json& j,
   get("posture_gain", o.shape.posture_gain);
   get("tolerance_m", o.shape.tolerance);
   get("max_step_rad", o.shape.max_step);
+  get("tension_floor", o.shape.tension_floor);
   get("sections", o.shape.sections);
   nlohmann::json markers;
   get("markers", markers);

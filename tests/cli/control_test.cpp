@@ -1,4 +1,4 @@
-// slender control hold | insert from the command line: exit codes, JSON, files, refusals.
+// slender control hold | insert | retract | replay from the command line: exit codes, JSON, files, refusals.
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "test_support.hpp"
 
 namespace slender {
 namespace {
@@ -81,6 +82,68 @@ TEST(CliControl, BadRequestsAreRefusedWithExitTwo) {
   expect_refused("control insert --to-feed-mm 5000", "beyond the full insertion");
   expect_refused("control insert --to-feed-mm 20 --from-feed-mm 30", "not within the plan");
   expect_refused("control", "'slender control' needs a subcommand: one of hold, insert");
+}
+
+// The per-cycle controller: the hold's run and its log, the log replayed bit for bit, a changed
+// command found, a malformed log refused naming its file.
+TEST(CliControl, ACycleHoldLogsEveryCycleAndItsReplayGivesTheSameCommands) {
+  const auto dir = std::filesystem::temp_directory_path() / ("slender-cycle-" + std::to_string(::getpid()));
+  const auto r = run_in_process("control hold --loop cycle --json --out '" + dir.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["schema"], "slender.control-cycle/1");
+  EXPECT_EQ(j["status"], "complete");
+  EXPECT_EQ(j["cycles"], 1500);  // 30 slow-loop updates of 50 cycles
+  EXPECT_LE(j["final_tool_error_m"].get<double>(), 0.5e-3);
+  EXPECT_EQ(j["diagnostics"]["invalid_inputs"], 0);
+  for (const char* f : {"cycle-log.csv", "cycle-log.json", "control-cycle.json", "tool-error.svg"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  const std::string log = (dir / "cycle-log.csv").string();
+  const auto replay = run_in_process("control replay '" + log + "' --json");
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  const auto k = nlohmann::json::parse(replay.output);
+  EXPECT_TRUE(k["identical"].get<bool>());
+  EXPECT_EQ(k["cycles"], 1500);
+
+  // One command changed in the log: the replay finds it (exit 1).
+  std::string text = test::read_file(log);
+  const size_t row = text.find("\n100,");
+  ASSERT_NE(row, std::string::npos);
+  const size_t end = text.find('\n', row + 1), last_comma = text.rfind(',', end);
+  const size_t velocity = text.rfind(',', last_comma - 1);  // the last cable's speed
+  text.replace(velocity + 1, last_comma - velocity - 1, "0.125");
+  test::write_file(log, text);
+  const auto changed = run_in_process("control replay '" + log + "'", true);
+  EXPECT_EQ(changed.exit_code, 1) << changed.output;
+  EXPECT_THAT(changed.output, HasSubstr("the first at cycle 100"));
+
+  // A row cut short: a malformed log, named.
+  test::write_file(log, text.substr(0, end - 40) + "\n");
+  expect_refused("control replay '" + log + "'", "cycle-log.csv");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliControl, ACyclePeriodBelowFiftyMicrosecondsIsRefused) {
+  expect_refused("control hold --loop cycle --period-us 0", "--period-us");
+  expect_refused("control hold --loop cycle --period-us 49", "--period-us");
+  expect_refused("control insert --loop cycle --period-us -5", "--period-us");
+  expect_refused("control retract --loop settled", "--loop settled");
+  expect_refused("control replay /nonexistent/cycle-log.csv", "cycle-log");
+}
+
+// Into the port and the c-turn's start in lock-step: complete, the tool judged once past the port.
+TEST(CliControl, ACycleInsertionIntoThePortKeepsTheToolOnThePlan) {
+  const auto r = run_in_process("control insert --loop cycle --to-feed-mm 60 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["command"], "insert");
+  EXPECT_TRUE(j["meets"].get<bool>());
+  EXPECT_LE(j["worst_tool_error_m"].get<double>(), 2e-3);
+  EXPECT_EQ(j["over_rated_solves"], 0);
+  EXPECT_EQ(j["slack_solves"], 0);
+  ASSERT_GE(j["stretches"].size(), 2u);
+  EXPECT_EQ(j["stretches"][0]["name"], "port");
+  EXPECT_EQ(j["stretches"].back()["name"], "work site");
 }
 
 }  // namespace

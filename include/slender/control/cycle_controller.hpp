@@ -11,7 +11,8 @@
 ///   holds at its pretension) is commanded on its load cell instead, v = (T_ref − T_cell)/(τ_T·EA/L);
 /// - slow, every slow_every cycles: the shape correction of ShapeController (damped least squares on
 ///   the marker errors, at the commanded shape), made into cable displacements
-///   δu = ΔL(x_ref) − ΔL(x_ref + c) (paper eq. 3–5). The runner calls slow_step() at the cycles where
+///   δu = ΔL(x_ref) − ΔL(x_ref + c) (paper eq. 3–5), plus the tension floor's common pulls on the
+///   load cells (ShapeController::guard_tensions). The runner calls slow_step() at the cycles where
 ///   is_slow_cycle() says so; its δu starts at the cycle slow_latency_cycles later and is blended in
 ///   over ramp_cycles (smoothstep), so that a run is a function of its inputs alone.
 #include <cstdint>
@@ -102,6 +103,7 @@ struct ControlDiagnostics {
 struct SlowStepResult {
   bool corrected = false;   ///< outside the dead band: a new correction was made
   bool saturated = false;   ///< the interlock box cut the correction
+  bool tension_guarded = false;  ///< the tension floor pulled a section's cables in
   double error = 0.0;       ///< the largest marker error it saw [m]
   int error_marker = 0;
   std::int64_t starts_at = 0;  ///< the cycle its δu starts
@@ -142,7 +144,7 @@ class CycleController {
  private:
   const model::RobotModel& model_;
   CycleControllerOptions options_;
-  ShapeController shape_;  ///< the slow loop's math (marker Jacobian, damped least squares)
+  ShapeController shape_;  ///< the slow loop's math (marker Jacobian, damped least squares, tension floor)
   std::vector<std::vector<int>> section_cables_;  ///< per section: its cables
   VectorX stiffness_;        ///< per cable: EA/L, straight, inside and outside the arm [N/m]
   VectorX correction_;       ///< per number [rad]

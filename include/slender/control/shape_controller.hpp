@@ -134,6 +134,9 @@ class ShapeController {
   /// solved for the others; the step is scaled so that no number moves more than max_step.
   Eigen::VectorXd correction_step(const MatrixX& J, const Eigen::VectorXd& e, const VectorX& x,
                                   const VectorX& correction, const std::vector<bool>& movable = {}) const;
+  /// The tension floor (see the header): raises common_pull() where a corrected section's cable
+  /// is below its floor at `tensions` [N] (the load cells); true when it did.
+  bool guard_tensions(const VectorX& tensions);
   /// Puts the corrected numbers of x back into their interlock box; true when one was cut.
   bool clamp_into_box(VectorX& x) const;
   /// The even split of the configuration numbers onto the joints.
@@ -161,8 +164,6 @@ class ShapeController {
   VectorX common_pull_;          ///< per cable [m]
   std::vector<std::vector<int>> section_cables_;  ///< per corrected section: its cables
   VectorX compliance_;           ///< per cable: stretch per newton, straight, inside and outside [m/N]
-  /// Raises common_pull_ where a corrected section's cable is below its floor; true when it did.
-  bool guard_tensions(const VectorX& tensions);
   /// The markers' positions at joint angles q.
   std::vector<Vector3> measure(const VectorX& q) const;
   /// Motor displacements for the numbers x: u_ff moved by the cable-length change from x_ref.
