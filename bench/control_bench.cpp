@@ -68,13 +68,9 @@ BENCHMARK(BM_PlantMove_StickSlip)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // The plan to 90 mm (into the c-turn) played in closed loop, planning not timed.
 void BM_ClosedLoopInsertion90mm(benchmark::State& state) {
-  const auto& robot = bench::default_robot();
-  const auto scene = planning::default_scene(robot.sections()[0].length);
-  const planning::SceneDistanceChecker checker(scene, robot);
-  planning::InsertionOptions o;
-  o.final_feed = 0.090;
-  const planning::InsertionPlanner planner(robot, scene, planning::path_from_scene(scene, robot.total_length()), checker, o);
-  const auto plan = planner.insert();
+  const auto planned = bench::plan_default_insertion(0.090);
+  const planning::InsertionPlanner& planner = *planned->planner;
+  const planning::InsertionResult& plan = planned->plan;
   int cycles = 0;
   for (auto _ : state) {
     const auto r = control::run_closed_loop(planner, plan, every_section());

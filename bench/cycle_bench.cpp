@@ -123,12 +123,9 @@ BENCHMARK(BM_Lockstep_HoldCc1s)->Unit(benchmark::kMillisecond)->Iterations(3);
 // not timed: the mission's simulated run per millimetre of the port.
 void BM_Lockstep_Insert30mm(benchmark::State& state) {
   const auto& robot = bench::default_robot();
-  const auto scene = planning::default_scene(robot.sections()[0].length);
-  const planning::SceneDistanceChecker checker(scene, robot);
-  planning::InsertionOptions o;
-  o.final_feed = 0.030;
-  const planning::InsertionPlanner planner(robot, scene, planning::path_from_scene(scene, robot.total_length()), checker, o);
-  const auto plan = planner.insert();
+  const auto planned = bench::plan_default_insertion(0.030);
+  const planning::InsertionPlanner& planner = *planned->planner;
+  const planning::InsertionResult& plan = planned->plan;
   const control::PlanReference source(planner, plan, control::PlayDirection::Insert, 400, 0);
   for (auto _ : state) {
     control::CycleController controller(robot, every_section());

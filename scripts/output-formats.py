@@ -122,7 +122,7 @@ TITLES = {  # schema → what writes it
 }
 
 UNITS = [  # key suffix → what its numbers are
-    ("_m_per_s", "metres per second"), ("_per_s", "per second"), ("_nm_per_rad", "newton metres per radian"), ("_n_per_m", "newtons per metre"),
+    ("_m_s", "metres per second"), ("_per_s", "per second"), ("_nm_per_rad", "newton metres per radian"), ("_n_per_m", "newtons per metre"),
     ("_mm_s", "millimetres per second"), ("_m_s2", "metres per second squared"), ("_mm", "millimetres"),
     ("_m", "metres"), ("_rad", "radians"), ("_deg", "degrees"), ("_nm", "newton metres"), ("_n", "newtons"),
     ("_kg", "kilograms"), ("_g", "grams"), ("_s", "seconds"), ("_hz", "hertz"), ("_pct", "per cent"),

@@ -1,6 +1,7 @@
 #include "slender/io/cycle_log.hpp"
 
 #include <cerrno>
+#include <algorithm>
 #include <cstdlib>
 #include <limits>
 
@@ -99,7 +100,7 @@ nlohmann::json cycle_options_to_json(const control::CycleControllerOptions& o) {
           {"ramp_cycles", o.ramp_cycles},
           {"position_gain_per_s", o.position_gain},
           {"tension_time_constant_s", o.tension_time_constant},
-          {"max_speed_m_per_s", o.max_speed},
+          {"max_speed_m_s", o.max_speed},
           {"spare_margin", o.spare_margin},
           {"position_deadband_m", o.position_deadband},
           {"tension_deadband_n", o.tension_deadband},
@@ -129,7 +130,7 @@ control::CycleControllerOptions cycle_options_from_json(const nlohmann::json& j,
   get("ramp_cycles", o.ramp_cycles);
   get("position_gain_per_s", o.position_gain);
   get("tension_time_constant_s", o.tension_time_constant);
-  get("max_speed_m_per_s", o.max_speed);
+  get("max_speed_m_s", o.max_speed);
   get("spare_margin", o.spare_margin);
   get("position_deadband_m", o.position_deadband);
   get("tension_deadband_n", o.tension_deadband);
@@ -328,11 +329,21 @@ std::string lockstep_to_svg(const std::string& title, const sim::LockstepResult&
     s->points = false;
   }
   limit.dashed = true;
-  for (const sim::TruthSample& s : r.samples) {
-    tool.x.push_back(s.time);
-    tool.y.push_back(s.judged ? m_to_mm(s.tool_error) : std::numeric_limits<double>::quiet_NaN());
-    markers.x.push_back(s.time);
-    markers.y.push_back(m_to_mm(s.marker_error));
+  // At most about 2,000 points a line: per run of samples the largest error (the envelope is what
+  // the limit is judged on; a whole mission has 30,000 solves).
+  const size_t every = std::max<size_t>(1, r.samples.size() / 2000);
+  for (size_t i = 0; i < r.samples.size(); i += every) {
+    const sim::TruthSample* worst_tool = nullptr;
+    double worst_marker = 0.0;
+    for (size_t k = i; k < std::min(r.samples.size(), i + every); ++k) {
+      const sim::TruthSample& s = r.samples[k];
+      if (s.judged && (!worst_tool || s.tool_error > worst_tool->tool_error)) worst_tool = &s;
+      worst_marker = std::max(worst_marker, s.marker_error);
+    }
+    tool.x.push_back(r.samples[i].time);
+    tool.y.push_back(worst_tool ? m_to_mm(worst_tool->tool_error) : std::numeric_limits<double>::quiet_NaN());
+    markers.x.push_back(r.samples[i].time);
+    markers.y.push_back(m_to_mm(worst_marker));
   }
   if (!r.samples.empty()) {
     limit.x = {0.0, r.samples.back().time};
