@@ -233,6 +233,7 @@ StepStatus CycleController::update(const ControlInput& in, ControlOutput& out) {
   }
 
   StepStatus status = StepStatus::Working;
+  bool speed_limited = false, over_rated = false;
   auto worse = [&status](StepStatus s) {
     if (static_cast<int>(s) > static_cast<int>(status)) status = s;
   };
@@ -256,10 +257,12 @@ StepStatus CycleController::update(const ControlInput& in, ControlOutput& out) {
       // Over its rating: pay out at the tension loop's rate, whatever the position loop asks.
       v = std::min(v, -tension_rate * (in.load_cells[k] - cable.rated_load));
       worse(StepStatus::OverRatedLoad);
+      over_rated = true;
     }
     if (std::abs(v) > options_.max_speed) {
       v = std::copysign(options_.max_speed, v);
       worse(StepStatus::SpeedLimited);
+      speed_limited = true;
     }
     c.position = target;
     c.tension = ref.tensions[k];
@@ -268,8 +271,8 @@ StepStatus CycleController::update(const ControlInput& in, ControlOutput& out) {
     c.max_tension = cable.rated_load;
     last_target_[k] = target;
   }
-  if (status == StepStatus::SpeedLimited) ++diagnostics_.speed_limited_cycles;
-  if (status == StepStatus::OverRatedLoad) ++diagnostics_.over_rated_cycles;
+  diagnostics_.speed_limited_cycles += speed_limited;
+  diagnostics_.over_rated_cycles += over_rated;
 
   out.marker_error = 0.0;
   if (in.markers.valid && has_targets_)

@@ -192,6 +192,25 @@ TEST(CycleController, BadInputIsAStatusNotAThrow) {
   EXPECT_THROW(controller.reset(in), InvalidArgument);
 }
 
+// A large error is commanded at the speed limit and said; a cable over its rated load pays out,
+// whatever its position loop asks, and that is said too.
+TEST(CycleController, LimitsAreSaidNotSilent) {
+  CycleController controller(robot(), position_only());
+  ControlInput in = controller.make_input();
+  ControlOutput out = controller.make_output();
+  fill_reference(in, 0.010, 20.0);
+  in.encoders.setConstant(0.0);  // 10 mm short: far above the speed limit
+  in.load_cells.setConstant(20.0);
+  controller.reset(in);
+  EXPECT_EQ(controller.update(in, out), StepStatus::SpeedLimited);
+  for (const MotorCommand& c : out.commands) EXPECT_DOUBLE_EQ(c.velocity, controller.options().max_speed);
+  in.load_cells[4] = robot().cables()[4].rated_load + 10.0;
+  EXPECT_EQ(controller.update(in, out), StepStatus::OverRatedLoad);
+  EXPECT_LT(out.commands[4].velocity, 0.0);  // paying out though 10 mm short
+  EXPECT_EQ(controller.diagnostics().speed_limited_cycles, 2);
+  EXPECT_EQ(controller.diagnostics().over_rated_cycles, 1);
+}
+
 TEST(CycleController, RefusesAPeriodBelowFiftyMicroseconds) {
   CycleControllerOptions o;
   o.period = 0.0;
