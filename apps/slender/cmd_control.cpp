@@ -147,6 +147,9 @@ struct InsertOptions {
 
 int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& err) {
   InsertOptions o = o_in;
+  // Refused before the plan is made (seconds).
+  if (o.retract && o.loop.loop != "cycle")
+    throw InvalidArgument("--loop settled: control retract runs the per-cycle controller only (--loop cycle)");
   // The loop's feedforward is the plan's statics at every step (no --no-statics or
   // --statics-every-mm are offered).
   o.planning.statics_every_mm = o.planning.step_mm;
@@ -161,8 +164,6 @@ int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& e
   const planning::InsertionResult plan = s->planner->insert();
   const planning::PlanSummary open_loop = planning::summarize(model, plan);
   auto options = loop_options(model, o.loop);
-  if (o.retract && o.loop.loop != "cycle")
-    throw InvalidArgument("--loop settled: control retract runs the per-cycle controller only (--loop cycle)");
   if (o.loop.loop == "cycle" || o.retract) {
     if (!plan.is_complete()) err << "slender: the plan stopped early, the loop plays it to there: " << plan.message << "\n";
     LoopOptions loop = o.loop;
