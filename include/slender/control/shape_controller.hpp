@@ -52,6 +52,9 @@ std::vector<Marker> section_end_markers(const model::RobotModel& model);
 /// The tip alone: the centre of the last disk.
 std::vector<Marker> tip_markers(const model::RobotModel& model);
 
+/// Per cable: its stretch per newton, straight, inside and outside the arm (length/EA) [m/N].
+VectorX cable_compliances(const model::RobotModel& model);
+
 /// Every section, 0-based, for ControllerOptions::sections (the default corrects the tip sections only).
 std::vector<int> every_section(const model::RobotModel& model);
 
@@ -123,6 +126,22 @@ class ShapeController {
   /// (3·markers × corrected numbers, in corrected_numbers() order) [m/rad].
   MatrixX marker_jacobian(const VectorX& q) const;
 
+  /// One damped-least-squares step of the correction (see the header), per corrected number in
+  /// corrected_numbers() order [rad]: for marker errors e (targets − measured, 3 per marker) [m]
+  /// with J = marker_jacobian(), at the commanded numbers x whose accumulated correction is
+  /// `correction` (both per configuration number). A number on its box that the step would push
+  /// further out, or one of a section not `movable` (empty: all movable), is held and the step
+  /// solved for the others; the step is scaled so that no number moves more than max_step.
+  Eigen::VectorXd correction_step(const MatrixX& J, const Eigen::VectorXd& e, const VectorX& x,
+                                  const VectorX& correction, const std::vector<bool>& movable = {}) const;
+  /// The tension floor (see the header): raises common_pull() where a corrected section's cable
+  /// is below its floor at `tensions` [N] (the load cells); true when it did.
+  bool guard_tensions(const VectorX& tensions);
+  /// Puts the corrected numbers of x back into their interlock box; true when one was cut.
+  bool clamp_into_box(VectorX& x) const;
+  /// The even split of the configuration numbers onto the joints.
+  const kinematics::EvenSplitMap& split() const { return split_; }
+
   /// The accumulated correction of every number (zero for those not corrected) [rad].
   const VectorX& correction() const { return correction_; }
   /// The common pull added to every cable by the tension floor [m].
@@ -145,8 +164,6 @@ class ShapeController {
   VectorX common_pull_;          ///< per cable [m]
   std::vector<std::vector<int>> section_cables_;  ///< per corrected section: its cables
   VectorX compliance_;           ///< per cable: stretch per newton, straight, inside and outside [m/N]
-  /// Raises common_pull_ where a corrected section's cable is below its floor; true when it did.
-  bool guard_tensions(const VectorX& tensions);
   /// The markers' positions at joint angles q.
   std::vector<Vector3> measure(const VectorX& q) const;
   /// Motor displacements for the numbers x: u_ff moved by the cable-length change from x_ref.
