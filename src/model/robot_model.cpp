@@ -156,6 +156,14 @@ void validate_section(const SectionDescription& s, int i) {
   if (b.free_length > s.length / s.joint_count + 1e-12)
     fail(p + ".backbone.free_length_mm", fmt::format("the rods' free length must not exceed the pitch, {} mm",
                                                     units::m_to_mm(s.length / s.joint_count)));
+  if (s.joint_land < 0.0 || !std::isfinite(s.joint_land))
+    fail(p + ".joint_land_mm", "must be zero (no land) or positive");
+  if (s.joint_land != 0.0 && s.joint_kind == JointKind::Continuous)
+    fail(p + ".joint_land_mm", "a pivot land belongs to bevelled and twin-pivot joints: a continuous backbone has no "
+                               "pivot ridge");
+  if (s.joint_land > s.disk.outer_diameter)
+    fail(p + ".joint_land_mm", fmt::format("the land ({} mm) must not be wider than the disk ({} mm)",
+                                           units::m_to_mm(s.joint_land), units::m_to_mm(s.disk.outer_diameter)));
   if (b.rod_count == 2 && b.rod_offset + b.rod_diameter / 2 > s.disk.outer_diameter / 2)
     fail(p + ".backbone.rod_offset_mm", "the rods lie outside the disk");
   if (b.rod_count == 2 && b.rod_offset - b.rod_diameter / 2 < s.disk.inner_diameter / 2)
@@ -312,6 +320,7 @@ RobotModel RobotModel::compile(const RobotDescription& d) {
         j.face_slope_cos[1] = std::cos(j.face_slope_negative);
       }
       j.disk_mass = sd.disk.mass;
+      j.land_width = sd.joint_land;
       m.joints_.push_back(j);
     }
     s.coordinate_count = coordinate - s.first_coordinate;

@@ -78,6 +78,11 @@ struct SectionDescription {
   double interlock_positive = 0.0;
   double interlock_negative = 0.0;
   bool has_limits = true;
+  /// Bevelled and twin-pivot joints only (model-notes §7, a hypothesis): the width w of a flat land
+  /// on the pivot ridge [m]. The joint then rests at 0 while its moment stays within C·w/2, C the
+  /// sum of the tensions of the cables crossing it, and rocks about the land's edge beyond
+  /// (docs/statics.md, "The pivot land"); 0: a ridge line, no land (the model of notes §3).
+  double joint_land = 0.0;
   BackboneDescription backbone;
 };
 

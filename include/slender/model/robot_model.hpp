@@ -88,6 +88,11 @@ struct Joint {
   double face_slope_sin[2] = {0, 0};
   double face_slope_cos[2] = {1, 1};
   double disk_mass = 0;       ///< mass of the joint's distal disk [kg]
+  /// Width w of the pivot's flat land [m] (1-DoF joints; 0: none). On its land the joint is held
+  /// at 0 by a moment of at most C·w/2, C the sum of the tensions crossing it; off it the land
+  /// resists with C·w/2 (docs/statics.md, "The pivot land").
+  double land_width = 0;
+  bool has_land() const { return land_width > 0; }
 };
 
 struct Section {

@@ -173,6 +173,10 @@ void visit_section_keys(A& a, model::SectionDescription& s) {
   a.optional_map("limits_deg", continuous, s.has_limits,
                  [&](auto& m) { visit_angle_pair(m, s, "bending limit of each coordinate"); },
                  "bending limits of a continuous joint (optional: none without it)");
+  // Written (YAML, JSON) only when the section has a land: a robot without one is written as before.
+  a.optional_number("joint_land_mm", !continuous && s.joint_land != 0.0, s.joint_land, 0.0, kMm, kLengthOrZero,
+                    "width w of a flat land on the pivot ridge (bevelled and twin-pivot joints; notes §7's hypothesis): "
+                    "the joint rests at 0 while its moment is within C·w/2, C the tensions crossing it; absent: 0, no land");
   a.map("backbone", true, [&](auto& m) { visit_backbone(m, s.backbone, continuous); }, "the backbone rods of every joint");
 }
 
