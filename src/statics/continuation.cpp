@@ -1,5 +1,6 @@
 // Continuing a failed solve: the configuration and load part of the way, the continuation in
-// steps, and the friction continuation from the frictionless robot (docs/statics.md).
+// steps, the friction continuation from the frictionless robot and the land's from the robot
+// without its pivot land (docs/statics.md).
 #include "statics/detail/engine.hpp"
 
 #include <algorithm>
@@ -61,6 +62,13 @@ void record_fallback(StaticsResult& next, const StaticsResult& failed) {
 model::RobotModel with_friction_scaled(const model::RobotModel& model, double lambda) {
   model::RobotDescription description = model.description();
   for (double& c : description.friction.coefficients) c *= lambda;
+  return model::RobotModel::compile(description);
+}
+
+// The robot with every pivot land's width scaled by λ (0: no land).
+model::RobotModel with_land_scaled(const model::RobotModel& model, double lambda) {
+  model::RobotDescription description = model.description();
+  for (auto& section : description.sections) section.joint_land *= lambda;
   return model::RobotModel::compile(description);
 }
 

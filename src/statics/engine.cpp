@@ -46,6 +46,10 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   const double tol_q = options.residual_tolerance, tol_c = options.constraint_tolerance;
   constexpr double kConstraintWeight = 1.0;  // N·m per rad, to compare constraint rows with Q rows
 
+  if (p.mode == Mode::Hold && has_land(model))
+    throw InvalidArgument("a hold with friction sticking at the holes does not model the pivot land yet "
+                          "(docs/statics.md, \"The pivot land\"): solve the robot without joint_land_mm, or with the "
+                          "motors on displacements (the sliding model)");
   validate_walls(p.load.walls);
   const int candidates = wall_candidate_count(model, p.load);
   if (s.lambda.size() != candidates) s.lambda.setZero(candidates);
@@ -113,7 +117,8 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   auto prepare = [&](State& state, Evaluation& ev, System& sy) {
     evaluate_values(p, state, ev);
     apply_walls(p, options, state, ev, true);
-    update_active_set(p, joint_of, state, ev.Q);
+    update_active_set(p, joint_of, state, ev.Q, ev.land_capacity);
+    apply_land(p, state, ev);
     build_residual(p, state, ev, joint_of, sy);
   };
   auto linearize = [&](const State& state, Evaluation& ev, System& sy) {
@@ -131,7 +136,9 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     // The walls' min-map even here: a warm start's contacts stay (λ > 0), and a disk the new
     // problem puts through a wall comes onto it.
     apply_walls(p, options, s, e, true);
-    free_least_pressing(p, joint_of, s, e.Q);
+    start_land_sides(model, s, e.Q, e.land_capacity);
+    free_least_pressing(p, joint_of, s, e.Q, e.land_capacity);
+    apply_land(p, s, e);
     build_residual(p, s, e, joint_of, sys);
   }
   while (true) {
@@ -259,8 +266,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
     auto try_step = [&](const VectorX& step, double scale) {
       trial.q = s.q + scale * step.head(nq);
       for (int c = 0; c < nq; ++c)  // exactly onto a limit, not a rounding error past it
-        if (s.limit[c] != Limit::Free && scale == 1.0)
-          trial.q[c] = s.limit[c] == Limit::Upper ? upper_of(model, joint_of, c) : lower_of(model, joint_of, c);
+        if (s.limit[c] != Limit::Free && scale == 1.0) trial.q[c] = held_value(model, joint_of, c, s.limit[c]);
       const int nc = static_cast<int>(sys.unknown_cables.size());
       for (int u = 0; u < nc; ++u)
         trial.tensions[sys.unknown_cables[u]] = s.tensions[sys.unknown_cables[u]] + scale * step[nq + u];
@@ -356,7 +362,7 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
       const double f = try_step(delta, a);
       // A full step that changes the active set (interlocks, walls) is taken unless it makes the
       // residual much worse (a watchdog: the merit is not smooth across such a change).
-      const bool set_changed = a == 1.0 && (trial.limit != s.limit || et.contacts != e.contacts) && watchdog_budget > 0;
+      const bool set_changed = a == 1.0 && (trial.limit != s.limit || trial.land_side != s.land_side || et.contacts != e.contacts) && watchdog_budget > 0;
       if (f <= (1 - options.armijo * a) * f0 || (set_changed && f < options.watchdog_growth * f0)) {
         if (set_changed && f > f0) {
           --watchdog_budget;
@@ -405,7 +411,16 @@ StaticsResult solve(Problem& p, State s, const Options& options, Workspace* work
   result.displacements = result.stretches - e.terms.delta_L;
   result.contact_moments = VectorX::Zero(nq);
   result.at_limit.assign(nq, false);
+  if (!s.land_side.empty()) {
+    result.on_land.assign(nq, false);
+    result.land_capacity = e.land_capacity;
+  }
   for (int c = 0; c < nq; ++c) {
+    if (s.limit[c] == Limit::Land) {  // held at 0 by the land's moment λ = −Q_c, |λ| ≤ C·w/2
+      result.on_land[c] = true;
+      result.contact_moments[c] = -e.Q[c];
+      continue;
+    }
     // On a limit to rounding: a coordinate held there by a section sum lands within an ulp of it.
     const auto& j = model.joints()[joint_of[c]];
     constexpr double kOnLimit = 1e-12;
@@ -496,6 +511,7 @@ std::vector<Limit> limits_at(const model::RobotModel& model, const VectorX& q) {
       const double v = q[j.coordinate + k];
       if (v >= j.upper_of(k)) limit[j.coordinate + k] = Limit::Upper;
       if (v <= j.lower_of(k)) limit[j.coordinate + k] = Limit::Lower;
+      if (j.has_land() && v == 0.0) limit[j.coordinate + k] = Limit::Land;
     }
   return limit;
 }

@@ -53,6 +53,13 @@ StaticsResult solve_forward_tension(const model::RobotModel& model, const Vector
   };
   StaticsResult r = once(tensions, load, q_start);
   if (!options.fallbacks) return r;
+  if (!r.is_converged() && has_land(model)) {
+    r = continue_land(model, std::move(r), options, [&](const model::RobotModel& robot, const StaticsResult* start) {
+      return start ? once_on(robot, tensions, load, start->joint_angles)
+                   : solve_forward_tension(robot, tensions, load, directions, q_start, options, workspace);
+    });
+    if (r.is_converged()) return r;
+  }
   // Still no equilibrium (e.g. from straight to the C-c shape, where the body's interlocks are
   // reached in an order Newton cannot follow): continue from every cable at its pretension and no
   // load to the given tensions and load, each step started at the last one's equilibrium. The
@@ -133,6 +140,15 @@ StaticsResult forward_displacement(const model::RobotModel& model, const VectorX
   };
   StaticsResult r = once(displacements, load, q_start, tensions_start, lambda_start, held_tensions);
   if (!options.fallbacks) return r;
+  if (!r.is_converged() && has_land(model)) {
+    r = continue_land(model, std::move(r), options, [&](const model::RobotModel& robot, const StaticsResult* start) {
+      return start ? once_on(robot, displacements, load, start->joint_angles, &start->tensions, &start->wall_multipliers,
+                             held_tensions)
+                   : forward_displacement(robot, displacements, load, directions, q_start, tensions_start, lambda_start,
+                                          options, workspace, on_tension, held_tensions);
+    });
+    if (r.is_converged()) return r;
+  }
   if (!r.is_converged() && !tensions_start) {
     // From the kinematic shape of the displacements instead (the even split whose cable length
     // changes are nearest −u): the cables are stiff, so the equilibrium lies near it, where from

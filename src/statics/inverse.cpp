@@ -110,6 +110,12 @@ StaticsResult solve_inverse(const model::RobotModel& model, const kinematics::Se
     return options.fallbacks &&
            (result.status == Status::MaxIterations || result.status == Status::Singular || result.status == Status::Stalled);
   };
+  if (stalled(r) && has_land(model)) {
+    r = continue_land(model, std::move(r), options, [&](const model::RobotModel& robot, const StaticsResult* start) {
+      return start ? solve_inverse_once(robot, configuration, load, directions, options, start, workspace)
+                   : solve_inverse(robot, configuration, load, directions, options, warm_start, workspace);
+    });
+  }
   // Friction's kinks at straight passes (Options::friction_continuation): the same start without
   // friction, then friction raised in steps.
   if (stalled(r) && options.friction_continuation && has_friction(model)) {

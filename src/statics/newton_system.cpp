@@ -84,6 +84,22 @@ double upper_of(const model::RobotModel& model, const std::vector<int>& joint_of
   return j.upper_of(c - j.coordinate);
 }
 
+void evaluate_springs(const Problem& p, Evaluation& e) {
+  const int m = p.model.cable_count();
+  e.slack.assign(m, false);
+  if (p.mode != Mode::Displacement) return;
+  e.spring.resize(m);
+  for (int k = 0; k < m; ++k) {
+    if (!p.on_tension.empty() && p.on_tension[k]) {
+      e.spring[k] = p.held_tensions[k];  // its row: T_k − its held tension
+      continue;
+    }
+    const double raw = (p.given[k] + e.terms.delta_L[k]) / e.compliance[k];
+    e.slack[k] = raw <= 0;
+    e.spring[k] = e.slack[k] ? 0.0 : raw;
+  }
+}
+
 // Values at the state: tensions in force, Q. Enough for the active set and the merit.
 void evaluate_values(const Problem& p, const State& s, Evaluation& e) {
   const auto& model = p.model;
@@ -91,19 +107,7 @@ void evaluate_values(const Problem& p, const State& s, Evaluation& e) {
   evaluate_terms(model, s.q, p.load, p.mask, false, e.terms);
   e.compliance.resize(m);
   for (int k = 0; k < m; ++k) e.compliance[k] = stretch_compliance(model, e.terms, k, p.directions[k]);
-  e.slack.assign(m, false);
-  if (p.mode == Mode::Displacement) {
-    e.spring.resize(m);
-    for (int k = 0; k < m; ++k) {
-      if (!p.on_tension.empty() && p.on_tension[k]) {
-        e.spring[k] = p.held_tensions[k];  // its row: T_k − its held tension
-        continue;
-      }
-      const double raw = (p.given[k] + e.terms.delta_L[k]) / e.compliance[k];
-      e.slack[k] = raw <= 0;
-      e.spring[k] = e.slack[k] ? 0.0 : raw;
-    }
-  }
+  evaluate_springs(p, e);
   if (p.mode == Mode::Hold) {
     evaluate_hold_values(p, s.q, e);
   } else {
@@ -112,6 +116,7 @@ void evaluate_values(const Problem& p, const State& s, Evaluation& e) {
     add_cable_forces(model, e.terms, e.tensions, p.directions, e.Q);
   }
   if (!p.load.walls.empty()) evaluate_wall_gaps(model, p.load, e.terms, e.gaps);
+  evaluate_land(p, e);
 }
 
 // The walls' active set and forces at the state whose values e holds. With `update` (the
@@ -187,12 +192,11 @@ void build_residual(const Problem& p, const State& s, const Evaluation& e, const
   sys.F.resize(cable_end + sys.contacts);
   for (int a = 0; a < sys.contacts; ++a) sys.F[cable_end + a] = kGapRowWeight * e.gaps[e.contacts[a]];
   for (int c = 0; c < nq; ++c) {
-    const auto& j = model.joints()[joint_of[c]];
     if (s.limit[c] == Limit::Free) {
       sys.free_coordinates.push_back(c);
       sys.F[c] = e.Q[c];
     } else {
-      sys.F[c] = kContactScale * (s.q[c] - (s.limit[c] == Limit::Upper ? j.upper_of(c - j.coordinate) : j.lower_of(c - j.coordinate)));
+      sys.F[c] = kContactScale * (s.q[c] - held_value(model, joint_of, c, s.limit[c]));
     }
   }
   for (size_t r = 0; r < p.rows.size(); ++r) {
@@ -285,15 +289,30 @@ std::string cable_list(const std::vector<std::string>& names) {
   return s;
 }
 
-void update_active_set(const Problem& p, const std::vector<int>& joint_of, State& s, const VectorX& Q) {
+void update_active_set(const Problem& p, const std::vector<int>& joint_of, State& s, const VectorX& Q,
+                       const VectorX& land_capacity) {
   const auto& model = p.model;
+  if (s.land_side.empty() && has_land(model)) s.land_side.assign(model.coordinate_count(), 0);
   for (int c = 0; c < model.coordinate_count(); ++c) {
     const auto& j = model.joints()[joint_of[c]];
-    const double z = s.q[c] + Q[c] / kContactScale;
+    double z = s.q[c] + Q[c] / kContactScale;
     const int k = c - j.coordinate;
+    if (j.has_land()) {
+      // The land's soft threshold before the interlocks' projection (the proximal map of the
+      // land's C·w/2·|θ| and the limits' indicator, in that order for a 1-DoF joint): within its
+      // capacity the joint rests on the land; beyond, it turns with the land resisting.
+      const double capacity = land_capacity[c];
+      if (std::abs(z) <= capacity / kContactScale) {
+        s.limit[c] = Limit::Land;
+        s.land_side[c] = 0;
+        continue;
+      }
+      s.land_side[c] = z > 0 ? 1 : -1;
+      z -= s.land_side[c] * capacity / kContactScale;
+    }
     s.limit[c] = z >= j.upper_of(k) ? Limit::Upper : z <= j.lower_of(k) ? Limit::Lower : Limit::Free;
   }
-  free_least_pressing(p, joint_of, s, Q);
+  free_least_pressing(p, joint_of, s, Q, land_capacity);
 }
 
 // The inverse's rule for a section-sum row whose coordinates all rest on limits: the one pressing
@@ -302,7 +321,8 @@ void update_active_set(const Problem& p, const std::vector<int>& joint_of, State
 // so cannot be the free one (the sum would hold it there, past its interlock, and the min-map lock
 // it again: a loop that used to end in "the equilibrium found puts … beyond its interlock" — a
 // section of asymmetric interlocks, four joints on each, its sum 0.02° inside the extreme).
-void free_least_pressing(const Problem& p, const std::vector<int>& joint_of, State& s, const VectorX& Q) {
+void free_least_pressing(const Problem& p, const std::vector<int>& joint_of, State& s, const VectorX& Q,
+                         const VectorX& land_capacity) {
   const auto& model = p.model;
   constexpr double kWithin = 1e-12;  // [rad]
   for (const auto& row : p.rows) {
@@ -313,7 +333,7 @@ void free_least_pressing(const Problem& p, const std::vector<int>& joint_of, Sta
         all_locked = false;
         break;
       }
-      locked_sum += s.limit[c] == Limit::Upper ? upper_of(model, joint_of, c) : lower_of(model, joint_of, c);
+      locked_sum += held_value(model, joint_of, c, s.limit[c]);
     }
     if (!all_locked) continue;
     int least = -1, least_admissible = -1;
@@ -321,8 +341,14 @@ void free_least_pressing(const Problem& p, const std::vector<int>& joint_of, Sta
     for (int c : row.coordinates) {
       const auto& j = model.joints()[joint_of[c]];
       const double z = s.q[c] + Q[c] / kContactScale;
-      const double pressure = s.limit[c] == Limit::Upper ? z - j.upper_of(c - j.coordinate) : j.lower_of(c - j.coordinate) - z;
-      const double at = s.limit[c] == Limit::Upper ? upper_of(model, joint_of, c) : lower_of(model, joint_of, c);
+      // On a land, how far within its capacity; on an interlock, how far beyond it (the land's
+      // moment, where it has one, taken off first).
+      const double capacity = j.has_land() ? land_capacity[c] / kContactScale : 0.0;
+      const double side = s.land_side.empty() ? 0.0 : s.land_side[c];
+      const double pressure = s.limit[c] == Limit::Land    ? capacity - std::abs(z)
+                              : s.limit[c] == Limit::Upper ? z - side * capacity - j.upper_of(c - j.coordinate)
+                                                           : j.lower_of(c - j.coordinate) - (z - side * capacity);
+      const double at = held_value(model, joint_of, c, s.limit[c]);
       const double implied = row.target - (locked_sum - at);
       const bool admissible = implied >= lower_of(model, joint_of, c) - kWithin && implied <= upper_of(model, joint_of, c) + kWithin;
       if (pressure < least_pressure) {
@@ -335,7 +361,10 @@ void free_least_pressing(const Problem& p, const std::vector<int>& joint_of, Sta
       }
     }
     if (least_admissible >= 0) least = least_admissible;
-    if (least >= 0) s.limit[least] = Limit::Free;
+    if (least < 0) continue;
+    // A joint freed from its land turns the way the others push it, its land resisting.
+    if (s.limit[least] == Limit::Land) s.land_side[least] = s.q[least] + Q[least] / kContactScale > 0 ? 1 : -1;
+    s.limit[least] = Limit::Free;
   }
 }
 

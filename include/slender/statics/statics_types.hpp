@@ -211,8 +211,15 @@ struct StaticsResult {
   VectorX displacements;        ///< motor displacement of every cable [m], + pulling in
   VectorX length_changes;       ///< geometric ΔL of every cable [m]
   VectorX stretches;            ///< elastic stretch of every cable, inside and outside the arm [m]
-  VectorX contact_moments;      ///< generalized contact force of every coordinate at a limit [N·m], else 0
+  VectorX contact_moments;      ///< generalized contact force of every coordinate at a limit or on its land [N·m], else 0
   std::vector<bool> at_limit;   ///< per coordinate: resting on an interlock
+  /// Per coordinate: held at 0 on its joint's pivot land (model::Joint::land_width; docs/statics.md,
+  /// "The pivot land"); its contact_moments entry is then the land's moment λ, |λ| ≤ C·w/2.
+  /// Empty when no joint has a land.
+  std::vector<bool> on_land;
+  /// Per coordinate: the land's capacity C·w/2 at the solution [N·m] (0 without a land); empty when
+  /// no joint has a land.
+  VectorX land_capacity;
   std::vector<std::string> slack_cables;  ///< (displacement control) cables that went slack
   Isometry3 X_WT = Isometry3::Identity();  ///< tool pose in W
   /// The push of a channel's wall (Load::channels) on each disk it carries: disk index (0 the

@@ -18,8 +18,9 @@ namespace slender::statics::detail {
 // tension is eliminated per cable, so q alone is unknown, as under tension control.
 enum class Mode { Inverse, Tension, Displacement, Hold };
 
-// Where a coordinate is: free, or resting on its lower or upper limit.
-enum class Limit : int { Lower = -1, Free = 0, Upper = 1 };
+// Where a coordinate is: free, resting on its lower or upper limit, or held at 0 on its joint's
+// pivot land (Joint::land_width > 0; "The pivot land" in docs/statics.md).
+enum class Limit : int { Lower = -1, Free = 0, Upper = 1, Land = 2 };
 
 // One section-sum constraint of the inverse: Σ_{c in coordinates} q_c = target. When all its
 // coordinates rest on limits, the one pressing least stays free: with the constraint it is held on
@@ -62,6 +63,9 @@ struct State {
   std::vector<Limit> limit;
   std::vector<bool> driver;  // Inverse: cables whose tension is solved for
   VectorX lambda;            // contact force of every wall candidate (walls.hpp) [N]; 0 when not in contact
+  // Per coordinate, when a joint has a land: the side its land resists, −side·C·w/2 in Q (+1 for
+  // θ > 0, −1 for θ < 0, 0 on the land or without one). Empty when no joint has a land.
+  std::vector<signed char> land_side = {};
 };
 
 // Everything one Newton iteration needs at the current state.
@@ -80,6 +84,9 @@ struct Evaluation {
   std::vector<int> contacts;     // the candidates in contact (λ solved for, g = 0 a row)
   MatrixX gap_gradients;         // ∂g/∂q of each contact (contacts × coordinates)
   HoldEvaluation hold;           // Hold: each stick cable's holes
+  // The pivot land (when a joint has one): each coordinate's capacity C·w/2 [N·m] (0 without a
+  // land); empty when no joint has a land.
+  VectorX land_capacity;
 };
 
 // The semismooth Newton system on the current active set (primal-dual active set for the
@@ -134,6 +141,9 @@ double lower_of(const model::RobotModel& model, const std::vector<int>& joint_of
 
 double upper_of(const model::RobotModel& model, const std::vector<int>& joint_of, int c);
 
+// Displacement: each cable's spring tension max(0, (u + ΔL)/c) and whether it is slack, from e.terms.
+void evaluate_springs(const Problem& p, Evaluation& e);
+
 // Values at the state: tensions in force, Q. Enough for the active set and the merit.
 void evaluate_values(const Problem& p, const State& s, Evaluation& e);
 
@@ -167,7 +177,8 @@ std::string cable_list(const std::vector<std::string>& names);
 // q_c + Q_c/κ lies beyond it, i.e. on the limit the other forces press it there; free otherwise.
 // In the inverse a section-sum row keeps its least-pressing coordinate free: held on its limit by
 // the others and the sum, its equation Q_c = 0 sets the least tension that keeps the others pressing.
-void update_active_set(const Problem& p, const std::vector<int>& joint_of, State& s, const VectorX& Q);
+void update_active_set(const Problem& p, const std::vector<int>& joint_of, State& s, const VectorX& Q,
+                       const VectorX& land_capacity);
 
 // The inverse's rule for a section-sum row whose coordinates all rest on limits: the one pressing
 // least stays free, among those the sum can hold within their limits. Freed, a coordinate takes
@@ -175,7 +186,8 @@ void update_active_set(const Problem& p, const std::vector<int>& joint_of, State
 // so cannot be the free one (the sum would hold it there, past its interlock, and the min-map lock
 // it again: a loop that used to end in "the equilibrium found puts … beyond its interlock" — a
 // section of asymmetric interlocks, four joints on each, its sum 0.02° inside the extreme).
-void free_least_pressing(const Problem& p, const std::vector<int>& joint_of, State& s, const VectorX& Q);
+void free_least_pressing(const Problem& p, const std::vector<int>& joint_of, State& s, const VectorX& Q,
+                         const VectorX& land_capacity);
 
 void ensure_size(MatrixX& m, int n);
 
@@ -221,6 +233,28 @@ bool levenberg_marquardt(const System& sys, int nq, ReducedSystem& r, double max
   }
   return false;
 }
+
+// ---- The pivot land (land.cpp)
+
+bool has_land(const model::RobotModel& model);
+
+// The value a locked coordinate is held at: its upper or lower limit, or 0 on its land.
+double held_value(const model::RobotModel& model, const std::vector<int>& joint_of, int c, Limit limit);
+
+// Each coordinate's land capacity C·w/2 at the state's tensions in force (e.tensions), C the sum of
+// the piece tensions T_k·Π_{i≤j}x_i of every cable crossing the joint [N·m]. Nothing without a land.
+void evaluate_land(const Problem& p, Evaluation& e);
+
+// The sides of a start's active set: on the land 0 (unless Q is beyond its capacity: then free),
+// on an interlock its sign, free the sign of θ (of Q at θ = 0).
+void start_land_sides(const model::RobotModel& model, State& s, const VectorX& Q, const VectorX& land_capacity);
+
+// The land at the state, after the active set has been read from Q without it: a joint off its
+// land (on the active set's side s; on the land, sgn θ of a partial step) lengthens every cable
+// crossing it by (w/2)·s·θ, so ΔL, the pieces' lengths and J_L gain that, Q gains its virtual work
+// −s·C·w/2, and the compliances and (displacement control) the springs are evaluated again. The
+// derivatives (evaluate_derivatives) then have it through J_L.
+void apply_land(const Problem& p, const State& s, Evaluation& e);
 
 // ---- Holds (stick_slip.cpp)
 
@@ -294,6 +328,27 @@ StaticsResult continue_in_steps(StaticsResult failed, const Options& options, St
 model::RobotModel with_friction_scaled(const model::RobotModel& model, double lambda);
 
 bool has_friction(const model::RobotModel& model);
+
+// The robot with every pivot land's width scaled by λ (0: no land).
+model::RobotModel with_land_scaled(const model::RobotModel& model, double lambda);
+
+// A robot with a pivot land after `failed`: solve(robot, nullptr) on the robot without its land
+// (a solve with every fallback), then the land widened in steps of 1/n (continue_in_steps), each
+// started at the last equilibrium. Each joint's threshold C·w/2 then grows from 0, so the joints
+// come onto and leave their lands a few at a time, where from a cold start the min-map moves
+// whole sections on and off them at once and Newton cycles (the C-c shape's inverse at any w).
+// Returns `failed`, with the attempt recorded, if the robot without its land does not solve.
+template <typename Solve>
+StaticsResult continue_land(const model::RobotModel& model, StaticsResult failed, const Options& options, Solve&& solve) {
+  const StaticsResult landless = solve(with_land_scaled(model, 0.0), nullptr);
+  if (!landless.is_converged()) {
+    failed.summary.attempts.push_back("without the land, to start the land's continuation: " + landless.brief_report());
+    return failed;
+  }
+  return continue_in_steps(std::move(failed), options, [&](double lambda, const StaticsResult* previous) {
+    return solve(with_land_scaled(model, lambda), previous ? previous : &landless);
+  });
+}
 
 // Options::friction_continuation after `failed`: solve(robot, start) on the frictionless robot
 // from `start` (nullptr: the solve's own cold start), then friction raised in strides of
