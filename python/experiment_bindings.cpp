@@ -247,7 +247,7 @@ void bind_experiments(py::module_& m) {
         py::arg("radius") = calibration::CcTestOptions{}.radius,
         py::arg("max_iterations") = calibration::ParameterFitOptions{}.max_iterations,
         py::arg("write_robot") = py::none(), py::arg("robot") = py::none(), py::arg("rig") = "vertical",
-        "`slender fit`: least-squares scales of robot parameters (params: cable_EA, mu, E_backbone, disk_mass)\n"
+        "`slender fit`: least-squares scales of robot parameters (params: cable_EA, mu, E_backbone, disk_mass, land)\n"
         "from test-ii, -iii, -iv CSV files (told apart by their columns); radius [m] of the C of tests iii and iv;\n"
         "write_robot: the fitted robot when the fit succeeds. The report's json is `slender fit --json`'s.");
 }

@@ -32,7 +32,7 @@ void register_fit_command(CLI::App& app, Action& action) {
                   "Measurement files of tests ii, iii, iv (CSV, told apart by their columns), comma-separated")
       ->delimiter(',')
       ->required();
-  cmd->add_option("--params", o->experiment.params, "Parameters to fit: cable_EA, mu, E_backbone, disk_mass (comma-separated)")
+  cmd->add_option("--params", o->experiment.params, "Parameters to fit: cable_EA, mu, E_backbone, disk_mass, land (the pivot land's width; comma-separated)")
       ->capture_default_str();
   cmd->add_option("--write-robot", o->experiment.write_robot, "Write the robot with the fitted identifiable parameters (YAML)");
   cmd->add_option("--radius-mm", o->experiment.radius_mm, "C radius of the C-c shape of tests iii and iv [mm]")

@@ -38,7 +38,17 @@ struct Evaluator {
     std::vector<double> scales(parameters.size());
     for (size_t i = 0; i < parameters.size(); ++i) scales[i] = std::exp(x[static_cast<Eigen::Index>(i)]);
     ++evaluations;
-    return measurement_residuals(scale_robot(robot, parameters, scales), data);
+    const model::RobotDescription scaled = scale_robot(robot, parameters, scales);
+    // A land the step would make wider than its disk is no robot: a failed trial, which the
+    // Levenberg–Marquardt steps answer with more damping (a shorter step), not a bad input.
+    for (size_t s = 0; s < scaled.sections.size(); ++s)
+      if (scaled.sections[s].joint_land > scaled.sections[s].disk.outer_diameter) {
+        Residuals wide;
+        wide.message = fmt::format("the land of section {} would be {:.4g} mm, wider than its disk", s + 1,
+                                   scaled.sections[s].joint_land * 1e3);
+        return wide;
+      }
+    return measurement_residuals(scaled, data);
   }
 };
 
@@ -135,12 +145,18 @@ LmOutcome levenberg_marquardt(Evaluator& evaluate, const VectorX& x0, const Vect
 
 }  // namespace
 
+double land_reference(const model::SectionDescription& section) {
+  if (section.joint_kind == model::JointKind::Continuous) return 0.0;
+  return section.joint_land > 0.0 ? section.joint_land : kLandReference;
+}
+
 const char* parameter_name(FitParameter parameter) {
   switch (parameter) {
     case FitParameter::CableStiffness: return "cable_EA";
     case FitParameter::Friction: return "mu";
     case FitParameter::BackboneModulus: return "E_backbone";
     case FitParameter::DiskMass: return "disk_mass";
+    case FitParameter::Land: return "land";
   }
   return "?";
 }
@@ -151,13 +167,15 @@ const char* parameter_meaning(FitParameter parameter) {
     case FitParameter::Friction: return "scale on the friction law mu(psi)";
     case FitParameter::BackboneModulus: return "scale on every section's backbone modulus E";
     case FitParameter::DiskMass: return "scale on every section's disk mass";
+    case FitParameter::Land:
+      return "scale on the pivot land's width of every bevelled and twin-pivot section (on 1 mm where it has none)";
   }
   return "?";
 }
 
 const std::vector<FitParameter>& all_fit_parameters() {
   static const std::vector<FitParameter> all{FitParameter::CableStiffness, FitParameter::Friction,
-                                             FitParameter::BackboneModulus, FitParameter::DiskMass};
+                                             FitParameter::BackboneModulus, FitParameter::DiskMass, FitParameter::Land};
   return all;
 }
 
@@ -200,6 +218,9 @@ model::RobotDescription scale_robot(const model::RobotDescription& robot, const 
         break;
       case FitParameter::DiskMass:
         for (auto& sec : d.sections) sec.disk.mass *= s;
+        break;
+      case FitParameter::Land:
+        for (auto& sec : d.sections) sec.joint_land = land_reference(sec) * s;
         break;
     }
   }

@@ -370,6 +370,10 @@ std::string value_text(const model::RobotDescription& robot, calibration::FitPar
       if (robot.sections.empty()) return "";
       return fmt::format("disk of section 1: {:.4g} → {:.4g} g", units::kg_to_g(robot.sections.front().disk.mass),
                          units::kg_to_g(robot.sections.front().disk.mass * scale));
+    case calibration::FitParameter::Land:
+      if (robot.sections.empty()) return "";
+      return fmt::format("land of section 1: {:.4g} → {:.4g} mm", units::m_to_mm(robot.sections.front().joint_land),
+                         units::m_to_mm(calibration::land_reference(robot.sections.front()) * scale));
   }
   return "";
 }

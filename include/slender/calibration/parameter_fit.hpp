@@ -7,6 +7,9 @@
 ///   mu          the friction law μ(ψ) (all three coefficients)
 ///   E_backbone  every section's backbone modulus E (so every joint's stiffness E·I/Δℓ)
 ///   disk_mass   every section's disk mass
+///   land        the pivot land's width w of every bevelled and twin-pivot section (docs/statics.md,
+///               "The pivot land"): w = s·w₀, w₀ the section's own land, or kLandReference where it
+///               has none (the default robot) — so the fit starts from a 1 mm land, not from none
 /// The residuals r(x) are measured − predicted, in metres: both coordinates of every disk centre
 /// of a test-ii file, of every section frame of a test-iii file, and every deflection of a test-iv
 /// file (displacement hold), each predicted by the experiment of experiments.hpp with the file's
@@ -34,9 +37,17 @@
 
 namespace slender::calibration {
 
-enum class FitParameter { CableStiffness, Friction, BackboneModulus, DiskMass };
+enum class FitParameter { CableStiffness, Friction, BackboneModulus, DiskMass, Land };
 
-/// "cable_EA", "mu", "E_backbone", "disk_mass".
+/// The land a `land` scale multiplies on a section that has none [m]: 1 mm, within the range
+/// notes §7 asks about (the paper's straight deflections need a land that holds the straight arm).
+inline constexpr double kLandReference = 1e-3;
+
+/// w₀ of a section: its own land, or kLandReference where it has none [m]; 0 on a continuous
+/// backbone (no land).
+double land_reference(const model::SectionDescription& section);
+
+/// "cable_EA", "mu", "E_backbone", "disk_mass", "land".
 const char* parameter_name(FitParameter parameter);
 /// What the scale multiplies, in words.
 const char* parameter_meaning(FitParameter parameter);
@@ -44,7 +55,7 @@ const std::vector<FitParameter>& all_fit_parameters();
 /// Parses "cable_EA,mu". @throws InvalidArgument for an unknown or repeated name (listing the known ones).
 std::vector<FitParameter> parse_fit_parameters(const std::string& list);
 
-/// The robot with each parameter's quantities multiplied by its scale.
+/// The robot with each parameter's quantities multiplied by its scale (`land`: w = s·w₀).
 /// @throws InvalidArgument for sizes that differ or a scale that is not positive and finite.
 model::RobotDescription scale_robot(const model::RobotDescription& robot, const std::vector<FitParameter>& parameters,
                                     const std::vector<double>& scales);
