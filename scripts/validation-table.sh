@@ -2,13 +2,17 @@
 # The paper's test iv against the model (issue 16, model-notes §7): the tool's deflection of the
 # straight and the C-c arm at 45.4 / 90.8 / 136.2 g (motors holding their displacements), and the
 # unloaded straight arm's sag, for each rig pose × hole layout × rods (over the pitch, or over their
-# free length with NiTi's plateau: notes §7), beside the paper's bounds
+# free length with NiTi's plateau: notes §7) × pivot land (off, or fitted: notes §7's hypothesis,
+# docs/statics.md "The pivot land"), beside the paper's bounds
 # (< 8 mm up to 90.8 g; < 20 mm straight and < 32 mm C-c at 136.2 g). Writes the table between the
 # markers of docs/validation.md (or prints it with --print).
 #
+# The fitted land: `slender fit --params land` of each robot to notes §7's reading of the paper's
+# straight curve (Fig. 11(b)), about 7 / 13 / 20 mm at 45.4 / 90.8 / 136.2 g — the straight rows
+# with the land fitted are so by construction, the C-c rows are the check.
+#
 # Usage: scripts/validation-table.sh [build-dir] [--print]
-# About two minutes on two cores. The pivot land (a hypothesis of notes §7) is not in the model
-# yet: every row is "land off".
+# About ten minutes on two cores (eight fits).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -31,13 +35,28 @@ for layout in default compact; do
   with_rods "$robot" >"$work/$layout-free.yaml"
   [ "$(grep -c free_length_mm "$work/$layout-free.yaml")" = 2 ] || { echo "$robot: not two backbone lines" >&2; exit 2; }
 done
+cat >"$work/straight-iv.csv" <<'CSV'
+pose,payload_g,deflection_mm
+0,45.4,7
+0,90.8,13
+0,136.2,20
+CSV
 for rig in vertical horizontal; do
   for layout in default compact; do
     for rods in pitch free; do
-      for shape in straight cc; do
-        # Exit 1 (a point unstable or not converged) still writes its document: the table says so.
-        "$cli" stiffness --rig "$rig" --robot "$work/$layout-$rods.yaml" --shape "$shape" --payloads-g 0,45.4,90.8,136.2 \
-          --json >"$work/$rig-$layout-$rods-$shape.json" 2>"$work/$rig-$layout-$rods-$shape.err" || [ $? -eq 1 ]
+      cp "$work/$layout-$rods.yaml" "$work/$rig-$layout-$rods-off.yaml"
+      # Without an identifiable land the fit writes the robot as it was: the table says so.
+      "$cli" fit --rig "$rig" --robot "$work/$layout-$rods.yaml" --measured "$work/straight-iv.csv" --params land \
+        --write-robot "$work/$rig-$layout-$rods-fitted.yaml" --json >"$work/fit-$rig-$layout-$rods.json" \
+        2>"$work/fit-$rig-$layout-$rods.err" || [ $? -eq 1 ]
+      [ -s "$work/$rig-$layout-$rods-fitted.yaml" ] || cp "$work/$layout-$rods.yaml" "$work/$rig-$layout-$rods-fitted.yaml"
+      for land in off fitted; do
+        for shape in straight cc; do
+          # Exit 1 (a point unstable or not converged) still writes its document: the table says so.
+          "$cli" stiffness --rig "$rig" --robot "$work/$rig-$layout-$rods-$land.yaml" --shape "$shape" \
+            --payloads-g 0,45.4,90.8,136.2 --json >"$work/$rig-$layout-$rods-$land-$shape.json" \
+            2>"$work/$rig-$layout-$rods-$land-$shape.err" || [ $? -eq 1 ]
+        done
       done
     done
   done
@@ -49,24 +68,44 @@ work = pathlib.Path(sys.argv[1])
 bounds = {"straight": (8, 8, 20), "cc": (8, 8, 32)}
 rows = ["| rig | layout | rods | land | shape | 45.4 g | 90.8 g | 136.2 g | unloaded sag | meets the paper |",
         "|---|---|---|---|---|---|---|---|---|---|"]
+def land_text(rig, layout, rods, land):
+    if land == "off":
+        return "off"
+    path = work / f"fit-{rig}-{layout}-{rods}.json"
+    try:
+        fit = json.loads(path.read_text())
+        f = next(p for p in fit["parameters"] if p["name"] == "land")
+    except (ValueError, StopIteration, KeyError):
+        return "fit failed"
+    # The default robots have no land: the scale multiplies 1 mm (docs/experiments.md).
+    return f"{f['scale']:.2f} mm" if f["identifiable"] else "not identifiable"
+
 for rig in ("vertical", "horizontal"):
   for layout in ("default", "compact"):
     for rods in ("pitch", "free"):
+      for land in ("off", "fitted"):
         for shape in ("straight", "cc"):
-            doc = json.loads((work / f"{rig}-{layout}-{rods}-{shape}.json").read_text())
-            points = {round(p["payload_kg"] * 1000, 1): p for p in doc["points"]}
+            doc = json.loads((work / f"{rig}-{layout}-{rods}-{land}-{shape}.json").read_text())
+            # No points: the unloaded shape's inverse found no equilibrium (its message says why).
+            points = {round(p["payload_kg"] * 1000, 1): p for p in doc.get("points", [])}
             cells, meets = [], True
             for payload, bound in zip((45.4, 90.8, 136.2), bounds[shape]):
-                p = points[payload]
+                p = points.get(payload)
+                if p is None:
+                    cells.append("— (unloaded shape not solved)")
+                    meets = False
+                    continue
                 d = p["deflection_m"] * 1000
                 note = "" if p["status"] == "converged" and p["stable"] else f" ({p['status']}{'' if p['stable'] else ', unstable'})"
-                meets = meets and d < bound
+                meets = meets and d < bound and p["status"] == "converged"
                 cells.append(f"{d:.1f} ({d / bound:.1f}×){note}")
             # The tool's distance from the base axis (world Y through the base disk's centre).
-            x, _, z = doc["unloaded_tool_W"]["position_m"]
-            sag = f"{math.hypot(x, z) * 1000:.1f}" if shape == "straight" else "-"
+            sag = "-"
+            if shape == "straight" and "unloaded_tool_W" in doc:
+                x, _, z = doc["unloaded_tool_W"]["position_m"]
+                sag = f"{math.hypot(x, z) * 1000:.1f}"
             rods_text = "over the pitch" if rods == "pitch" else "free length, plateau"
-            rows.append(f"| {rig} | {layout} | {rods_text} | off | {'C-c' if shape == 'cc' else shape} | " + " | ".join(cells) +
+            rows.append(f"| {rig} | {layout} | {rods_text} | {land_text(rig, layout, rods, land)} | {'C-c' if shape == 'cc' else shape} | " + " | ".join(cells) +
                         f" | {sag} | {'yes' if meets else 'no'} |")
 print("\n".join(rows))
 EOF
@@ -74,7 +113,9 @@ EOF
 header="Tool deflection [mm] (and its ratio to the paper's bound: < 8 mm up to 90.8 g, < 20 mm straight
 and < 32 mm C-c at 136.2 g), motors holding their displacements, friction as the shape was set
 (pull); rods over the pitch (the default robot) or over their free length (pitch − 3 mm) with
-NiTi's 450 MPa plateau; unloaded sag: the unloaded straight arm's tool from the base axis [mm]. Made by
+NiTi's 450 MPa plateau; land: off, or w fitted by \`slender fit --params land\` to notes §7's reading of
+the paper's straight curve, 7 / 13 / 20 mm (so its straight rows are fitted, its C-c rows predicted);
+unloaded sag: the unloaded straight arm's tool from the base axis [mm]. Made by
 \`scripts/validation-table.sh\` ($(git rev-parse --short HEAD 2>/dev/null || echo '?'))."
 if [ "$mode" = --print ]; then
   printf '%s\n\n%s\n' "$header" "$table"
