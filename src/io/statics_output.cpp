@@ -72,6 +72,10 @@ nlohmann::json statics_to_json(const model::RobotModel& model, const statics::St
   j["joint_angles_rad"] = vector_to_json(r.joint_angles);
   add_coordinate_names(j, model);
   j["contact_moments_nm"] = vector_to_json(r.contact_moments);
+  if (!r.on_land.empty()) {  // a robot with a pivot land (docs/statics.md); without one, as before
+    j["on_land"] = r.on_land;
+    j["land_capacity_nm"] = vector_to_json(r.land_capacity);
+  }
   j["X_WT"] = transform_to_json(r.X_WT);
   j["slack_cables"] = r.slack_cables;
   j["wall_forces"] = nlohmann::json::array();
