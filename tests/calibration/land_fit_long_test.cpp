@@ -12,6 +12,7 @@
 
 #include "slender/calibration/parameter_fit.hpp"
 #include "slender/model/mounting.hpp"
+#include "fit_test_support.hpp"
 #include "test_support.hpp"
 
 namespace slender::calibration {
@@ -37,11 +38,7 @@ std::vector<double> deflections(const StiffnessPrediction& p) {
   return d;
 }
 
-const FittedParameter& find(const ParameterFit& fit, FP p) {
-  for (const auto& f : fit.parameters)
-    if (f.parameter == p) return f;
-  throw std::logic_error("parameter not in the fit");
-}
+using test_fit::find;
 
 TEST(PivotLandFit, RecoversTheLandAndTheRodsFromTheStraightArmAndPredictsTheCcArm) {
   constexpr double kModulusScale = 1.3, kLandMm = 0.7;  // the truth: E × 1.3, a 0.7 mm land

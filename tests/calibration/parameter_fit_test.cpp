@@ -12,6 +12,7 @@
 
 #include "slender/core/error.hpp"
 #include "slender/model/mounting.hpp"
+#include "fit_test_support.hpp"
 #include "test_support.hpp"
 
 namespace slender::calibration {
@@ -59,11 +60,7 @@ StiffnessMeasurement stiffness_data(const model::RobotDescription& truth, double
   return m;
 }
 
-const FittedParameter& find(const ParameterFit& fit, FP p) {
-  for (const auto& f : fit.parameters)
-    if (f.parameter == p) return f;
-  throw std::logic_error("parameter not in the fit");
-}
+using test_fit::find;
 
 TEST(FitParameters, NamesParseAndScaleTheRightQuantities) {
   const auto p = parse_fit_parameters("cable_EA, mu,E_backbone,disk_mass");
@@ -85,6 +82,16 @@ TEST(FitParameters, NamesParseAndScaleTheRightQuantities) {
   }
   expect_invalid([&] { scale_robot(robot(), p, {1, 1, 0, 1}); }, {"scale of E_backbone must be positive"});
   expect_invalid([&] { scale_robot(robot(), p, {1, 1}); }, {"4 parameters but 2 scales"});
+}
+
+TEST(FitParameters, TheLandScalesTheFilesLandOrOneMillimetreWhereThereIsNone) {
+  const auto p = parse_fit_parameters("land");
+  ASSERT_EQ(p, std::vector<FP>{FP::Land});
+  const auto first = scale_robot(robot(), p, {0.7});  // the default robot has no land: 0.7 × 1 mm
+  for (const auto& s : first.sections) EXPECT_DOUBLE_EQ(s.joint_land, 0.7 * kLandReference);
+  const auto again = scale_robot(first, p, {2.0});  // a robot with a land: its own value scaled
+  for (const auto& s : again.sections) EXPECT_DOUBLE_EQ(s.joint_land, 1.4e-3);
+  EXPECT_EQ(land_reference(test::tdcr_robot().description().sections.front()), 0.0);  // no land on a continuous backbone
 }
 
 TEST(FitParameters, ResidualsVanishForDataMadeByTheSameRobot) {

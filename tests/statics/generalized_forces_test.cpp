@@ -16,6 +16,7 @@ namespace {
 
 using test::default_robot;
 using test::tdcr_robot;
+using test::total_Q;
 using units::deg_to_rad;
 
 VectorX random_inside(const model::RobotModel& model, std::mt19937& rng, double fraction = 0.9, double free_limit = 0.3) {
@@ -34,14 +35,6 @@ std::vector<FrictionDirection> mixed_directions(const model::RobotModel& model) 
   return d;
 }
 
-VectorX total_Q(const model::RobotModel& model, const VectorX& q, const VectorX& T, const Load& load,
-                const std::vector<FrictionDirection>& dirs) {
-  ConfigurationTerms t;
-  evaluate_terms(model, q, load, direction_mask(dirs), false, t);
-  VectorX Q = t.Q_passive;
-  add_cable_forces(model, t, T, dirs, Q);
-  return Q;
-}
 
 void expect_jacobians_match(const model::RobotModel& model, const VectorX& q, const Load& load) {
   const auto dirs = mixed_directions(model);

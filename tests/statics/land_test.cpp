@@ -32,15 +32,8 @@ model::RobotModel one_joint(double land, bool friction = false) {
   });
 }
 
-/// Q of the rest of the model (no land) at q under input tensions T.
-VectorX rest_moment(const model::RobotModel& model, const VectorX& q, const VectorX& T, const Load& load,
-                    const std::vector<FrictionDirection>& directions) {
-  ConfigurationTerms terms;
-  evaluate_terms(model, q, load, direction_mask(directions), false, terms);
-  VectorX Q = terms.Q_passive;
-  add_cable_forces(model, terms, T, directions, Q);
-  return Q;
-}
+/// Q of the rest of the model (no land's moment) at q under input tensions T.
+using test::total_Q;
 
 /// A tool moment whose generalized force on the one joint is `m` [N·m] (its axis in W).
 Load moment_on_joint(const model::RobotModel& model, double m, const std::vector<FrictionDirection>& directions) {
@@ -48,7 +41,7 @@ Load moment_on_joint(const model::RobotModel& model, double m, const std::vector
   for (int i = 0; i < 3; ++i) {
     Load unit;
     unit.tool_moment_W = Vector3::Unit(i);
-    axis[i] = rest_moment(model, VectorX::Zero(1), VectorX::Zero(model.cable_count()), unit, directions)[0];
+    axis[i] = total_Q(model, VectorX::Zero(1), VectorX::Zero(model.cable_count()), unit, directions)[0];
   }
   EXPECT_NEAR(axis.norm(), 1.0, 1e-12);  // ω of a revolute joint is a unit vector
   Load load;
@@ -75,7 +68,7 @@ TEST(PivotLand, BelowItsCapacityTheJointIsHeldAtZeroByAMomentWithinIt) {
     EXPECT_FALSE(r.at_limit[0]);
     EXPECT_NEAR(r.land_capacity[0], c.capacity, 1e-15);
     // The land's moment balances the rest: λ = −Q_rest(0), within ±C·w/2.
-    const double rest = rest_moment(c.model, r.joint_angles, c.T, load, c.directions)[0];
+    const double rest = total_Q(c.model, r.joint_angles, c.T, load, c.directions)[0];
     EXPECT_NEAR(r.contact_moments[0], -rest, 1e-15);
     EXPECT_NEAR(rest, fraction * c.capacity, 1e-12);
     EXPECT_LE(std::abs(r.contact_moments[0]), c.capacity);
@@ -91,7 +84,7 @@ TEST(PivotLand, AboveItsCapacityTheJointTurnsWithTheLandResistingByItsCapacity) 
   EXPECT_FALSE(r.on_land[0]);
   EXPECT_FALSE(r.at_limit[0]);
   // Q_rest(θ) − C·w/2 = 0: the land resists the turn by its capacity, no more.
-  EXPECT_NEAR(rest_moment(c.model, r.joint_angles, c.T, load, c.directions)[0], c.capacity, 1e-10);
+  EXPECT_NEAR(total_Q(c.model, r.joint_angles, c.T, load, c.directions)[0], c.capacity, 1e-10);
   // Without the land the same load turns it further.
   const auto plain = solve_forward_tension(one_joint(0.0), c.T, load, c.directions, VectorX::Zero(1));
   ASSERT_TRUE(plain.is_converged());
