@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
 # The paper's test iv against the model (issue 16, model-notes §7): the tool's deflection of the
 # straight and the C-c arm at 45.4 / 90.8 / 136.2 g (motors holding their displacements), and the
-# unloaded straight arm's sag, for each rig pose × hole layout × rods (linear over the pitch, linear
-# over their free length: the default, or over it on NiTi's plateau: notes §7), beside the paper's bounds
+# unloaded straight arm's sag, for each rig pose × hole layout × rods (linear over the pitch, or over
+# their free length: the default, notes §7; NiTi's plateau is left out: docs/robot-file.md) × pivot land (off, or fitted: notes §7's hypothesis,
+# docs/statics.md "The pivot land"), beside the paper's bounds
 # (< 8 mm up to 90.8 g; < 20 mm straight and < 32 mm C-c at 136.2 g). Writes the table between the
 # markers of docs/validation.md (or prints it with --print).
 #
+# The fitted land: `slender fit --params land` of each robot to notes §7's reading of the paper's
+# straight curve (Fig. 11(b)), about 7 / 13 / 20 mm at 45.4 / 90.8 / 136.2 g — the straight rows
+# with the land fitted are so by construction, the C-c rows are the check.
+#
 # Usage: scripts/validation-table.sh [build-dir] [--print]
-# About two minutes on two cores. The pivot land (a hypothesis of notes §7) is not in the model
-# yet: every row is "land off".
+# About ten minutes on two cores (eight fits).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -18,28 +22,41 @@ cli="$build/apps/slender/slender"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# The rods on a robot file, each stage's backbone line (the body's first) given `keys`:
-#   pitch    linear over the pitch (body 6.875 mm, tip 5.5 mm): the default robot before issue 16;
-#   free     the robot file as it is: linear over the pitch less the 3 mm disk (the default);
-#   plateau  over that free length, on NiTi's 450 MPa plateau (notes §7).
-with_backbone_keys() {  # FILE BODY-KEYS TIP-KEYS
-  awk -v body="$2" -v tip="$3" '/material: NiTi}/ { n++; sub(/material: NiTi}/, "material: NiTi" (n == 1 ? body : tip) "}") } { print }' "$1"
+# The rods on a robot file: "free", the file as it is (linear over their free length, the pitch less
+# the 3 mm disk: the default since issue 16); "pitch", each stage's backbone (the body's line comes
+# first) given the pitch as its free length (body 6.875 mm, tip 5.5 mm: the model before issue 16).
+over_the_pitch() {
+  awk '/material: NiTi}/ { n++; sub(/material: NiTi}/, "material: NiTi, free_length_mm: " (n == 1 ? "6.875" : "5.5") "}") } { print }' "$1"
 }
 for layout in default compact; do
   robot=robots/aeroengine-16dof.yaml
   [ "$layout" = compact ] && robot=robots/aeroengine-16dof-compact.yaml
   cp "$robot" "$work/$layout-free.yaml"
-  with_backbone_keys "$robot" ", free_length_mm: 6.875" ", free_length_mm: 5.5" >"$work/$layout-pitch.yaml"
-  with_backbone_keys "$robot" ", plateau_stress_mpa: 450" ", plateau_stress_mpa: 450" >"$work/$layout-plateau.yaml"
+  over_the_pitch "$robot" >"$work/$layout-pitch.yaml"
   [ "$(grep -c free_length_mm "$work/$layout-pitch.yaml")" = 2 ] || { echo "$robot: not two backbone lines" >&2; exit 2; }
 done
+cat >"$work/straight-iv.csv" <<'CSV'
+pose,payload_g,deflection_mm
+0,45.4,7
+0,90.8,13
+0,136.2,20
+CSV
 for rig in vertical horizontal; do
   for layout in default compact; do
-    for rods in pitch free plateau; do
-      for shape in straight cc; do
-        # Exit 1 (a point unstable or not converged) still writes its document: the table says so.
-        "$cli" stiffness --rig "$rig" --robot "$work/$layout-$rods.yaml" --shape "$shape" --payloads-g 0,45.4,90.8,136.2 \
-          --json >"$work/$rig-$layout-$rods-$shape.json" 2>"$work/$rig-$layout-$rods-$shape.err" || [ $? -eq 1 ]
+    for rods in pitch free; do
+      cp "$work/$layout-$rods.yaml" "$work/$rig-$layout-$rods-off.yaml"
+      # Without an identifiable land the fit writes the robot as it was: the table says so.
+      "$cli" fit --rig "$rig" --robot "$work/$layout-$rods.yaml" --measured "$work/straight-iv.csv" --params land \
+        --write-robot "$work/$rig-$layout-$rods-fitted.yaml" --json >"$work/fit-$rig-$layout-$rods.json" \
+        2>"$work/fit-$rig-$layout-$rods.err" || [ $? -eq 1 ]
+      [ -s "$work/$rig-$layout-$rods-fitted.yaml" ] || cp "$work/$layout-$rods.yaml" "$work/$rig-$layout-$rods-fitted.yaml"
+      for land in off fitted; do
+        for shape in straight cc; do
+          # Exit 1 (a point unstable or not converged) still writes its document: the table says so.
+          "$cli" stiffness --rig "$rig" --robot "$work/$rig-$layout-$rods-$land.yaml" --shape "$shape" \
+            --payloads-g 0,45.4,90.8,136.2 --json >"$work/$rig-$layout-$rods-$land-$shape.json" \
+            2>"$work/$rig-$layout-$rods-$land-$shape.err" || [ $? -eq 1 ]
+        done
       done
     done
   done
@@ -51,33 +68,55 @@ work = pathlib.Path(sys.argv[1])
 bounds = {"straight": (8, 8, 20), "cc": (8, 8, 32)}
 rows = ["| rig | layout | rods | land | shape | 45.4 g | 90.8 g | 136.2 g | unloaded sag | meets the paper |",
         "|---|---|---|---|---|---|---|---|---|---|"]
+def land_text(rig, layout, rods, land):
+    if land == "off":
+        return "off"
+    path = work / f"fit-{rig}-{layout}-{rods}.json"
+    try:
+        fit = json.loads(path.read_text())
+        f = next(p for p in fit["parameters"] if p["name"] == "land")
+    except (ValueError, StopIteration, KeyError):
+        return "fit failed"
+    # The default robots have no land: the scale multiplies 1 mm (docs/experiments.md).
+    return f"{f['scale']:.2f} mm" if f["identifiable"] else "not identifiable"
+
 for rig in ("vertical", "horizontal"):
   for layout in ("default", "compact"):
-    for rods in ("pitch", "free", "plateau"):
+    for rods in ("pitch", "free"):
+      for land in ("off", "fitted"):
         for shape in ("straight", "cc"):
-            doc = json.loads((work / f"{rig}-{layout}-{rods}-{shape}.json").read_text())
-            points = {round(p["payload_kg"] * 1000, 1): p for p in doc["points"]}
+            doc = json.loads((work / f"{rig}-{layout}-{rods}-{land}-{shape}.json").read_text())
+            # No points: the unloaded shape's inverse found no equilibrium (its message says why).
+            points = {round(p["payload_kg"] * 1000, 1): p for p in doc.get("points", [])}
             cells, meets = [], True
             for payload, bound in zip((45.4, 90.8, 136.2), bounds[shape]):
-                p = points[payload]
+                p = points.get(payload)
+                if p is None:
+                    cells.append("— (unloaded shape not solved)")
+                    meets = False
+                    continue
                 d = p["deflection_m"] * 1000
                 note = "" if p["status"] == "converged" and p["stable"] else f" ({p['status']}{'' if p['stable'] else ', unstable'})"
-                meets = meets and d < bound
+                meets = meets and d < bound and p["status"] == "converged"
                 cells.append(f"{d:.1f} ({d / bound:.1f}×){note}")
             # The tool's distance from the base axis (world Y through the base disk's centre).
-            x, _, z = doc["unloaded_tool_W"]["position_m"]
-            sag = f"{math.hypot(x, z) * 1000:.1f}" if shape == "straight" else "-"
-            rods_text = {"pitch": "over the pitch", "free": "free length", "plateau": "free length, plateau"}[rods]
-            rows.append(f"| {rig} | {layout} | {rods_text} | off | {'C-c' if shape == 'cc' else shape} | " + " | ".join(cells) +
+            sag = "-"
+            if shape == "straight" and "unloaded_tool_W" in doc:
+                x, _, z = doc["unloaded_tool_W"]["position_m"]
+                sag = f"{math.hypot(x, z) * 1000:.1f}"
+            rods_text = "over the pitch" if rods == "pitch" else "free length"
+            rows.append(f"| {rig} | {layout} | {rods_text} | {land_text(rig, layout, rods, land)} | {'C-c' if shape == 'cc' else shape} | " + " | ".join(cells) +
                         f" | {sag} | {'yes' if meets else 'no'} |")
 print("\n".join(rows))
 EOF
 )
 header="Tool deflection [mm] (and its ratio to the paper's bound: < 8 mm up to 90.8 g, < 20 mm straight
 and < 32 mm C-c at 136.2 g), motors holding their displacements, friction as the shape was set
-(pull), each cable kept at or above half its pretension (the default tension floor); rods linear
-over the pitch (the model before issue 16), linear over their free length (pitch − 3 mm: the
-default robot) or over it on NiTi's 450 MPa plateau; unloaded sag: the unloaded straight arm's tool from the base axis [mm]. Made by
+(pull), each cable kept at or above half its pretension (test iv's default tension floor); rods
+linear over the pitch (the model before issue 16) or over their free length (pitch − 3 mm: the
+default robot); land: off, or w fitted by \`slender fit --params land\` to notes §7's reading of
+the paper's straight curve, 7 / 13 / 20 mm (so its straight rows are fitted, its C-c rows predicted);
+unloaded sag: the unloaded straight arm's tool from the base axis [mm]. Made by
 \`scripts/validation-table.sh\` ($(git rev-parse --short HEAD 2>/dev/null || echo '?'))."
 if [ "$mode" = --print ]; then
   printf '%s\n\n%s\n' "$header" "$table"
