@@ -22,12 +22,13 @@ inline const model::RobotModel& default_robot() {
 /// The default robot with its rods linear over the pitch, the model before issue 16: for the
 /// tests of a solver's fallbacks whose hard case it was (its softer redistribution mode stalls
 /// where the default robot's rods over their free length do not).
+inline model::RobotDescription rods_over_the_pitch_description() {
+  auto d = io::load_robot_description(source_path("robots/aeroengine-16dof.yaml"));
+  for (auto& s : d.sections) s.backbone.free_length = s.length / s.joint_count;
+  return d;
+}
 inline const model::RobotModel& robot_with_rods_over_the_pitch() {
-  static const model::RobotModel model = [] {
-    auto d = io::load_robot_description(source_path("robots/aeroengine-16dof.yaml"));
-    for (auto& s : d.sections) s.backbone.free_length = s.length / s.joint_count;
-    return model::RobotModel::compile(d);
-  }();
+  static const model::RobotModel model = model::RobotModel::compile(rods_over_the_pitch_description());
   return model;
 }
 
@@ -56,6 +57,13 @@ inline std::filesystem::path scratch_directory(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+/// robot_with_rods_over_the_pitch() as a robot file (flat, SI), for the tests that run the command line.
+inline std::string rods_over_the_pitch_robot_file() {
+  static const std::string path = write_file(scratch_directory("rods-over-the-pitch") / "robot.yaml",
+                                             io::format_robot_yaml(rods_over_the_pitch_description()));
+  return path;
 }
 
 }  // namespace slender::test

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "test_support.hpp"
 
 namespace slender::test {
 namespace {
@@ -66,9 +67,12 @@ TEST(RobustnessLong, HalfMillimetreStepsWithThePortsWallInsertPast239mm) {
 // ("stalled at residual 2.0 N·m, a section sum 2.4 rad off"): the branch of equilibria its statics
 // followed from 199 mm ends there, and a cold solve from the step's planned shape finds the
 // equilibrium the arm snaps to (a restart, docs/planning.md). Statics every 1 mm, as the CLI's default.
-// With the penalty wall, where it happened (the rim wall is the default since session 13).
+// With the penalty wall, where it happened (the rim wall is the default since session 13), and
+// the rods over the pitch: over their free length (the default since session 15) the branch does
+// not end there.
 TEST(RobustnessLong, QuarterMillimetreStepsWithTheToolAndThePortsWallPass200mm) {
-  const auto r = run_cli("navigate --step-mm 0.25 --payload-g 125 --port-contact --port-wall penalty --to-feed-mm 201 --json --quiet");
+  const auto r = run_cli("navigate --robot '" + rods_over_the_pitch_robot_file() +
+                         "' --step-mm 0.25 --payload-g 125 --port-contact --port-wall penalty --to-feed-mm 201 --json --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto plan = nlohmann::json::parse(r.output)["insertion"];
   EXPECT_TRUE(plan["complete"].get<bool>());
@@ -79,9 +83,10 @@ TEST(RobustnessLong, QuarterMillimetreStepsWithTheToolAndThePortsWallPass200mm) 
 // inside its interlock sum; every warm, walked and pseudo-time attempt and the three cold restarts
 // stalled). Cold with the friction state the shape had on the way in it converges: the last
 // restart of a retraction step (docs/planning.md). Retracting from 260 mm meets the same step.
-// With the penalty wall, where it happened.
+// With the penalty wall, where it happened, and the rods over the pitch (as above).
 TEST(RobustnessLong, TheHeavyRetractionWithThePortsWallPasses203mm) {
-  const auto r = run_cli("navigate --retract --port-contact --port-wall penalty --payload-g 150 --to-feed-mm 260 --json --quiet");
+  const auto r = run_cli("navigate --robot '" + rods_over_the_pitch_robot_file() +
+                         "' --retract --port-contact --port-wall penalty --payload-g 150 --to-feed-mm 260 --json --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto plan = nlohmann::json::parse(r.output)["retraction"];
   EXPECT_TRUE(plan["complete"].get<bool>());
@@ -90,9 +95,12 @@ TEST(RobustnessLong, TheHeavyRetractionWithThePortsWallPasses203mm) {
 
 // With the port's rim walls every 150 g retraction stalled at 680–684 mm, where a disk comes back
 // into the bore from below: the bore held it with its whole gap as soon as any part of it was
-// in, already through the wall. Held on its part inside (statics/walls.hpp) it completes.
+// in, already through the wall. Held on its part inside (statics/walls.hpp) it completes. With the
+// rods over the pitch: over their free length this retraction stalls at 620 mm instead (a known
+// limit since session 15, docs/statics.md).
 TEST(RobustnessLong, TheHeavyRetractionWithTheRimWallPasses680mm) {
-  const auto r = run_cli("navigate --retract --port-contact --port-wall rim --payload-g 150 --step-mm 5 --json --quiet");
+  const auto r = run_cli("navigate --robot '" + rods_over_the_pitch_robot_file() +
+                         "' --retract --port-contact --port-wall rim --payload-g 150 --step-mm 5 --json --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto plan = nlohmann::json::parse(r.output)["retraction"];
   EXPECT_TRUE(plan["complete"].get<bool>());

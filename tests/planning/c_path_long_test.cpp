@@ -14,8 +14,10 @@
 namespace slender::planning {
 namespace {
 
-const model::RobotModel& robot() { return test::default_robot(); }
-Scene offset_scene(double offset) { return test::default_robot_scene_with_c_offset(offset); }
+// The rods over the pitch (the robot before session 15): over their free length the mid-line plan's
+// loaded arm stays out of the inner liner to 400 mm (docs/planning.md).
+const model::RobotModel& robot() { return test::robot_with_rods_over_the_pitch(); }
+Scene offset_scene(double offset) { return test::default_robot_scene_with_c_offset(offset); }  // the same for both robots
 
 TEST(CPath, OffsetOutwardsTheLoadedArmStaysClearOfTheLinersWhereOnTheMidlineItSagsIntoTheInnerOne) {
   // Feed 0–400 mm with the 125 g tool (the mid-line plan's loaded arm is deepest in the inner liner

@@ -73,6 +73,8 @@ TEST(PlanningStatics, ThePortsRimWallAndMouthHoldTheLoadedArmClearWithForcesThat
 }
 
 TEST(PlanningStatics, ALoadedArmPlannedIntoTheInnerLinerRestsOnIt) {
+  // On the rods over the pitch: over their free length (the default since session 15) the loaded
+  // arm of the mid-line C no longer reaches the inner liner before 240 mm.
   // The C on the liner's mid-line (no offset for the tool's sag): from about 233 mm of feed the
   // inverse's loaded tip (the planned configuration held) hangs into the inner liner. The planner
   // rests it there: the displacement hold at the inverse's displacements with the combustor's
@@ -81,13 +83,13 @@ TEST(PlanningStatics, ALoadedArmPlannedIntoTheInnerLinerRestsOnIt) {
   // multipliers, stalls: the engine's known limit, docs/statics.md.)
   Scene s = scene();
   s.c_path.offset = 0.0;
-  const SceneDistanceChecker checker(s, robot());
-  const Path path = path_from_scene(s, robot().total_length());
+  const SceneDistanceChecker checker(s, test::robot_with_rods_over_the_pitch());
+  const Path path = path_from_scene(s, test::robot_with_rods_over_the_pitch().total_length());
   InsertionOptions o;
   // To 240 mm: further on, the rest does not converge at every step (docs/planning.md, known limit).
   o.final_feed = 0.240;
   o.port_contact = true;
-  const InsertionPlanner planner(robot(), s, path, checker, o);
+  const InsertionPlanner planner(test::robot_with_rods_over_the_pitch(), s, path, checker, o);
   const auto walls = planner.scene_walls(0.1);
   ASSERT_EQ(walls.size(), 4u);
   EXPECT_EQ(walls[0].name, "outer liner");

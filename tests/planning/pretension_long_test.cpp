@@ -18,12 +18,15 @@
 #include "slender/planning/path.hpp"
 #include "slender/planning/scene.hpp"
 #include "slender/statics/solvers.hpp"
+#include "test_support.hpp"
 
 namespace slender::planning {
 namespace {
 
 TEST(PlanningPretension, ACycleOfSpareChoicesTakesTheLeastShortfallAndSaysSo) {
-  const auto robot = io::load_robot(std::string(SLENDER_SOURCE_DIR) + "/robots/aeroengine-16dof.yaml");
+  // On the rods over the pitch, where the case arose: over their free length (the default since
+  // session 15) no step of this plan needs it.
+  const auto& robot = test::robot_with_rods_over_the_pitch();
   const Scene scene = io::load_scene(std::string(SLENDER_SOURCE_DIR) + "/scenes/combustor.yaml");
   const SceneDistanceChecker checker(scene, robot);
   InsertionOptions o;

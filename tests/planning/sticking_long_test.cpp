@@ -14,6 +14,7 @@
 #include "slender/planning/path.hpp"
 #include "slender/planning/scene.hpp"
 #include "slender/statics/solvers.hpp"
+#include "test_support.hpp"
 
 namespace slender::planning {
 namespace {
@@ -21,7 +22,9 @@ namespace {
 // 2 mm steps with a 150 g tool: the insertion stopped at 248 mm, and its retraction has steps
 // with no sliding equilibrium on the branch.
 TEST(PlanningSticking, StepsHeldShortOfSlidingAreEquilibriaAtTheirFrictionFraction) {
-  const auto robot = io::load_robot(std::string(SLENDER_SOURCE_DIR) + "/robots/aeroengine-16dof.yaml");
+  // On the rods over the pitch, where the case arose: over their free length (the default since
+  // session 15) no step of this plan needs it.
+  const auto& robot = test::robot_with_rods_over_the_pitch();
   Scene scene = io::load_scene(std::string(SLENDER_SOURCE_DIR) + "/scenes/combustor.yaml");
   scene.tool.mass = 0.150;
   const SceneDistanceChecker checker(scene, robot);
