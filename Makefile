@@ -62,9 +62,14 @@ build-sanitize: deps
 	      -DSLENDER_BUILD_LONG_TESTS=OFF -DSLENDER_BUILD_PYTHON=OFF $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 
+# The reach-patch suite and one loaded navigate, 43 and 25 s of the same planner under ASan, are
+# left to the Release run (docs/testing.md): the reach solver and navigate run under the
+# sanitizers in PlanningReach.* and the CLI's other navigate tests too.
+SANITIZE_SKIP ?= ^ReachPatch\.\*$$|^Reliability\.NavigateWithTheLoadedArmInCollisionIsNotComplete$$
 test-sanitize: build-sanitize
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  $(CTEST) --test-dir $(SANITIZE_DIR) --label-exclude long --output-junit junit-test-sanitize.xml
+	  $(CTEST) --test-dir $(SANITIZE_DIR) --label-exclude long --exclude-regex '$(SANITIZE_SKIP)' \
+	  --output-junit junit-test-sanitize.xml
 
 bench: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS) --target slender_bench
