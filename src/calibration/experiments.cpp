@@ -530,7 +530,7 @@ StiffnessPrediction predict_stiffness_test(const model::RobotModel& model, const
         out.stable = r.stability_checked ? r.stable : true;
         out.start = point.start;
         out.slack_cables = r.slack_cables;
-        for (int k : point.floored) out.floored_cables.push_back(model.cables()[k].name);
+        out.floored_cables = point.floored;
         curve.points.push_back(std::move(out));
       }
       p.curves.push_back(std::move(curve));

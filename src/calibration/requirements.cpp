@@ -52,11 +52,9 @@ void check_payload(const model::RobotModel& model, const Requirements& q, Requir
   c.slack.least_tension = held.tensions[least];
   c.slack.least_cable = model.cables()[least].name;
   c.slack.slack_cables = held.slack_cables;
-  std::vector<int> floored;
   const auto taut = statics::solve_forward_taut(model, unloaded.displacements, load, pulling, unloaded,
-                                                statics::kDefaultTensionFloor, options, &floored);
+                                                statics::kDefaultTensionFloor, options, &c.slack.floored_cables);
   c.slack.taut_solved = taut.is_converged();
-  for (int k : floored) c.slack.floored_cables.push_back(model.cables()[k].name);
   if (c.slack.taut_solved) c.slack.taut_slack_cables = taut.slack_cables;
 }
 

@@ -42,7 +42,7 @@ std::string joint_name(const model::RobotModel& model, int joint) {
 }  // namespace
 
 nlohmann::json rod_strain_to_json(const model::RobotModel& model, const statics::RodStrain& s) {
-  nlohmann::json j = {{"peak", s.strain}, {"limit", s.limit}, {"over_limit", s.over_limit}};
+  nlohmann::json j = {{"peak", s.strain}, {"limit", s.limit}, {"over_limit", s.over_limit()}};
   if (s.joint >= 0) {
     j["joint"] = s.joint + 1;
     j["section"] = model.joints()[s.joint].section + 1;
@@ -55,7 +55,7 @@ std::string rod_strain_line(const model::RobotModel& model, const statics::RodSt
   if (s.joint < 0) return "Peak rod strain: no joints";
   std::string line = fmt::format("Peak rod strain: {:.2f} % at {} (recoverable: {:.1f} %)", 100.0 * s.strain,
                                  joint_name(model, s.joint), 100.0 * s.limit);
-  if (s.over_limit)
+  if (s.over_limit())
     line += fmt::format("; OVER the rods' recoverable strain at {} (backbone.strain_limit_pct)",
                         joint_name(model, s.over_limit_joint));
   return line;

@@ -23,11 +23,6 @@ std::string floor_text(const StiffnessSweepSetting& s) {
   return s.tension_floor > 0.0 ? fmt::format(" (each cable kept at or above {:g} × its pretension)", s.tension_floor)
                                : " (cables may go slack)";
 }
-std::vector<std::string> cable_names(const model::RobotModel& model, const std::vector<int>& cables) {
-  std::vector<std::string> names;
-  for (int k : cables) names.push_back(model.cables()[k].name);
-  return names;
-}
 }  // namespace
 
 std::string stiffness_sweep_text(const StiffnessSweepSetting& s, const statics::StiffnessSweep& sweep) {
@@ -77,7 +72,7 @@ nlohmann::json stiffness_sweep_to_json(const model::RobotModel& model, const Sti
                            {"displacement_W_m", {p.displacement_W.x(), p.displacement_W.y(), p.displacement_W.z()}},
                            {"max_tension_n", p.max_tension}, {"status", statics::to_string(p.result.status)},
                            {"stable", p.result.stable}, {"start", p.start}, {"slack_cables", p.result.slack_cables},
-                           {"floored_cables", cable_names(model, p.floored)}});
+                           {"floored_cables", p.floored}});
   return j;
 }
 

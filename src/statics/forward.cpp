@@ -279,7 +279,8 @@ StaticsResult solve_forward_displacement(const model::RobotModel& model, const V
 
 StaticsResult solve_forward_taut(const model::RobotModel& model, const VectorX& displacements, const Load& load,
                                  const std::vector<FrictionDirection>& directions, const StaticsResult& start,
-                                 double floor_share, const Options& options, std::vector<int>* floored) {
+                                 double floor_share, const Options& options,
+                                 std::vector<std::string>* floored) {
   if (!(floor_share >= 0.0 && floor_share <= 1.0))
     throw InvalidArgument(fmt::format("tension floor: the share of each cable's pretension must lie in [0, 1], got {}",
                                       floor_share));
@@ -299,7 +300,7 @@ StaticsResult solve_forward_taut(const model::RobotModel& model, const VectorX& 
       if (hold.cables[k] == CableHold::Displacement && r.tensions[k] < floor - kFloorTolerance) {
         hold.cables[k] = CableHold::Tension;
         hold.tensions[k] = floor;
-        if (floored) floored->push_back(k);
+        if (floored) floored->push_back(model.cables()[k].name);
         moved = true;
       }
     }

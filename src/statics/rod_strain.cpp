@@ -24,10 +24,7 @@ RodStrain peak_rod_strain(const model::RobotModel& model, const VectorX& q) {
       out.joint = i;
       out.limit = j.rod_strain_limit;
     }
-    if (!out.over_limit && strain > j.rod_strain_limit) {
-      out.over_limit = true;
-      out.over_limit_joint = i;
-    }
+    if (out.over_limit_joint < 0 && strain > j.rod_strain_limit) out.over_limit_joint = i;
   }
   return out;
 }

@@ -37,7 +37,7 @@ StiffnessSweep stiffness_sweep(const model::RobotModel& model, const kinematics:
     load.payload_mass = m;
     DeflectionPoint point;
     point.payload_mass = m;
-    std::vector<int> floored;
+    std::vector<std::string> floored;
     const auto solve_from = [&](const VectorX& q_start) {
       if (hold == Hold::Tension)
         return solve_forward_tension(model, sweep.unloaded.tensions, load, directions, q_start, options);

@@ -24,7 +24,7 @@ TEST(RodStrain, ATipJointOnItsInterlockStrainsItsRodsByDThetaOverTwiceTheFreeLen
   EXPECT_NEAR(s.strain, 0.6e-3 * interlock / (2 * 2.5e-3), 1e-15);  // 3.77 %: notes §7's tip figure
   EXPECT_NEAR(s.strain, 0.0377, 1e-4);
   EXPECT_EQ(s.limit, 0.06);
-  EXPECT_FALSE(s.over_limit);
+  EXPECT_FALSE(s.over_limit());
   EXPECT_EQ(s.over_limit_joint, -1);
 }
 
@@ -39,10 +39,10 @@ TEST(RodStrain, AboveTheFilesStrainLimitItIsFlaggedAtTheFirstJointOverIt) {
   VectorX q = VectorX::Zero(model.coordinate_count());
   const int first_tip = model.sections()[10].first_joint;
   q[model.joints()[first_tip + 1].coordinate] = 0.10;  // 1.2 %: within
-  EXPECT_FALSE(peak_rod_strain(model, q).over_limit);
+  EXPECT_FALSE(peak_rod_strain(model, q).over_limit());
   q[model.joints()[first_tip + 3].coordinate] = -0.20;  // 2.4 %: over
   const RodStrain s = peak_rod_strain(model, q);
-  EXPECT_TRUE(s.over_limit);
+  EXPECT_TRUE(s.over_limit());
   EXPECT_EQ(s.over_limit_joint, first_tip + 3);
   EXPECT_EQ(s.joint, first_tip + 3);
   EXPECT_EQ(s.limit, 0.02);

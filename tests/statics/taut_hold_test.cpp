@@ -21,7 +21,7 @@ const model::RobotModel& rig_robot() {
 
 struct Held {
   StaticsResult unloaded, plain, taut;
-  std::vector<int> floored;
+  std::vector<std::string> floored;
 };
 
 /// The straight arm set unloaded, then `payload` hung on it: the plain displacement hold and the taut one.
@@ -50,12 +50,12 @@ TEST(TautHold, TheCablesThatWouldGoSlackUnderTheToolAreHeldAtTheirFloor) {
   EXPECT_TRUE(h.taut.slack_cables.empty());
   EXPECT_EQ(h.taut.control_mode, "mixed");
   for (const auto& name : h.plain.slack_cables) {
-    const auto k = model.find_cable(name);
-    EXPECT_NE(std::find(h.floored.begin(), h.floored.end(), k), h.floored.end()) << name << " slack, not floored";
+    EXPECT_NE(std::find(h.floored.begin(), h.floored.end(), name), h.floored.end()) << name << " slack, not floored";
   }
   for (int k = 0; k < model.cable_count(); ++k) {
     const double floor = kDefaultTensionFloor * model.cables()[k].pretension;
-    const bool on_floor = std::find(h.floored.begin(), h.floored.end(), k) != h.floored.end();
+    const auto& name = model.cables()[k].name;
+    const bool on_floor = std::find(h.floored.begin(), h.floored.end(), name) != h.floored.end();
     if (on_floor) {
       EXPECT_DOUBLE_EQ(h.taut.tensions[k], floor) << model.cables()[k].name;
     } else {
@@ -72,7 +72,7 @@ TEST(TautHold, AFloorOfZeroIsThePlainDisplacementHoldAndAShareAboveOneIsRefused)
   const auto pulling = uniform_directions(model, FrictionDirection::Pulling);
   Load load;
   load.payload_mass = 0.1362;
-  std::vector<int> floored{7};
+  std::vector<std::string> floored{"s7+"};
   const auto zero = solve_forward_taut(model, h.unloaded.displacements, load, pulling, h.unloaded, 0.0, {}, &floored);
   EXPECT_TRUE(floored.empty());
   EXPECT_EQ(zero.joint_angles, solve_forward_displacement(model, h.unloaded.displacements, load, pulling, h.unloaded).joint_angles);

@@ -13,9 +13,8 @@ struct RodStrain {
   double strain = 0.0;  ///< the largest outer-fibre strain over the joints [-]
   int joint = -1;       ///< where (0-based; −1 for a robot without joints)
   double limit = 0.0;   ///< that joint's recoverable strain [-]
-  /// Some joint's strain exceeds its own section's limit.
-  bool over_limit = false;
-  int over_limit_joint = -1;  ///< the first joint over its limit, −1 for none
+  int over_limit_joint = -1;  ///< the first joint whose strain exceeds its own section's limit, −1 for none
+  bool over_limit() const { return over_limit_joint >= 0; }
 };
 
 /// The peak rod strain at joint angles q.

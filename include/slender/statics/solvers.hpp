@@ -108,12 +108,12 @@ inline constexpr double kDefaultTensionFloor = 0.5;
 /// displacement is below its floor, as the mixed hold with those cables moved onto tension, each
 /// round warm from the last (at most one round per cable; a cable once floored stays on its floor).
 /// A share of 0 is the plain displacement hold (cables may go slack). `floored`, when given,
-/// receives the cables held at their floor (indices, in order). The result's control_mode is
+/// receives the names of the cables held at their floor, in order (as `slack_cables` names those slack). The result's control_mode is
 /// "mixed" when a floor acted.
 /// @throws InvalidArgument for a share outside [0, 1].
 StaticsResult solve_forward_taut(const model::RobotModel& model, const VectorX& displacements, const Load& load,
                                  const std::vector<FrictionDirection>& directions, const StaticsResult& start,
                                  double floor_share = kDefaultTensionFloor, const Options& options = {},
-                                 std::vector<int>* floored = nullptr);
+                                 std::vector<std::string>* floored = nullptr);
 
 }  // namespace slender::statics

@@ -30,7 +30,7 @@ struct DeflectionPoint {
   double max_tension = 0;      ///< [N]
   StaticsResult result;        ///< the loaded solve
   /// (displacement hold with its tension floor) the cables their motors held at their pretension.
-  std::vector<int> floored;
+  std::vector<std::string> floored;
   std::string start = "unloaded";  ///< where that solve started: "unloaded", "previous" or "straight"
 };
 
