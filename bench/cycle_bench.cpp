@@ -126,7 +126,8 @@ void BM_Lockstep_Insert30mm(benchmark::State& state) {
   const auto planned = bench::plan_default_insertion(0.030);
   const planning::InsertionPlanner& planner = *planned->planner;
   const planning::InsertionResult& plan = planned->plan;
-  const control::PlanReference source(planner, plan, control::PlayDirection::Insert, 400, 0);
+  const control::ShapeController shape(robot, every_section().shape);
+  const control::PlanReference source(planner, plan, control::PlayDirection::Insert, 400, 0, 0.0, shape);
   for (auto _ : state) {
     control::CycleController controller(robot, every_section());
     const auto& first = source.first_step();

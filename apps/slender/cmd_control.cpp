@@ -153,9 +153,12 @@ int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& e
   // The loop's feedforward is the plan's statics at every step (no --no-statics or
   // --statics-every-mm are offered).
   o.planning.statics_every_mm = o.planning.step_mm;
-  // The scene's C offset is the open loop's answer to the tool's sag; the loop's targets are the
-  // plan's shape, so with the offset it would lift the arm onto the offset C instead of the line.
-  o.planning.midline_c = !o.keep_c_offset;
+  // The scene's C offset is the open loop's answer to the tool's sag. Steered to the plan's loaded
+  // arm (--target loaded, per cycle) the loop keeps the arm the plan checked, on the scene's C;
+  // steered to the plan's even-split shape it would lift the arm onto the offset C instead of the
+  // line, so that plan is made on the mid-line.
+  const bool loaded_target = (o.loop.loop == "cycle" || o.retract) && o.loop.cycle.target == "loaded";
+  o.planning.midline_c = !o.keep_c_offset && !loaded_target;
   o.planning.progress = [&err](int step, int count) {
     if (step % 100 == 0 && step > 0) err << fmt::format("slender: planning, step {} of {}\n", step, count);
   };
@@ -165,12 +168,24 @@ int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& e
   const planning::PlanSummary open_loop = planning::summarize(model, plan);
   auto options = loop_options(model, o.loop);
   if (o.loop.loop == "cycle" || o.retract) {
-    if (!plan.is_complete()) err << "slender: the plan stopped early, the loop plays it to there: " << plan.message << "\n";
     LoopOptions loop = o.loop;
     loop.cycle.out_dir = o.out_dir;
-    const int code = control_play_cycle(*s->planner, plan, o.retract ? control::PlayDirection::Retract : control::PlayDirection::Insert,
-                                        units::mm_to_m(o.from_feed_mm), options, o.loop.cycles, loop.cycle, o.planning.robot.json,
-                                        out, err);
+    if (o.retract) {
+      // The retraction is played on its own plan: the insertion's shapes in reverse, its statics
+      // (the feedforward) re-solved with the friction of retraction.
+      if (!plan.is_complete()) {
+        err << "slender: the insertion plan stopped early, there is no retraction to play: " << plan.message << "\n";
+        return kExitAnswerNo;
+      }
+      const planning::InsertionResult retraction = s->planner->retract(plan);
+      if (!retraction.is_complete()) err << "slender: the retraction plan stopped early, the loop plays it to there: " << retraction.message << "\n";
+      const int code = control_play_cycle(*s->planner, retraction, control::PlayDirection::Retract, units::mm_to_m(o.from_feed_mm),
+                                          options, o.loop.cycles, loop.cycle, o.planning.robot.json, out, err);
+      return retraction.is_complete() ? code : kExitAnswerNo;
+    }
+    if (!plan.is_complete()) err << "slender: the plan stopped early, the loop plays it to there: " << plan.message << "\n";
+    const int code = control_play_cycle(*s->planner, plan, control::PlayDirection::Insert, units::mm_to_m(o.from_feed_mm),
+                                        options, o.loop.cycles, loop.cycle, o.planning.robot.json, out, err);
     return plan.is_complete() ? code : kExitAnswerNo;
   }
   options.from_feed = units::mm_to_m(o.from_feed_mm);

@@ -38,6 +38,23 @@ void add_cycle_flags(CLI::App& app, CycleFlags& f, bool play) {
                  "tension (on its load cell) or position (on its encoder, as the driving cables)")
       ->check(CLI::IsMember({"tension", "position"}))
       ->capture_default_str();
+  app.add_option("--correction", f.correction,
+                 "(--loop cycle) How the slow loop makes its correction into motor displacements: statics (the inverse "
+                 "statics of the corrected and the reference shape under the payload, every cable kept at its "
+                 "pretension or above) or kinematic (the even split's cable-length change, paper eq. 3-5, with the "
+                 "tension floor's pulls)")
+      ->check(CLI::IsMember({"statics", "kinematic"}))
+      ->capture_default_str();
+  app.add_option("--load-cell-floor", f.load_cell_floor,
+                 "(--loop cycle) A cable whose load cell reads below this share of its pretension is pulled in on it, "
+                 "whatever its position loop asks (0: off)")
+      ->check(CLI::Range(0.0, 0.99))
+      ->capture_default_str();
+  app.add_option("--backoff-growth", f.backoff_growth,
+                 "(--loop cycle) A slow-loop correction after which the marker error grew by more than this share is "
+                 "taken back by half and the next ones shortened (0: off)")
+      ->check(non_negative())
+      ->capture_default_str();
   app.add_option("--log-every", f.log_every,
                  "With --out: a row of the cycle log every this many cycles (1: every cycle, what control replay needs)")
       ->check(in_range(1, 1000000))
@@ -48,14 +65,26 @@ void add_cycle_flags(CLI::App& app, CycleFlags& f, bool play) {
                    "once past the port [mm]")
         ->check(positive())
         ->capture_default_str();
+    app.add_option("--target", f.target,
+                   "(--loop cycle) What the markers are steered to and the tool is judged against: loaded (the plan's "
+                   "loaded arm, the statics' joint split under its payload, as the plan checked it for clearance; the "
+                   "plan is made on the scene's C) or even (the even split of the plan's numbers, the segment-scaled "
+                   "shape; the plan is made on the liner's mid-line unless --keep-c-offset)")
+        ->check(CLI::IsMember({"loaded", "even"}))
+        ->capture_default_str();
     app.add_option("--hold-s", f.hold_s, "(--loop cycle) Hold the plan's last step this long at the end [s]")
         ->check(non_negative())
         ->capture_default_str();
   }
 }
 
-control::CycleControllerOptions cycle_options(const control::ClosedLoopOptions& loop, const CycleFlags& f) {
+control::CycleControllerOptions cycle_options(const control::ClosedLoopOptions& loop, const CycleFlags& f,
+                                              double payload_mass) {
   control::CycleControllerOptions o;
+  o.correction_map = f.correction == "kinematic" ? control::CorrectionMap::Kinematic : control::CorrectionMap::Statics;
+  o.payload_mass = payload_mass;
+  o.load_cell_floor = f.load_cell_floor;
+  o.backoff_growth = f.backoff_growth;
   o.period = f.period_us * 1e-6;
   o.slow_every = f.slow_every;
   o.ramp_cycles = std::min(o.ramp_cycles, f.slow_every);
@@ -85,7 +114,7 @@ CycleRun run_cycle(const std::string& command, const model::RobotModel& model, s
                    std::ostream& err) {
   CycleRun run;
   run.command = command;
-  run.options = cycle_options(loop, f);
+  run.options = cycle_options(loop, f, start_load.payload_mass);
   control::CycleController controller(model, run.options);
   sim::PackOptions pack_options;
   pack_options.plant = loop.plant;
@@ -122,13 +151,16 @@ CycleRun run_cycle(const std::string& command, const model::RobotModel& model, s
   return run;
 }
 
+/// `target`: what a played plan's markers were steered to (null for a hold: its shape).
 void write_outputs(const model::RobotModel& model, const CycleRun& run, double limit, bool json, const CycleFlags& f,
-                   std::ostream& out) {
-  const nlohmann::json j = io::lockstep_to_json(model, run.command, run.options, run.result, limit);
+                   std::ostream& out, const char* target = nullptr) {
+  nlohmann::json j = io::lockstep_to_json(model, run.command, run.options, run.result, limit);
+  if (target) j["target"] = target;
   if (json)
     write_json(out, j);
   else
-    out << io::lockstep_to_text(run.command, run.options, run.result, limit);
+    out << (target ? fmt::format("Markers steered to the plan's {} arm\n", std::string(target) == "loaded" ? "loaded" : "even-split")
+                   : std::string()) << io::lockstep_to_text(run.command, run.options, run.result, limit);
   if (f.out_dir.empty()) return;
   const std::filesystem::path dir(f.out_dir);
   write_text_file(dir / "control-cycle.json", j.dump(1) + "\n");
@@ -168,9 +200,11 @@ int control_play_cycle(const planning::InsertionPlanner& planner, const planning
                        control::PlayDirection direction, double from_feed, const control::ClosedLoopOptions& loop,
                        int slow_updates, const CycleFlags& f, bool json, std::ostream& out, std::ostream& err) {
   const model::RobotModel& model = planner.model();
-  const control::CycleControllerOptions options = cycle_options(loop, f);
+  const control::CycleControllerOptions options = cycle_options(loop, f, planner.step_load(0.0).payload_mass);
+  const control::ShapeController shape(model, options.shape);
   const control::PlanReference source(planner, plan, direction, static_cast<std::int64_t>(slow_updates) * f.slow_every,
-                                      static_cast<std::int64_t>(std::llround(f.hold_s / options.period)), from_feed);
+                                      static_cast<std::int64_t>(std::llround(f.hold_s / options.period)), from_feed,
+                                      shape, control::parse_target_shape(f.target));
   const planning::InsertionStep& first = source.first_step();
   const statics::StaticsResult start = control::at_rest(planner, first, loop.plant.statics);
   if (!start.is_converged()) {
@@ -181,7 +215,7 @@ int control_play_cycle(const planning::InsertionPlanner& planner, const planning
   const std::string command = direction == control::PlayDirection::Insert ? "insert" : "retract";
   const CycleRun run = run_cycle(command, model, start, first.directions, planner.step_load(first.feed), source, loop, f, err);
   const double limit = units::mm_to_m(f.tool_limit_mm);
-  write_outputs(model, run, limit, json, f, out);
+  write_outputs(model, run, limit, json, f, out, f.target.c_str());
   if (run.result.meets(limit)) return kExitDone;
   err << "slender: the " << command << " in loop "
       << (run.result.is_complete() ? fmt::format("did not keep to the plan: the tool {:.2f} mm off at worst (limit {:.1f} mm), "

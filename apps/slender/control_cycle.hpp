@@ -23,12 +23,18 @@ struct CycleFlags {
   std::uint64_t seed = 1;
   double marker_noise_mm = 0.0;
   std::string spares = "position";  ///< tension | position: how each section's spare cable is commanded
+  std::string target = "loaded";    ///< insert/retract: loaded | even, what the markers are steered to
+  std::string correction = "kinematic";  ///< statics | kinematic: control::CorrectionMap
+  double load_cell_floor = control::CycleControllerOptions{}.load_cell_floor;
+  double backoff_growth = control::CycleControllerOptions{}.backoff_growth;
   std::string out_dir;
 };
 void add_cycle_flags(CLI::App& app, CycleFlags& flags, bool play);
 
-/// The controller's options from the loop's (shape correction) and the cycle flags.
-control::CycleControllerOptions cycle_options(const control::ClosedLoopOptions& loop, const CycleFlags& flags);
+/// The controller's options from the loop's (shape correction), the cycle flags and the payload
+/// its statics assumes [kg].
+control::CycleControllerOptions cycle_options(const control::ClosedLoopOptions& loop, const CycleFlags& flags,
+                                              double payload_mass);
 
 /// `control hold --loop cycle`: the shape held for `slow_updates` slow-loop updates.
 int control_hold_cycle(const model::RobotModel& model, const kinematics::SectionConfiguration& configuration,

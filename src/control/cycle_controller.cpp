@@ -7,6 +7,8 @@
 
 #include "slender/core/error.hpp"
 #include "slender/kinematics/cable_kinematics.hpp"
+#include "slender/kinematics/configuration.hpp"
+#include "slender/statics/solvers.hpp"
 
 namespace slender::control {
 
@@ -32,10 +34,21 @@ const char* to_string(StepStatus status) {
   switch (status) {
     case StepStatus::Working: return "working";
     case StepStatus::SpeedLimited: return "speed limited";
+    case StepStatus::BelowFloor: return "below floor";
     case StepStatus::OverRatedLoad: return "over rated load";
     case StepStatus::InvalidInput: return "invalid input";
   }
   return "?";
+}
+
+const char* to_string(CorrectionMap map) { return map == CorrectionMap::Statics ? "statics" : "kinematic"; }
+
+statics::Options CycleControllerOptions::default_statics() {
+  statics::Options o;
+  o.residual_tolerance = 1e-8;
+  o.constraint_tolerance = 1e-10;
+  o.stability = statics::StabilityCheck::None;
+  return o;
 }
 
 void CycleControllerOptions::validate() const {
@@ -66,6 +79,13 @@ void CycleControllerOptions::validate() const {
     throw InvalidArgument(fmt::format("controller: the tension dead band must be ≥ 0 N, got {}", tension_deadband));
   if (!(spare_margin >= 0.0) || !std::isfinite(spare_margin))
     throw InvalidArgument(fmt::format("controller: the spare margin must be ≥ 0, got {}", spare_margin));
+  if (!(load_cell_floor >= 0.0) || !(load_cell_floor < 1.0))
+    throw InvalidArgument(fmt::format("controller: the load cells' floor must be in [0, 1) of the pretension, got {}",
+                                      load_cell_floor));
+  if (!(backoff_growth >= 0.0) || !std::isfinite(backoff_growth))
+    throw InvalidArgument(fmt::format("controller: the back-off's error growth must be ≥ 0, got {}", backoff_growth));
+  if (!(payload_mass >= 0.0) || !std::isfinite(payload_mass))
+    throw InvalidArgument(fmt::format("controller: the payload must be ≥ 0 kg, got {}", payload_mass));
   shape.validate();
 }
 
@@ -77,10 +97,16 @@ CycleController::CycleController(const model::RobotModel& model, CycleController
   stiffness_ = cable_compliances(model_).cwiseInverse();
   const int n = model_.cable_count();
   correction_ = VectorX::Zero(model_.dof());
+  last_step_ = VectorX::Zero(model_.dof());
   delta_from_ = delta_to_ = pending_delta_ = last_target_ = VectorX::Zero(n);
   spare_.assign(n, false);
   targets_.assign(shape_.markers().size(), Vector3::Zero());
+  statics_load_.payload_mass = options_.payload_mass;
+  workspace_ = std::make_unique<statics::Workspace>();
 }
+
+CycleController::~CycleController() = default;
+CycleController::CycleController(CycleController&&) noexcept = default;
 
 ControlInput CycleController::make_input() const {
   ControlInput in;
@@ -88,6 +114,7 @@ ControlInput CycleController::make_input() const {
   in.reference.displacements = VectorX::Zero(model_.cable_count());
   in.reference.tensions = VectorX::Zero(model_.cable_count());
   in.reference.movable.assign(model_.section_count(), true);
+  in.reference.targets.assign(shape_.markers().size(), Vector3::Zero());
   in.encoders = VectorX::Zero(model_.cable_count());
   in.load_cells = VectorX::Zero(model_.cable_count());
   in.markers.p_BM.assign(shape_.markers().size(), Vector3::Zero());
@@ -114,6 +141,11 @@ bool CycleController::fits(const ControlInput& in) const {
   const kinematics::EvenSplitMap& split = shape_.split();
   for (int k = 0; k < r.numbers.size(); ++k)
     if (r.numbers[k] < split.lower[k] - 1e-9 || r.numbers[k] > split.upper[k] + 1e-9) return false;
+  if (r.has_targets) {
+    if (r.targets.size() != targets_.size()) return false;
+    for (const Vector3& p : r.targets)
+      if (!p.allFinite()) return false;
+  }
   if (in.markers.valid) {
     if (in.markers.p_BM.size() != targets_.size()) return false;
     for (const Vector3& p : in.markers.p_BM)
@@ -132,12 +164,46 @@ void CycleController::reset(const ControlInput& first) {
   delta_to_.setZero();
   pending_delta_.setZero();
   last_target_ = first.reference.displacements;
-  targets_ = shape_.targets_of(first.reference.numbers);
-  has_targets_ = true;
+  set_targets(first.reference);
   cycle_ = 0;
   ramp_start_ = 0;
   pending_start_ = -1;
   diagnostics_ = {};
+  has_warm_ = false;
+  last_step_.setZero();
+  error_before_step_ = 0.0;
+  trust_ = 1.0;
+}
+
+bool CycleController::statics_correction(const VectorX& x_ref, const VectorX& x, VectorX& delta) {
+  // Frictionless: the difference of two solves with the same friction would mostly cancel it,
+  // and the loop's correction is on markers, not on this model.
+  const std::vector<statics::FrictionDirection> frictionless(model_.cable_count(), statics::FrictionDirection::None);
+  try {
+    const statics::StaticsResult reference =
+        statics::solve_inverse(model_, kinematics::configuration_from_numbers(model_, x_ref), statics_load_, frictionless,
+                               options_.statics, has_warm_ ? &warm_reference_ : nullptr, workspace_.get());
+    if (!reference.is_converged()) return false;
+    const statics::StaticsResult corrected =
+        statics::solve_inverse(model_, kinematics::configuration_from_numbers(model_, x), statics_load_, frictionless,
+                               options_.statics, has_warm_ ? &warm_corrected_ : &reference, workspace_.get());
+    if (!corrected.is_converged()) return false;
+    delta = corrected.displacements - reference.displacements;
+    warm_reference_ = reference;
+    warm_corrected_ = corrected;
+    has_warm_ = true;
+    return delta.allFinite();
+  } catch (const Error&) {
+    return false;  // a shape beyond an interlock: the last correction stays
+  }
+}
+
+void CycleController::set_targets(const ControlReference& reference) {
+  if (reference.has_targets)
+    std::copy(reference.targets.begin(), reference.targets.end(), targets_.begin());
+  else
+    targets_ = shape_.targets_of(reference.numbers);
+  has_targets_ = true;
 }
 
 SlowStepResult CycleController::slow_step(const ControlInput& in) {
@@ -146,8 +212,7 @@ SlowStepResult CycleController::slow_step(const ControlInput& in) {
   if (!fits(in)) return r;  // update() reports it; the correction stays as it is
   ++diagnostics_.slow_steps;
   const VectorX& x_ref = in.reference.numbers;
-  targets_ = shape_.targets_of(x_ref);
-  has_targets_ = true;
+  set_targets(in.reference);
   VectorX x = x_ref + correction_;
   r.saturated = shape_.clamp_into_box(x);
   if (!in.markers.valid) {
@@ -163,24 +228,52 @@ SlowStepResult CycleController::slow_step(const ControlInput& in) {
         r.error_marker = i;
       }
     }
-    if (r.error > options_.shape.tolerance) {
+    const bool stepped = !last_step_.isZero(0.0);
+    if (options_.backoff_growth > 0.0 && stepped && r.error > 2.0 * options_.shape.tolerance &&
+        r.error > (1.0 + options_.backoff_growth) * error_before_step_) {
+      // The last correction made it worse: take half of it back and shorten the next ones.
+      x -= 0.5 * last_step_;
+      r.saturated |= shape_.clamp_into_box(x);
+      last_step_.setZero();
+      trust_ = std::max(trust_ * 0.5, 1.0 / 64.0);
+      r.backed_off = true;
+      ++diagnostics_.backoffs;
+    } else if (r.error > options_.shape.tolerance) {
       // The Jacobian at the commanded shape: the controller sees markers and encoders, not joints.
       const MatrixX J = shape_.marker_jacobian(shape_.split().joints(x));
-      const Eigen::VectorXd dx = shape_.correction_step(J, e, x, correction_, in.reference.movable);
+      const Eigen::VectorXd dx = trust_ * shape_.correction_step(J, e, x, correction_, in.reference.movable);
+      const VectorX before = x;
       const std::vector<int>& numbers = shape_.corrected_numbers();
       for (size_t a = 0; a < numbers.size(); ++a) x[numbers[a]] += dx[a];
       r.saturated |= shape_.clamp_into_box(x);
+      last_step_ = x - before;
+      error_before_step_ = r.error;
+      if (stepped) trust_ = std::min(1.0, trust_ * 2.0);
       r.corrected = true;
       ++diagnostics_.slow_steps_corrected;
+    } else {
+      last_step_.setZero();
+      trust_ = std::min(1.0, trust_ * 2.0);
     }
   }
   correction_ = x - x_ref;
-  // The tension floor on the load cells: a corrected section whose cable went below it has all
-  // its cables pulled in together (ShapeController's guard; its pulls add up over a run).
-  r.tension_guarded = shape_.guard_tensions(in.load_cells);
-  // A cable whose path through the arm grows by ΔL must be paid out by as much (u + pulls in).
-  pending_delta_ = kinematics::cable_length_changes(model_, shape_.split().joints(x_ref)) -
-                   kinematics::cable_length_changes(model_, shape_.split().joints(x)) + shape_.common_pull();
+  if (options_.correction_map == CorrectionMap::Statics) {
+    if (correction_.isZero(0.0)) {
+      pending_delta_.setZero();
+    } else if (!statics_correction(x_ref, x, pending_delta_)) {
+      // The motors keep the correction they are being blended to.
+      r.statics_failed = true;
+      ++diagnostics_.statics_failures;
+      pending_delta_ = delta_to_;
+    }
+  } else {
+    // The tension floor on the load cells: a corrected section whose cable went below it has all
+    // its cables pulled in together (ShapeController's guard; its pulls add up over a run).
+    r.tension_guarded = shape_.guard_tensions(in.load_cells);
+    // A cable whose path through the arm grows by ΔL must be paid out by as much (u + pulls in).
+    pending_delta_ = kinematics::cable_length_changes(model_, shape_.split().joints(x_ref)) -
+                     kinematics::cable_length_changes(model_, shape_.split().joints(x)) + shape_.common_pull();
+  }
   pending_start_ = r.starts_at;
   return r;
 }
@@ -233,7 +326,7 @@ StepStatus CycleController::update(const ControlInput& in, ControlOutput& out) {
   }
 
   StepStatus status = StepStatus::Working;
-  bool speed_limited = false, over_rated = false;
+  bool speed_limited = false, over_rated = false, below_floor = false;
   auto worse = [&status](StepStatus s) {
     if (static_cast<int>(s) > static_cast<int>(status)) status = s;
   };
@@ -252,6 +345,13 @@ StepStatus CycleController::update(const ControlInput& in, ControlOutput& out) {
       c.mode = CommandMode::Position;
       const double error = target - in.encoders[k];
       v = (target - last_target_[k]) / dt + (std::abs(error) > options_.position_deadband ? options_.position_gain * error : 0.0);
+    }
+    const double floor = options_.load_cell_floor * cable.pretension;
+    if (in.load_cells[k] < floor) {
+      // Under its floor: pull in at the tension loop's rate, whatever the position loop asks.
+      v = std::max(v, tension_rate * (floor - in.load_cells[k]));
+      worse(StepStatus::BelowFloor);
+      below_floor = true;
     }
     if (in.load_cells[k] > cable.rated_load) {
       // Over its rating: pay out at the tension loop's rate, whatever the position loop asks.
@@ -273,6 +373,7 @@ StepStatus CycleController::update(const ControlInput& in, ControlOutput& out) {
   }
   diagnostics_.speed_limited_cycles += speed_limited;
   diagnostics_.over_rated_cycles += over_rated;
+  diagnostics_.below_floor_cycles += below_floor;
 
   out.marker_error = 0.0;
   if (in.markers.valid && has_targets_)

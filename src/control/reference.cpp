@@ -7,9 +7,23 @@
 
 #include "slender/core/error.hpp"
 #include "slender/kinematics/configuration.hpp"
+#include "slender/kinematics/forward_kinematics.hpp"
 #include "slender/statics/solvers.hpp"
 
 namespace slender::control {
+
+Vector3 tool_point(const model::RobotModel& model, const VectorX& q) {
+  const kinematics::KinematicsResult kin = kinematics::forward(model, q);
+  return (kin.X_WD.back() * model.X_LT()).translation();
+}
+
+const char* to_string(TargetShape target) { return target == TargetShape::Loaded ? "loaded" : "even"; }
+
+TargetShape parse_target_shape(const std::string& word) {
+  if (word == "loaded") return TargetShape::Loaded;
+  if (word == "even") return TargetShape::EvenSplit;
+  throw InvalidArgument(fmt::format("the target shape must be 'loaded' or 'even', got '{}'", word));
+}
 
 HoldReference::HoldReference(const model::RobotModel& model, VectorX numbers, VectorX displacements, VectorX tensions,
                              statics::Load load, std::int64_t cycles)
@@ -22,6 +36,7 @@ HoldReference::HoldReference(const model::RobotModel& model, VectorX numbers, Ve
   reference_.displacements = std::move(displacements);
   reference_.tensions = std::move(tensions);
   reference_.movable.assign(model.section_count(), true);
+  tool_ = tool_point(model, kinematics::even_split_map(model).joints(reference_.numbers));
 }
 
 void HoldReference::reference(std::int64_t, ControlReference& reference) const {
@@ -43,7 +58,7 @@ statics::StaticsResult at_rest(const planning::InsertionPlanner& planner, const 
 
 PlanReference::PlanReference(const planning::InsertionPlanner& planner, const planning::InsertionResult& plan,
                              PlayDirection direction, std::int64_t cycles_per_step, std::int64_t hold_cycles,
-                             double from_feed)
+                             double from_feed, const ShapeController& shape, TargetShape target)
     : planner_(planner), plan_(plan), direction_(direction), cycles_per_step_(cycles_per_step), hold_cycles_(hold_cycles) {
   if (cycles_per_step < 1) throw InvalidArgument(fmt::format("plan reference: {} cycles per step", cycles_per_step));
   if (hold_cycles < 0) throw InvalidArgument(fmt::format("plan reference: {} hold cycles", hold_cycles));
@@ -62,8 +77,23 @@ PlanReference::PlanReference(const planning::InsertionPlanner& planner, const pl
   if (steps.empty())
     throw InvalidArgument(fmt::format("plan reference: the start feed {:.1f} mm is past the plan's end ({:.1f} mm)",
                                       from_feed * 1e3, plan.steps[playable - 1].feed * 1e3));
-  if (direction == PlayDirection::Retract) std::reverse(steps.begin(), steps.end());
+  if (direction == PlayDirection::Retract && !plan.retraction) std::reverse(steps.begin(), steps.end());
+  if (plan.retraction) {
+    // Its steps run from full insertion outwards: played from the start down to from_feed.
+    steps.clear();
+    for (size_t i = 0; i < playable; ++i)
+      if (plan.steps[i].feed >= from_feed - 1e-9) steps.push_back(static_cast<int>(i));
+      else break;
+    if (steps.empty()) throw InvalidArgument("plan reference: the retraction plan starts below the end feed");
+  }
   order_ = std::move(steps);
+  for (const int i : order_) {
+    const planning::InsertionStep& step = plan.steps[i];
+    const VectorX q = target == TargetShape::Loaded ? step.statics_joint_angles : shape.split().joints(step.numbers);
+    marker_targets_.push_back(shape.measure(q));
+    tool_targets_.push_back(tool_point(planner.model(), q));
+  }
+  has_targets_ = target == TargetShape::Loaded;
   cycles_ = static_cast<std::int64_t>(order_.size() - 1) * cycles_per_step_ + hold_cycles_ + 1;
   const planning::Path& path = planner.path();
   port_arc_ = (planner.scene().port.inner_end_W() - path.point(0.0)).dot(path.tangent(0.0));
@@ -107,11 +137,26 @@ void PlanReference::reference(std::int64_t cycle, ControlReference& reference) c
     reference.tensions[k] = a.tensions[k] + t * (b.tensions[k] - a.tensions[k]);
   }
   reference.feed = a.feed + t * (b.feed - a.feed);
+  reference.has_targets = has_targets_;
+  if (has_targets_) {
+    const std::vector<Vector3>& pa = marker_targets_[s];
+    const std::vector<Vector3>& pb = marker_targets_[order_.size() > 1 ? s + 1 : s];
+    for (size_t i = 0; i < reference.targets.size() && i < pa.size(); ++i) reference.targets[i] = pa[i] + t * (pb[i] - pa[i]);
+  }
   for (size_t sec = 0; sec < reference.movable.size(); ++sec)
     reference.movable[sec] = reference.feed + section_end_arc_[sec] >= port_arc_;
 }
 
 statics::Load PlanReference::load(std::int64_t cycle) const { return planner_.step_load(feed(cycle)); }
+
+Vector3 PlanReference::tool_target(std::int64_t cycle) const {
+  int s;
+  double t;
+  locate(cycle, s, t);
+  const Vector3& a = tool_targets_[s];
+  const Vector3& b = tool_targets_[order_.size() > 1 ? s + 1 : s];
+  return a + t * (b - a);
+}
 
 bool PlanReference::is_judged(std::int64_t cycle) const { return feed(cycle) + tool_arc_ >= port_arc_; }
 
@@ -121,9 +166,10 @@ const char* PlanReference::stretch(std::int64_t cycle) const {
   const double sigma = feed(cycle) + tool_arc_;
   if (sigma < port_arc_) return "port";
   const planning::Path& path = planner_.path();
-  const std::string& name = path.pieces()[path.piece_at(sigma)].name;
-  if (name == "c-turn") return "c-turn";
-  if (name == "mid-line C") return "C";
+  // The C is every piece after the c-turn: the mid-line C, an offset's ramp and the offset C.
+  const int piece = path.piece_at(sigma);
+  for (int i = 0; i <= piece; ++i)
+    if (path.pieces()[i].name == "c-turn") return i == piece ? "c-turn" : "C";
   return "port";
 }
 

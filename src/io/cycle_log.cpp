@@ -33,6 +33,10 @@ std::vector<std::string> cycle_log_header(const model::RobotModel& model, int ma
   per_cable("mode", "pt");
   per_cable("v", "m_s");
   h.push_back("marker_error_m");
+  // The reference's own marker targets (a plan's loaded arm), when it gives them (targets_given 1).
+  h.push_back("targets_given");
+  for (int i = 0; i < markers; ++i)
+    for (const char* axis : {"x", "y", "z"}) h.push_back(fmt::format("target{}_{}_m", i + 1, axis));
   return h;
 }
 
@@ -63,6 +67,8 @@ void CycleLogWriter::write(const sim::CycleRecord& r) {
                            {"corrected", r.slow->corrected},
                            {"saturated", r.slow->saturated},
                            {"tension_guarded", r.slow->tension_guarded},
+                           {"statics_failed", r.slow->statics_failed},
+                           {"backed_off", r.slow->backed_off},
                            {"error_m", r.slow->error},
                            {"error_marker", r.slow->error_marker + 1}});
   if (out.cycle % every_ != 0) return;
@@ -86,7 +92,12 @@ void CycleLogWriter::write(const sim::CycleRecord& r) {
   }
   for (const control::MotorCommand& c : out.commands) s += c.mode == control::CommandMode::Tension ? ",T" : ",P";
   for (const control::MotorCommand& c : out.commands) fmt::format_to(std::back_inserter(s), ",{}", c.velocity);
-  fmt::format_to(std::back_inserter(s), ",{}\n", out.marker_error);
+  fmt::format_to(std::back_inserter(s), ",{},{}", out.marker_error, in.reference.has_targets ? 1 : 0);
+  for (int i = 0; i < markers_; ++i) {
+    const Vector3 p = in.reference.has_targets ? in.reference.targets[i] : Vector3::Zero();
+    fmt::format_to(std::back_inserter(s), ",{},{},{}", p.x(), p.y(), p.z());
+  }
+  s += '\n';
   out_ << s;
   if (!out_) throw Error(fmt::format("cannot write {}", path_.string()));
 }
@@ -102,6 +113,8 @@ nlohmann::json cycle_options_to_json(const control::CycleControllerOptions& o) {
           {"tension_time_constant_s", o.tension_time_constant},
           {"max_speed_m_s", o.max_speed},
           {"spare_margin", o.spare_margin},
+          {"load_cell_floor", o.load_cell_floor},
+          {"backoff_growth", o.backoff_growth},
           {"position_deadband_m", o.position_deadband},
           {"tension_deadband_n", o.tension_deadband},
           {"gain", o.shape.gain},
@@ -111,7 +124,11 @@ nlohmann::json cycle_options_to_json(const control::CycleControllerOptions& o) {
           {"max_step_rad", o.shape.max_step},
           {"tension_floor", o.shape.tension_floor},
           {"sections", o.shape.sections},
-          {"markers", markers}};
+          {"markers", markers},
+          {"correction", control::to_string(o.correction_map)},
+          {"payload_kg", o.payload_mass},
+          {"statics_residual_tolerance_nm", o.statics.residual_tolerance},
+          {"statics_constraint_tolerance_rad", o.statics.constraint_tolerance}};
 }
 
 control::CycleControllerOptions cycle_options_from_json(const nlohmann::json& j, const std::string& file) {
@@ -132,6 +149,8 @@ control::CycleControllerOptions cycle_options_from_json(const nlohmann::json& j,
   get("tension_time_constant_s", o.tension_time_constant);
   get("max_speed_m_s", o.max_speed);
   get("spare_margin", o.spare_margin);
+  get("load_cell_floor", o.load_cell_floor);
+  get("backoff_growth", o.backoff_growth);
   get("position_deadband_m", o.position_deadband);
   get("tension_deadband_n", o.tension_deadband);
   get("gain", o.shape.gain);
@@ -141,6 +160,14 @@ control::CycleControllerOptions cycle_options_from_json(const nlohmann::json& j,
   get("max_step_rad", o.shape.max_step);
   get("tension_floor", o.shape.tension_floor);
   get("sections", o.shape.sections);
+  std::string correction;
+  get("correction", correction);
+  if (correction != "statics" && correction != "kinematic")
+    throw ParseError(file, 0, "correction", fmt::format("'{}' is neither statics nor kinematic", correction));
+  o.correction_map = correction == "statics" ? control::CorrectionMap::Statics : control::CorrectionMap::Kinematic;
+  get("payload_kg", o.payload_mass);
+  get("statics_residual_tolerance_nm", o.statics.residual_tolerance);
+  get("statics_constraint_tolerance_rad", o.statics.constraint_tolerance);
   nlohmann::json markers;
   get("markers", markers);
   try {
@@ -221,6 +248,13 @@ CycleLog read_cycle_log(const model::RobotModel& model, int markers, const std::
       commands[k].mode = cells[col] == "T" ? control::CommandMode::Tension : control::CommandMode::Position;
     }
     for (int k = 0; k < n; ++k) commands[k].velocity = number();
+    (void)number();  // the marker error the run saw
+    input.reference.has_targets = number() != 0.0;
+    input.reference.targets.resize(markers);
+    for (int i = 0; i < markers; ++i) {
+      const double x = number(), y = number(), z = number();
+      input.reference.targets[i] = Vector3(x, y, z);
+    }
     log.cycle.push_back(static_cast<std::int64_t>(cycle));
     log.slow.push_back(slow != 0.0);
     log.inputs.push_back(std::move(input));
@@ -277,10 +311,13 @@ nlohmann::json lockstep_to_json(const model::RobotModel& model, const std::strin
   j["diagnostics"] = {{"cycles", d.cycles},
                       {"speed_limited_cycles", d.speed_limited_cycles},
                       {"over_rated_cycles", d.over_rated_cycles},
+                      {"below_floor_cycles", d.below_floor_cycles},
                       {"invalid_inputs", d.invalid_inputs},
                       {"slow_steps", d.slow_steps},
                       {"slow_steps_corrected", d.slow_steps_corrected},
-                      {"stale_markers", d.stale_markers}};
+                      {"stale_markers", d.stale_markers},
+                      {"statics_failures", d.statics_failures},
+                      {"backoffs", d.backoffs}};
   return j;
 }
 
@@ -310,8 +347,10 @@ std::string lockstep_to_text(const std::string& command, const control::CycleCon
                    r.peak_tension, r.peak_tension_cable, r.over_rated_solves,
                    r.first_over_rated.empty() ? "" : " (first " + r.first_over_rated + ")", r.slack_solves,
                    r.first_slack.empty() ? "" : " (first " + r.first_slack + ")");
-  s += fmt::format("  speed-limited cycles {}, over-rated cycles {}, invalid inputs {}\n", r.diagnostics.speed_limited_cycles,
-                   r.diagnostics.over_rated_cycles, r.diagnostics.invalid_inputs);
+  s += fmt::format("  speed-limited cycles {}, over-rated cycles {}, below-floor cycles {}, invalid inputs {}, slow steps "
+                   "whose statics failed {}\n",
+                   r.diagnostics.speed_limited_cycles, r.diagnostics.over_rated_cycles, r.diagnostics.below_floor_cycles,
+                   r.diagnostics.invalid_inputs, r.diagnostics.statics_failures);
   return s;
 }
 

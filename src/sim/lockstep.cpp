@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 
-#include "slender/kinematics/forward_kinematics.hpp"
 
 namespace slender::sim {
 
@@ -26,13 +25,6 @@ void read_sensors(const SimulatedPack& pack, control::ControlInput& input) {
   pack.markers().read(input.markers);
   input.time = pack.time();
 }
-
-namespace {
-Vector3 tool_point(const model::RobotModel& model, const VectorX& q) {
-  const kinematics::KinematicsResult kin = kinematics::forward(model, q);
-  return (kin.X_WD.back() * model.X_LT()).translation();
-}
-}  // namespace
 
 LockstepResult run_lockstep(control::CycleController& controller, SimulatedPack& pack,
                             const control::ReferenceSource& source, const LockstepOptions& options) {
@@ -79,8 +71,7 @@ LockstepResult run_lockstep(control::CycleController& controller, SimulatedPack&
     s.feed = input.reference.feed;
     s.judged = source.is_judged(c);
     s.marker_error = output.marker_error;
-    s.tool_error =
-        (tool_point(model, arm.joint_angles) - tool_point(model, controller.shape().split().joints(input.reference.numbers))).norm();
+    s.tool_error = (control::tool_point(model, arm.joint_angles) - source.tool_target(c)).norm();
     s.least_taut_tension = std::numeric_limits<double>::infinity();
     for (int k = 0; k < model.cable_count(); ++k) {
       const model::Cable& cable = model.cables()[k];

@@ -109,9 +109,19 @@ TEST(CliControl, ACycleHoldLogsEveryCycleAndItsReplayGivesTheSameCommands) {
   std::string text = test::read_file(log);
   const size_t row = text.find("\n100,");
   ASSERT_NE(row, std::string::npos);
-  const size_t end = text.find('\n', row + 1), last_comma = text.rfind(',', end);
-  const size_t velocity = text.rfind(',', last_comma - 1);  // the last cable's speed
-  text.replace(velocity + 1, last_comma - velocity - 1, "0.125");
+  // The last cable's commanded speed: its column found by name in the header.
+  const std::string header = text.substr(0, text.find('\n'));
+  int column = -1, index = 0;
+  for (size_t at = 0; at <= header.size(); ++index) {
+    const size_t comma = std::min(header.find(',', at), header.size());
+    if (header.compare(at, 2, "v_") == 0) column = index;
+    at = comma + 1;
+  }
+  ASSERT_GT(column, 0);
+  size_t cell = row + 1;
+  for (int i = 0; i < column; ++i) cell = text.find(',', cell) + 1;
+  const size_t cell_end = text.find(',', cell), end = text.find('\n', row + 1);
+  text.replace(cell, cell_end - cell, "0.125");
   test::write_file(log, text);
   const auto changed = run_in_process("control replay '" + log + "'", true);
   EXPECT_EQ(changed.exit_code, 1) << changed.output;
@@ -144,6 +154,36 @@ TEST(CliControl, ACycleInsertionIntoThePortKeepsTheToolOnThePlan) {
   ASSERT_GE(j["stretches"].size(), 2u);
   EXPECT_EQ(j["stretches"][0]["name"], "port");
   EXPECT_EQ(j["stretches"].back()["name"], "work site");
+}
+
+// A played plan's log carries the targets it was steered to (the plan's loaded arm), and its
+// replay gives every command again.
+TEST(CliControl, ACycleInsertionsLogCarriesItsTargetsAndReplaysBitForBit) {
+  const auto dir = std::filesystem::temp_directory_path() / ("slender-cycle-insert-" + std::to_string(::getpid()));
+  const auto r = run_in_process("control insert --loop cycle --to-feed-mm 20 --hold-s 0.1 --json --out '" + dir.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(r.output)["target"], "loaded");
+  const std::string log = (dir / "cycle-log.csv").string();
+  const std::string text = test::read_file(log);
+  EXPECT_THAT(text.substr(0, text.find('\n')), HasSubstr("targets_given,target1_x_m"));
+  const auto replay = run_in_process("control replay '" + log + "' --json");
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  EXPECT_TRUE(nlohmann::json::parse(replay.output)["identical"].get<bool>());
+  std::filesystem::remove_all(dir);
+}
+
+// The retraction is played on its own plan (the friction of retraction) from the plan's end out
+// of the port: complete, within the bound, and judged while the tool is out of the port.
+TEST(CliControl, ACycleRetractionFromTheCTurnKeepsTheToolOnThePlan) {
+  const auto r = run_in_process("control retract --to-feed-mm 90 --hold-s 0.1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["command"], "retract");
+  EXPECT_TRUE(j["meets"].get<bool>());
+  EXPECT_EQ(j["slack_solves"], 0);
+  ASSERT_GE(j["stretches"].size(), 3u);
+  EXPECT_EQ(j["stretches"][0]["name"], "c-turn");
+  EXPECT_EQ(j["stretches"].back()["name"], "out");
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "slender/control/shape_controller.hpp"
 #include "slender/core/error.hpp"
 #include "slender/kinematics/configuration.hpp"
+#include "slender/statics/solvers.hpp"
 #include "test_support.hpp"
 
 // GCC pairs the replaced operators' malloc and free across inlining and warns; they do match.
@@ -209,6 +210,127 @@ TEST(CycleController, LimitsAreSaidNotSilent) {
   EXPECT_LT(out.commands[4].velocity, 0.0);  // paying out though 10 mm short
   EXPECT_EQ(controller.diagnostics().speed_limited_cycles, 2);
   EXPECT_EQ(controller.diagnostics().over_rated_cycles, 1);
+}
+
+// A cable whose load cell reads under its floor is pulled in on it, though its position loop is
+// on target; the others stand still, and it is said.
+TEST(CycleController, ACableUnderItsFloorIsPulledInWhateverItsPositionLoopAsks) {
+  CycleControllerOptions o = position_only();
+  o.load_cell_floor = 0.3;
+  CycleController controller(robot(), o);
+  ControlInput in = controller.make_input();
+  ControlOutput out = controller.make_output();
+  fill_reference(in, 0.0, 10.0);
+  in.encoders.setZero();
+  in.load_cells.setConstant(10.0);
+  controller.reset(in);
+  EXPECT_EQ(controller.update(in, out), StepStatus::Working);
+  const int k = 7;
+  const model::Cable& cable = robot().cables()[k];
+  in.load_cells[k] = 0.5;
+  EXPECT_EQ(controller.update(in, out), StepStatus::BelowFloor);
+  const double stiffness = 1.0 / cable_compliances(robot())[k];
+  const double expected = (0.3 * cable.pretension - 0.5) / (o.tension_time_constant * stiffness);
+  EXPECT_NEAR(out.commands[k].velocity, expected, 1e-15);
+  for (int j = 0; j < robot().cable_count(); ++j)
+    if (j != k) EXPECT_EQ(out.commands[j].velocity, 0.0) << robot().cables()[j].name;
+  EXPECT_EQ(controller.diagnostics().below_floor_cycles, 1);
+  o.load_cell_floor = 1.0;  // a floor at the pretension would hold every spare on it
+  EXPECT_THROW(CycleController(robot(), o), InvalidArgument);
+}
+
+/// The markers `drop` [m] below the controller's targets (towards −z of the model's frame).
+void markers_off_by(const CycleController& controller, ControlInput& in, double drop) {
+  in.markers.valid = true;
+  for (size_t i = 0; i < in.markers.p_BM.size(); ++i) in.markers.p_BM[i] = controller.targets()[i] - Vector3(0, 0, drop);
+}
+
+// The step control: a correction after which the error grew is taken back by half, and the next
+// correction is half as long as the full step would be.
+TEST(CycleController, ACorrectionThatMadeTheErrorWorseIsTakenBackByHalf) {
+  CycleControllerOptions o;
+  o.shape.sections = every_section(robot());
+  o.shape.posture_gain = 0.0;  // the step is the least squares' alone
+  CycleController controller(robot(), o);
+  ControlInput in = controller.make_input();
+  fill_reference(in, 0.0, 10.0);
+  in.load_cells.setConstant(10.0);
+  controller.reset(in);
+  markers_off_by(controller, in, 4e-3);
+  const SlowStepResult first = controller.slow_step(in);
+  ASSERT_TRUE(first.corrected);
+  const VectorX c1 = controller.correction();
+  ASSERT_GT(c1.norm(), 0.0);
+  markers_off_by(controller, in, 8e-3);  // worse after it: the arm went the other way
+  const SlowStepResult second = controller.slow_step(in);
+  EXPECT_TRUE(second.backed_off);
+  EXPECT_FALSE(second.corrected);
+  EXPECT_LE((controller.correction() - 0.5 * c1).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_EQ(controller.diagnostics().backoffs, 1);
+  // The next correction, for the first error again, is half of what a fresh controller makes.
+  markers_off_by(controller, in, 4e-3);
+  const VectorX before = controller.correction();
+  ASSERT_TRUE(controller.slow_step(in).corrected);
+  const VectorX step = controller.correction() - before;
+  CycleController fresh(robot(), o);
+  ControlInput same = in;
+  fresh.reset(same);
+  ASSERT_TRUE(fresh.slow_step(same).corrected);
+  // Same error, different starting correction: compare the sizes of the steps, not their values.
+  EXPECT_NEAR(step.norm(), 0.5 * fresh.correction().norm(), 0.05 * fresh.correction().norm());
+  // Off: the worse error is corrected as any other.
+  o.backoff_growth = 0.0;
+  CycleController plain(robot(), o);
+  ControlInput again = plain.make_input();
+  fill_reference(again, 0.0, 10.0);
+  plain.reset(again);
+  markers_off_by(plain, again, 4e-3);
+  ASSERT_TRUE(plain.slow_step(again).corrected);
+  markers_off_by(plain, again, 8e-3);
+  const SlowStepResult unguarded = plain.slow_step(again);
+  EXPECT_FALSE(unguarded.backed_off);
+  EXPECT_TRUE(unguarded.corrected);
+}
+
+// CorrectionMap::Statics: the correction's displacements are the inverse statics of the
+// corrected shape less that of the reference shape, under the controller's payload.
+TEST(CycleController, TheStaticsCorrectionIsTheDifferenceOfTwoInverseSolves) {
+  CycleControllerOptions o;
+  o.shape.sections = every_section(robot());
+  o.correction_map = CorrectionMap::Statics;
+  o.payload_mass = 0.125;
+  CycleController controller(robot(), o);
+  ControlInput in = controller.make_input();
+  ControlOutput out = controller.make_output();
+  fill_reference(in, 0.0, 10.0);
+  in.load_cells.setConstant(10.0);
+  controller.reset(in);
+  markers_off_by(controller, in, 3e-3);
+  const SlowStepResult r = controller.slow_step(in);
+  ASSERT_TRUE(r.corrected);
+  ASSERT_FALSE(r.statics_failed);
+  while (controller.cycle() <= r.starts_at) (void)controller.update(in, out);
+  statics::Load load;
+  load.payload_mass = 0.125;
+  const std::vector<statics::FrictionDirection> none(robot().cable_count(), statics::FrictionDirection::None);
+  const statics::Options options = CycleControllerOptions::default_statics();
+  const VectorX& x = in.reference.numbers;
+  const auto reference = statics::solve_inverse(robot(), kinematics::configuration_from_numbers(robot(), x), load, none, options);
+  const auto corrected = statics::solve_inverse(
+      robot(), kinematics::configuration_from_numbers(robot(), x + controller.correction()), load, none, options);
+  ASSERT_TRUE(reference.is_converged() && corrected.is_converged());
+  const VectorX expected = corrected.displacements - reference.displacements;
+  EXPECT_LE((controller.correction_displacements() - expected).cwiseAbs().maxCoeff(), 1e-9);
+  // Not the kinematic map's: the statics adds what the cables stretch.
+  CycleControllerOptions k = o;
+  k.correction_map = CorrectionMap::Kinematic;
+  CycleController kinematic(robot(), k);
+  ControlInput kin = in;
+  kinematic.reset(kin);
+  markers_off_by(kinematic, kin, 3e-3);
+  const SlowStepResult rk = kinematic.slow_step(kin);
+  while (kinematic.cycle() <= rk.starts_at) (void)kinematic.update(kin, out);
+  EXPECT_GT((kinematic.correction_displacements() - controller.correction_displacements()).cwiseAbs().maxCoeff(), 1e-6);
 }
 
 TEST(CycleController, RefusesAPeriodBelowFiftyMicroseconds) {

@@ -8,6 +8,7 @@
 #include "slender/control/reference.hpp"
 #include "slender/control/shape_controller.hpp"
 #include "slender/kinematics/configuration.hpp"
+#include "slender/planning/setup.hpp"
 #include "slender/sim/lockstep.hpp"
 #include "slender/sim/simulated_pack.hpp"
 #include "slender/statics/solvers.hpp"
@@ -108,6 +109,7 @@ class PayloadStep final : public control::ReferenceSource {
   statics::Load load(std::int64_t c) const override { return payload(c < at_ ? before_ : after_); }
   const char* stretch(std::int64_t c) const override { return c < at_ ? "before" : "after"; }
   bool is_judged(std::int64_t) const override { return true; }
+  Vector3 tool_target(std::int64_t c) const override { return hold_.tool_target(c); }
 
  private:
   const control::HoldReference& hold_;
@@ -119,6 +121,74 @@ control::CycleControllerOptions every_section() {
   control::CycleControllerOptions o;
   o.shape.sections = control::every_section(robot());
   return o;
+}
+
+/// The default scene planned to `feed` [m] with statics at every 1 mm step.
+std::unique_ptr<planning::PlanningSetup> plan_to(double feed) {
+  planning::InsertionOptions o;
+  o.final_feed = feed;
+  return planning::make_planning(robot(), planning::default_scene(robot().sections()[0].length), std::nullopt, o);
+}
+
+// A plan played with its loaded arm as the target: every step's markers and tool are where the
+// plan's statics put them (the arm it checked for clearance), in between interpolated; with the
+// even split, the reference gives no targets of its own and the tool is the shape's.
+TEST(PlanReference, TheLoadedTargetsAreThoseOfThePlansStaticsArm) {
+  const auto setup = plan_to(0.030);
+  const planning::InsertionResult plan = setup->planner->insert();
+  ASSERT_TRUE(plan.is_complete()) << plan.message;
+  const model::RobotModel& model = setup->planner->model();  // the arm on its mount
+  const control::ShapeController shape(model, control::ControllerOptions{});
+  const control::PlanReference loaded(*setup->planner, plan, control::PlayDirection::Insert, 40, 0, 0.0, shape);
+  const control::PlanReference even(*setup->planner, plan, control::PlayDirection::Insert, 40, 0, 0.0, shape,
+                                    control::TargetShape::EvenSplit);
+  control::CycleController controller(model);
+  control::ControlInput in = controller.make_input();
+  for (const int step : {0, 12, 29}) {
+    const planning::InsertionStep& st = plan.steps[step];
+    loaded.reference(40 * step, in.reference);
+    ASSERT_TRUE(in.reference.has_targets);
+    const std::vector<Vector3> p = shape.measure(st.statics_joint_angles);
+    for (size_t i = 0; i < p.size(); ++i) EXPECT_LE((in.reference.targets[i] - p[i]).norm(), 1e-15) << step;
+    EXPECT_LE((loaded.tool_target(40 * step) - control::tool_point(model, st.statics_joint_angles)).norm(), 1e-15);
+    even.reference(40 * step, in.reference);
+    EXPECT_FALSE(in.reference.has_targets);
+    EXPECT_LE((even.tool_target(40 * step) - control::tool_point(model, shape.split().joints(st.numbers))).norm(), 1e-15);
+  }
+  // Half-way between two steps: half-way between their targets.
+  loaded.reference(40 * 12 + 20, in.reference);
+  const Vector3 mid = 0.5 * (shape.measure(plan.steps[12].statics_joint_angles)[0] +
+                             shape.measure(plan.steps[13].statics_joint_angles)[0]);
+  EXPECT_LE((in.reference.targets[0] - mid).norm(), 1e-15);
+}
+
+// A retraction plan is played in its own order, from its deepest feed out to the start feed, with
+// its own feedforward (the friction of retraction), and the stretches are named on the way out.
+TEST(PlanReference, ARetractionPlanIsPlayedInItsOwnOrder) {
+  const auto setup = plan_to(0.090);
+  const planning::InsertionResult plan = setup->planner->insert();
+  ASSERT_TRUE(plan.is_complete()) << plan.message;
+  const planning::InsertionResult retraction = setup->planner->retract(plan);
+  ASSERT_TRUE(retraction.is_complete()) << retraction.message;
+  const control::ShapeController shape(setup->planner->model(), control::ControllerOptions{});
+  const control::PlanReference out(*setup->planner, retraction, control::PlayDirection::Retract, 10, 5, 0.020, shape);
+  EXPECT_DOUBLE_EQ(out.first_step().feed, retraction.steps.front().feed);
+  EXPECT_NEAR(out.feed(0), 0.090, 1e-12);
+  EXPECT_NEAR(out.feed(out.cycles() - 1), 0.020, 1e-9);
+  control::CycleController controller(setup->planner->model());
+  control::ControlInput in = controller.make_input();
+  out.reference(10, in.reference);
+  const planning::InsertionStep& second = retraction.steps[1];
+  EXPECT_LE((in.reference.displacements - second.displacements).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_STREQ(out.stretch(0), "c-turn");
+  EXPECT_STREQ(out.stretch(out.cycles() - 1), "out");
+  // The default scene's offset C is still the C.
+  const auto deeper = plan_to(0.200);
+  const planning::InsertionResult to200 = deeper->planner->insert();
+  ASSERT_TRUE(to200.is_complete()) << to200.message;
+  const control::ShapeController deeper_shape(deeper->planner->model(), control::ControllerOptions{});
+  const control::PlanReference in200(*deeper->planner, to200, control::PlayDirection::Insert, 1, 0, 0.0, deeper_shape);
+  EXPECT_STREQ(in200.stretch(in200.cycles() - 1 - 0), "C");
 }
 
 // C-c under the 125 g tool: the open loop's 31 mm sag corrected in lock-step at 1 kHz, then the

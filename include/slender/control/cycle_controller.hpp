@@ -16,13 +16,34 @@
 ///   is_slow_cycle() says so; its δu starts at the cycle slow_latency_cycles later and is blended in
 ///   over ramp_cycles (smoothstep), so that a run is a function of its inputs alone.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "slender/control/motor_unit.hpp"
 #include "slender/control/shape_controller.hpp"
 #include "slender/model/robot_model.hpp"
+#include "slender/statics/statics_types.hpp"
+
+namespace slender::statics {
+class Workspace;
+}
 
 namespace slender::control {
+
+/// How the slow loop makes its correction of the configuration numbers into motor displacements.
+enum class CorrectionMap {
+  /// δu = u_inv(x_ref + c) − u_inv(x_ref): the inverse statics of the corrected and of the
+  /// reference configuration under the controller's load (payload_mass, no walls), each solve
+  /// warm-started from its last. The loaded arm then reaches the corrected section sums with
+  /// every cable at or above its pretension (the inverse's least tension set), so a correction
+  /// that lifts a sagging tool pulls its driving cables harder instead of paying the others out
+  /// until they go slack (docs/control.md, "The correction through the statics").
+  Statics,
+  /// δu = ΔL(x_ref) − ΔL(x_ref + c) + the tension floor's common pulls (paper eq. 3–5): the even
+  /// split's cable-length change, blind to the arm's compliance. Cheap (no solve).
+  Kinematic,
+};
+const char* to_string(CorrectionMap map);
 
 struct CycleControllerOptions {
   double period = 1e-3;        ///< the fast loop's period [s]; at least kMinimumPeriod
@@ -43,9 +64,28 @@ struct CycleControllerOptions {
   /// position, the default: with the spares on tension the C-c hold wanders 1–3 mm instead of
   /// settling at 0.35 mm (docs/control.md, "Spare cables").
   double spare_margin = 0.0;
+  /// A cable whose load cell reads below this share of its pretension is pulled in on its load
+  /// cell, whatever its position loop asks (as a cable over its rating is paid out): no cable
+  /// goes slack and lets its section fold (docs/control.md). 0: off. Above the 20 % a lock-step
+  /// run calls slack; at half the pretension it fought the shape correction, which lifts a
+  /// sagging tool partly by paying the spares out below their pretension (the C-c hold stayed at
+  /// 0.51 mm against 0.35 mm).
+  double load_cell_floor = 0.3;
+  /// The slow loop's step control: a correction after which the marker error grew by more than
+  /// this share (and beyond twice the dead band) is taken back by half, and the next steps are
+  /// shortened (halved per failure, doubled per success up to the full step): where the arm
+  /// answers a correction the other way than the model's Jacobian says (a cable gone slack, a
+  /// joint on its interlock), the loop backs off instead of winding the error up. 0: off.
+  double backoff_growth = 0.2;
   /// The slow loop's correction: gain, damping, posture gain, markers, sections, largest step;
   /// its tolerance is a dead band (no correction while every marker is within it).
   ControllerOptions shape;
+  CorrectionMap correction_map = CorrectionMap::Kinematic;
+  /// The payload the controller's statics assumes at the tool [kg] (CorrectionMap::Statics).
+  double payload_mass = 0.0;
+  /// The controller's statics solves: 1e-8 N·m (a joint to about 1e-7 rad), no stability check.
+  statics::Options statics = default_statics();
+  static statics::Options default_statics();
   /// @throws InvalidArgument.
   void validate() const;
 };
@@ -61,6 +101,11 @@ struct ControlReference {
   VectorX tensions;       ///< the statics' cable tensions there [N] (a spare cable's setpoint)
   std::vector<bool> movable;  ///< per section: whether the slow loop may change its correction
   double feed = 0.0;      ///< the feed [m] (logged; not used by the loop)
+  /// The markers' goals in the model's frame [m], one per marker (sized by make_input), when
+  /// has_targets: a plan's loaded arm, say (the statics' joint split under the plan's payload).
+  /// Without: where x_ref's even split puts the markers (the shape itself).
+  std::vector<Vector3> targets;
+  bool has_targets = false;
 };
 
 /// One cycle's input. Make it with CycleController::make_input() (sized once), then only assign.
@@ -84,6 +129,7 @@ struct ControlOutput {
 enum class StepStatus : std::uint8_t {
   Working,          ///< every command within its limits
   SpeedLimited,     ///< a command's speed was cut to max_speed
+  BelowFloor,       ///< a load cell read below its floor: that unit pulls in
   OverRatedLoad,    ///< a load cell read above its cable's rated load: that unit pays out
   InvalidInput,     ///< the input does not fit or is not finite: every unit commanded to stand still
 };
@@ -93,10 +139,13 @@ struct ControlDiagnostics {
   std::int64_t cycles = 0;
   std::int64_t speed_limited_cycles = 0;
   std::int64_t over_rated_cycles = 0;
+  std::int64_t below_floor_cycles = 0;
   std::int64_t invalid_inputs = 0;
   std::int64_t slow_steps = 0;
   std::int64_t slow_steps_corrected = 0;  ///< slow steps outside the dead band (a correction made)
   std::int64_t stale_markers = 0;         ///< slow steps without a valid fix
+  std::int64_t statics_failures = 0;      ///< slow steps whose statics did not converge
+  std::int64_t backoffs = 0;              ///< slow steps that took back half of the last correction
 };
 
 /// What one slow step did.
@@ -104,6 +153,10 @@ struct SlowStepResult {
   bool corrected = false;   ///< outside the dead band: a new correction was made
   bool saturated = false;   ///< the interlock box cut the correction
   bool tension_guarded = false;  ///< the tension floor pulled a section's cables in
+  /// CorrectionMap::Statics: a solve did not converge (or the corrected shape is beyond an
+  /// interlock), so the last displacements of the correction were kept.
+  bool statics_failed = false;
+  bool backed_off = false;  ///< the last correction made the error worse: half of it taken back
   double error = 0.0;       ///< the largest marker error it saw [m]
   int error_marker = 0;
   std::int64_t starts_at = 0;  ///< the cycle its δu starts
@@ -113,6 +166,9 @@ class CycleController {
  public:
   /// @throws InvalidArgument for bad options or markers/sections that are not the robot's.
   CycleController(const model::RobotModel& model, CycleControllerOptions options = {});
+  ~CycleController();
+  CycleController(CycleController&&) noexcept;
+  CycleController& operator=(CycleController&&) = delete;
 
   ControlInput make_input() const;
   ControlOutput make_output() const;
@@ -157,7 +213,20 @@ class CycleController {
   std::int64_t pending_start_ = -1;  ///< the cycle pending_delta_ starts; −1 none
   bool has_targets_ = false;
   ControlDiagnostics diagnostics_;
+  // CorrectionMap::Statics: the controller's load, and each solve's last answer (its warm start).
+  statics::Load statics_load_;
+  statics::StaticsResult warm_reference_, warm_corrected_;
+  bool has_warm_ = false;
+  std::unique_ptr<statics::Workspace> workspace_;
+  // The step control (backoff_growth): the last correction's step per number, the error before it.
+  VectorX last_step_;
+  double error_before_step_ = 0.0;
+  double trust_ = 1.0;  ///< the share of the full step the next correction may take
+  /// The statics' δu for the corrected numbers x against x_ref; false when a solve failed.
+  bool statics_correction(const VectorX& x_ref, const VectorX& x, VectorX& delta);
   bool fits(const ControlInput& input) const;
+  /// The markers' targets of a reference: its own, or its numbers' even split.
+  void set_targets(const ControlReference& reference);
 };
 
 }  // namespace slender::control

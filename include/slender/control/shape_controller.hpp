@@ -109,6 +109,8 @@ class ShapeController {
 
   /// Where x_ref's even split puts the markers, in the model's frame [m].
   std::vector<Vector3> targets_of(const VectorX& x_ref) const;
+  /// The markers' positions at joint angles q, in the model's frame [m].
+  std::vector<Vector3> measure(const VectorX& q) const;
 
   /// Called after every plant move with the arm's new state (to check its clearance, say).
   using MoveObserver = std::function<void(const statics::StaticsResult&)>;
@@ -164,8 +166,6 @@ class ShapeController {
   VectorX common_pull_;          ///< per cable [m]
   std::vector<std::vector<int>> section_cables_;  ///< per corrected section: its cables
   VectorX compliance_;           ///< per cable: stretch per newton, straight, inside and outside [m/N]
-  /// The markers' positions at joint angles q.
-  std::vector<Vector3> measure(const VectorX& q) const;
   /// Motor displacements for the numbers x: u_ff moved by the cable-length change from x_ref.
   /// `base` = u_ff + ΔL(x_ref), taken once per command.
   VectorX command_displacements(const VectorX& x, const VectorX& base) const;
