@@ -1,6 +1,7 @@
 // slender control hold | insert: the simulated arm in closed loop (docs/control.md).
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -8,6 +9,7 @@
 #include "planning_support.hpp"
 #include "slender/control/closed_loop.hpp"
 #include "slender/io/control_output.hpp"
+#include "slender/io/patch_output.hpp"
 #include "slender/io/planning_output.hpp"
 #include "slender/kinematics/configuration.hpp"
 
@@ -143,6 +145,8 @@ struct InsertOptions {
   std::string out_dir;
   double table_every_mm = 50.0;
   bool retract = false;  ///< control retract: the plan played back from its end (per-cycle loop)
+  bool place_at_patch = false;  ///< insert --loop cycle: the tool then placed over the patch's centre
+  std::optional<double> patch_offset_mm;
 };
 
 int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& err) {
@@ -150,6 +154,8 @@ int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& e
   // Refused before the plan is made (seconds).
   if (o.retract && o.loop.loop != "cycle")
     throw InvalidArgument("--loop settled: control retract runs the per-cycle controller only (--loop cycle)");
+  if (o.place_at_patch && o.loop.loop != "cycle")
+    throw InvalidArgument("--place-at-patch: the tool is placed by the per-cycle controller only (--loop cycle)");
   // The loop's feedforward is the plan's statics at every step (no --no-statics or
   // --statics-every-mm are offered).
   o.planning.statics_every_mm = o.planning.step_mm;
@@ -184,8 +190,23 @@ int control_insert(const InsertOptions& o_in, std::ostream& out, std::ostream& e
       return retraction.is_complete() ? code : kExitAnswerNo;
     }
     if (!plan.is_complete()) err << "slender: the plan stopped early, the loop plays it to there: " << plan.message << "\n";
+    std::optional<planning::Placement> placement;
+    if (o.place_at_patch) {
+      if (!plan.is_complete()) {
+        err << "slender: the insertion stopped early: no tool placement over the patch\n";
+        return kExitAnswerNo;
+      }
+      planning::PatchOptions patch;
+      patch.offset = patch_offset(s->scene, o.patch_offset_mm);
+      placement = planning::place_tool(*s->planner, s->scene, plan, patch);
+      if (!placement->is_complete()) {
+        err << "slender: " << io::placement_to_text(*placement);
+        return kExitAnswerNo;
+      }
+    }
     const int code = control_play_cycle(*s->planner, plan, control::PlayDirection::Insert, units::mm_to_m(o.from_feed_mm),
-                                        options, o.loop.cycles, loop.cycle, o.planning.robot.json, out, err);
+                                        options, o.loop.cycles, loop.cycle, o.planning.robot.json, out, err,
+                                        placement ? &*placement : nullptr);
     return plan.is_complete() ? code : kExitAnswerNo;
   }
   options.from_feed = units::mm_to_m(o.from_feed_mm);
@@ -255,6 +276,13 @@ void register_control_command(CLI::App& app, Action& action) {
   insert->add_option("--out", i->out_dir,
                      "Write the closed loop's steps CSV, summary JSON and SVG plots here (--loop settled); the cycle log, "
                      "its sidecar, the report and the plot (--loop cycle)");
+  insert->add_flag("--place-at-patch", i->place_at_patch,
+                   "(--loop cycle) After the insertion, place the tool over the repair patch's centre (the reach "
+                   "solver on the loaded arm, the tip sections moved there in 20 steps with their statics) and hold it "
+                   "there for --hold-s");
+  insert->add_option("--patch-offset-mm", i->patch_offset_mm,
+                     "(--place-at-patch) Arc along the outer liner from above the tool at full insertion to the patch "
+                     "centre, + towards the tip [mm]; default the scene's repair_patch.circumferential_offset_mm");
   insert->add_option("--table-every-mm", i->table_every_mm, "Rows of the step table every this many mm")
       ->check(positive());
   on_chosen(*insert, action, i, control_insert);

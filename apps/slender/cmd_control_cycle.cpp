@@ -10,6 +10,7 @@
 #include "control_cycle.hpp"
 #include "slender/control/cycle_controller.hpp"
 #include "slender/io/cycle_log.hpp"
+#include "slender/io/patch_output.hpp"
 #include "slender/kinematics/configuration.hpp"
 #include "slender/sim/lockstep.hpp"
 #include "slender/sim/simulated_pack.hpp"
@@ -151,16 +152,20 @@ CycleRun run_cycle(const std::string& command, const model::RobotModel& model, s
   return run;
 }
 
-/// `target`: what a played plan's markers were steered to (null for a hold: its shape).
+/// `target`: what a played plan's markers were steered to (null for a hold: its shape);
+/// `placement`: the tool's moves over the patch after the plan, when played.
 void write_outputs(const model::RobotModel& model, const CycleRun& run, double limit, bool json, const CycleFlags& f,
-                   std::ostream& out, const char* target = nullptr) {
+                   std::ostream& out, const char* target = nullptr, const planning::Placement* placement = nullptr) {
   nlohmann::json j = io::lockstep_to_json(model, run.command, run.options, run.result, limit);
   if (target) j["target"] = target;
+  if (placement) j["placement"] = io::placement_to_json(*placement);
   if (json)
     write_json(out, j);
   else
     out << (target ? fmt::format("Markers steered to the plan's {} arm\n", std::string(target) == "loaded" ? "loaded" : "even-split")
-                   : std::string()) << io::lockstep_to_text(run.command, run.options, run.result, limit);
+                   : std::string())
+        << (placement ? io::placement_to_text(*placement) : std::string())
+        << io::lockstep_to_text(run.command, run.options, run.result, limit);
   if (f.out_dir.empty()) return;
   const std::filesystem::path dir(f.out_dir);
   write_text_file(dir / "control-cycle.json", j.dump(1) + "\n");
@@ -198,13 +203,15 @@ int control_hold_cycle(const model::RobotModel& model, const kinematics::Section
 
 int control_play_cycle(const planning::InsertionPlanner& planner, const planning::InsertionResult& plan,
                        control::PlayDirection direction, double from_feed, const control::ClosedLoopOptions& loop,
-                       int slow_updates, const CycleFlags& f, bool json, std::ostream& out, std::ostream& err) {
+                       int slow_updates, const CycleFlags& f, bool json, std::ostream& out, std::ostream& err,
+                       const planning::Placement* placement) {
   const model::RobotModel& model = planner.model();
   const control::CycleControllerOptions options = cycle_options(loop, f, planner.step_load(0.0).payload_mass);
   const control::ShapeController shape(model, options.shape);
   const control::PlanReference source(planner, plan, direction, static_cast<std::int64_t>(slow_updates) * f.slow_every,
                                       static_cast<std::int64_t>(std::llround(f.hold_s / options.period)), from_feed,
-                                      shape, control::parse_target_shape(f.target));
+                                      shape, control::parse_target_shape(f.target),
+                                      placement);
   const planning::InsertionStep& first = source.first_step();
   const statics::StaticsResult start = control::at_rest(planner, first, loop.plant.statics);
   if (!start.is_converged()) {
@@ -215,7 +222,7 @@ int control_play_cycle(const planning::InsertionPlanner& planner, const planning
   const std::string command = direction == control::PlayDirection::Insert ? "insert" : "retract";
   const CycleRun run = run_cycle(command, model, start, first.directions, planner.step_load(first.feed), source, loop, f, err);
   const double limit = units::mm_to_m(f.tool_limit_mm);
-  write_outputs(model, run, limit, json, f, out, f.target.c_str());
+  write_outputs(model, run, limit, json, f, out, f.target.c_str(), placement);
   if (run.result.meets(limit)) return kExitDone;
   err << "slender: the " << command << " in loop "
       << (run.result.is_complete() ? fmt::format("did not keep to the plan: the tool {:.2f} mm off at worst (limit {:.1f} mm), "

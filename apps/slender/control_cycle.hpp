@@ -9,6 +9,7 @@
 #include "planning_support.hpp"
 #include "slender/control/closed_loop.hpp"
 #include "slender/control/reference.hpp"
+#include "slender/planning/placement.hpp"
 
 namespace slender::cli {
 
@@ -44,9 +45,11 @@ int control_hold_cycle(const model::RobotModel& model, const kinematics::Section
 
 /// `control insert --loop cycle` and `control retract`: the plan played at `slow_updates` slow
 /// updates per step, then held.
+/// `placement` (insert only, or null): the tool's moves over the patch, played after the plan.
 int control_play_cycle(const planning::InsertionPlanner& planner, const planning::InsertionResult& plan,
                        control::PlayDirection direction, double from_feed, const control::ClosedLoopOptions& loop,
-                       int slow_updates, const CycleFlags& flags, bool json, std::ostream& out, std::ostream& err);
+                       int slow_updates, const CycleFlags& flags, bool json, std::ostream& out, std::ostream& err,
+                       const planning::Placement* placement = nullptr);
 
 /// Registers `control replay LOG` under `control`.
 void register_control_replay(CLI::App& control, Action& action);

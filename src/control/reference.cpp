@@ -58,8 +58,9 @@ statics::StaticsResult at_rest(const planning::InsertionPlanner& planner, const 
 
 PlanReference::PlanReference(const planning::InsertionPlanner& planner, const planning::InsertionResult& plan,
                              PlayDirection direction, std::int64_t cycles_per_step, std::int64_t hold_cycles,
-                             double from_feed, const ShapeController& shape, TargetShape target)
-    : planner_(planner), plan_(plan), direction_(direction), cycles_per_step_(cycles_per_step), hold_cycles_(hold_cycles) {
+                             double from_feed, const ShapeController& shape, TargetShape target,
+                             const planning::Placement* placement)
+    : planner_(planner), direction_(direction), cycles_per_step_(cycles_per_step), hold_cycles_(hold_cycles) {
   if (cycles_per_step < 1) throw InvalidArgument(fmt::format("plan reference: {} cycles per step", cycles_per_step));
   if (hold_cycles < 0) throw InvalidArgument(fmt::format("plan reference: {} hold cycles", hold_cycles));
   // A plan that stopped early may end in a step whose statics failed: it is played up to there.
@@ -86,15 +87,37 @@ PlanReference::PlanReference(const planning::InsertionPlanner& planner, const pl
       else break;
     if (steps.empty()) throw InvalidArgument("plan reference: the retraction plan starts below the end feed");
   }
-  order_ = std::move(steps);
-  for (const int i : order_) {
-    const planning::InsertionStep& step = plan.steps[i];
+  for (const int i : steps) steps_.push_back(&plan.steps[i]);
+  planned_steps_ = static_cast<int>(steps_.size());
+  if (placement) {
+    if (direction != PlayDirection::Insert || plan.retraction)
+      throw InvalidArgument("plan reference: a tool placement follows an insertion only");
+    if (!placement->is_complete() || placement->moves.empty() || !placement->reach.has_statics)
+      throw InvalidArgument("plan reference: the tool placement is not complete: " + placement->message);
+    for (const planning::InsertionStep& step : placement->moves) steps_.push_back(&step);
+  }
+  for (const planning::InsertionStep* p : steps_) {
+    const planning::InsertionStep& step = *p;
     const VectorX q = target == TargetShape::Loaded ? step.statics_joint_angles : shape.split().joints(step.numbers);
     marker_targets_.push_back(shape.measure(q));
     tool_targets_.push_back(tool_point(planner.model(), q));
   }
+  if (placement && target == TargetShape::Loaded) {
+    // The moves' targets take over the reach's pose by shares: all of it at the last move.
+    const int moves = static_cast<int>(placement->moves.size());
+    const std::vector<Vector3> goal = shape.measure(placement->reach.statics.joint_angles);
+    const std::vector<Vector3> last = marker_targets_.back();
+    const Vector3 goal_tool = tool_point(planner.model(), placement->reach.statics.joint_angles);
+    const Vector3 last_tool = tool_targets_.back();
+    for (int i = 1; i <= moves; ++i) {
+      const double share = static_cast<double>(i) / moves;
+      const size_t at = static_cast<size_t>(planned_steps_ + i - 1);
+      for (size_t m = 0; m < goal.size(); ++m) marker_targets_[at][m] += share * (goal[m] - last[m]);
+      tool_targets_[at] += share * (goal_tool - last_tool);
+    }
+  }
   has_targets_ = target == TargetShape::Loaded;
-  cycles_ = static_cast<std::int64_t>(order_.size() - 1) * cycles_per_step_ + hold_cycles_ + 1;
+  cycles_ = static_cast<std::int64_t>(steps_.size() - 1) * cycles_per_step_ + hold_cycles_ + 1;
   const planning::Path& path = planner.path();
   port_arc_ = (planner.scene().port.inner_end_W() - path.point(0.0)).dot(path.tangent(0.0));
   tool_arc_ = planner.disk_arcs().back();
@@ -106,10 +129,10 @@ PlanReference::PlanReference(const planning::InsertionPlanner& planner, const pl
   }
 }
 
-const planning::InsertionStep& PlanReference::first_step() const { return plan_.steps[order_.front()]; }
+const planning::InsertionStep& PlanReference::first_step() const { return *steps_.front(); }
 
 void PlanReference::locate(std::int64_t cycle, int& segment, double& t) const {
-  const std::int64_t last = static_cast<std::int64_t>(order_.size()) - 1;
+  const std::int64_t last = static_cast<std::int64_t>(steps_.size()) - 1;
   const std::int64_t played = std::clamp<std::int64_t>(cycle, 0, last * cycles_per_step_);
   segment = static_cast<int>(std::min<std::int64_t>(played / cycles_per_step_, std::max<std::int64_t>(last - 1, 0)));
   t = last == 0 ? 0.0 : static_cast<double>(played - segment * cycles_per_step_) / static_cast<double>(cycles_per_step_);
@@ -119,8 +142,8 @@ double PlanReference::feed(std::int64_t cycle) const {
   int s;
   double t;
   locate(cycle, s, t);
-  const double a = plan_.steps[order_[s]].feed;
-  const double b = order_.size() > 1 ? plan_.steps[order_[s + 1]].feed : a;
+  const double a = steps_[s]->feed;
+  const double b = steps_.size() > 1 ? steps_[s + 1]->feed : a;
   return a + t * (b - a);
 }
 
@@ -128,8 +151,8 @@ void PlanReference::reference(std::int64_t cycle, ControlReference& reference) c
   int s;
   double t;
   locate(cycle, s, t);
-  const planning::InsertionStep& a = plan_.steps[order_[s]];
-  const planning::InsertionStep& b = order_.size() > 1 ? plan_.steps[order_[s + 1]] : a;
+  const planning::InsertionStep& a = *steps_[s];
+  const planning::InsertionStep& b = steps_.size() > 1 ? *steps_[s + 1] : a;
   // Written element by element: the reference is assigned every cycle without allocating.
   for (int k = 0; k < reference.numbers.size(); ++k) reference.numbers[k] = a.numbers[k] + t * (b.numbers[k] - a.numbers[k]);
   for (int k = 0; k < reference.displacements.size(); ++k) {
@@ -140,7 +163,7 @@ void PlanReference::reference(std::int64_t cycle, ControlReference& reference) c
   reference.has_targets = has_targets_;
   if (has_targets_) {
     const std::vector<Vector3>& pa = marker_targets_[s];
-    const std::vector<Vector3>& pb = marker_targets_[order_.size() > 1 ? s + 1 : s];
+    const std::vector<Vector3>& pb = marker_targets_[steps_.size() > 1 ? s + 1 : s];
     for (size_t i = 0; i < reference.targets.size() && i < pa.size(); ++i) reference.targets[i] = pa[i] + t * (pb[i] - pa[i]);
   }
   for (size_t sec = 0; sec < reference.movable.size(); ++sec)
@@ -154,15 +177,16 @@ Vector3 PlanReference::tool_target(std::int64_t cycle) const {
   double t;
   locate(cycle, s, t);
   const Vector3& a = tool_targets_[s];
-  const Vector3& b = tool_targets_[order_.size() > 1 ? s + 1 : s];
+  const Vector3& b = tool_targets_[steps_.size() > 1 ? s + 1 : s];
   return a + t * (b - a);
 }
 
 bool PlanReference::is_judged(std::int64_t cycle) const { return feed(cycle) + tool_arc_ >= port_arc_; }
 
 const char* PlanReference::stretch(std::int64_t cycle) const {
-  if (cycle > static_cast<std::int64_t>(order_.size() - 1) * cycles_per_step_)
-    return direction_ == PlayDirection::Insert ? "work site" : "out";
+  const std::int64_t last = static_cast<std::int64_t>(steps_.size() - 1) * cycles_per_step_;
+  if (cycle > last) return direction_ == PlayDirection::Insert ? "work site" : "out";
+  if (cycle > static_cast<std::int64_t>(planned_steps_ - 1) * cycles_per_step_) return "placement";
   const double sigma = feed(cycle) + tool_arc_;
   if (sigma < port_arc_) return "port";
   const planning::Path& path = planner_.path();

@@ -119,4 +119,27 @@ std::string patch_svg(const planning::PatchMap& m) {
   return render_svg(p);
 }
 
+nlohmann::json placement_to_json(const planning::Placement& p) {
+  const Vector3& x = p.target.point_W;
+  const Vector3& n = p.target.normal_W;
+  return {{"complete", p.is_complete()},
+          {"message", p.message},
+          {"target_m", {x.x(), x.y(), x.z()}},
+          {"normal", {n.x(), n.y(), n.z()}},
+          {"reach", reach_to_json(p.reach)},
+          {"moves", p.moves.size()},
+          {"feed_m", p.moves.empty() ? 0.0 : p.moves.front().feed}};
+}
+
+std::string placement_to_text(const planning::Placement& p) {
+  const Vector3 x = units::m_to_mm(1.0) * p.target.point_W;
+  if (!p.is_complete())
+    return fmt::format("Tool placement over the patch's centre ({:.1f}, {:.1f}, {:.1f}) mm: not made: {}\n", x.x(), x.y(),
+                       x.z(), p.message);
+  return fmt::format("Tool placed over the patch's centre ({:.1f}, {:.1f}, {:.1f}) mm: the nozzle {:.2f} mm and {:.2f}° off "
+                     "(the reach's loaded arm), in {} moves at feed {:.1f} mm\n",
+                     x.x(), x.y(), x.z(), units::m_to_mm(p.reach.position_error), p.reach.angle_error * 180.0 / units::kPi,
+                     p.moves.size(), units::m_to_mm(p.moves.front().feed));
+}
+
 }  // namespace slender::io

@@ -327,23 +327,24 @@ bool InsertionPlanner::measure_and_check(InsertionStep& step, const VectorX& x, 
   return false;
 }
 
+std::vector<statics::FrictionDirection> friction_directions_from_rate(
+    const VectorX& du, const std::vector<statics::FrictionDirection>& previous) {
+  std::vector<statics::FrictionDirection> d = previous;
+  for (int k = 0; k < du.size(); ++k) {
+    if (du[k] > kFrictionRateThreshold) d[k] = statics::FrictionDirection::Pulling;
+    if (du[k] < -kFrictionRateThreshold) d[k] = statics::FrictionDirection::Releasing;
+  }
+  return d;
+}
+
 namespace {
 
-/// A cable whose displacement changes by less than this over a step keeps its friction direction [m]
-/// (static friction holds it; it also keeps the solver's last digits from flipping directions).
-constexpr double kRateThreshold = 1e-6;
 /// Newton steps allowed from the last step's solution before starting again from the even split.
 constexpr int kWarmIterations = 25;
 
-/// Friction directions from the displacement change du: pulling when it increases; ties keep the previous.
 std::vector<statics::FrictionDirection> directions_from_rate(const VectorX& du,
                                                              const std::vector<statics::FrictionDirection>& previous) {
-  std::vector<statics::FrictionDirection> d = previous;
-  for (int k = 0; k < du.size(); ++k) {
-    if (du[k] > kRateThreshold) d[k] = statics::FrictionDirection::Pulling;
-    if (du[k] < -kRateThreshold) d[k] = statics::FrictionDirection::Releasing;
-  }
-  return d;
+  return friction_directions_from_rate(du, previous);
 }
 
 /// The first wall of `walls` that a disk of the arm at joint angles q reaches into (its gap below

@@ -138,6 +138,9 @@ TEST(CliControl, ACyclePeriodBelowFiftyMicrosecondsIsRefused) {
   expect_refused("control hold --loop cycle --period-us 49", "--period-us");
   expect_refused("control insert --loop cycle --period-us -5", "--period-us");
   expect_refused("control retract --loop settled", "--loop settled");
+  expect_refused("control insert --place-at-patch", "--place-at-patch");
+  expect_refused("control insert --loop cycle --load-cell-floor 1", "--load-cell-floor");
+  expect_refused("control insert --loop cycle --target upright", "--target");
   expect_refused("control replay /nonexistent/cycle-log.csv", "cycle-log");
 }
 

@@ -8,6 +8,7 @@
 
 #include "slender/control/cycle_controller.hpp"
 #include "slender/planning/insertion.hpp"
+#include "slender/planning/placement.hpp"
 #include "slender/statics/statics_types.hpp"
 
 namespace slender::control {
@@ -77,11 +78,17 @@ enum class PlayDirection { Insert, Retract };
 class PlanReference final : public ReferenceSource {
  public:
   /// Plays the steps from the first at or past `from_feed` [m] to the end (insert), or from the end
-  /// back to it (retract). `shape` gives the markers whose targets are written.
+  /// back to it (retract). `shape` gives the markers whose targets are written. `placement` (a
+  /// complete one, or null): its moves played after an insertion's last step at its feed (stretch
+  /// "placement"), then the hold. Their targets (TargetShape::Loaded) go over from each move's
+  /// own loaded arm to the reach's loaded pose, so that the hold keeps the tool where the reach put
+  /// it over the patch (the moves' statics, with the friction of the motion, hang it a few mm
+  /// elsewhere). Plan and placement are kept by reference: they must outlive the reference.
   /// @throws InvalidArgument for a plan without statics at every step, or cycles_per_step < 1.
   PlanReference(const planning::InsertionPlanner& planner, const planning::InsertionResult& plan,
                 PlayDirection direction, std::int64_t cycles_per_step, std::int64_t hold_cycles, double from_feed,
-                const ShapeController& shape, TargetShape target = TargetShape::Loaded);
+                const ShapeController& shape, TargetShape target = TargetShape::Loaded,
+                const planning::Placement* placement = nullptr);
   std::int64_t cycles() const override { return cycles_; }
   void reference(std::int64_t cycle, ControlReference& reference) const override;
   statics::Load load(std::int64_t cycle) const override;
@@ -95,8 +102,8 @@ class PlanReference final : public ReferenceSource {
 
  private:
   const planning::InsertionPlanner& planner_;
-  const planning::InsertionResult& plan_;
-  std::vector<int> order_;  ///< the plan steps in playing order
+  std::vector<const planning::InsertionStep*> steps_;  ///< the steps in playing order
+  int planned_steps_ = 0;  ///< of them, the plan's (the placement's follow)
   /// Per step in playing order: the markers' targets and the tool's [m].
   std::vector<std::vector<Vector3>> marker_targets_;
   std::vector<Vector3> tool_targets_;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "slender/io/csv_metadata.hpp"
+#include "slender/planning/placement.hpp"
 #include "slender/planning/work_site.hpp"
 
 namespace slender::io {
@@ -25,5 +26,11 @@ CsvMetadata patch_csv_metadata(const planning::PatchMap& map);
 nlohmann::json patch_to_json(const planning::PatchMap& map);
 /// The grid over the liner, reached-and-held points apart from the rest.
 std::string patch_svg(const planning::PatchMap& map);
+
+/// The tool's placement over the patch for a controller (planning::place_tool): the target, the
+/// reach's answer, the moves to it; complete or why not.
+nlohmann::json placement_to_json(const planning::Placement& placement);
+/// The same as a line or two of text.
+std::string placement_to_text(const planning::Placement& placement);
 
 }  // namespace slender::io

@@ -148,6 +148,14 @@ struct InsertionStep {
 
 const char* to_string(InsertionStep::Shape shape);
 
+/// A cable whose displacement changes by less than this over a step keeps its friction direction [m]
+/// (static friction holds it; it also keeps the solver's last digits from flipping directions).
+inline constexpr double kFrictionRateThreshold = 1e-6;
+/// Friction directions from the motors' displacement change du over a step: pulling where it
+/// increases, paying out where it decreases; within kFrictionRateThreshold, the previous.
+std::vector<statics::FrictionDirection> friction_directions_from_rate(
+    const VectorX& du, const std::vector<statics::FrictionDirection>& previous);
+
 enum class PlanStatus {
   Complete,
   Collision,
