@@ -2,6 +2,8 @@
 // one step of the simulated pack, and a run in lock-step (a hold at C-c, and a planned stretch).
 #include <benchmark/benchmark.h>
 
+#include <limits>
+
 #include "bench_fixture.hpp"
 #include "slender/control/cycle_controller.hpp"
 #include "slender/control/reference.hpp"
@@ -70,13 +72,22 @@ void BM_CycleController_Update(benchmark::State& state) {
 }
 BENCHMARK(BM_CycleController_Update)->Unit(benchmark::kMicrosecond);
 
-void BM_CycleController_SlowStep(benchmark::State& state) {
-  control::CycleController controller(bench::default_robot(), every_section());
+void slow_steps(benchmark::State& state, control::CorrectionMap map) {
+  control::CycleControllerOptions o = every_section();
+  o.correction_map = map;
+  o.payload_mass = 0.125;
+  o.backoff_growth = 0.0;  // every step a correction, none taken back
+  control::CycleController controller(bench::default_robot(), o);
   control::ControlInput in = cc_input(controller);
   controller.reset(in);
   for (auto _ : state) benchmark::DoNotOptimize(controller.slow_step(in));
 }
+// The even split's ΔL (the default).
+void BM_CycleController_SlowStep(benchmark::State& state) { slow_steps(state, control::CorrectionMap::Kinematic); }
 BENCHMARK(BM_CycleController_SlowStep)->Unit(benchmark::kMicrosecond);
+// Through the inverse statics: two warm solves a step.
+void BM_CycleController_SlowStep_Statics(benchmark::State& state) { slow_steps(state, control::CorrectionMap::Statics); }
+BENCHMARK(BM_CycleController_SlowStep_Statics)->Unit(benchmark::kMicrosecond);
 
 /// One pack step at C-c with every motor creeping in: `solve` steps re-solve the arm, the others
 /// only move the drives.
@@ -119,13 +130,13 @@ void BM_Lockstep_HoldCc1s(benchmark::State& state) {
 }
 BENCHMARK(BM_Lockstep_HoldCc1s)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// The plan to 30 mm played in lock-step (8 slow updates per 1 mm step: 400 cycles per mm), planning
-// not timed: the mission's simulated run per millimetre of the port.
-void BM_Lockstep_Insert30mm(benchmark::State& state) {
-  const auto& robot = bench::default_robot();
-  const auto planned = bench::plan_default_insertion(0.030);
+/// The default plan to `final_feed` [m] (NaN: full insertion) played in lock-step, 8 slow updates
+/// per 1 mm step (400 cycles per mm), steered to the plan's loaded arm; planning not timed.
+void play_plan(benchmark::State& state, double final_feed) {
+  const auto planned = bench::plan_default_insertion(final_feed);
   const planning::InsertionPlanner& planner = *planned->planner;
   const planning::InsertionResult& plan = planned->plan;
+  const model::RobotModel& robot = planner.model();
   const control::ShapeController shape(robot, every_section().shape);
   const control::PlanReference source(planner, plan, control::PlayDirection::Insert, 400, 0, 0.0, shape);
   for (auto _ : state) {
@@ -135,8 +146,14 @@ void BM_Lockstep_Insert30mm(benchmark::State& state) {
                             controller.shape().markers(), planner.step_load(first.feed));
     const auto r = sim::run_lockstep(controller, pack, source);
     if (!r.is_complete()) state.SkipWithError(r.message.c_str());
+    state.counters["simulated_s"] = r.time;
   }
 }
+// The mission's simulated run per millimetre of the port.
+void BM_Lockstep_Insert30mm(benchmark::State& state) { play_plan(state, 0.030); }
 BENCHMARK(BM_Lockstep_Insert30mm)->Unit(benchmark::kMillisecond)->Iterations(1);
+// The whole default insertion (769 mm, 310 s simulated).
+void BM_Lockstep_Mission(benchmark::State& state) { play_plan(state, std::numeric_limits<double>::quiet_NaN()); }
+BENCHMARK(BM_Lockstep_Mission)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

@@ -106,7 +106,10 @@ using planning::PlanningSetup;
 inline std::unique_ptr<PlanningSetup> make_planning(const PlanningOptions& o, std::ostream& err) {
   model::RobotModel robot = load_model(o.robot);
   planning::Scene scene = io::load_scene(o.scene_path.empty() ? io::default_scene_path() : o.scene_path);
-  if (o.midline_c) scene.c_path.offset = 0.0;
+  if (o.midline_c) {
+    scene.c_path.offset = 0.0;
+    scene.c_path.auto_offset = false;
+  }
   // --payload-g replaces the scene's tool mass everywhere it is carried (the insertion's statics,
   // the reach solves, the reports); 0 is the bare arm.
   if (!std::isnan(o.payload_g)) scene.tool.mass = units::g_to_kg(o.payload_g);
@@ -134,6 +137,11 @@ inline std::unique_ptr<PlanningSetup> make_planning(const PlanningOptions& o, st
   io.final_feed = units::mm_to_m(o.to_feed_mm);
   io.progress = o.progress;
   auto s = planning::make_planning(std::move(robot), std::move(scene), std::move(path), io);
+  if (const auto& c = s->c_offset_choice)
+    err << fmt::format("slender: c_path.offset_mm auto: {:.1f} mm, the loaded tool's mean sag along the mid-line C "
+                       "({} solves at {:.0f}–{:.0f} mm of feed, {:.1f}–{:.1f} mm)\n",
+                       units::m_to_mm(c->offset), c->samples, units::m_to_mm(c->from_feed), units::m_to_mm(c->to_feed),
+                       units::m_to_mm(c->least_sag), units::m_to_mm(c->largest_sag));
   if (!std::isnan(o.to_feed_mm) && units::mm_to_m(o.to_feed_mm) > s->planner->full_feed() + 1e-9)
     throw InvalidArgument(fmt::format("--to-feed-mm {:.1f} is beyond the full insertion at {:.1f} mm", o.to_feed_mm,
                                       units::m_to_mm(s->planner->full_feed())));

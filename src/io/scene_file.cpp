@@ -154,7 +154,12 @@ planning::Scene parse_scene(const std::string& yaml_text, const std::string& fil
   if (const Entry* e = top.find("c_path")) {
     const MapView cp = r.map(*e, {"offset_mm", "start_mm", "ramp_mm"});
     // validate_scene() holds the offset within the annulus and the ramp within the C.
-    r.number(cp, "offset_mm", s.c_path.offset, kMm, kOffset, false);
+    // "auto": the planner chooses it from the loaded arm (planning::choose_c_offset).
+    const Entry* offset = cp.find("offset_mm");
+    if (offset && offset->value.IsScalar() && offset->value.Scalar() == "auto")
+      s.c_path.auto_offset = true;
+    else
+      r.number(cp, "offset_mm", s.c_path.offset, kMm, kOffset, false);
     r.number(cp, "start_mm", s.c_path.start, kMm, kLengthOrZero, false);
     r.number(cp, "ramp_mm", s.c_path.ramp, kMm, kLength, false);
   }

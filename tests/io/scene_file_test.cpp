@@ -69,6 +69,16 @@ TEST(SceneFileReader, RefusesValuesOutsideTheirRange) {
               HasSubstr("scene.yaml:13: key 'obstacles[0].box.size_mm[1]': must be greater than zero, got 0 mm"));
 }
 
+// c_path.offset_mm takes a number or "auto" (chosen from the loaded arm when the planning is set
+// up); another word is refused, named.
+TEST(SceneFileReader, TheCOffsetIsANumberOrAuto) {
+  EXPECT_FALSE(parse_scene(kScene + "c_path: {offset_mm: 12}\n", "scene.yaml").c_path.auto_offset);
+  EXPECT_DOUBLE_EQ(parse_scene(kScene + "c_path: {offset_mm: 12}\n", "scene.yaml").c_path.offset, 0.012);
+  EXPECT_TRUE(parse_scene(kScene + "c_path: {offset_mm: auto}\n", "scene.yaml").c_path.auto_offset);
+  EXPECT_THAT(scene_error(kScene + "c_path: {offset_mm: automatic}\n"),
+              HasSubstr("key 'c_path.offset_mm': expected a number"));
+}
+
 TEST(SceneFileReader, ReadsDecimalsExactlyAsTheRobotFileDoes) {
   const planning::Scene s = parse_scene(with("diameter_mm: 16", "diameter_mm: 16.1"), "scene.yaml");
   EXPECT_EQ(s.port.diameter, 0.0161);  // the double nearest 16.1 mm, not 16.1 × 1e-3

@@ -63,6 +63,9 @@ struct RepairPatch {
 /// after the c-turn, and holds from there.
 struct CPath {
   double offset = 0.0;  ///< radial offset of the C from the mid-line, + outwards [m]
+  /// c_path.offset_mm: auto — the offset is chosen from the loaded arm when the planning is set
+  /// up (planning::choose_c_offset), and `offset` then holds the choice.
+  bool auto_offset = false;
   double start = 0.050; ///< arc after the c-turn where the ramp begins [m]
   double ramp = 0.200;  ///< arc over which the offset ramps in [m]
 };

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "slender/model/robot_model.hpp"
+#include "slender/planning/c_offset.hpp"
 #include "slender/planning/distance.hpp"
 #include "slender/planning/insertion.hpp"
 #include "slender/planning/path.hpp"
@@ -21,10 +22,13 @@ struct PlanningSetup {
   Path path;
   std::unique_ptr<SceneDistanceChecker> checker;
   std::unique_ptr<InsertionPlanner> planner;
+  /// When the scene's c_path.offset_mm is auto: how the offset (in scene.c_path.offset) was chosen.
+  std::optional<COffsetChoice> c_offset_choice;
 };
 
-/// Checks that `robot` fits `scene`, takes `path` (nullopt: the scene's own path for the robot's
-/// length, path_from_scene()), and builds the scene's distance checker and the insertion planner
+/// Checks that `robot` fits `scene`, chooses the C's offset when the scene says auto (and no `path`
+/// is given: choose_c_offset, a plan on the mid-line first), takes `path` (nullopt: the scene's own
+/// path for the robot's length, path_from_scene()), and builds the scene's distance checker and the insertion planner
 /// with `options` on them.
 /// @throws InvalidArgument when the robot does not fit the scene or the options are bad.
 std::unique_ptr<PlanningSetup> make_planning(model::RobotModel robot, Scene scene, std::optional<Path> path,
