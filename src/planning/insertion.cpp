@@ -327,6 +327,16 @@ bool InsertionPlanner::measure_and_check(InsertionStep& step, const VectorX& x, 
   return false;
 }
 
+void InsertionStep::take_statics(const statics::StaticsResult& statics, std::vector<statics::FrictionDirection> friction) {
+  has_statics = true;
+  tensions = statics.tensions;
+  displacements = statics.displacements;
+  statics_joint_angles = statics.joint_angles;
+  directions = std::move(friction);
+  statics_iterations = statics.iterations;
+  friction_fraction = statics.friction_fraction;
+}
+
 std::vector<statics::FrictionDirection> friction_directions_from_rate(
     const VectorX& du, const std::vector<statics::FrictionDirection>& previous) {
   std::vector<statics::FrictionDirection> d = previous;
@@ -519,13 +529,7 @@ bool solve_step_statics(const model::RobotModel& model, const statics::Options& 
     result.message = fmt::format("{}: {}", where, beyond->message);
     return false;
   }
-  step.has_statics = true;
-  step.tensions = out.tensions;
-  step.displacements = out.displacements;
-  step.statics_joint_angles = out.joint_angles;
-  step.directions = dirs;
-  step.statics_iterations = out.iterations;
-  step.friction_fraction = out.friction_fraction;
+  step.take_statics(out, dirs);
   step.wall_force = 0.0;
   step.wall_pushes.clear();
   auto push = [&](const std::string& surface, double force, int disk) {

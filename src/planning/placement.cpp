@@ -62,12 +62,7 @@ Placement place_tool(const InsertionPlanner& planner, const Scene& scene, const 
                                 solved.message);
       return out;
     }
-    step.has_statics = true;
-    step.tensions = solved.tensions;
-    step.displacements = solved.displacements;
-    step.statics_joint_angles = solved.joint_angles;
-    step.directions = dirs;
-    step.statics_iterations = solved.iterations;
+    step.take_statics(solved, dirs);
     last = solved;
     out.moves.push_back(std::move(step));
     previous = &out.moves.back();

@@ -144,6 +144,9 @@ struct InsertionStep {
   /// friction_fraction): below 1 the sliding equilibrium's branch ended short of μ at this step,
   /// and the holes hold the arm short of sliding (docs/planning.md).
   double friction_fraction = 1.0;
+  /// Takes a converged statics answer and the friction it was solved with as this step's: the
+  /// tensions, motor displacements, loaded joint angles, iterations and friction fraction.
+  void take_statics(const statics::StaticsResult& statics, std::vector<statics::FrictionDirection> friction);
 };
 
 const char* to_string(InsertionStep::Shape shape);
