@@ -12,6 +12,7 @@ const char* to_string(LockstepStatus status) {
   switch (status) {
     case LockstepStatus::Complete: return "complete";
     case LockstepStatus::NoEquilibrium: return "no equilibrium";
+    case LockstepStatus::Tripped: return "tripped";
   }
   return "?";
 }
@@ -35,8 +36,17 @@ LockstepResult run_lockstep(control::CycleController& controller, SimulatedPack&
   read_sensors(pack, input);
   controller.reset(input);
   for (int k = 0; k < pack.size(); ++k) pack.unit(k).enable(true);
+  std::vector<control::MotorReading> readings(pack.size());
+  auto read_units = [&] {
+    for (int k = 0; k < pack.size(); ++k) readings[k] = pack.unit(k).read();
+  };
+  read_units();
+  if (options.safety) options.safety->reset(readings);
 
   LockstepResult result;
+  result.supervised = options.safety != nullptr;
+  std::int64_t trip_cycle = -1;
+  const std::int64_t hold_cycles = static_cast<std::int64_t>(std::llround(options.hold_after_trip / controller.options().period));
   const double dt = controller.options().period;
   const int solves_before = pack.solves(), failed_before = pack.failed_solves();
   int failed_in_row = 0;
@@ -48,10 +58,22 @@ LockstepResult run_lockstep(control::CycleController& controller, SimulatedPack&
     std::optional<control::SlowStepResult> slow;
     if (controller.is_slow_cycle(c)) slow = controller.slow_step(input);
     const control::StepStatus status = controller.update(input, output);
+    if (options.safety) {
+      if (options.estop_time >= 0.0 && input.time + 5e-10 >= options.estop_time) options.safety->estop();
+      read_units();
+      options.safety->check(input, readings, output);
+      if (options.safety->holding() && trip_cycle < 0) {
+        trip_cycle = c;
+        result.trip = options.safety->trip();
+        result.trip_message = fmt::format("cycle {} ({:.3f} s, feed {:.1f} mm): {}", c, input.time, input.reference.feed * 1e3,
+                                          control::describe(result.trip, model));
+      }
+    }
     for (int k = 0; k < pack.size(); ++k) pack.unit(k).command(output.commands[k]);
     if (options.on_cycle) options.on_cycle(CycleRecord{input, output, status, slow ? &*slow : nullptr});
     const PackStep step = pack.step(dt, [&] { return source.load(c); });
     result.cycles = c + 1;
+    if (trip_cycle >= 0 && c - trip_cycle >= hold_cycles) break;
     if (step == PackStep::NoEquilibrium) {
       if (++failed_in_row >= options.max_failed_solves) {
         result.status = LockstepStatus::NoEquilibrium;
@@ -133,6 +155,17 @@ LockstepResult run_lockstep(control::CycleController& controller, SimulatedPack&
   result.time = pack.time();
   result.diagnostics = controller.diagnostics();
   result.solves = pack.solves() - solves_before;
+  if (options.safety) {
+    result.safety = options.safety->diagnostics();
+    if (trip_cycle >= 0) {
+      result.hold_message = control::describe_hold(result.safety, options.safety->limits(), model);
+      // A run that tripped is over whatever else happened; a failed arm after it stays in its message.
+      const std::string rest = result.message;
+      result.status = LockstepStatus::Tripped;
+      result.message = "the safety supervisor tripped at " + result.trip_message + "; " + result.hold_message +
+                       (rest.empty() ? "" : "; then " + rest);
+    }
+  }
   result.failed_solves = pack.failed_solves() - failed_before;
   return result;
 }

@@ -61,18 +61,56 @@ SimulatedPack::SimulatedPack(const model::RobotModel& model, statics::StaticsRes
     units_[k].command_.max_tension = model_.cables()[k].rated_load;
   }
   markers_.reading_.p_BM.assign(marker_points_.size(), Vector3::Zero());
+  loose_ = VectorX::Zero(n);
   sample_sensors();
   sample_markers();
 }
 
+void SimulatedPack::set_faults(std::vector<Fault> faults) {
+  for (const Fault& f : faults)
+    if (f.unit < 0 || f.unit >= size())
+      throw InvalidArgument(fmt::format("simulated pack: a fault on unit {}, the pack has 0 to {}", f.unit, size() - 1));
+  faults_ = std::move(faults);
+  fault_start_.assign(faults_.size(), -1);
+  fault_active_.assign(faults_.size(), 0);
+}
+
+void SimulatedPack::update_faults() {
+  loose_.setZero();
+  for (size_t i = 0; i < faults_.size(); ++i) {
+    const Fault& f = faults_[i];
+    // Half a nanosecond early: a fault at 0.2 s strikes at the step that starts at 0.2 s, whatever
+    // the round-off of the summed periods.
+    if (fault_start_[i] < 0 && time_ + 5e-10 >= f.time) fault_start_[i] = steps_;
+    fault_active_[i] = fault_start_[i] >= 0 && (f.cycles == 0 || steps_ - fault_start_[i] < f.cycles);
+    if (fault_active_[i] && (f.kind == FaultKind::CableSlack || f.kind == FaultKind::CableBreak)) loose_[f.unit] += f.size;
+  }
+}
+
+bool SimulatedPack::acting(FaultKind kind, int unit) const {
+  for (size_t i = 0; i < faults_.size(); ++i)
+    if (fault_active_[i] && faults_[i].kind == kind && (unit < 0 || faults_[i].unit == unit)) return true;
+  return false;
+}
+
 void SimulatedPack::sample_sensors() {
+  // Lost on the bus: every unit keeps its last sample, its sequence number with it.
+  if (acting(FaultKind::StaleReadings, -1)) return;
   const double q = options_.drive.encoder_resolution;
   for (int k = 0; k < size(); ++k) {
     SimulatedUnit& u = units_[k];
     u.reading_.encoder = q > 0.0 ? std::round(u.position_ / q) * q : u.position_;
-    u.reading_.load_cell = tensions_[k] + u.offset_ + options_.drive.load_cell_noise * normal_(random_);
+    const double cell = u.offset_ + options_.drive.load_cell_noise * normal_(random_);
+    u.reading_.load_cell = tensions_[k] + cell;
     u.reading_.sequence = static_cast<std::uint64_t>(steps_);
     u.reading_.time = time_;
+    if (faults_.empty()) continue;
+    if (acting(FaultKind::EncoderDropout, k)) u.reading_.encoder = 0.0;
+    if (acting(FaultKind::CableBreak, k)) u.reading_.load_cell = cell;  // nothing hangs on the cell
+    for (size_t i = 0; i < faults_.size(); ++i)
+      if (fault_active_[i] && faults_[i].unit == k &&
+          (faults_[i].kind == FaultKind::LoadCellSpike || faults_[i].kind == FaultKind::LoadCellBias))
+        u.reading_.load_cell += faults_[i].size;
   }
 }
 
@@ -86,6 +124,10 @@ void SimulatedPack::sample_markers() {
     markers_.reading_.p_BM[i] = p;
   }
   markers_.reading_.valid = !marker_points_.empty();
+  if (acting(FaultKind::MarkerLost, -1)) {
+    markers_.reading_.valid = false;  // no fix, and no new sample number
+    return;
+  }
   ++markers_.reading_.sequence;
   markers_.reading_.time = time_;
 }
@@ -93,17 +135,22 @@ void SimulatedPack::sample_markers() {
 bool SimulatedPack::will_solve() const {
   if (since_solve_ + 1 >= options_.solve_every) return true;
   for (int k = 0; k < size(); ++k)
-    if (std::abs(units_[k].position_ - solved_motors_[k]) > options_.solve_threshold) return true;
+    if (std::abs(arm_motor(k) - solved_motors_[k]) > options_.solve_threshold) return true;
   return false;
 }
 
 PackStep SimulatedPack::step(double dt, const std::function<statics::Load()>& load) {
+  if (!faults_.empty()) update_faults();
   const bool solve = will_solve();
   const DriveOptions& d = options_.drive;
   for (int k = 0; k < size(); ++k) {
     SimulatedUnit& u = units_[k];
     if (u.status_ == control::MotorStatus::Disabled || u.status_ == control::MotorStatus::Fault) {
       u.velocity_ = 0.0;
+      continue;
+    }
+    if (!faults_.empty() && acting(FaultKind::StuckMotor, k)) {
+      u.velocity_ = 0.0;  // seized: it says nothing, it just does not move
       continue;
     }
     bool saturated = false;
@@ -131,7 +178,7 @@ PackStep SimulatedPack::step(double dt, const std::function<statics::Load()>& lo
   time_ += dt;
   ++steps_;
   ++since_solve_;
-  for (int k = 0; k < size(); ++k) motors_[k] = units_[k].position_;
+  for (int k = 0; k < size(); ++k) motors_[k] = arm_motor(k);
   PackStep result = PackStep::Moved;
   if (solve) {
     since_solve_ = 0;

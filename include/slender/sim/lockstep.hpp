@@ -12,6 +12,7 @@
 
 #include "slender/control/cycle_controller.hpp"
 #include "slender/control/reference.hpp"
+#include "slender/control/safety.hpp"
 #include "slender/sim/simulated_pack.hpp"
 
 namespace slender::sim {
@@ -36,6 +37,13 @@ struct LockstepOptions {
   std::int64_t progress_every = 10000;
   /// Called after every update() (before the pack steps).
   std::function<void(const CycleRecord&)> on_cycle;
+  /// The safety supervisor (docs/safety.md), or null: it checks every cycle's readings and the
+  /// controller's commands before they go out; once it trips, the run holds for hold_after_trip
+  /// [s] and stops (LockstepStatus::Tripped). reset() by the run.
+  control::SafetySupervisor* safety = nullptr;
+  double hold_after_trip = 0.5;
+  /// The e-stop asked for at this simulated time [s] (< 0: never); needs `safety`.
+  double estop_time = -1.0;
 };
 
 /// The worst over one stretch of the mission.
@@ -59,7 +67,7 @@ struct TruthSample {
   bool judged = false;
 };
 
-enum class LockstepStatus { Complete, NoEquilibrium };
+enum class LockstepStatus { Complete, NoEquilibrium, Tripped };
 const char* to_string(LockstepStatus status);
 
 struct LockstepResult {
@@ -80,6 +88,12 @@ struct LockstepResult {
   double final_tool_error = 0.0;  ///< at the last solve [m]
   control::ControlDiagnostics diagnostics;
   int solves = 0, failed_solves = 0;
+  /// With a supervisor: what tripped it (TripKind::None: nothing), its account of the hold.
+  bool supervised = false;
+  control::Trip trip;
+  std::string trip_message;  ///< "cycle 200 (0.200 s, feed 0.0 mm): over rated load: s3+ read 205.1 N, rated 130 N"
+  control::SafetyDiagnostics safety;
+  std::string hold_message;  ///< how the hold ended: within every limit, or the worst excess
   bool is_complete() const { return status == LockstepStatus::Complete; }
   /// Complete, the tool within `limit` at every judged solve, no cable over its rating, none slack.
   bool meets(double limit) const {

@@ -20,6 +20,7 @@
 #include "slender/control/motor_unit.hpp"
 #include "slender/control/shape_controller.hpp"
 #include "slender/model/robot_model.hpp"
+#include "slender/sim/faults.hpp"
 
 namespace slender::sim {
 
@@ -109,6 +110,10 @@ class SimulatedPack final : public control::MotorPack {
   /// The true tensions now (the last solve's, followed by each cable's stretch since) [N].
   const VectorX& tensions() const { return tensions_; }
   const std::string& message() const { return plant_.message(); }
+  /// The faults to suffer from now on (sim/faults.hpp), each from its time for its cycles.
+  /// @throws InvalidArgument for a fault on a unit the pack does not have.
+  void set_faults(std::vector<Fault> faults);
+  const std::vector<Fault>& faults() const { return faults_; }
 
  private:
   const model::RobotModel& model_;
@@ -126,8 +131,17 @@ class SimulatedPack final : public control::MotorPack {
   double time_ = 0.0;
   std::int64_t steps_ = 0, since_solve_ = 0;
   int solves_ = 0, failed_solves_ = 0;
+  std::vector<Fault> faults_;
+  std::vector<std::int64_t> fault_start_;  ///< per fault: the step it struck, −1 not yet
+  std::vector<char> fault_active_;         ///< per fault: whether it acts in this step
+  VectorX loose_;  ///< per cable: how far it has gone loose at the arm (CableSlack, CableBreak) [m]
   void sample_markers();
   void sample_sensors();
+  /// Which faults act in the step starting now.
+  void update_faults();
+  bool acting(FaultKind kind, int unit) const;
+  /// The cable's displacement the arm sees: its spool's less how far it has gone loose [m].
+  double arm_motor(int k) const { return units_[k].position_ - loose_[k]; }
 };
 
 }  // namespace slender::sim
