@@ -10,8 +10,10 @@
 #include "control_cycle.hpp"
 #include "slender/control/cycle_controller.hpp"
 #include "slender/io/cycle_log.hpp"
+#include "slender/io/motor_limits_file.hpp"
 #include "slender/io/patch_output.hpp"
 #include "slender/kinematics/configuration.hpp"
+#include "slender/sim/faults.hpp"
 #include "slender/sim/lockstep.hpp"
 #include "slender/sim/simulated_pack.hpp"
 #include "slender/statics/solvers.hpp"
@@ -59,6 +61,30 @@ void add_cycle_flags(CLI::App& app, CycleFlags& f, bool play) {
   app.add_option("--log-every", f.log_every,
                  "With --out: a row of the cycle log every this many cycles (1: every cycle, what control replay needs)")
       ->check(in_range(1, 1000000))
+      ->capture_default_str();
+  app.add_flag("--safety", f.safety,
+               "(--loop cycle) Run the safety supervisor between the controller and the motors: the watchdog, the "
+               "envelope (speeds, accelerations, tensions) and the safe hold on a trip (docs/safety.md); implied by "
+               "--motor-limits, --fault and --estop-at-s");
+  app.add_option("--motor-limits", f.motor_limits,
+                 "(--loop cycle) The motor-limits file (YAML, units in every key); by default the rated loads from the "
+                 "robot file, the floor at 20 % of each pretension, 30 mm/s and 2 m/s² per motor");
+  app.add_option("--fault", f.faults,
+                 "(--loop cycle) A fault the simulated pack suffers, KIND@TIME_S[:key=value,...]: KIND one of "
+                 "encoder-dropout, load-cell-spike, load-cell-bias, stuck-motor, cable-slack, cable-break, marker-lost, "
+                 "stale-readings; keys cable=NAME|NUMBER, cycles=N, size_n=N (spike, bias), slack_mm=MM (slack, break); "
+                 "repeatable")
+      ->take_all();
+  app.add_option("--estop-at-s", f.estop_at_s, "(--loop cycle) Press the e-stop at this simulated time [s]")
+      ->check(non_negative());
+  app.add_option("--stale-cycles", f.stale_cycles,
+                 "(--loop cycle, supervised) A motor reading that has not advanced for more than this many cycles trips the "
+                 "watchdog")
+      ->check(in_range(1, 1000000))
+      ->capture_default_str();
+  app.add_option("--hold-after-trip-s", f.hold_after_trip_s,
+                 "(--loop cycle, supervised) How long the safe hold runs after a trip before the run stops [s]")
+      ->check(non_negative())
       ->capture_default_str();
   if (play) {
     app.add_option("--tool-limit-mm", f.tool_limit_mm,
@@ -123,6 +149,18 @@ CycleRun run_cycle(const std::string& command, const model::RobotModel& model, s
   pack_options.marker_noise = units::mm_to_m(f.marker_noise_mm);
   sim::SimulatedPack pack(model, std::move(start), std::move(directions), controller.shape().markers(), start_load,
                           pack_options);
+  std::vector<sim::Fault> faults;
+  for (const std::string& text : f.faults) faults.push_back(sim::parse_fault(text, model, "--fault"));
+  pack.set_faults(faults);
+  std::optional<control::SafetySupervisor> safety;
+  if (f.supervised()) {
+    control::MotorLimits limits =
+        f.motor_limits.empty() ? control::MotorLimits::from_model(model) : io::load_motor_limits(f.motor_limits, model);
+    control::SafetyOptions safety_options;
+    safety_options.period = run.options.period;
+    safety_options.stale_cycles = f.stale_cycles;
+    safety.emplace(model, std::move(limits), safety_options);
+  }
   std::optional<io::CycleLogWriter> log;
   if (!f.out_dir.empty()) {
     std::filesystem::create_directories(f.out_dir);
@@ -137,6 +175,11 @@ CycleRun run_cycle(const std::string& command, const model::RobotModel& model, s
                          static_cast<double>(c) * run.options.period);
   };
   if (log) o.on_cycle = [&log](const sim::CycleRecord& r) { log->write(r); };
+  if (safety) {
+    o.safety = &*safety;
+    o.estop_time = f.estop_at_s;
+    o.hold_after_trip = f.hold_after_trip_s;
+  }
   run.result = sim::run_lockstep(controller, pack, source, o);
   if (log) {
     nlohmann::json sidecar;

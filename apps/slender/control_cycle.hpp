@@ -4,11 +4,13 @@
 #include <cstdint>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "cli.hpp"
 #include "planning_support.hpp"
 #include "slender/control/closed_loop.hpp"
 #include "slender/control/reference.hpp"
+#include "slender/control/safety.hpp"
 #include "slender/planning/placement.hpp"
 
 namespace slender::cli {
@@ -29,6 +31,14 @@ struct CycleFlags {
   double load_cell_floor = control::CycleControllerOptions{}.load_cell_floor;
   double backoff_growth = control::CycleControllerOptions{}.backoff_growth;
   std::string out_dir;
+  // The safety supervisor (docs/safety.md): on with --safety or any of the flags after it.
+  bool safety = false;
+  std::string motor_limits;          ///< a motor-limits file (YAML); "": the defaults from the robot file
+  std::vector<std::string> faults;   ///< KIND@TIME_S[:key=value,...] (sim/faults.hpp)
+  double estop_at_s = -1.0;          ///< the e-stop asked for at this time [s]; < 0: never
+  int stale_cycles = control::SafetyOptions{}.stale_cycles;
+  double hold_after_trip_s = 0.5;
+  bool supervised() const { return safety || !motor_limits.empty() || !faults.empty() || estop_at_s >= 0.0; }
 };
 void add_cycle_flags(CLI::App& app, CycleFlags& flags, bool play);
 

@@ -318,6 +318,23 @@ nlohmann::json lockstep_to_json(const model::RobotModel& model, const std::strin
                       {"stale_markers", d.stale_markers},
                       {"statics_failures", d.statics_failures},
                       {"backoffs", d.backoffs}};
+  // Only a supervised run says what the supervisor saw (an unsupervised run's report is unchanged).
+  if (r.supervised) {
+    const control::Trip& t = r.trip;
+    const control::SafetyDiagnostics& s = r.safety;
+    j["safety"] = {{"tripped", t.kind != control::TripKind::None},
+                   {"trip_kind", control::to_string(t.kind)},
+                   {"trip_cycle", t.cycle},
+                   {"trip_time_s", t.time},
+                   {"trip_cable", t.unit >= 0 ? model.cables()[t.unit].name : std::string()},
+                   {"trip_message", r.trip_message},
+                   {"hold_cycles", s.hold_cycles},
+                   {"hold_within_limits", s.hold_within_limits},
+                   {"hold_worst_cable", s.worst_unit >= 0 ? model.cables()[s.worst_unit].name : std::string()},
+                   {"hold_worst_excess_n", s.worst_excess},
+                   {"hold_message", r.hold_message},
+                   {"slewed_cycles", s.slewed_cycles}};
+  }
   return j;
 }
 

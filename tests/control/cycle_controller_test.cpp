@@ -8,6 +8,7 @@
 #include <new>
 
 #include "slender/control/cycle_controller.hpp"
+#include "slender/control/safety.hpp"
 #include "slender/control/shape_controller.hpp"
 #include "slender/core/error.hpp"
 #include "slender/kinematics/configuration.hpp"
@@ -140,6 +141,33 @@ TEST(CycleController, UpdateMakesNoAllocation) {
   EXPECT_GE(g_allocations.load() - counted, 2);
   delete probe;
   EXPECT_TRUE(controller.correction().cwiseAbs().maxCoeff() > 0.0);
+}
+
+// The safety supervisor's check sits on the same cycle (docs/safety.md): running, and latched in
+// its hold, it allocates nothing either.
+TEST(CycleController, UpdateAndTheSafetyCheckMakeNoAllocation) {
+  CycleController controller(robot(), CycleControllerOptions{});
+  SafetySupervisor safety(robot(), MotorLimits::from_model(robot()));
+  ControlInput in = controller.make_input();
+  ControlOutput out = controller.make_output();
+  fill_reference(in, 0.001, 5.0);
+  in.encoders.setConstant(0.001);
+  in.load_cells.setConstant(5.0);
+  controller.reset(in);
+  std::vector<MotorReading> readings(robot().cable_count(), MotorReading{0.001, 5.0, 0, 0.0});
+  safety.reset(readings);
+  const long before = g_allocations.load();
+  for (int cycle = 0; cycle < 1000; ++cycle) {
+    for (MotorReading& r : readings) ++r.sequence;
+    in.markers.valid = true;
+    ++in.markers.sequence;
+    if (cycle == 500) safety.estop();
+    (void)controller.update(in, out);
+    (void)safety.check(in, readings, out);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_TRUE(safety.holding());
+  EXPECT_EQ(safety.trip().kind, TripKind::EStop);
 }
 
 // The same inputs, slow steps at the same cycles: the same commands, bit for bit.

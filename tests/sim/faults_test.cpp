@@ -1,0 +1,139 @@
+// Faults in the simulated pack (sim/faults.hpp): the text of --fault, and each kind's effect on
+// what the pack's sensors read and its motors do.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "slender/control/shape_controller.hpp"
+#include "slender/core/error.hpp"
+#include "slender/kinematics/configuration.hpp"
+#include "slender/sim/faults.hpp"
+#include "slender/sim/simulated_pack.hpp"
+#include "slender/statics/solvers.hpp"
+#include "test_support.hpp"
+
+namespace slender::sim {
+namespace {
+
+const model::RobotModel& robot() { return test::default_robot(); }
+
+TEST(Faults, TheTextNamesKindTimeAndParameters) {
+  const Fault f = parse_fault("load-cell-spike@0.25:cable=s2-,size_n=150,cycles=3", robot());
+  EXPECT_EQ(f.kind, FaultKind::LoadCellSpike);
+  EXPECT_DOUBLE_EQ(f.time, 0.25);
+  EXPECT_EQ(robot().cables()[f.unit].name, "s2-");
+  EXPECT_DOUBLE_EQ(f.size, 150.0);
+  EXPECT_EQ(f.cycles, 3);
+  const Fault g = parse_fault("cable-slack@1:cable=3,slack_mm=2", robot());
+  EXPECT_EQ(g.unit, 2);
+  EXPECT_DOUBLE_EQ(g.size, 2e-3);
+  // Defaults: a spike is one sample, a lost marker 100 cycles.
+  EXPECT_EQ(parse_fault("load-cell-spike@0", robot()).cycles, 1);
+  EXPECT_EQ(parse_fault("marker-lost@0", robot()).cycles, 100);
+}
+
+TEST(Faults, BadTextIsRefusedNamingTheFlag) {
+  for (const char* text : {"spike", "nope@1", "stuck-motor@-1", "stuck-motor@1:cable=99", "stuck-motor@1:size_n=3",
+                           "cable-slack@1:slack_mm=-2", "marker-lost@1:cycles=1.5", "stuck-motor@1:cable"}) {
+    try {
+      (void)parse_fault(text, robot(), "--fault");
+      ADD_FAILURE() << text;
+    } catch (const InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find("--fault"), std::string::npos) << e.what();
+    }
+  }
+}
+
+/// The pack on the robot's C-c hold, its readings and motors after some steps with `faults`.
+struct FaultyPack {
+  std::unique_ptr<SimulatedPack> pack;
+  statics::Load load;
+  explicit FaultyPack(std::vector<Fault> faults) {
+    load.payload_mass = 0.125;
+    statics::Options o;
+    o.stability = statics::StabilityCheck::None;
+    const auto directions = statics::uniform_directions(robot(), statics::FrictionDirection::Pulling);
+    const statics::StaticsResult start =
+        statics::solve_inverse(robot(), kinematics::cc_configuration(robot(), 0.564), load, directions, o);
+    pack = std::make_unique<SimulatedPack>(robot(), start, directions, control::tool_markers(robot()), load);
+    pack->set_faults(std::move(faults));
+    for (int k = 0; k < pack->size(); ++k) pack->unit(k).enable(true);
+  }
+  void steps(int n, double velocity = 0.0) {
+    for (int i = 0; i < n; ++i) {
+      for (int k = 0; k < pack->size(); ++k) {
+        control::MotorCommand c;
+        c.position = pack->unit(k).position();
+        c.velocity = velocity;
+        c.max_speed = 0.03;
+        c.max_tension = robot().cables()[k].rated_load;
+        pack->unit(k).command(c);
+      }
+      pack->step(1e-3, [this] { return load; });
+    }
+  }
+};
+
+TEST(Faults, AnEncoderDropoutReadsZeroFromItsTime) {
+  FaultyPack r({parse_fault("encoder-dropout@0.005:cable=2", robot())});
+  r.steps(3);
+  EXPECT_NE(r.pack->unit(1).read().encoder, 0.0);
+  r.steps(5);
+  EXPECT_EQ(r.pack->unit(1).read().encoder, 0.0);
+  EXPECT_NE(r.pack->unit(0).read().encoder, 0.0);
+}
+
+TEST(Faults, ALoadCellSpikeIsOneSampleAndABiasStays) {
+  FaultyPack r({parse_fault("load-cell-spike@0.003:cable=1,size_n=500", robot()),
+         parse_fault("load-cell-bias@0.003:cable=2,size_n=500", robot())});
+  r.steps(3);
+  EXPECT_LT(r.pack->unit(0).read().load_cell, 400.0);
+  r.steps(1);
+  EXPECT_GT(r.pack->unit(0).read().load_cell, 400.0);
+  EXPECT_GT(r.pack->unit(1).read().load_cell, 400.0);
+  r.steps(1);
+  EXPECT_LT(r.pack->unit(0).read().load_cell, 400.0);
+  EXPECT_GT(r.pack->unit(1).read().load_cell, 400.0);
+}
+
+TEST(Faults, AStuckMotorDoesNotMoveWhateverItIsCommanded) {
+  FaultyPack r({parse_fault("stuck-motor@0:cable=4", robot())});
+  const double stuck = r.pack->unit(3).position(), free = r.pack->unit(0).position();
+  r.steps(20, 1e-3);
+  EXPECT_EQ(r.pack->unit(3).position(), stuck);
+  EXPECT_GT(r.pack->unit(0).position(), free);
+}
+
+TEST(Faults, ASlackOrBrokenCableLosesItsTension) {
+  FaultyPack r({parse_fault("cable-slack@0:cable=1,slack_mm=20", robot()), parse_fault("cable-break@0:cable=2", robot())});
+  const double before = r.pack->tensions()[0];
+  ASSERT_GT(before, 1.0);
+  r.steps(12);
+  EXPECT_LT(r.pack->tensions()[0], 0.2 * robot().cables()[0].pretension);
+  EXPECT_LT(std::abs(r.pack->unit(1).read().load_cell), 1.0);  // the cell's offset and noise alone
+}
+
+TEST(Faults, AMarkerLostGivesNoFixForItsCycles) {
+  FaultyPack r({parse_fault("marker-lost@0:cycles=30", robot())});
+  r.steps(20);
+  control::MarkerReading m;
+  r.pack->markers().read(m);
+  EXPECT_FALSE(m.valid);
+  r.steps(30);
+  r.pack->markers().read(m);
+  EXPECT_TRUE(m.valid);
+}
+
+TEST(Faults, StaleReadingsStopTheSequence) {
+  FaultyPack r({parse_fault("stale-readings@0.002:cycles=5", robot())});
+  r.steps(2);
+  const std::uint64_t seq = r.pack->unit(0).read().sequence;
+  r.steps(5);
+  EXPECT_EQ(r.pack->unit(0).read().sequence, seq);
+  r.steps(1);
+  EXPECT_GT(r.pack->unit(0).read().sequence, seq);
+}
+
+}  // namespace
+}  // namespace slender::sim
