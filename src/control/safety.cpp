@@ -24,7 +24,6 @@ const char* to_string(TripKind kind) {
     case TripKind::BelowFloor: return "below tension floor";
     case TripKind::CommandOverSpeed: return "command over speed";
     case TripKind::CommandOverRated: return "command over rated load";
-    case TripKind::CommandBelowFloor: return "command below floor";
   }
   return "?";
 }
@@ -56,8 +55,6 @@ std::string describe(const Trip& t, const model::RobotModel& model) {
       return fmt::format("command over speed: {} at {:.1f} mm/s, limit {:.1f} mm/s", unit, t.value * 1e3, t.limit * 1e3);
     case TripKind::CommandOverRated:
       return fmt::format("command over rated load: pulling {} would take it to {:.1f} N, rated {:.1f} N", unit, t.value, t.limit);
-    case TripKind::CommandBelowFloor:
-      return fmt::format("command below floor: paying {} out would take it to {:.2f} N, floor {:.2f} N", unit, t.value, t.limit);
   }
   return "?";
 }
@@ -106,6 +103,7 @@ void MotorLimits::validate(const model::RobotModel& model) const {
 }
 
 void SafetyOptions::validate() const {
+  if (floor_cycles < 0) throw InvalidArgument(fmt::format("safety: floor cycles must be ≥ 0, got {}", floor_cycles));
   if (stale_cycles < 1) throw InvalidArgument(fmt::format("safety: stale cycles must be ≥ 1, got {}", stale_cycles));
   if (marker_stale_cycles < 0)
     throw InvalidArgument(fmt::format("safety: marker stale cycles must be ≥ 0, got {}", marker_stale_cycles));
@@ -123,6 +121,7 @@ SafetySupervisor::SafetySupervisor(const model::RobotModel& model, MotorLimits l
   stiffness_ = cable_compliances(model_).cwiseInverse();
   last_sequence_.assign(n, 0);
   stale_.assign(n, 0);
+  below_.assign(n, 0);
   last_encoder_ = VectorX::Zero(n);
   last_velocity_ = VectorX::Zero(n);
   expected_ = VectorX::Zero(n);
@@ -136,6 +135,7 @@ void SafetySupervisor::reset(std::span<const MotorReading> readings) {
   for (int k = 0; k < model_.cable_count(); ++k) {
     last_sequence_[k] = readings[k].sequence;
     stale_[k] = 0;
+    below_[k] = 0;
     last_encoder_[k] = expected_[k] = hold_position_[k] = readings[k].encoder;
   }
   last_velocity_.setZero();
@@ -192,7 +192,11 @@ bool SafetySupervisor::check_readings(const ControlInput& input, std::span<const
       latch(TripKind::OverRatedLoad, input.time, k, r.load_cell, l.rated_load);
       return false;
     }
-    if (r.load_cell < l.tension_floor) {
+    // Under the floor for longer than floor_cycles: a cable slack or broken. A shorter dip is a
+    // correction's transient (the C-c hold's first one dips cables under 1 N for some cycles),
+    // which the controller's own floor takes up.
+    below_[k] = r.load_cell < l.tension_floor ? below_[k] + 1 : 0;
+    if (below_[k] > options_.floor_cycles) {
       latch(TripKind::BelowFloor, input.time, k, r.load_cell, l.tension_floor);
       return false;
     }
@@ -217,7 +221,7 @@ double SafetySupervisor::slew(int k, double wanted) const {
 bool SafetySupervisor::check_envelope(const ControlInput& input, std::span<const MotorReading> readings,
                                       ControlOutput& output) {
   const double dt = options_.period;
-  bool slewed = false;
+  bool slewed = false, floor_cut = false;
   for (int k = 0; k < model_.cable_count(); ++k) {
     MotorCommand& c = output.commands[k];
     const UnitLimits& l = limits_.units[k];
@@ -235,14 +239,19 @@ bool SafetySupervisor::check_envelope(const ControlInput& input, std::span<const
       return false;
     }
     if (v < 0.0 && next < l.tension_floor) {
-      latch(TripKind::CommandBelowFloor, input.time, k, next, l.tension_floor);
-      return false;
+      // A pay-out that would leave the cable under its floor is cut toward a stop at the floor,
+      // as fast as the motor may decelerate (and counted): the controller pays a cable out near its
+      // own floor in normal work, and a cable that does go under trips on its reading.
+      const double cut = std::min(0.0, (l.tension_floor - readings[k].load_cell) / (stiffness_[k] * dt));
+      c.velocity = std::max(v, slew(k, cut));
+      floor_cut = true;
     }
     // The drive's own stop at the rating is the supervisor's, not the controller's.
     c.max_speed = std::min(c.max_speed > 0.0 ? c.max_speed : l.max_speed, l.max_speed);
     c.max_tension = l.rated_load;
   }
   diagnostics_.slewed_cycles += slewed;
+  diagnostics_.floor_cut_cycles += floor_cut;
   return true;
 }
 

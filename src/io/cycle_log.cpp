@@ -333,7 +333,8 @@ nlohmann::json lockstep_to_json(const model::RobotModel& model, const std::strin
                    {"hold_worst_cable", s.worst_unit >= 0 ? model.cables()[s.worst_unit].name : std::string()},
                    {"hold_worst_excess_n", s.worst_excess},
                    {"hold_message", r.hold_message},
-                   {"slewed_cycles", s.slewed_cycles}};
+                   {"slewed_cycles", s.slewed_cycles},
+                   {"floor_cut_cycles", s.floor_cut_cycles}};
   }
   return j;
 }

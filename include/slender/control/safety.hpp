@@ -11,9 +11,11 @@
 ///   cable slack or broken), an encoder that jumped farther than its motor can move in a cycle (a
 ///   dropout), an encoder that does not follow the commanded speeds (a stuck motor).
 /// - Envelope, on the commands: a speed above the motor's, a pull that the cable's stiffness says
-///   would take its load cell past its rating within the cycle, a pay-out that would take it below
-///   its floor. A command's acceleration above the motor's is slewed to it and counted (the drive
-///   would saturate the same way; the count says so, it is no silent clamp).
+///   would take its load cell past its rating within the cycle. A command's acceleration above the
+///   motor's is slewed to it, and a pay-out that would take its cable below its floor is cut to
+///   stop at the floor; both are counted (SafetyDiagnostics), no silent clamp: the controller pays
+///   a cable out near its own floor in normal work, and a cable that does go under trips on its
+///   reading the next cycle.
 /// - The safe hold: every unit on position at its encoder, its speed brought to 0 within its
 ///   acceleration limit, except a cable above its rating, which pays out toward it, and a cable below
 ///   its floor, which pulls in toward it for at most `recover_travel` (past that it is lost: broken).
@@ -63,7 +65,6 @@ enum class TripKind : std::uint8_t {
   BelowFloor,       ///< a load cell read below its cable's floor (slack or broken)
   CommandOverSpeed, ///< the envelope: a command above its motor's speed
   CommandOverRated, ///< the envelope: a pull that would take the cable past its rating this cycle
-  CommandBelowFloor,///< the envelope: a pay-out that would take the cable below its floor this cycle
 };
 const char* to_string(TripKind kind);
 
@@ -87,6 +88,9 @@ const char* to_string(SafetyState state);
 
 struct SafetyOptions {
   int stale_cycles = 3;            ///< a reading older than this many cycles trips
+  /// A load cell under its floor for more than this many readings in a row trips (a cable slack
+  /// or broken); 0: the first one.
+  int floor_cycles = 50;
   int marker_stale_cycles = 200;   ///< a marker fix older than this many cycles trips (0: not watched)
   double period = 1e-3;            ///< the cycle [s]
   double hold_pay_out_time = 0.02; ///< in the hold, a cable above its rating pays out by (T − rated)/(this·EA/L) [s]
@@ -98,6 +102,7 @@ struct SafetyOptions {
 struct SafetyDiagnostics {
   std::int64_t cycles = 0;
   std::int64_t slewed_cycles = 0;  ///< cycles with a command's acceleration slewed to its motor's
+  std::int64_t floor_cut_cycles = 0;  ///< cycles with a pay-out cut to stop its cable at its floor
   std::int64_t hold_cycles = 0;
   bool hold_within_limits = true;  ///< at the last hold cycle every load cell between floor and rating
   int worst_unit = -1;             ///< the hold's worst excess: its unit, −1 for none
@@ -136,6 +141,7 @@ class SafetySupervisor {
   VectorX stiffness_;  ///< per cable EA/L [N/m]
   std::vector<std::uint64_t> last_sequence_;
   std::vector<int> stale_;        ///< per unit: cycles since its reading last advanced
+  std::vector<int> below_;        ///< per unit: readings in a row under its floor
   VectorX last_encoder_, last_velocity_, expected_, hold_position_, recovered_;
   std::uint64_t marker_sequence_ = 0;
   int marker_stale_ = 0;
