@@ -65,8 +65,9 @@ std::string describe_hold(const SafetyDiagnostics& d, const MotorLimits& limits,
   const UnitLimits& l = limits.units[k];
   const std::string& name = model.cables()[k].name;
   if (d.worst_excess > 0.0)
-    return fmt::format("the hold ({} cycles) cannot keep every limit: {} reads {:.1f} N over its rating of {:.1f} N", d.hold_cycles,
-                       name, d.worst_excess, l.rated_load);
+    return fmt::format("the hold ({} cycles) cannot keep every limit: {} reads {:.1f} N over its rating of {:.1f} N{}", d.hold_cycles,
+                       name, d.worst_excess, l.rated_load,
+                       d.recover_exhausted ? " after it was paid out as far as the hold may (a load cell's bias?)" : "");
   return fmt::format("the hold ({} cycles) cannot keep every limit: {} reads {:.2f} N under its floor of {:.2f} N{}", d.hold_cycles,
                      name, -d.worst_excess, l.tension_floor,
                      d.recover_exhausted ? " after it was taken up as far as the hold may (a broken cable?)" : "");
@@ -266,20 +267,21 @@ void SafetySupervisor::hold(std::span<const MotorReading> readings, ControlOutpu
     const double t = readings[k].load_cell;
     double wanted = 0.0;
     double excess = 0.0;
+    // A cable over its rating is paid out, one under its floor taken up, each only so far
+    // (recover_travel): a broken cable would reel in for ever, and a load cell with a bias would
+    // have its cable paid out until the section folds.
+    const bool travel_left = recovered_[k] < options_.recover_travel;
     if (t > l.rated_load) {
       excess = t - l.rated_load;
-      wanted = -(t - l.rated_load) / (options_.hold_pay_out_time * stiffness_[k]);
+      if (travel_left) wanted = -(t - l.rated_load) / (options_.hold_pay_out_time * stiffness_[k]);
     } else if (t < l.tension_floor) {
       excess = t - l.tension_floor;
-      // A slack cable is taken up, but only so far: a broken one would reel in for ever.
-      if (recovered_[k] < options_.recover_travel)
-        wanted = (l.tension_floor - t) / (options_.hold_pay_out_time * stiffness_[k]);
-      else
-        diagnostics_.recover_exhausted = true;
+      if (travel_left) wanted = (l.tension_floor - t) / (options_.hold_pay_out_time * stiffness_[k]);
     }
+    if (excess != 0.0 && !travel_left) diagnostics_.recover_exhausted = true;
     wanted = std::clamp(wanted, -l.max_speed, l.max_speed);
     const double v = slew(k, wanted);
-    if (v > 0.0) recovered_[k] += v * dt;
+    recovered_[k] += std::abs(v) * dt * (excess != 0.0);
     MotorCommand& c = output.commands[k];
     c.mode = CommandMode::Position;
     c.position = readings[k].encoder;

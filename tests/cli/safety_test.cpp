@@ -68,16 +68,8 @@ TEST(SafetyCli, ALoadCellBiasBeyondTheRatingTrips) {
 }
 
 TEST(SafetyCli, AStuckMotorTripsOnItsFollowingError) {
-  // The hold's first slow correction moves the motors; a seized one falls behind its commands.
-  const Rehearsal r = rehearse("--fault stuck-motor@0.0:cable=s1+");
-  ASSERT_FALSE(r.report.is_discarded()) << r.output;
-  if (r.report.at("safety").at("tripped") == true) {
-    EXPECT_EQ(r.report.at("safety").at("trip_kind"), "motor not following");
-    EXPECT_EQ(r.exit_code, 1);
-  } else {
-    // A hold whose corrections never needed that motor: nothing to detect, and the shape held.
-    EXPECT_EQ(r.exit_code, 0) << r.report.at("message");
-  }
+  // The hold's first slow correction moves the tip sections' motors; a seized one falls behind.
+  expect_trip("--fault stuck-motor@0.0:cable=s11c1", "motor not following", "s11c1");
 }
 
 TEST(SafetyCli, ACableGoingSlackTripsBelowItsFloor) { expect_trip("--fault cable-slack@0.1:cable=s1+", "below tension floor", "s1+"); }

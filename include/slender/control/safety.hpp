@@ -18,7 +18,8 @@
 ///   reading the next cycle.
 /// - The safe hold: every unit on position at its encoder, its speed brought to 0 within its
 ///   acceleration limit, except a cable above its rating, which pays out toward it, and a cable below
-///   its floor, which pulls in toward it for at most `recover_travel` (past that it is lost: broken).
+///   its floor, which pulls in toward it, each for at most `recover_travel` (past that the hold
+///   cannot help it: a broken cable, a biased load cell).
 ///   The hold reports whether every cable is within its limits and, when not, the worst excess.
 #include <cstdint>
 #include <span>
@@ -94,7 +95,7 @@ struct SafetyOptions {
   int marker_stale_cycles = 200;   ///< a marker fix older than this many cycles trips (0: not watched)
   double period = 1e-3;            ///< the cycle [s]
   double hold_pay_out_time = 0.02; ///< in the hold, a cable above its rating pays out by (T − rated)/(this·EA/L) [s]
-  double recover_travel = 2e-3;    ///< in the hold, a cable below its floor is pulled in at most this far [m]
+  double recover_travel = 0.5e-3;   ///< in the hold, a cable outside its limits is moved at most this far toward them [m]
   /// @throws InvalidArgument.
   void validate() const;
 };
@@ -107,7 +108,7 @@ struct SafetyDiagnostics {
   bool hold_within_limits = true;  ///< at the last hold cycle every load cell between floor and rating
   int worst_unit = -1;             ///< the hold's worst excess: its unit, −1 for none
   double worst_excess = 0.0;       ///< [N]: above the rating (+) or below the floor (−)
-  bool recover_exhausted = false;  ///< a cable under its floor was pulled in recover_travel and still is
+  bool recover_exhausted = false;  ///< a cable outside its limits was moved recover_travel and still is
 };
 
 /// How the hold ended: "the hold is within every limit", or its worst excess named.
