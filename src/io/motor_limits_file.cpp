@@ -16,9 +16,13 @@ using namespace detail;
 
 constexpr int kFormatVersion = 1;
 constexpr Unit kMmPerSecond{"mm/s", "mm_s", "m_s", Scale::Decimal, -3};
-/// Every limit is a positive number: a negative or zero limit is a typo, not a setting.
-constexpr Range kPositive = Range::open(0.0, 1e9);
-constexpr Range kNonNegative = Range::closed_open(0.0, 1e9);
+/// Every limit is a positive number (a negative or zero limit is a typo, not a setting), below a
+/// bound no cable drive reaches.
+constexpr Range kSpeed = Range::open(0.0, 10.0);           // [m/s]
+constexpr Range kAccelerationRange = Range::open(0.0, 1e3);  // [m/s²]
+constexpr Range kTravel = Range::open(0.0, 1.0);           // [m]
+constexpr Range kTension = Range::open(0.0, 1e5);          // [N]
+constexpr Range kFloor = Range::closed_open(0.0, 1e5);     // [N]
 
 const std::vector<std::string> kLimitKeys = {"max_speed_mm_s", "max_acceleration_m_s2", "tension_floor_n", "rated_load_n",
                                              "following_error_mm"};
@@ -26,15 +30,15 @@ const std::vector<std::string> kLimitKeys = {"max_speed_mm_s", "max_acceleration
 /// The keys of one map of limits onto `u`.
 void read_limits(const Context& c, const MapView& m, control::UnitLimits& u, bool& floor_given, bool& rated_given) {
   m.check_unknown();
-  if (const Entry* e = m.find("max_speed_mm_s")) u.max_speed = read_number(c, *e, kMmPerSecond, kPositive);
-  if (const Entry* e = m.find("max_acceleration_m_s2")) u.max_acceleration = read_number(c, *e, kAcceleration, kPositive);
-  if (const Entry* e = m.find("following_error_mm")) u.following_error = read_number(c, *e, kMm, kPositive);
+  if (const Entry* e = m.find("max_speed_mm_s")) u.max_speed = read_number(c, *e, kMmPerSecond, kSpeed);
+  if (const Entry* e = m.find("max_acceleration_m_s2")) u.max_acceleration = read_number(c, *e, kAcceleration, kAccelerationRange);
+  if (const Entry* e = m.find("following_error_mm")) u.following_error = read_number(c, *e, kMm, kTravel);
   if (const Entry* e = m.find("tension_floor_n")) {
-    u.tension_floor = read_number(c, *e, kNewton, kNonNegative);
+    u.tension_floor = read_number(c, *e, kNewton, kFloor);
     floor_given = true;
   }
   if (const Entry* e = m.find("rated_load_n")) {
-    u.rated_load = read_number(c, *e, kNewton, kPositive);
+    u.rated_load = read_number(c, *e, kNewton, kTension);
     rated_given = true;
   }
 }
