@@ -126,7 +126,6 @@ SafetySupervisor::SafetySupervisor(const model::RobotModel& model, MotorLimits l
   last_encoder_ = VectorX::Zero(n);
   last_velocity_ = VectorX::Zero(n);
   expected_ = VectorX::Zero(n);
-  hold_position_ = VectorX::Zero(n);
   recovered_ = VectorX::Zero(n);
 }
 
@@ -137,7 +136,7 @@ void SafetySupervisor::reset(std::span<const MotorReading> readings) {
     last_sequence_[k] = readings[k].sequence;
     stale_[k] = 0;
     below_[k] = 0;
-    last_encoder_[k] = expected_[k] = hold_position_[k] = readings[k].encoder;
+    last_encoder_[k] = expected_[k] = readings[k].encoder;
   }
   last_velocity_.setZero();
   recovered_.setZero();

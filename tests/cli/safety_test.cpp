@@ -124,7 +124,7 @@ TEST(SafetyCli, AMotorLimitsFileWithANegativeLimitIsRefusedNamingFileAndKey) {
 }
 
 TEST(SafetyCli, TheExampleMotorLimitsFileIsRead) {
-  const Rehearsal r = rehearse("--motor-limits '" + std::string(SLENDER_SOURCE_DIR) + "/robots/aeroengine-16dof-motor-limits.yaml'");
+  const Rehearsal r = rehearse("--motor-limits '" + std::string(SLENDER_SOURCE_DIR) + "/data/aeroengine-16dof-motor-limits.yaml'");
   ASSERT_FALSE(r.report.is_discarded()) << r.output;
   EXPECT_EQ(r.exit_code, 0) << r.report.value("message", "");
 }

@@ -143,7 +143,10 @@ class SafetySupervisor {
   std::vector<std::uint64_t> last_sequence_;
   std::vector<int> stale_;        ///< per unit: cycles since its reading last advanced
   std::vector<int> below_;        ///< per unit: readings in a row under its floor
-  VectorX last_encoder_, last_velocity_, expected_, hold_position_, recovered_;
+  VectorX last_encoder_;   ///< per unit: its last new reading [m]
+  VectorX last_velocity_;  ///< per unit: last cycle's command [m/s]
+  VectorX expected_;       ///< per unit: the encoder at reset plus the integral of the commands since [m]
+  VectorX recovered_;      ///< per unit: how far the hold has moved it toward its limits [m]
   std::uint64_t marker_sequence_ = 0;
   int marker_stale_ = 0;
   std::int64_t cycle_ = 0;
