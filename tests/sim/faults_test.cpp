@@ -8,7 +8,10 @@
 #include "slender/control/shape_controller.hpp"
 #include "slender/core/error.hpp"
 #include "slender/kinematics/configuration.hpp"
+#include "slender/control/reference.hpp"
+#include "slender/control/safety.hpp"
 #include "slender/sim/faults.hpp"
+#include "slender/sim/lockstep.hpp"
 #include "slender/sim/simulated_pack.hpp"
 #include "slender/statics/solvers.hpp"
 #include "test_support.hpp"
@@ -133,6 +136,60 @@ TEST(Faults, StaleReadingsStopTheSequence) {
   EXPECT_EQ(r.pack->unit(0).read().sequence, seq);
   r.steps(1);
   EXPECT_GT(r.pack->unit(0).read().sequence, seq);
+}
+
+}  // namespace
+}  // namespace slender::sim
+
+namespace slender::sim {
+namespace {
+
+// A supervised lock-step run on the C-c hold: a fault ends in the safe hold, the run stops after
+// hold_after_trip with LockstepStatus::Tripped naming the trip; without one, it completes.
+LockstepResult supervised_hold(std::vector<Fault> faults, double estop_time = -1.0) {
+  statics::Load load;
+  load.payload_mass = 0.125;
+  statics::Options o;
+  o.stability = statics::StabilityCheck::None;
+  const auto directions = statics::uniform_directions(robot(), statics::FrictionDirection::Pulling);
+  const statics::StaticsResult start =
+      statics::solve_inverse(robot(), kinematics::cc_configuration(robot(), 0.564), load, directions, o);
+  const VectorX x = kinematics::configuration_numbers(robot(), kinematics::cc_configuration(robot(), 0.564));
+  const control::HoldReference hold(robot(), x, start.displacements, start.tensions, load, 600);
+  control::CycleController controller(robot(), control::CycleControllerOptions{});
+  SimulatedPack pack(robot(), start, directions, controller.shape().markers(), load);
+  pack.set_faults(std::move(faults));
+  control::SafetySupervisor safety(robot(), control::MotorLimits::from_model(robot()));
+  LockstepOptions options;
+  options.safety = &safety;
+  options.hold_after_trip = 0.1;
+  options.estop_time = estop_time;
+  return run_lockstep(controller, pack, hold, options);
+}
+
+TEST(FaultsLockstep, WithoutAFaultTheSupervisedRunCompletes) {
+  const LockstepResult r = supervised_hold({});
+  EXPECT_TRUE(r.is_complete()) << r.message;
+  EXPECT_EQ(r.trip.kind, control::TripKind::None);
+  EXPECT_EQ(r.cycles, 600);
+}
+
+TEST(FaultsLockstep, AFaultEndsInTheSafeHoldAndTheRunNamesIt) {
+  const LockstepResult r = supervised_hold({parse_fault("load-cell-spike@0.05:cable=s3-,size_n=300", robot())});
+  ASSERT_EQ(r.status, LockstepStatus::Tripped) << r.message;
+  EXPECT_EQ(r.trip.kind, control::TripKind::OverRatedLoad);
+  EXPECT_EQ(robot().cables()[r.trip.unit].name, "s3-");
+  EXPECT_EQ(r.cycles, r.trip.cycle + 101);  // the trip's cycle, then 0.1 s of hold
+  EXPECT_NE(r.message.find("over rated load: s3-"), std::string::npos) << r.message;
+  EXPECT_TRUE(r.safety.hold_within_limits) << r.hold_message;
+}
+
+TEST(FaultsLockstep, TheEStopHoldsWithinEveryLimit) {
+  const LockstepResult r = supervised_hold({}, 0.2);
+  ASSERT_EQ(r.status, LockstepStatus::Tripped) << r.message;
+  EXPECT_EQ(r.trip.kind, control::TripKind::EStop);
+  EXPECT_EQ(r.trip.cycle, 200);
+  EXPECT_TRUE(r.safety.hold_within_limits) << r.hold_message;
 }
 
 }  // namespace
