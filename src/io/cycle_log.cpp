@@ -351,7 +351,7 @@ std::string lockstep_to_text(const std::string& command, const control::CycleCon
     s += fmt::format("  tool against the shape: {:.3f} mm at the start (the open loop), {:.3f} mm at the end; tolerance "
                      "{:.2f} mm: {}\n",
                      r.samples.empty() ? 0.0 : m_to_mm(r.samples.front().tool_error), m_to_mm(r.final_tool_error),
-                     m_to_mm(tool_limit), r.final_tool_error <= tool_limit ? "met" : "not met");
+                     m_to_mm(tool_limit), r.is_complete() && r.final_tool_error <= tool_limit ? "met" : "not met");
   else
     s += fmt::format("  tool against the plan once past the port: worst {:.3f} mm (cycle {}), at the end {:.3f} mm; limit "
                      "{:.1f} mm: {}\n",
@@ -369,6 +369,10 @@ std::string lockstep_to_text(const std::string& command, const control::CycleCon
                    "whose statics failed {}\n",
                    r.diagnostics.speed_limited_cycles, r.diagnostics.over_rated_cycles, r.diagnostics.below_floor_cycles,
                    r.diagnostics.invalid_inputs, r.diagnostics.statics_failures);
+  if (r.supervised)
+    s += fmt::format("  safety: {}; accelerations slewed at {} cycles, pay-outs cut at the floor at {}\n",
+                     r.trip.kind == control::TripKind::None ? "no trip" : "tripped at " + r.trip_message + "; " + r.hold_message,
+                     r.safety.slewed_cycles, r.safety.floor_cut_cycles);
   return s;
 }
 
