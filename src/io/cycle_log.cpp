@@ -318,6 +318,24 @@ nlohmann::json lockstep_to_json(const model::RobotModel& model, const std::strin
                       {"stale_markers", d.stale_markers},
                       {"statics_failures", d.statics_failures},
                       {"backoffs", d.backoffs}};
+  // Only a supervised run says what the supervisor saw (an unsupervised run's report is unchanged).
+  if (r.supervised) {
+    const control::Trip& t = r.trip;
+    const control::SafetyDiagnostics& s = r.safety;
+    j["safety"] = {{"tripped", t.kind != control::TripKind::None},
+                   {"trip_kind", control::to_string(t.kind)},
+                   {"trip_cycle", t.cycle},
+                   {"trip_time_s", t.time},
+                   {"trip_cable", t.unit >= 0 ? model.cables()[t.unit].name : std::string()},
+                   {"trip_message", r.trip_message},
+                   {"hold_cycles", s.hold_cycles},
+                   {"hold_within_limits", s.hold_within_limits},
+                   {"hold_worst_cable", s.worst_unit >= 0 ? model.cables()[s.worst_unit].name : std::string()},
+                   {"hold_worst_excess_n", s.worst_excess},
+                   {"hold_message", r.hold_message},
+                   {"slewed_cycles", s.slewed_cycles},
+                   {"floor_cut_cycles", s.floor_cut_cycles}};
+  }
   return j;
 }
 
@@ -333,7 +351,7 @@ std::string lockstep_to_text(const std::string& command, const control::CycleCon
     s += fmt::format("  tool against the shape: {:.3f} mm at the start (the open loop), {:.3f} mm at the end; tolerance "
                      "{:.2f} mm: {}\n",
                      r.samples.empty() ? 0.0 : m_to_mm(r.samples.front().tool_error), m_to_mm(r.final_tool_error),
-                     m_to_mm(tool_limit), r.final_tool_error <= tool_limit ? "met" : "not met");
+                     m_to_mm(tool_limit), r.is_complete() && r.final_tool_error <= tool_limit ? "met" : "not met");
   else
     s += fmt::format("  tool against the plan once past the port: worst {:.3f} mm (cycle {}), at the end {:.3f} mm; limit "
                      "{:.1f} mm: {}\n",
@@ -351,6 +369,10 @@ std::string lockstep_to_text(const std::string& command, const control::CycleCon
                    "whose statics failed {}\n",
                    r.diagnostics.speed_limited_cycles, r.diagnostics.over_rated_cycles, r.diagnostics.below_floor_cycles,
                    r.diagnostics.invalid_inputs, r.diagnostics.statics_failures);
+  if (r.supervised)
+    s += fmt::format("  safety: {}; accelerations slewed at {} cycles, pay-outs cut at the floor at {}\n",
+                     r.trip.kind == control::TripKind::None ? "no trip" : "tripped at " + r.trip_message + "; " + r.hold_message,
+                     r.safety.slewed_cycles, r.safety.floor_cut_cycles);
   return s;
 }
 
