@@ -48,17 +48,32 @@ TEST(Faults, BadTextIsRefusedNamingTheFlag) {
   }
 }
 
+/// The 125 g tool's load, and the C-c shape's inverse under it with every cable pulled in: the
+/// start of the faulty packs and holds below.
+statics::Load tool_load() {
+  statics::Load load;
+  load.payload_mass = 0.125;
+  return load;
+}
+std::vector<statics::FrictionDirection> pulled() {
+  return statics::uniform_directions(robot(), statics::FrictionDirection::Pulling);
+}
+const statics::StaticsResult& cc_inverse() {
+  static const statics::StaticsResult r = [] {
+    statics::Options o;
+    o.stability = statics::StabilityCheck::None;
+    return statics::solve_inverse(robot(), kinematics::cc_configuration(robot(), 0.564), tool_load(), pulled(), o);
+  }();
+  return r;
+}
+
 /// The pack on the robot's C-c hold, its readings and motors after some steps with `faults`.
 struct FaultyPack {
   std::unique_ptr<SimulatedPack> pack;
-  statics::Load load;
+  statics::Load load = tool_load();
   explicit FaultyPack(std::vector<Fault> faults) {
-    load.payload_mass = 0.125;
-    statics::Options o;
-    o.stability = statics::StabilityCheck::None;
-    const auto directions = statics::uniform_directions(robot(), statics::FrictionDirection::Pulling);
-    const statics::StaticsResult start =
-        statics::solve_inverse(robot(), kinematics::cc_configuration(robot(), 0.564), load, directions, o);
+    const auto directions = pulled();
+    const statics::StaticsResult& start = cc_inverse();
     pack = std::make_unique<SimulatedPack>(robot(), start, directions, control::tool_markers(robot()), load);
     pack->set_faults(std::move(faults));
     for (int k = 0; k < pack->size(); ++k) pack->unit(k).enable(true);
@@ -147,13 +162,9 @@ namespace {
 // A supervised lock-step run on the C-c hold: a fault ends in the safe hold, the run stops after
 // hold_after_trip with LockstepStatus::Tripped naming the trip; without one, it completes.
 LockstepResult supervised_hold(std::vector<Fault> faults, double estop_time = -1.0) {
-  statics::Load load;
-  load.payload_mass = 0.125;
-  statics::Options o;
-  o.stability = statics::StabilityCheck::None;
-  const auto directions = statics::uniform_directions(robot(), statics::FrictionDirection::Pulling);
-  const statics::StaticsResult start =
-      statics::solve_inverse(robot(), kinematics::cc_configuration(robot(), 0.564), load, directions, o);
+  const statics::Load load = tool_load();
+  const auto directions = pulled();
+  const statics::StaticsResult& start = cc_inverse();
   const VectorX x = kinematics::configuration_numbers(robot(), kinematics::cc_configuration(robot(), 0.564));
   const control::HoldReference hold(robot(), x, start.displacements, start.tensions, load, 600);
   control::CycleController controller(robot(), control::CycleControllerOptions{});
