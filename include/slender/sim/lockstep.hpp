@@ -2,8 +2,9 @@
 /// The controller and the simulated pack in lock-step simulated time: per cycle the pack's
 /// sensors are read into the controller's input, the slow loop runs at its fixed cycles, update()
 /// commands the units, and the pack advances one period. At every solve of the arm the truth is
-/// judged against the reference: the tool against where the reference's shape puts it, every
-/// cable against its rated load, and no cable slack that the reference holds taut.
+/// judged against the reference: the tool against the reference's tool target
+/// (ReferenceSource::tool_target), every cable against its rated load, and no cable slack that the
+/// reference holds taut.
 #include <cstdint>
 #include <functional>
 #include <optional>
