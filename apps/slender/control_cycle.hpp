@@ -27,7 +27,7 @@ struct CycleFlags {
   double marker_noise_mm = 0.0;
   std::string spares = "position";  ///< tension | position: how each section's spare cable is commanded
   std::string target = "loaded";    ///< insert/retract: loaded | even, what the markers are steered to
-  std::string correction = "kinematic";  ///< statics | kinematic: control::CorrectionMap
+  std::string correction = control::to_string(control::CycleControllerOptions{}.correction_map);  ///< statics | kinematic
   double load_cell_floor = control::CycleControllerOptions{}.load_cell_floor;
   double backoff_growth = control::CycleControllerOptions{}.backoff_growth;
   std::string out_dir;

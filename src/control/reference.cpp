@@ -72,21 +72,16 @@ PlanReference::PlanReference(const planning::InsertionPlanner& planner, const pl
       throw InvalidArgument(fmt::format("plan reference: plan step {} (feed {:.1f} mm) has no statics; the loop needs "
                                         "the feedforward of every step",
                                         plan.steps[i].index, plan.steps[i].feed * 1e3));
+  // A retraction plan's feeds fall from full insertion: the same filter keeps its steps from the
+  // start down to from_feed, in its own order.
   std::vector<int> steps;
   for (size_t i = 0; i < playable; ++i)
     if (plan.steps[i].feed >= from_feed - 1e-9) steps.push_back(static_cast<int>(i));
   if (steps.empty())
-    throw InvalidArgument(fmt::format("plan reference: the start feed {:.1f} mm is past the plan's end ({:.1f} mm)",
-                                      from_feed * 1e3, plan.steps[playable - 1].feed * 1e3));
+    throw InvalidArgument(fmt::format("plan reference: the start feed {:.1f} mm is past the plan's deepest ({:.1f} mm)",
+                                      from_feed * 1e3,
+                                      std::max(plan.steps.front().feed, plan.steps[playable - 1].feed) * 1e3));
   if (direction == PlayDirection::Retract && !plan.retraction) std::reverse(steps.begin(), steps.end());
-  if (plan.retraction) {
-    // Its steps run from full insertion outwards: played from the start down to from_feed.
-    steps.clear();
-    for (size_t i = 0; i < playable; ++i)
-      if (plan.steps[i].feed >= from_feed - 1e-9) steps.push_back(static_cast<int>(i));
-      else break;
-    if (steps.empty()) throw InvalidArgument("plan reference: the retraction plan starts below the end feed");
-  }
   for (const int i : steps) steps_.push_back(&plan.steps[i]);
   planned_steps_ = static_cast<int>(steps_.size());
   if (placement) {
